@@ -1,0 +1,115 @@
+//! One enum over every normal law of the core, for callers that choose the law at run
+//! time (the rigs, the API). Static dispatch by `match`.
+
+use super::elastic_perfectly_plastic::ElasticPerfectlyPlastic;
+use super::elastic_plastic::ElasticPlastic;
+use super::hertz::Hertz;
+use super::hertz_damped::HertzDamped;
+use super::kelvin_voigt::KelvinVoigt;
+use super::maxwell::Maxwell;
+use super::plastic::Plastic;
+use super::thornton::Thornton;
+use super::walton_braun::WaltonBraun;
+use super::{ContactEnd, History, Kinematics, NormalLaw};
+use crate::math::Real;
+
+/// Any normal force law of the core (point contact).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AnyLaw {
+    /// Eqs. 6, 8.
+    Hertz(Hertz),
+    /// Eqs. 22–32.
+    ElasticPlastic(ElasticPlastic),
+    /// Eqs. 33–36.
+    Plastic(Plastic),
+    /// Eq. 41, force-continuous (PHYSICS.md §5.9).
+    ElasticPerfectlyPlastic(ElasticPerfectlyPlastic),
+    /// Eq. 46.
+    WaltonBraun(WaltonBraun),
+    /// Thornton 1997.
+    Thornton(Thornton),
+    /// Linear spring-dashpot.
+    KelvinVoigt(KelvinVoigt),
+    /// Spring and dashpot in series.
+    Maxwell(Maxwell),
+    /// Brilliantov viscoelastic Hertz.
+    HertzDamped(HertzDamped),
+}
+
+impl AnyLaw {
+    /// The law's API name (`type` in JSON).
+    pub fn name(&self) -> &'static str {
+        match self {
+            AnyLaw::Hertz(_) => "hertz",
+            AnyLaw::ElasticPlastic(_) => "elastic-plastic",
+            AnyLaw::Plastic(_) => "plastic",
+            AnyLaw::ElasticPerfectlyPlastic(_) => "elastic-perfectly-plastic",
+            AnyLaw::WaltonBraun(_) => "walton-braun",
+            AnyLaw::Thornton(_) => "thornton",
+            AnyLaw::KelvinVoigt(_) => "kelvin-voigt",
+            AnyLaw::Maxwell(_) => "maxwell",
+            AnyLaw::HertzDamped(_) => "hertz-damped",
+        }
+    }
+}
+
+macro_rules! dispatch {
+    ($self:ident, $l:ident => $e:expr) => {
+        match $self {
+            AnyLaw::Hertz($l) => $e,
+            AnyLaw::ElasticPlastic($l) => $e,
+            AnyLaw::Plastic($l) => $e,
+            AnyLaw::ElasticPerfectlyPlastic($l) => $e,
+            AnyLaw::WaltonBraun($l) => $e,
+            AnyLaw::Thornton($l) => $e,
+            AnyLaw::KelvinVoigt($l) => $e,
+            AnyLaw::Maxwell($l) => $e,
+            AnyLaw::HertzDamped($l) => $e,
+        }
+    };
+}
+
+impl NormalLaw for AnyLaw {
+    #[inline]
+    fn raw_force(&self, k: &Kinematics, h: &History) -> Real {
+        dispatch!(self, l => l.raw_force(k, h))
+    }
+    #[inline]
+    fn force(&self, k: &Kinematics, h: &History) -> Real {
+        dispatch!(self, l => l.force(k, h))
+    }
+    #[inline]
+    fn stiffness(&self, k: &Kinematics, h: &History) -> Real {
+        dispatch!(self, l => l.stiffness(k, h))
+    }
+    #[inline]
+    fn advance(&self, k: &Kinematics, h: &mut History) {
+        dispatch!(self, l => l.advance(k, h))
+    }
+    #[inline]
+    fn internal_rate(&self, k: &Kinematics, h: &History) -> Real {
+        dispatch!(self, l => l.internal_rate(k, h))
+    }
+    fn has_internal_variable(&self) -> bool {
+        dispatch!(self, l => l.has_internal_variable())
+    }
+    fn is_rate_dependent(&self) -> bool {
+        dispatch!(self, l => l.is_rate_dependent())
+    }
+    fn contact_end(&self) -> ContactEnd {
+        dispatch!(self, l => l.contact_end())
+    }
+    #[inline]
+    fn separation_gap(&self, k: &Kinematics, h: &History) -> Real {
+        dispatch!(self, l => l.separation_gap(k, h))
+    }
+    fn permanent_overlap(&self, h: &History) -> Real {
+        dispatch!(self, l => l.permanent_overlap(h))
+    }
+    fn kink_overlap(&self) -> Option<Real> {
+        dispatch!(self, l => l.kink_overlap())
+    }
+    fn can_create_energy(&self) -> bool {
+        dispatch!(self, l => l.can_create_energy())
+    }
+}

@@ -1,0 +1,203 @@
+//! The contact-model core: normal force laws with history, their stiffnesses, the
+//! compression geometry and the works along any load path.
+//!
+//! Sign convention: overlap `s > 0` in contact, force `F > 0` compressive (repulsive).
+//! A law is a value with SI parameters; its [`History`] is a small state the caller owns
+//! and advances with [`NormalLaw::advance`] after each accepted point of a path, so that
+//! any path (load, unload, reload, cycle) gives the right force.
+
+pub mod any_law;
+pub mod compression;
+pub mod cyclic_hardening;
+pub mod elastic_perfectly_plastic;
+pub mod elastic_plastic;
+pub mod error;
+pub mod geometry;
+pub mod hertz;
+pub mod hertz_damped;
+pub mod kelvin_voigt;
+pub mod maxwell;
+pub mod path_work;
+pub mod plastic;
+pub mod thornton;
+pub mod unloading;
+pub mod walton_braun;
+pub mod yield_point;
+
+pub use any_law::AnyLaw;
+pub use compression::Compressed;
+pub use error::LawError;
+
+use crate::math::Real;
+
+/// Kinematic state of one contact.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Kinematics {
+    /// Overlap (approach of centres) s, m.
+    pub overlap: Real,
+    /// Overlap rate ds/dt, m/s (positive while approaching).
+    pub rate: Real,
+    /// Internal variable of laws that have one (Maxwell: dashpot displacement), m.
+    pub internal: Real,
+}
+
+impl Kinematics {
+    /// Quasi-static kinematics: overlap only.
+    pub fn at(overlap: Real) -> Self {
+        Kinematics {
+            overlap,
+            rate: 0.0,
+            internal: 0.0,
+        }
+    }
+    /// Overlap and rate, no internal variable.
+    pub fn moving(overlap: Real, rate: Real) -> Self {
+        Kinematics {
+            overlap,
+            rate,
+            internal: 0.0,
+        }
+    }
+}
+
+/// Which branch of a hysteretic law the contact is on.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Branch {
+    /// Not loaded yet.
+    #[default]
+    Virgin,
+    /// On the loading curve (at or beyond the previous maximum overlap).
+    Loading,
+    /// Below the previous maximum: unloading or elastic reloading on the unloading curve.
+    Unloading,
+}
+
+/// History of one contact, in per-contact coordinates (for the compression geometry the
+/// overlap of one of the two contacts).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct History {
+    /// Largest overlap reached so far, m.
+    pub max_overlap: Real,
+    /// Force at the largest overlap, N.
+    pub max_force: Real,
+    /// Overlap at which the current unloading curve reaches zero force (permanent
+    /// overlap after full unloading), m.
+    pub plastic_overlap: Real,
+    /// Radius of curvature of the flattened contact for Hertzian unloading (R_p), m;
+    /// for linear unloading the unloading stiffness k_U, N/m.
+    pub unloading_parameter: Real,
+    /// Branch of the last accepted point.
+    pub branch: Branch,
+}
+
+/// How a contact ends (PHYSICS.md §4, §5.8).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ContactEnd {
+    /// The contact ends when the overlap returns to zero; the force may become tensile.
+    ZeroOverlap,
+    /// No tension: the force is clipped at zero and the contact ends where it vanishes.
+    #[default]
+    ZeroForce,
+}
+
+/// A normal contact force law.
+///
+/// Implementations are rate-independent hysteretic laws (force from overlap and history)
+/// or viscous laws (force also from the rate, and for Maxwell an internal variable whose
+/// rate the law gives).
+pub trait NormalLaw {
+    /// The law's force formula, N, before the contact-end rule is applied: it may be
+    /// negative (tensile) for viscous laws.
+    fn raw_force(&self, k: &Kinematics, h: &History) -> Real;
+
+    /// Contact force, N: [`NormalLaw::raw_force`] clipped at zero unless the law ends its
+    /// contacts at zero overlap, and zero for a non-positive overlap.
+    fn force(&self, k: &Kinematics, h: &History) -> Real {
+        match self.contact_end() {
+            ContactEnd::ZeroOverlap => {
+                if k.overlap > 0.0 {
+                    self.raw_force(k, h)
+                } else {
+                    0.0
+                }
+            }
+            ContactEnd::ZeroForce => {
+                if k.overlap > 0.0 {
+                    self.raw_force(k, h).max(0.0)
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+
+    /// Tangent stiffness dF/ds at fixed rate and history, N/m. At the previous maximum the
+    /// sign of the rate selects the branch (loading for `rate >= 0`).
+    fn stiffness(&self, k: &Kinematics, h: &History) -> Real;
+
+    /// Advance the history to the accepted point `k`.
+    fn advance(&self, k: &Kinematics, h: &mut History);
+
+    /// Rate of the internal variable, m/s (0 for laws without one).
+    fn internal_rate(&self, _k: &Kinematics, _h: &History) -> Real {
+        0.0
+    }
+
+    /// Whether the law has an internal variable the caller must integrate.
+    fn has_internal_variable(&self) -> bool {
+        false
+    }
+
+    /// Whether the force depends on the overlap rate.
+    fn is_rate_dependent(&self) -> bool {
+        false
+    }
+
+    /// How the law's contacts end.
+    fn contact_end(&self) -> ContactEnd {
+        ContactEnd::ZeroForce
+    }
+
+    /// A gap function that is positive while the contact carries load and crosses zero
+    /// where it ends (overlap for [`ContactEnd::ZeroOverlap`], the unclipped force or the
+    /// distance to the permanent overlap otherwise). Used for event location.
+    fn separation_gap(&self, k: &Kinematics, h: &History) -> Real;
+
+    /// Permanent overlap left after full unloading from the history's maximum, m.
+    fn permanent_overlap(&self, h: &History) -> Real {
+        h.plastic_overlap
+    }
+
+    /// Overlap where the loading curve has a kink (the yield point), m, if any.
+    fn kink_overlap(&self) -> Option<Real> {
+        None
+    }
+
+    /// Whether the law can create energy along some path (none of the built-in laws can).
+    fn can_create_energy(&self) -> bool {
+        false
+    }
+}
+
+/// Update the common part of a history for a rate-independent law whose loading force at
+/// `s` is `loading_force`: the maximum and the branch. Returns true when a new maximum
+/// was reached (the caller then recomputes its unloading curve).
+pub(crate) fn advance_maximum(s: Real, rate: Real, loading_force: Real, h: &mut History) -> bool {
+    if s >= h.max_overlap && s > 0.0 {
+        h.max_overlap = s;
+        h.max_force = loading_force;
+        h.branch = if rate < 0.0 { Branch::Unloading } else { Branch::Loading };
+        true
+    } else {
+        if s > 0.0 || h.branch != Branch::Virgin {
+            h.branch = Branch::Unloading;
+        }
+        false
+    }
+}
+
+/// True when the point `(s, rate)` lies on the loading curve of history `h`.
+#[inline]
+pub(crate) fn on_loading_curve(s: Real, rate: Real, h: &History) -> bool {
+    s > h.max_overlap || (s == h.max_overlap && rate >= 0.0)
+}

@@ -1,0 +1,11 @@
+//! The material library: the paper's granules (Tables 2–7), the steel target and air,
+//! built into the binary from `data/materials.json` (a copy of shared/materials.json).
+//! Every value is SI and keeps its standard deviation and its source.
+
+mod calibration;
+mod library;
+mod parameter;
+
+pub use calibration::{Calibration, compression_unloading_for_restitution};
+pub use library::{Air, Library, Material, Table5, Target, library};
+pub use parameter::Parameter;

@@ -1,0 +1,5 @@
+//! Numerical building blocks of the physics core: quadrature and root finding.
+//! The impact engine adds its integrators and event location here.
+
+pub mod quadrature;
+pub mod roots;
