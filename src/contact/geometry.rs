@@ -15,7 +15,7 @@ pub struct ElasticBody {
 impl ElasticBody {
     /// A body with E (Pa, > 0, `f64::INFINITY` for rigid) and ν in [0, 0.5).
     pub fn new(youngs_modulus: Real, poisson_ratio: Real) -> Result<Self, LawError> {
-        if !(youngs_modulus > 0.0) {
+        if youngs_modulus.is_nan() || youngs_modulus <= 0.0 {
             return Err(LawError {
                 parameter: "youngs_modulus_pa",
                 value: youngs_modulus,

@@ -87,3 +87,14 @@ impl NormalLaw for Plastic {
         k.overlap - h.plastic_overlap
     }
 }
+
+/// Eq. (34): contact radius in compression r = √(R1 s) with s the total displacement, m.
+pub fn compression_contact_radius(radius: Real, s_total: Real) -> Real {
+    (radius * s_total.max(0.0)).sqrt()
+}
+
+/// Eq. (53): granule strength σ_max = (s_B/R1) p_F at the breakage displacement s_B
+/// (total), Pa.
+pub fn breakage_strength(radius: Real, breakage_displacement: Real, yield_pressure: Real) -> Real {
+    breakage_displacement / radius * yield_pressure
+}
