@@ -9,6 +9,7 @@
 
 pub mod closed_form;
 pub mod contact;
+pub mod impact;
 pub mod materials;
 pub mod math;
 pub mod numerics;

@@ -90,6 +90,13 @@ impl NormalLaw for AnyLaw {
     fn internal_rate(&self, k: &Kinematics, h: &History) -> Real {
         dispatch!(self, l => l.internal_rate(k, h))
     }
+    #[inline]
+    fn damping(&self, k: &Kinematics, h: &History) -> Real {
+        dispatch!(self, l => l.damping(k, h))
+    }
+    fn internal_relaxation_rate(&self) -> Real {
+        dispatch!(self, l => l.internal_relaxation_rate())
+    }
     fn has_internal_variable(&self) -> bool {
         dispatch!(self, l => l.has_internal_variable())
     }

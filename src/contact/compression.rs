@@ -41,6 +41,12 @@ impl<L: NormalLaw> NormalLaw for Compressed<L> {
     fn internal_rate(&self, k: &Kinematics, h: &History) -> Real {
         self.0.internal_rate(&Self::contact(k), h)
     }
+    fn damping(&self, k: &Kinematics, h: &History) -> Real {
+        0.5 * self.0.damping(&Self::contact(k), h)
+    }
+    fn internal_relaxation_rate(&self) -> Real {
+        self.0.internal_relaxation_rate()
+    }
     fn has_internal_variable(&self) -> bool {
         self.0.has_internal_variable()
     }

@@ -47,6 +47,9 @@ impl NormalLaw for HertzDamped {
     fn advance(&self, k: &Kinematics, h: &mut History) {
         advance_maximum(k.overlap, k.rate, self.force(k, h), h);
     }
+    fn damping(&self, k: &Kinematics, _h: &History) -> Real {
+        self.coefficient() * 1.5 * self.dissipation_time * k.overlap.max(0.0).sqrt()
+    }
     fn is_rate_dependent(&self) -> bool {
         true
     }

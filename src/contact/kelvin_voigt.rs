@@ -37,6 +37,9 @@ impl NormalLaw for KelvinVoigt {
     fn advance(&self, k: &Kinematics, h: &mut History) {
         advance_maximum(k.overlap, k.rate, self.force(k, h), h);
     }
+    fn damping(&self, _k: &Kinematics, _h: &History) -> Real {
+        self.damping
+    }
     fn is_rate_dependent(&self) -> bool {
         true
     }

@@ -40,6 +40,9 @@ impl NormalLaw for Maxwell {
     fn internal_rate(&self, k: &Kinematics, h: &History) -> Real {
         self.force(k, h) / self.damping
     }
+    fn internal_relaxation_rate(&self) -> Real {
+        self.stiffness / self.damping
+    }
     fn has_internal_variable(&self) -> bool {
         true
     }

@@ -18,6 +18,7 @@ pub mod hertz_damped;
 pub mod kelvin_voigt;
 pub mod maxwell;
 pub mod path_work;
+pub mod tangential;
 pub mod plastic;
 pub mod thornton;
 pub mod unloading;
@@ -140,6 +141,16 @@ pub trait NormalLaw {
 
     /// Rate of the internal variable, m/s (0 for laws without one).
     fn internal_rate(&self, _k: &Kinematics, _h: &History) -> Real {
+        0.0
+    }
+
+    /// Viscous coefficient ∂F/∂ṡ at fixed overlap, N·s/m (0 for rate-independent laws).
+    fn damping(&self, _k: &Kinematics, _h: &History) -> Real {
+        0.0
+    }
+
+    /// Relaxation rate |∂ż/∂z| of the internal variable, 1/s (Maxwell: k/η).
+    fn internal_relaxation_rate(&self) -> Real {
         0.0
     }
 

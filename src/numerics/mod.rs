@@ -1,5 +1,6 @@
 //! Numerical building blocks of the physics core: quadrature and root finding.
 //! The impact engine adds its integrators and event location here.
 
+pub mod ode;
 pub mod quadrature;
 pub mod roots;

@@ -1,0 +1,464 @@
+//! The integration loop: steps, step-size control, event location with restart,
+//! branch switches, and the results with their diagnostics.
+
+use super::guard::stability_estimate;
+use super::options::{OnUnstable, SolverOptions};
+use super::result::{Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
+use super::scene::ImpactScene;
+use super::system::{Event, ImpactSystem, Phase, S, TAU, U, V, W, Z};
+use crate::contact::tangential::SlipState;
+use crate::contact::{History, Kinematics, NormalLaw};
+use crate::numerics::ode::{Dense, Method, OdeSystem, Stats, Vector, step};
+use crate::numerics::quadrature::integrate;
+use crate::numerics::roots::brent;
+use std::time::Instant;
+
+/// Why an impact was not computed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ImpactError {
+    /// The fixed step exceeds the method's stability bound and the request asked to refuse.
+    #[error(
+        "{method}: omega_max*dt = {omega_dt:.3} exceeds the stability bound {bound:.3} on the imaginary axis; {advice}"
+    )]
+    Unstable {
+        /// Method name.
+        method: &'static str,
+        /// ω_max·dt of the request.
+        omega_dt: f64,
+        /// The method's bound.
+        bound: f64,
+        /// Largest recommended step, s (None for explicit Euler, which has no stable step).
+        suggested_dt: Option<f64>,
+        /// Estimated contact time / dt.
+        contact_time_over_dt: f64,
+        /// What to do.
+        advice: String,
+    },
+    /// A solver option out of range.
+    #[error("{parameter} = {value} is out of range: {allowed}")]
+    InvalidOption {
+        /// Option name.
+        parameter: &'static str,
+        /// Its value.
+        value: f64,
+        /// Allowed range.
+        allowed: String,
+    },
+}
+
+/// Largest first step after contact start, as a fraction of the estimated contact time.
+/// Contact forces like s^{3/2} have a derivative singularity at s = 0 that embedded
+/// error estimates underestimate; starting small and letting the controller grow the
+/// step (up to ×10 a step) costs about six steps and removes the dominant global error.
+const FIRST_STEP_FRACTION: f64 = 1e-6;
+
+/// A recorded step for curve sampling.
+struct Segment<const D: usize> {
+    t0: f64,
+    h: f64,
+    dense: Dense<D>,
+    phase: Phase,
+    history: History,
+    slip: SlipState,
+}
+
+/// Simulate one impact.
+pub fn simulate(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
+    if opts.method.is_adaptive() && !(opts.rtol >= 1e-14 && opts.rtol <= 0.1) {
+        return Err(ImpactError::InvalidOption { parameter: "rtol", value: opts.rtol, allowed: "[1e-14, 0.1]".into() });
+    }
+    if let Some(dt) = opts.dt {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(ImpactError::InvalidOption { parameter: "dt_s", value: dt, allowed: "a finite number > 0".into() });
+        }
+    }
+    if scene.is_oblique() { run::<6>(scene, opts) } else { run::<3>(scene, opts) }
+}
+
+fn initial_step<const D: usize, S: OdeSystem<D>>(
+    sys: &S,
+    y: &Vector<D>,
+    f: &Vector<D>,
+    order: u32,
+    rtol: f64,
+    atol: &Vector<D>,
+    stats: &mut Stats,
+) -> f64 {
+    let rms = |v: &Vector<D>| {
+        let mut sum = 0.0;
+        for i in 0..D {
+            let sc = atol[i] + rtol * y[i].abs();
+            sum += (v[i] / sc).powi(2);
+        }
+        (sum / D as f64).sqrt()
+    };
+    let d0 = rms(y);
+    let d1 = rms(f);
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let y1 = y + f * h0;
+    let f1 = sys.rhs(h0, &y1);
+    stats.rhs_evaluations += 1;
+    let d2 = rms(&(f1 - f)) / h0;
+    let dm = d1.max(d2);
+    let h1 = if dm <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / dm).powf(1.0 / (order as f64 + 1.0)) };
+    (100.0 * h0).min(h1)
+}
+
+fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
+    let clock = Instant::now();
+    let method = opts.method;
+    let adaptive = method.is_adaptive();
+    let events = adaptive || opts.events;
+    let law = scene.law;
+    let m = scene.mass;
+    let vn0 = scene.normal_velocity();
+    let vt0 = scene.tangential_velocity();
+    let s_est = scene.rough_max_overlap();
+    let t_est = 3.0 * s_est / vn0;
+    let f_est = scene.loading_force(s_est);
+    let dt = opts.dt.unwrap_or(t_est / 100.0);
+    let mut warnings = Vec::new();
+    let mut unstable = false;
+    let mut omega_dt = None;
+    let mut stability_bound = None;
+    if !adaptive {
+        let est = stability_estimate(scene, method, dt);
+        omega_dt = Some(est.omega_dt);
+        stability_bound = est.bound;
+        if !est.stable {
+            let bound = est.bound.unwrap_or(0.0);
+            let advice = match est.suggested_dt {
+                Some(s) => format!(
+                    "use dt <= {s:.3e} s (estimated contact time / {:.0}), or on_unstable = \"run\" to see it fail",
+                    t_est / s
+                ),
+                None => "explicit Euler gains energy at every step on an oscillator: no step is stable; choose another method, or on_unstable = \"run\" to see it fail".into(),
+            };
+            if opts.on_unstable == OnUnstable::Refuse {
+                return Err(ImpactError::Unstable {
+                    method: method.name(),
+                    omega_dt: est.omega_dt,
+                    bound,
+                    suggested_dt: est.suggested_dt,
+                    contact_time_over_dt: est.contact_time_over_dt,
+                    advice,
+                });
+            }
+            unstable = true;
+            warnings.push(format!(
+                "omega_max*dt = {:.3} exceeds the {} stability bound {bound:.3}: {advice}",
+                est.omega_dt,
+                method.name()
+            ));
+        }
+        if est.contact_time_over_dt < 20.0 {
+            warnings.push(format!("only {:.1} steps per contact time: expect large errors", est.contact_time_over_dt));
+        }
+    }
+
+    // Error scales of the state components (error control on scaled variables).
+    let friction = scene.tangential.map_or(0.0, |t| t.friction);
+    let mut scales = [s_est, vn0, s_est, (friction * f_est).max(1e-300), scene.velocity, scene.velocity / scene.radius];
+    if law.has_internal_variable() {
+        scales[Z] = s_est;
+    }
+    let atol = Vector::<D>::from_fn(|i, _| opts.rtol * scales[i]);
+
+    let mut y = Vector::<D>::zeros();
+    y[S] = -scene.initial_gap;
+    y[V] = vn0;
+    if D == 6 {
+        y[U] = vt0;
+    }
+    let start_phase = if scene.initial_gap > 0.0 { Phase::Approach } else { Phase::Loading };
+    let mut sys = ImpactSystem::<D>::new(scene, start_phase, 1e-7 * t_est);
+    let mut sliding_throughout = false;
+    if D == 6 && start_phase == Phase::Loading {
+        sys.slip = sys.initial_slip_state(&y);
+        sliding_throughout = matches!(sys.slip, SlipState::Slip(_));
+    }
+    let mut stats = Stats::default();
+    let mut f = sys.rhs(0.0, &y);
+    stats.rhs_evaluations += 1;
+    let error_exponent = match method {
+        Method::Dopri5 => 1.0 / 5.0,
+        _ => 1.0 / 8.0,
+    };
+    let mut h = if adaptive {
+        initial_step(&sys, &y, &f, method.order(), opts.rtol, &atol, &mut stats).min(FIRST_STEP_FRACTION * t_est)
+    } else {
+        dt
+    };
+    let mut t = 0.0;
+    let mut t_contact = if start_phase == Phase::Approach { f64::NAN } else { 0.0 };
+    let t_limit = 1000.0 * t_est + if scene.initial_gap > 0.0 { 4.0 * scene.initial_gap / vn0 } else { 0.0 };
+    let mut s_max = 0.0f64;
+    let mut f_max = 0.0f64;
+    let mut v_at_max = f64::NAN;
+    let mut segments: Vec<Segment<D>> = Vec::new();
+    let keep_curves = opts.curve_points > 0;
+    let end_reason;
+
+    loop {
+        if stats.steps >= opts.max_steps {
+            end_reason = EndReason::StepLimit;
+            break;
+        }
+        if t > t_limit {
+            end_reason = EndReason::Captured;
+            break;
+        }
+        let st = step(method, &sys, t, &y, &f, h, opts.rtol, &atol, &mut stats);
+        let mut h_next = dt;
+        if adaptive {
+            let err = st.error;
+            if !(err <= 1.0) {
+                stats.rejected_steps += 1;
+                let fac = if err.is_finite() { (0.9 * err.powf(-error_exponent)).clamp(0.2, 1.0) } else { 0.2 };
+                h *= fac;
+                if h < 1e-15 * t_est {
+                    end_reason = EndReason::BlowUp;
+                    break;
+                }
+                continue;
+            }
+            let fac = if err > 0.0 { (0.9 * err.powf(-error_exponent)).clamp(0.2, 10.0) } else { 10.0 };
+            h_next = (st.h * fac).min(0.25 * t_est);
+        }
+        if !st.y1.iter().all(|x| x.is_finite()) {
+            end_reason = EndReason::BlowUp;
+            break;
+        }
+        // Event location on the dense output, then a restart of the step at the event.
+        let mut event = None;
+        let mut accepted = st;
+        if events {
+            let (active, n) = sys.active_events();
+            let mut best: Option<(f64, Event)> = None;
+            let mut dense: Option<Dense<D>> = None;
+            for &ev in &active[..n] {
+                let g0 = sys.event_value(ev, &accepted.y0);
+                let g1 = sys.event_value(ev, &accepted.y1);
+                if g0 > 0.0 && g1 <= 0.0 {
+                    let d = dense.get_or_insert_with(|| accepted.dense(&sys, &mut stats));
+                    if let Some(root) = brent(|th| sys.event_value(ev, &d.eval(th)), 0.0, 1.0, 1e-15) {
+                        if best.is_none_or(|b| root.x < b.0) {
+                            best = Some((root.x, ev));
+                        }
+                    }
+                }
+            }
+            if let Some((theta, ev)) = best {
+                if theta < 1.0 {
+                    let h_event = (theta * accepted.h).max(1e-300);
+                    accepted = step(method, &sys, t, &y, &f, h_event, opts.rtol, &atol, &mut stats);
+                }
+                event = Some(ev);
+            }
+        }
+        stats.steps += 1;
+        if keep_curves && sys.phase != Phase::Approach {
+            let dense = accepted.dense(&sys, &mut stats);
+            segments.push(Segment { t0: t, h: accepted.h, dense, phase: sys.phase, history: sys.history, slip: sys.slip });
+        }
+        t += accepted.h;
+        y = accepted.y1;
+        f = accepted.f1;
+        if sys.phase != Phase::Approach {
+            s_max = s_max.max(y[S]);
+            f_max = f_max.max(sys.normal_force(&y));
+        }
+        if !events {
+            event = step_end_switch(&mut sys, &mut y, friction);
+        }
+        if let Some(ev) = event {
+            match ev {
+                Event::ContactStart => {
+                    sys.phase = Phase::Loading;
+                    t_contact = t;
+                    y[S] = y[S].max(0.0);
+                    h_next = h_next.min(FIRST_STEP_FRACTION * t_est);
+                    if D == 6 {
+                        sys.slip = sys.initial_slip_state(&y);
+                        sliding_throughout = matches!(sys.slip, SlipState::Slip(_));
+                    }
+                }
+                Event::MaxOverlap => {
+                    v_at_max = y[V];
+                    s_max = s_max.max(y[S]);
+                    let mut hist = History::default();
+                    law.advance(&Kinematics { overlap: s_max, rate: -0.0, internal: y[Z] }, &mut hist);
+                    sys.history = hist;
+                    sys.phase = Phase::Unloading;
+                    f_max = f_max.max(sys.normal_force(&y));
+                    if sys.event_value(Event::Separation, &y) <= 0.0 {
+                        end_reason = EndReason::Separated;
+                        break;
+                    }
+                }
+                Event::Separation => {
+                    end_reason = EndReason::Separated;
+                    break;
+                }
+                Event::StickToSlip => sys.slip = SlipState::Slip(y[TAU].signum()),
+                Event::SlipToStick => {
+                    if let SlipState::Slip(sigma) = sys.slip {
+                        let fn_ = sys.normal_force(&y);
+                        y[TAU] = sigma * friction * fn_;
+                    }
+                    sys.slip = SlipState::Stick;
+                    sliding_throughout = false;
+                }
+            }
+            f = sys.rhs(t, &y);
+            stats.rhs_evaluations += 1;
+        }
+        h = if adaptive { h_next } else { dt };
+    }
+    let wall_time_s = clock.elapsed().as_secs_f64();
+
+    // Results.
+    let t_contact = if t_contact.is_nan() { t } else { t_contact };
+    let contact_time = t - t_contact;
+    let separated = end_reason == EndReason::Separated;
+    let vn_end = y[V];
+    let restitution = if separated { (-vn_end / vn0).max(0.0) } else { 0.0 };
+    if v_at_max.is_nan() {
+        v_at_max = 0.0;
+    }
+    let restitution_from_impulse = if separated { (v_at_max - vn_end) / (vn0 - v_at_max) } else { 0.0 };
+    let (ut, w) = if D == 6 { (y[U], y[W]) } else { (vt0, 0.0) };
+    let ke0 = 0.5 * m * (vn0 * vn0 + vt0 * vt0);
+    let ke_end = 0.5 * m * (vn_end * vn_end + ut * ut) + 0.5 * scene.inertia() * w * w;
+    let rate_independent = !law.is_rate_dependent() && !law.has_internal_variable();
+    let restitution_from_energies = if separated && rate_independent && D == 3 && scene.normal_gravity == 0.0 {
+        energy_restitution(scene, s_max, y[S], &sys.history)
+    } else {
+        (ke_end / ke0).sqrt()
+    };
+    let permanent_overlap = if law.has_internal_variable() { y[Z] } else { law.permanent_overlap(&sys.history) };
+    // Energy checks (no built-in law can create energy).
+    let gain = (ke_end - ke0) / ke0;
+    let energy_tol = if adaptive { (100.0 * opts.rtol).max(1e-12) } else { 1e-6 };
+    if !law.can_create_energy() && gain > energy_tol {
+        warnings.push(format!(
+            "the kinetic energy grew by {:.3e} % although {} cannot create energy",
+            100.0 * gain,
+            law.name()
+        ));
+        if gain > 1e-2 {
+            unstable = true;
+        }
+    }
+    let outcome = match end_reason {
+        EndReason::BlowUp => {
+            warnings.push("the solution blew up (non-finite state)".into());
+            Outcome::Unstable
+        }
+        _ if unstable => Outcome::Unstable,
+        EndReason::StepLimit => {
+            warnings.push(format!("step limit of {} reached before separation", opts.max_steps));
+            Outcome::Inaccurate
+        }
+        EndReason::Captured => {
+            warnings.push("no separation within 1000 estimated contact times: the granule is captured (e = 0)".into());
+            Outcome::Ok
+        }
+        EndReason::Separated if gain > energy_tol || (!adaptive && contact_time / dt < 20.0) => Outcome::Inaccurate,
+        EndReason::Separated => Outcome::Ok,
+    };
+    let tangential = (D == 6).then(|| TangentialResult {
+        tangential_restitution: ut / vt0,
+        rebound_angle_rad: ut.atan2(-vn_end),
+        angular_velocity_rad_per_s: w,
+        tangential_rebound_velocity_m_per_s: ut,
+        sliding_throughout,
+    });
+    let curve = keep_curves.then(|| sample_curves(scene, &segments, t_contact, contact_time, opts.curve_points));
+    Ok(ImpactResult {
+        restitution,
+        restitution_from_impulse,
+        restitution_from_energies,
+        contact_time_s: contact_time,
+        max_force_n: f_max,
+        max_overlap_m: s_max,
+        permanent_overlap_m: permanent_overlap,
+        dissipated_energy_j: ke0 - ke_end,
+        impact_energy_j: ke0,
+        rebound_velocity_m_per_s: -vn_end,
+        tangential,
+        curve,
+        solver: SolverReport {
+            method: method.name(),
+            rtol: adaptive.then_some(opts.rtol),
+            dt_s: (!adaptive).then_some(dt),
+            events,
+            steps: stats.steps,
+            rejected_steps: stats.rejected_steps,
+            rhs_evaluations: stats.rhs_evaluations,
+            wall_time_s,
+            outcome,
+            end_reason,
+            omega_dt,
+            stability_bound,
+            warnings,
+        },
+    })
+}
+
+/// Branch switches at the end of a step when events are off (the DEM way), and the
+/// Coulomb clip of the tangential spring.
+fn step_end_switch<const D: usize>(sys: &mut ImpactSystem<'_, D>, y: &mut Vector<D>, friction: f64) -> Option<Event> {
+    if D == 6 && sys.phase != Phase::Approach {
+        let cap = friction * sys.normal_force(y);
+        if y[TAU].abs() > cap {
+            y[TAU] = y[TAU].signum() * cap;
+        }
+    }
+    match sys.phase {
+        Phase::Approach if y[S] >= 0.0 => Some(Event::ContactStart),
+        Phase::Loading if y[V] <= 0.0 => Some(Event::MaxOverlap),
+        Phase::Unloading if sys.event_value(Event::Separation, y) <= 0.0 => Some(Event::Separation),
+        _ => None,
+    }
+}
+
+/// √(W_el/W_L) by quadrature of the law: loading work to s_max, released work from
+/// s_max down to the separation overlap.
+fn energy_restitution(scene: &ImpactScene, s_max: f64, s_sep: f64, unloading: &History) -> f64 {
+    let law = &scene.law;
+    let fl = |x: f64| law.force(&Kinematics::at(x), &History::default());
+    let w_l = match law.kink_overlap() {
+        Some(k) if k < s_max => integrate(fl, 0.0, k, 1e-13, 0.0).value + integrate(fl, k, s_max, 1e-13, 0.0).value,
+        _ => integrate(fl, 0.0, s_max, 1e-13, 0.0).value,
+    };
+    let fu = |x: f64| law.force(&Kinematics::moving(x, -1.0), unloading);
+    let w_el = integrate(fu, s_sep.max(0.0), s_max, 1e-13, 0.0).value;
+    (w_el / w_l).max(0.0).sqrt()
+}
+
+fn sample_curves<const D: usize>(scene: &ImpactScene, segments: &[Segment<D>], t0: f64, tc: f64, n: usize) -> Curves {
+    let mut sys = ImpactSystem::<D>::new(scene, Phase::Loading, 0.0);
+    let mut c = Curves { tangential_force_n: (D == 6).then(Vec::new), ..Default::default() };
+    if segments.is_empty() {
+        return c;
+    }
+    for i in 0..n {
+        let t = t0 + if n > 1 { tc * i as f64 / (n - 1) as f64 } else { 0.0 };
+        let k = segments.partition_point(|sg| sg.t0 <= t).saturating_sub(1);
+        let sg = &segments[k];
+        let theta = ((t - sg.t0) / sg.h).clamp(0.0, 1.0);
+        let y = sg.dense.eval(theta);
+        sys.phase = sg.phase;
+        sys.history = sg.history;
+        sys.slip = sg.slip;
+        let fn_ = sys.normal_force(&y);
+        c.time_s.push(t - t0);
+        c.overlap_m.push(y[S]);
+        c.force_n.push(fn_);
+        if let Some(ft) = c.tangential_force_n.as_mut() {
+            ft.push(sys.tangential_force(&y, fn_));
+        }
+    }
+    c
+}

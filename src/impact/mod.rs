@@ -1,0 +1,20 @@
+//! The impact engine: one granule hitting a wall (rigid or elastic) or another granule,
+//! integrated through one contact with any normal law of the core, with event location
+//! at contact start, maximum overlap, stick/slip transitions and separation.
+//!
+//! Results carry their accuracy: the solver's statistics, an `outcome` (ok, inaccurate,
+//! unstable) with warnings, and an `end_reason` (after argmin's termination reasons).
+
+mod engine;
+mod guard;
+mod options;
+mod result;
+mod scene;
+mod system;
+pub mod work_precision;
+
+pub use engine::{ImpactError, simulate};
+pub use guard::{StabilityEstimate, stability_estimate};
+pub use options::{OnUnstable, SolverOptions};
+pub use result::{Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
+pub use scene::ImpactScene;

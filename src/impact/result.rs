@@ -1,0 +1,121 @@
+//! Results of one impact.
+
+use serde::Serialize;
+
+/// How much the result can be trusted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Outcome {
+    /// Within the requested accuracy as far as the checks can tell.
+    Ok,
+    /// Finished, but a check failed (too few steps per contact, energy drift, step limit).
+    Inaccurate,
+    /// Beyond the stability bound, or energy created by a law that cannot create it.
+    Unstable,
+}
+
+/// Why the integration stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EndReason {
+    /// The contact ended (separation event).
+    Separated,
+    /// The granule did not separate within 1000 estimated contact times (e = 0).
+    Captured,
+    /// The step limit was reached.
+    StepLimit,
+    /// The solution blew up (non-finite state).
+    BlowUp,
+}
+
+/// Solver statistics and diagnostics.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SolverReport {
+    /// Method name.
+    pub method: &'static str,
+    /// Relative tolerance (adaptive methods).
+    pub rtol: Option<f64>,
+    /// Fixed step, s (fixed-step methods).
+    pub dt_s: Option<f64>,
+    /// Whether events were located.
+    pub events: bool,
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected steps.
+    pub rejected_steps: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+    /// Wall time of the computation, s.
+    pub wall_time_s: f64,
+    /// Outcome.
+    pub outcome: Outcome,
+    /// End reason.
+    pub end_reason: EndReason,
+    /// Largest |λ|·dt of the contact (fixed-step methods).
+    pub omega_dt: Option<f64>,
+    /// The method's stability bound on the imaginary axis.
+    pub stability_bound: Option<f64>,
+    /// Human-readable warnings.
+    pub warnings: Vec<String>,
+}
+
+/// Tangential results of an oblique impact.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct TangentialResult {
+    /// Eq. (45): e_t = v_t,R/v_t (centre velocities).
+    pub tangential_restitution: f64,
+    /// Rebound angle from the normal, rad.
+    pub rebound_angle_rad: f64,
+    /// Angular velocity after rebound, rad/s (positive: rolling in the direction of motion).
+    pub angular_velocity_rad_per_s: f64,
+    /// Tangential velocity after rebound, m/s.
+    pub tangential_rebound_velocity_m_per_s: f64,
+    /// Whether the contact slipped during the whole impact.
+    pub sliding_throughout: bool,
+}
+
+/// Sampled curves of the contact.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Curves {
+    /// Time since contact start, s.
+    pub time_s: Vec<f64>,
+    /// Normal overlap, m.
+    pub overlap_m: Vec<f64>,
+    /// Normal force, N.
+    pub force_n: Vec<f64>,
+    /// Tangential force, N (oblique impacts).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tangential_force_n: Option<Vec<f64>>,
+}
+
+/// Result of one impact.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ImpactResult {
+    /// Eq. (44): normal restitution, rebound/impact normal velocity.
+    pub restitution: f64,
+    /// Restitution from the impulse ratio J_restitution/J_compression.
+    pub restitution_from_impulse: f64,
+    /// Eq. (43): restitution from energies (rate-independent laws: √(W_el/W_L) by
+    /// quadrature of the law along the computed maximum; otherwise kinetic energies).
+    pub restitution_from_energies: f64,
+    /// Contact time, s.
+    pub contact_time_s: f64,
+    /// Maximum normal force, N.
+    pub max_force_n: f64,
+    /// Maximum overlap, m.
+    pub max_overlap_m: f64,
+    /// Permanent overlap after the contact, m.
+    pub permanent_overlap_m: f64,
+    /// Kinetic energy lost, J.
+    pub dissipated_energy_j: f64,
+    /// Kinetic energy at impact, J.
+    pub impact_energy_j: f64,
+    /// Normal rebound velocity (positive away from the target), m/s.
+    pub rebound_velocity_m_per_s: f64,
+    /// Oblique impacts.
+    pub tangential: Option<TangentialResult>,
+    /// Sampled curves, if requested.
+    pub curve: Option<Curves>,
+    /// Solver statistics.
+    pub solver: SolverReport,
+}

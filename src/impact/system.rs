@@ -1,0 +1,202 @@
+//! The equations of motion of one impact as an ODE system, its discrete state (phase,
+//! history, stick/slip) and its event functions.
+//!
+//! State layout: `[s, v_n, z]` for normal impacts (D = 3) and
+//! `[s, v_n, z, τ, u, ω]` for oblique ones (D = 6): overlap, its rate, the law's
+//! internal variable, the tangential spring force, the tangential velocity of the
+//! centre and the angular velocity (contact-point velocity v_c = u + Rω).
+
+use super::scene::ImpactScene;
+use crate::contact::tangential::SlipState;
+use crate::contact::{History, Kinematics, NormalLaw};
+use crate::numerics::ode::{OdeSystem, Vector};
+
+pub(crate) const S: usize = 0;
+pub(crate) const V: usize = 1;
+pub(crate) const Z: usize = 2;
+pub(crate) const TAU: usize = 3;
+pub(crate) const U: usize = 4;
+pub(crate) const W: usize = 5;
+
+/// Phase of the contact.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Phase {
+    /// Free flight towards the target.
+    Approach,
+    /// Loading: the loading curve is used unconditionally, so the right-hand side stays
+    /// smooth up to and slightly beyond the maximum (where the event restarts the step).
+    Loading,
+    /// After the maximum overlap: the unloading curve of the recorded history.
+    Unloading,
+}
+
+/// An event: a function that is positive before and crosses zero at the event.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Event {
+    ContactStart,
+    MaxOverlap,
+    Separation,
+    StickToSlip,
+    SlipToStick,
+}
+
+pub(crate) struct ImpactSystem<'a, const D: usize> {
+    pub scene: &'a ImpactScene,
+    pub phase: Phase,
+    /// History used by the force in the current phase.
+    pub history: History,
+    pub slip: SlipState,
+    /// Time step of the directional finite differences of the event functions, s.
+    pub fd_time: f64,
+    inertia: f64,
+}
+
+impl<'a, const D: usize> ImpactSystem<'a, D> {
+    pub fn new(scene: &'a ImpactScene, phase: Phase, fd_time: f64) -> Self {
+        ImpactSystem { scene, phase, history: History::default(), slip: SlipState::Stick, fd_time, inertia: scene.inertia() }
+    }
+
+    #[inline]
+    pub fn kinematics(y: &Vector<D>) -> Kinematics {
+        Kinematics { overlap: y[S], rate: y[V], internal: y[Z] }
+    }
+
+    /// Normal force, N.
+    #[inline]
+    pub fn normal_force(&self, y: &Vector<D>) -> f64 {
+        if self.phase == Phase::Approach || y[S] <= 0.0 {
+            0.0
+        } else {
+            self.scene.law.force(&Self::kinematics(y), &self.history)
+        }
+    }
+
+    /// Tangential stiffness κ·k_n(s) of the current branch, N/m.
+    fn tangential_stiffness(&self, s: f64) -> f64 {
+        let kappa = self.scene.tangential.map_or(0.0, |t| t.stiffness_ratio);
+        kappa * self.scene.law.stiffness(&Kinematics::at(s), &self.history).max(0.0)
+    }
+
+    fn friction(&self) -> f64 {
+        self.scene.tangential.map_or(0.0, |t| t.friction)
+    }
+
+    /// Rate of the spring force in stick: k_t v_c, plus the proportional reduction when
+    /// k_t decreases (no energy is created).
+    fn stick_force_rate(&self, y: &Vector<D>, tau: f64) -> f64 {
+        let s = y[S];
+        let kt = self.tangential_stiffness(s);
+        if kt <= 0.0 {
+            return 0.0;
+        }
+        let vc = y[U] + self.scene.radius * y[W];
+        let ds = 1e-7 * s.abs().max(1e-15);
+        let dkt = (self.tangential_stiffness(s + ds) - self.tangential_stiffness((s - ds).max(0.0))) / (s + ds - (s - ds).max(0.0));
+        let kt_rate = dkt * y[V];
+        kt * vc + kt_rate.min(0.0) / kt * tau
+    }
+
+    /// Tangential force on the granule, N.
+    #[inline]
+    pub fn tangential_force(&self, y: &Vector<D>, fn_: f64) -> f64 {
+        match self.slip {
+            SlipState::Stick => -y[TAU],
+            SlipState::Slip(sigma) => -sigma * self.friction() * fn_,
+        }
+    }
+
+    /// dF_n/dt along the trajectory by a central difference, N/s.
+    fn normal_force_rate(&self, y: &Vector<D>) -> f64 {
+        let d = self.rhs(0.0, y);
+        let dt = self.fd_time;
+        let mut yp = *y;
+        let mut ym = *y;
+        for i in [S, V, Z] {
+            yp[i] += dt * d[i];
+            ym[i] -= dt * d[i];
+        }
+        (self.normal_force(&yp) - self.normal_force(&ym)) / (2.0 * dt)
+    }
+
+    /// The events that can end the current step.
+    pub fn active_events(&self) -> ([Event; 2], usize) {
+        let first = match self.phase {
+            Phase::Approach => Event::ContactStart,
+            Phase::Loading => Event::MaxOverlap,
+            Phase::Unloading => Event::Separation,
+        };
+        if D == 6 && self.phase != Phase::Approach && self.scene.tangential.is_some() {
+            let second = match self.slip {
+                SlipState::Stick => Event::StickToSlip,
+                SlipState::Slip(_) => Event::SlipToStick,
+            };
+            ([first, second], 2)
+        } else {
+            ([first, first], 1)
+        }
+    }
+
+    /// Value of an event function (positive before the event).
+    pub fn event_value(&self, event: Event, y: &Vector<D>) -> f64 {
+        match event {
+            Event::ContactStart => -y[S],
+            Event::MaxOverlap => y[V],
+            Event::Separation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history),
+            Event::StickToSlip => self.friction() * self.normal_force(y) - y[TAU].abs(),
+            Event::SlipToStick => {
+                let SlipState::Slip(sigma) = self.slip else { return 1.0 };
+                let tau = sigma * self.friction() * self.normal_force(y);
+                sigma * self.stick_force_rate(y, tau) - self.friction() * self.normal_force_rate(y)
+            }
+        }
+    }
+
+    /// Stick or slip at contact start: the spring force a stick phase would build up to
+    /// a small overlap s_ε, |v_c|/v_n ∫₀^{s_ε} k_t ds, against the Coulomb limit μF_n(s_ε).
+    pub fn initial_slip_state(&self, y: &Vector<D>) -> SlipState {
+        let vc = y[U] + self.scene.radius * y[W];
+        if vc == 0.0 {
+            return SlipState::Stick;
+        }
+        let se = 1e-9 * self.scene.rough_max_overlap();
+        let mut probe = *y;
+        probe[S] = se;
+        let spring = se / 6.0
+            * (self.tangential_stiffness(0.0) + 4.0 * self.tangential_stiffness(0.5 * se) + self.tangential_stiffness(se));
+        let built = vc.abs() / y[V].max(1e-300) * spring;
+        if built <= self.friction() * self.normal_force(&probe) {
+            SlipState::Stick
+        } else {
+            SlipState::Slip(vc.signum())
+        }
+    }
+}
+
+impl<const D: usize> OdeSystem<D> for ImpactSystem<'_, D> {
+    #[inline]
+    fn rhs(&self, _t: f64, y: &Vector<D>) -> Vector<D> {
+        let fn_ = self.normal_force(y);
+        let m = self.scene.mass;
+        let mut d = Vector::<D>::zeros();
+        d[S] = y[V];
+        d[V] = -fn_ / m + self.scene.normal_gravity;
+        if self.phase != Phase::Approach && self.scene.law.has_internal_variable() {
+            d[Z] = self.scene.law.internal_rate(&Self::kinematics(y), &self.history);
+        }
+        if D == 6 {
+            let ft = self.tangential_force(y, fn_);
+            if self.slip == SlipState::Stick && self.phase != Phase::Approach {
+                d[TAU] = self.stick_force_rate(y, y[TAU]);
+            }
+            d[U] = ft / m;
+            d[W] = self.scene.radius * ft / self.inertia;
+        }
+        d
+    }
+    fn second_order_pairs(&self) -> &[(usize, usize)] {
+        &[(S, V)]
+    }
+    fn free_velocities(&self) -> &[usize] {
+        if D == 6 { &[U, W] } else { &[] }
+    }
+}

@@ -1,0 +1,1 @@
+//! Work-precision sweeps (filled below).
