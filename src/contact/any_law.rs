@@ -116,6 +116,12 @@ impl NormalLaw for AnyLaw {
     fn kink_overlap(&self) -> Option<Real> {
         dispatch!(self, l => l.kink_overlap())
     }
+    fn closed_loading_work(&self, s: Real) -> Option<Real> {
+        dispatch!(self, l => l.closed_loading_work(s))
+    }
+    fn closed_released_work(&self, h: &History) -> Option<Real> {
+        dispatch!(self, l => l.closed_released_work(h))
+    }
     fn can_create_energy(&self) -> bool {
         dispatch!(self, l => l.can_create_energy())
     }

@@ -66,6 +66,12 @@ impl<L: NormalLaw> NormalLaw for Compressed<L> {
     fn kink_overlap(&self) -> Option<Real> {
         self.0.kink_overlap().map(|s| 2.0 * s)
     }
+    fn closed_loading_work(&self, s: Real) -> Option<Real> {
+        self.0.closed_loading_work(0.5 * s).map(|w| 2.0 * w)
+    }
+    fn closed_released_work(&self, h: &History) -> Option<Real> {
+        self.0.closed_released_work(h).map(|w| 2.0 * w)
+    }
     fn can_create_energy(&self) -> bool {
         self.0.can_create_energy()
     }

@@ -131,6 +131,16 @@ impl NormalLaw for ElasticPlastic {
     fn kink_overlap(&self) -> Option<Real> {
         Some(self.yield_overlap)
     }
+    fn closed_loading_work(&self, s: Real) -> Option<Real> {
+        Some(self.loading_work(s))
+    }
+    fn closed_released_work(&self, h: &History) -> Option<Real> {
+        Some(if h.max_overlap <= self.yield_overlap {
+            self.loading_work(h.max_overlap)
+        } else {
+            self.unloading.released_work(h)
+        })
+    }
     fn separation_gap(&self, k: &Kinematics, h: &History) -> Real {
         k.overlap - h.plastic_overlap
     }

@@ -11,21 +11,26 @@ pub struct Hertz {
     pub e_star: Real,
     /// Effective radius R*, m.
     pub radius: Real,
+    /// (2/3)E*√R*, N/m^{3/2}.
+    coefficient: Real,
 }
 
 impl Hertz {
     /// A Hertz contact from the paper's E* (Pa) and R* (m).
     pub fn new(e_star: Real, radius: Real) -> Result<Self, LawError> {
+        let e_star = positive("youngs_modulus_pa", e_star)?;
+        let radius = positive("radius_m", radius)?;
         Ok(Hertz {
-            e_star: positive("youngs_modulus_pa", e_star)?,
-            radius: positive("radius_m", radius)?,
+            e_star,
+            radius,
+            coefficient: 2.0 / 3.0 * e_star * radius.sqrt(),
         })
     }
 
     /// Eq. (6): elastic force, N, at overlap `s` (m).
     #[inline]
     pub fn force_at(&self, s: Real) -> Real {
-        2.0 / 3.0 * self.e_star * self.radius.sqrt() * pow3_2(s)
+        self.coefficient * pow3_2(s)
     }
 
     /// Eq. (8): contact stiffness k = E*√(R* s), N/m.
@@ -65,5 +70,11 @@ impl NormalLaw for Hertz {
     }
     fn permanent_overlap(&self, _h: &History) -> Real {
         0.0
+    }
+    fn closed_loading_work(&self, s: Real) -> Option<Real> {
+        Some(self.work_to(s))
+    }
+    fn closed_released_work(&self, h: &History) -> Option<Real> {
+        Some(self.work_to(h.max_overlap))
     }
 }

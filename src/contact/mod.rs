@@ -18,8 +18,8 @@ pub mod hertz_damped;
 pub mod kelvin_voigt;
 pub mod maxwell;
 pub mod path_work;
-pub mod tangential;
 pub mod plastic;
+pub mod tangential;
 pub mod thornton;
 pub mod unloading;
 pub mod walton_braun;
@@ -177,6 +177,17 @@ pub trait NormalLaw {
     /// Permanent overlap left after full unloading from the history's maximum, m.
     fn permanent_overlap(&self, h: &History) -> Real {
         h.plastic_overlap
+    }
+
+    /// Closed-form work of the loading curve from 0 to `s`, J, where the law has one.
+    fn closed_loading_work(&self, _s: Real) -> Option<Real> {
+        None
+    }
+
+    /// Closed-form work released by unloading from the maximum of `h` to zero force, J,
+    /// where the law has one.
+    fn closed_released_work(&self, _h: &History) -> Option<Real> {
+        None
     }
 
     /// Overlap where the loading curve has a kink (the yield point), m, if any.

@@ -83,6 +83,12 @@ impl NormalLaw for Plastic {
                 .set_curve(0.0, s, h.max_force, self.contact_radius_sq(s), h);
         }
     }
+    fn closed_loading_work(&self, s: Real) -> Option<Real> {
+        Some(0.5 * self.loading_force(s) * s)
+    }
+    fn closed_released_work(&self, h: &History) -> Option<Real> {
+        Some(self.unloading.released_work(h))
+    }
     fn separation_gap(&self, k: &Kinematics, h: &History) -> Real {
         k.overlap - h.plastic_overlap
     }

@@ -28,7 +28,10 @@ impl CundallStrack {
                 allowed: "a number in (0, 10]".into(),
             });
         }
-        Ok(CundallStrack { friction, stiffness_ratio })
+        Ok(CundallStrack {
+            friction,
+            stiffness_ratio,
+        })
     }
 
     /// Mindlin's ratio for two bodies of the same Poisson ratio ν: 2(1−ν)/(2−ν).

@@ -55,6 +55,12 @@ impl NormalLaw for Thornton {
     fn kink_overlap(&self) -> Option<Real> {
         Some(self.inner.yield_overlap())
     }
+    fn closed_loading_work(&self, s: Real) -> Option<Real> {
+        self.inner.closed_loading_work(s)
+    }
+    fn closed_released_work(&self, h: &History) -> Option<Real> {
+        self.inner.closed_released_work(h)
+    }
     fn separation_gap(&self, k: &Kinematics, h: &History) -> Real {
         self.inner.separation_gap(k, h)
     }

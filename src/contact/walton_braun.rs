@@ -87,6 +87,12 @@ impl NormalLaw for WaltonBraun {
             h.plastic_overlap = s - h.max_force / ku;
         }
     }
+    fn closed_loading_work(&self, s: Real) -> Option<Real> {
+        Some(0.5 * self.loading_stiffness * s * s)
+    }
+    fn closed_released_work(&self, h: &History) -> Option<Real> {
+        Some(0.5 * h.max_force * (h.max_overlap - h.plastic_overlap))
+    }
     fn separation_gap(&self, k: &Kinematics, h: &History) -> Real {
         k.overlap - h.plastic_overlap
     }

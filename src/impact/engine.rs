@@ -1,14 +1,15 @@
 //! The integration loop: steps, step-size control, event location with restart,
 //! branch switches, and the results with their diagnostics.
 
+use super::analytic_ends;
 use super::guard::stability_estimate;
 use super::options::{OnUnstable, SolverOptions};
 use super::result::{Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
 use super::scene::ImpactScene;
-use super::system::{Event, ImpactSystem, Phase, S, TAU, U, V, W, Z};
+use super::system::{Event, ImpactSystem, Phase, S, TAU, U, V, W, Z, internal};
 use crate::contact::tangential::SlipState;
 use crate::contact::{History, Kinematics, NormalLaw};
-use crate::numerics::ode::{Dense, Method, OdeSystem, Stats, Vector, step};
+use crate::numerics::ode::{Dense, Method, OdeSystem, Stats, Vector, step, step_factor};
 use crate::numerics::quadrature::integrate;
 use crate::numerics::roots::brent;
 use std::time::Instant;
@@ -52,6 +53,12 @@ pub enum ImpactError {
 /// step (up to ×10 a step) costs about six steps and removes the dominant global error.
 const FIRST_STEP_FRACTION: f64 = 1e-6;
 
+/// Local error per step relative to the requested tolerance (see `run`).
+const LOCAL_TOLERANCE_FACTOR: f64 = 0.25;
+
+/// Largest step growth per accepted step (Hairer's DOP853 uses 6).
+const GROWTH_LIMIT: f64 = 6.0;
+
 /// A recorded step for curve sampling.
 struct Segment<const D: usize> {
     t0: f64,
@@ -65,14 +72,28 @@ struct Segment<const D: usize> {
 /// Simulate one impact.
 pub fn simulate(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
     if opts.method.is_adaptive() && !(opts.rtol >= 1e-14 && opts.rtol <= 0.1) {
-        return Err(ImpactError::InvalidOption { parameter: "rtol", value: opts.rtol, allowed: "[1e-14, 0.1]".into() });
+        return Err(ImpactError::InvalidOption {
+            parameter: "rtol",
+            value: opts.rtol,
+            allowed: "[1e-14, 0.1]".into(),
+        });
     }
-    if let Some(dt) = opts.dt {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(ImpactError::InvalidOption { parameter: "dt_s", value: dt, allowed: "a finite number > 0".into() });
-        }
+    if let Some(dt) = opts.dt
+        && !(dt.is_finite() && dt > 0.0)
+    {
+        return Err(ImpactError::InvalidOption {
+            parameter: "dt_s",
+            value: dt,
+            allowed: "a finite number > 0".into(),
+        });
     }
-    if scene.is_oblique() { run::<6>(scene, opts) } else { run::<3>(scene, opts) }
+    if scene.is_oblique() {
+        run::<6>(scene, opts)
+    } else if scene.law.has_internal_variable() {
+        run::<3>(scene, opts)
+    } else {
+        run::<2>(scene, opts)
+    }
 }
 
 fn initial_step<const D: usize, S: OdeSystem<D>>(
@@ -100,7 +121,11 @@ fn initial_step<const D: usize, S: OdeSystem<D>>(
     stats.rhs_evaluations += 1;
     let d2 = rms(&(f1 - f)) / h0;
     let dm = d1.max(d2);
-    let h1 = if dm <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / dm).powf(1.0 / (order as f64 + 1.0)) };
+    let h1 = if dm <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / dm).powf(1.0 / (order as f64 + 1.0))
+    };
     (100.0 * h0).min(h1)
 }
 
@@ -152,17 +177,31 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
             ));
         }
         if est.contact_time_over_dt < 20.0 {
-            warnings.push(format!("only {:.1} steps per contact time: expect large errors", est.contact_time_over_dt));
+            warnings.push(format!(
+                "only {:.1} steps per contact time: expect large errors",
+                est.contact_time_over_dt
+            ));
         }
     }
 
     // Error scales of the state components (error control on scaled variables).
     let friction = scene.tangential.map_or(0.0, |t| t.friction);
-    let mut scales = [s_est, vn0, s_est, (friction * f_est).max(1e-300), scene.velocity, scene.velocity / scene.radius];
+    let mut scales = [
+        s_est,
+        vn0,
+        s_est,
+        (friction * f_est).max(1e-300),
+        scene.velocity,
+        scene.velocity / scene.radius,
+    ];
     if law.has_internal_variable() {
         scales[Z] = s_est;
     }
-    let atol = Vector::<D>::from_fn(|i, _| opts.rtol * scales[i]);
+    // The request's rtol targets the results (e, t_c); each step's local error is held
+    // at LOCAL_TOLERANCE_FACTOR·rtol of the component's scale (a pure scaled-absolute
+    // norm) so that the errors accumulated over a contact stay within a few rtol.
+    let local_tol = LOCAL_TOLERANCE_FACTOR * opts.rtol;
+    let atol = Vector::<D>::from_fn(|i, _| local_tol * scales[i]);
 
     let mut y = Vector::<D>::zeros();
     y[S] = -scene.initial_gap;
@@ -170,33 +209,55 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
     if D == 6 {
         y[U] = vt0;
     }
-    let start_phase = if scene.initial_gap > 0.0 { Phase::Approach } else { Phase::Loading };
+    let start_phase = if scene.initial_gap > 0.0 {
+        Phase::Approach
+    } else {
+        Phase::Loading
+    };
     let mut sys = ImpactSystem::<D>::new(scene, start_phase, 1e-7 * t_est);
     let mut sliding_throughout = false;
     if D == 6 && start_phase == Phase::Loading {
         sys.slip = sys.initial_slip_state(&y);
         sliding_throughout = matches!(sys.slip, SlipState::Slip(_));
     }
+    // Analytic ends for rate-independent normal impacts (see `analytic_ends`).
+    let mut analytic =
+        D == 2 && events && scene.normal_gravity == 0.0 && start_phase == Phase::Loading && rate_independent_law(scene);
+    let mut t = 0.0;
+    let mut segments: Vec<Segment<D>> = Vec::new();
+    let keep_curves = opts.curve_points > 0;
+    if analytic {
+        let x = (analytic_ends::END_FRACTION * s_est).min(law.kink_overlap().map_or(f64::INFINITY, |k| 0.5 * k));
+        if let Some((t_start, v_start)) = analytic_ends::start(&law, m, vn0, x) {
+            if keep_curves {
+                segments.push(bridge(&sys, 0.0, t_start, [0.0, vn0], [x, v_start]));
+            }
+            t = t_start;
+            y[S] = x;
+            y[V] = v_start;
+        } else {
+            analytic = false;
+        }
+    }
     let mut stats = Stats::default();
-    let mut f = sys.rhs(0.0, &y);
+    let mut f = sys.rhs(t, &y);
     stats.rhs_evaluations += 1;
-    let error_exponent = match method {
-        Method::Dopri5 => 1.0 / 5.0,
-        _ => 1.0 / 8.0,
-    };
+    let first_step = if analytic { 0.5 * t } else { FIRST_STEP_FRACTION * t_est };
     let mut h = if adaptive {
-        initial_step(&sys, &y, &f, method.order(), opts.rtol, &atol, &mut stats).min(FIRST_STEP_FRACTION * t_est)
+        initial_step(&sys, &y, &f, method.order(), 0.0, &atol, &mut stats).min(first_step)
     } else {
         dt
     };
-    let mut t = 0.0;
     let mut t_contact = if start_phase == Phase::Approach { f64::NAN } else { 0.0 };
-    let t_limit = 1000.0 * t_est + if scene.initial_gap > 0.0 { 4.0 * scene.initial_gap / vn0 } else { 0.0 };
+    let t_limit = 1000.0 * t_est
+        + if scene.initial_gap > 0.0 {
+            4.0 * scene.initial_gap / vn0
+        } else {
+            0.0
+        };
     let mut s_max = 0.0f64;
     let mut f_max = 0.0f64;
     let mut v_at_max = f64::NAN;
-    let mut segments: Vec<Segment<D>> = Vec::new();
-    let keep_curves = opts.curve_points > 0;
     let end_reason;
 
     loop {
@@ -208,21 +269,26 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
             end_reason = EndReason::Captured;
             break;
         }
-        let st = step(method, &sys, t, &y, &f, h, opts.rtol, &atol, &mut stats);
+        let st = step(method, &sys, t, &y, &f, h, 0.0, &atol, &mut stats);
         let mut h_next = dt;
         if adaptive {
             let err = st.error;
-            if !(err <= 1.0) {
+            if err.is_nan() || err > 1.0 {
                 stats.rejected_steps += 1;
-                let fac = if err.is_finite() { (0.9 * err.powf(-error_exponent)).clamp(0.2, 1.0) } else { 0.2 };
-                h *= fac;
+                let fac = step_factor(method, err, 1.0);
+                // A step that crosses an event is usually rejected for the kink of the
+                // force beyond it: aim the retry just past the event instead.
+                h *= match crossing_fraction(&sys, &st.y0, &st.y1) {
+                    Some(theta) if theta < 0.9 => theta,
+                    _ => fac,
+                };
                 if h < 1e-15 * t_est {
                     end_reason = EndReason::BlowUp;
                     break;
                 }
                 continue;
             }
-            let fac = if err > 0.0 { (0.9 * err.powf(-error_exponent)).clamp(0.2, 10.0) } else { 10.0 };
+            let fac = step_factor(method, err, GROWTH_LIMIT);
             h_next = (st.h * fac).min(0.25 * t_est);
         }
         if !st.y1.iter().all(|x| x.is_finite()) {
@@ -232,38 +298,63 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
         // Event location on the dense output, then a restart of the step at the event.
         let mut event = None;
         let mut accepted = st;
+        let mut dense: Option<Dense<D>> = None;
+        let mut landed: Option<(f64, Vector<D>)> = None;
         if events {
             let (active, n) = sys.active_events();
             let mut best: Option<(f64, Event)> = None;
-            let mut dense: Option<Dense<D>> = None;
             for &ev in &active[..n] {
                 let g0 = sys.event_value(ev, &accepted.y0);
                 let g1 = sys.event_value(ev, &accepted.y1);
                 if g0 > 0.0 && g1 <= 0.0 {
                     let d = dense.get_or_insert_with(|| accepted.dense(&sys, &mut stats));
-                    if let Some(root) = brent(|th| sys.event_value(ev, &d.eval(th)), 0.0, 1.0, 1e-15) {
-                        if best.is_none_or(|b| root.x < b.0) {
-                            best = Some((root.x, ev));
-                        }
+                    if let Some(root) = brent(|th| sys.event_value(ev, &d.eval(th)), 0.0, 1.0, 1e-15)
+                        && best.is_none_or(|b| root.x < b.0)
+                    {
+                        best = Some((root.x, ev));
                     }
                 }
             }
             if let Some((theta, ev)) = best {
                 if theta < 1.0 {
-                    let h_event = (theta * accepted.h).max(1e-300);
-                    accepted = step(method, &sys, t, &y, &f, h_event, opts.rtol, &atol, &mut stats);
+                    if method == Method::Dop853 {
+                        // DOP853's 7th-order dense output is as accurate as its steps:
+                        // restart from the interpolated state at the event.
+                        let d = dense.as_ref().expect("dense output of the event step");
+                        landed = Some((theta * accepted.h, d.eval(theta)));
+                    } else {
+                        // Lower-order dense outputs: redo the step to land on the event.
+                        let h_event = (theta * accepted.h).max(1e-300);
+                        accepted = step(method, &sys, t, &y, &f, h_event, 0.0, &atol, &mut stats);
+                        dense = None;
+                    }
                 }
                 event = Some(ev);
             }
         }
         stats.steps += 1;
         if keep_curves && sys.phase != Phase::Approach {
-            let dense = accepted.dense(&sys, &mut stats);
-            segments.push(Segment { t0: t, h: accepted.h, dense, phase: sys.phase, history: sys.history, slip: sys.slip });
+            let dense = dense.take().unwrap_or_else(|| accepted.dense(&sys, &mut stats));
+            segments.push(Segment {
+                t0: t,
+                h: accepted.h,
+                dense,
+                phase: sys.phase,
+                history: sys.history,
+                slip: sys.slip,
+            });
         }
-        t += accepted.h;
-        y = accepted.y1;
-        f = accepted.f1;
+        match landed {
+            Some((h_taken, y_event)) => {
+                t += h_taken;
+                y = y_event;
+            }
+            None => {
+                t += accepted.h;
+                y = accepted.y1;
+                f = accepted.f1;
+            }
+        }
         if sys.phase != Phase::Approach {
             s_max = s_max.max(y[S]);
             f_max = f_max.max(sys.normal_force(&y));
@@ -287,7 +378,14 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
                     v_at_max = y[V];
                     s_max = s_max.max(y[S]);
                     let mut hist = History::default();
-                    law.advance(&Kinematics { overlap: s_max, rate: -0.0, internal: y[Z] }, &mut hist);
+                    law.advance(
+                        &Kinematics {
+                            overlap: s_max,
+                            rate: -0.0,
+                            internal: internal(&y),
+                        },
+                        &mut hist,
+                    );
                     sys.history = hist;
                     sys.phase = Phase::Unloading;
                     f_max = f_max.max(sys.normal_force(&y));
@@ -295,8 +393,30 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
                         end_reason = EndReason::Separated;
                         break;
                     }
+                    if analytic {
+                        sys.end_gap = analytic_ends::END_FRACTION * (s_max - sys.history.plastic_overlap);
+                    }
                 }
                 Event::Separation => {
+                    end_reason = EndReason::Separated;
+                    break;
+                }
+                Event::NearSeparation => {
+                    let gap = sys.event_value(Event::Separation, &y);
+                    let Some((dt_end, v_sep)) = analytic_ends::finish(&law, &sys.history, m, y[S], gap, y[V]) else {
+                        // Not a power law there: integrate the rest numerically.
+                        sys.end_gap = 0.0;
+                        f = sys.rhs(t, &y);
+                        stats.rhs_evaluations += 1;
+                        continue;
+                    };
+                    let s_sep = y[S] - gap;
+                    if keep_curves {
+                        segments.push(bridge(&sys, t, dt_end, [y[S], y[V]], [s_sep, v_sep]));
+                    }
+                    t += dt_end;
+                    y[S] = s_sep;
+                    y[V] = v_sep;
                     end_reason = EndReason::Separated;
                     break;
                 }
@@ -314,6 +434,15 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
             stats.rhs_evaluations += 1;
         }
         h = if adaptive { h_next } else { dt };
+        if adaptive && sys.phase == Phase::Unloading && sys.end_gap > 0.0 && y[V] < 0.0 {
+            // Land the approach to the analytic end between its threshold and separation,
+            // where the force is still smooth, instead of overshooting into the kink.
+            let gap = sys.event_value(Event::Separation, &y);
+            let landing = (gap - 0.5 * sys.end_gap) / -y[V];
+            if landing > 0.0 {
+                h = h.min(landing);
+            }
+        }
     }
     let wall_time_s = clock.elapsed().as_secs_f64();
 
@@ -326,17 +455,25 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
     if v_at_max.is_nan() {
         v_at_max = 0.0;
     }
-    let restitution_from_impulse = if separated { (v_at_max - vn_end) / (vn0 - v_at_max) } else { 0.0 };
+    let restitution_from_impulse = if separated {
+        (v_at_max - vn_end) / (vn0 - v_at_max)
+    } else {
+        0.0
+    };
     let (ut, w) = if D == 6 { (y[U], y[W]) } else { (vt0, 0.0) };
     let ke0 = 0.5 * m * (vn0 * vn0 + vt0 * vt0);
     let ke_end = 0.5 * m * (vn_end * vn_end + ut * ut) + 0.5 * scene.inertia() * w * w;
-    let rate_independent = !law.is_rate_dependent() && !law.has_internal_variable();
-    let restitution_from_energies = if separated && rate_independent && D == 3 && scene.normal_gravity == 0.0 {
+    let restitution_from_energies = if separated && rate_independent_law(scene) && D < 6 && scene.normal_gravity == 0.0
+    {
         energy_restitution(scene, s_max, y[S], &sys.history)
     } else {
         (ke_end / ke0).sqrt()
     };
-    let permanent_overlap = if law.has_internal_variable() { y[Z] } else { law.permanent_overlap(&sys.history) };
+    let permanent_overlap = if law.has_internal_variable() {
+        internal(&y)
+    } else {
+        law.permanent_overlap(&sys.history)
+    };
     // Energy checks (no built-in law can create energy).
     let gain = (ke_end - ke0) / ke0;
     let energy_tol = if adaptive { (100.0 * opts.rtol).max(1e-12) } else { 1e-6 };
@@ -370,7 +507,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
     let tangential = (D == 6).then(|| TangentialResult {
         tangential_restitution: ut / vt0,
         rebound_angle_rad: ut.atan2(-vn_end),
-        angular_velocity_rad_per_s: w,
+        angular_velocity_rad_per_s: -w,
         tangential_rebound_velocity_m_per_s: ut,
         sliding_throughout,
     });
@@ -406,6 +543,53 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
     })
 }
 
+/// Fraction of a step at which it reaches just past an active event, by linear
+/// interpolation of the event function; past the analytic-end threshold it aims halfway
+/// to separation, so that the retried step does not reach the kink at separation.
+fn crossing_fraction<const D: usize>(sys: &ImpactSystem<'_, D>, y0: &Vector<D>, y1: &Vector<D>) -> Option<f64> {
+    let (active, n) = sys.active_events();
+    let mut best: Option<f64> = None;
+    for &ev in &active[..n] {
+        let g0 = sys.event_value(ev, y0);
+        let g1 = sys.event_value(ev, y1);
+        if g0 > 0.0 && g1 <= 0.0 && g1.is_finite() {
+            let target = if ev == Event::NearSeparation {
+                -0.5 * sys.end_gap
+            } else {
+                -1e-3 * g0
+            };
+            let theta = ((g0 - target) / (g0 - g1)).clamp(1e-3, 1.0);
+            best = Some(best.map_or(theta, |b: f64| b.min(theta)));
+        }
+    }
+    best
+}
+
+/// Whether the normal force depends on the overlap and the history only.
+fn rate_independent_law(scene: &ImpactScene) -> bool {
+    !scene.law.is_rate_dependent() && !scene.law.has_internal_variable()
+}
+
+/// A curve segment over an analytic end: cubic Hermite through the end states.
+fn bridge<const D: usize>(sys: &ImpactSystem<'_, D>, t0: f64, h: f64, a: [f64; 2], b: [f64; 2]) -> Segment<D> {
+    let mut y0 = Vector::<D>::zeros();
+    let mut y1 = Vector::<D>::zeros();
+    y0[S] = a[0];
+    y0[V] = a[1];
+    y1[S] = b[0];
+    y1[V] = b[1];
+    let hd0 = sys.rhs(t0, &y0) * h;
+    let hd1 = sys.rhs(t0 + h, &y1) * h;
+    Segment {
+        t0,
+        h,
+        dense: Dense::Hermite { y0, hd0, y1, hd1 },
+        phase: sys.phase,
+        history: sys.history,
+        slip: sys.slip,
+    }
+}
+
 /// Branch switches at the end of a step when events are off (the DEM way), and the
 /// Coulomb clip of the tangential spring.
 fn step_end_switch<const D: usize>(sys: &mut ImpactSystem<'_, D>, y: &mut Vector<D>, friction: f64) -> Option<Event> {
@@ -423,23 +607,31 @@ fn step_end_switch<const D: usize>(sys: &mut ImpactSystem<'_, D>, y: &mut Vector
     }
 }
 
-/// √(W_el/W_L) by quadrature of the law: loading work to s_max, released work from
-/// s_max down to the separation overlap.
+/// Eq. (43) from the law's works: √(W_el/W_L) with the loading work to s_max and the
+/// work released from s_max down to the separation overlap (closed forms where the law
+/// has them, adaptive quadrature otherwise).
 fn energy_restitution(scene: &ImpactScene, s_max: f64, s_sep: f64, unloading: &History) -> f64 {
     let law = &scene.law;
-    let fl = |x: f64| law.force(&Kinematics::at(x), &History::default());
-    let w_l = match law.kink_overlap() {
-        Some(k) if k < s_max => integrate(fl, 0.0, k, 1e-13, 0.0).value + integrate(fl, k, s_max, 1e-13, 0.0).value,
-        _ => integrate(fl, 0.0, s_max, 1e-13, 0.0).value,
-    };
-    let fu = |x: f64| law.force(&Kinematics::moving(x, -1.0), unloading);
-    let w_el = integrate(fu, s_sep.max(0.0), s_max, 1e-13, 0.0).value;
+    let w_l = law.closed_loading_work(s_max).unwrap_or_else(|| {
+        let fl = |x: f64| law.force(&Kinematics::at(x), &History::default());
+        match law.kink_overlap() {
+            Some(k) if k < s_max => integrate(fl, 0.0, k, 1e-13, 0.0).value + integrate(fl, k, s_max, 1e-13, 0.0).value,
+            _ => integrate(fl, 0.0, s_max, 1e-13, 0.0).value,
+        }
+    });
+    let w_el = law.closed_released_work(unloading).unwrap_or_else(|| {
+        let fu = |x: f64| law.force(&Kinematics::moving(x, -1.0), unloading);
+        integrate(fu, s_sep.max(0.0), s_max, 1e-13, 0.0).value
+    });
     (w_el / w_l).max(0.0).sqrt()
 }
 
 fn sample_curves<const D: usize>(scene: &ImpactScene, segments: &[Segment<D>], t0: f64, tc: f64, n: usize) -> Curves {
     let mut sys = ImpactSystem::<D>::new(scene, Phase::Loading, 0.0);
-    let mut c = Curves { tangential_force_n: (D == 6).then(Vec::new), ..Default::default() };
+    let mut c = Curves {
+        tangential_force_n: (D == 6).then(Vec::new),
+        ..Default::default()
+    };
     if segments.is_empty() {
         return c;
     }

@@ -5,6 +5,7 @@
 //! Results carry their accuracy: the solver's statistics, an `outcome` (ok, inaccurate,
 //! unstable) with warnings, and an `end_reason` (after argmin's termination reasons).
 
+mod analytic_ends;
 mod engine;
 mod guard;
 mod options;

@@ -51,6 +51,9 @@ impl Default for SolverOptions {
 impl SolverOptions {
     /// Options for a method with its defaults.
     pub fn with_method(method: crate::numerics::ode::Method) -> Self {
-        SolverOptions { method, ..Default::default() }
+        SolverOptions {
+            method,
+            ..Default::default()
+        }
     }
 }

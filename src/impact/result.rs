@@ -66,7 +66,8 @@ pub struct TangentialResult {
     pub tangential_restitution: f64,
     /// Rebound angle from the normal, rad.
     pub rebound_angle_rad: f64,
-    /// Angular velocity after rebound, rad/s (positive: rolling in the direction of motion).
+    /// Angular velocity after rebound, rad/s; positive is the sense of rolling in the
+    /// direction of the tangential motion (ω = v_t/R for rolling without slip).
     pub angular_velocity_rad_per_s: f64,
     /// Tangential velocity after rebound, m/s.
     pub tangential_rebound_velocity_m_per_s: f64,

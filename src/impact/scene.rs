@@ -52,9 +52,17 @@ impl ImpactScene {
     pub fn oblique(self, angle: Real, tangential: CundallStrack) -> Result<Self, LawError> {
         let angle = non_negative("angle_rad", angle)?;
         if angle >= std::f64::consts::FRAC_PI_2 {
-            return Err(LawError { parameter: "angle_deg", value: angle.to_degrees(), allowed: "[0, 90)".into() });
+            return Err(LawError {
+                parameter: "angle_deg",
+                value: angle.to_degrees(),
+                allowed: "[0, 90)".into(),
+            });
         }
-        Ok(ImpactScene { angle, tangential: Some(tangential), ..self })
+        Ok(ImpactScene {
+            angle,
+            tangential: Some(tangential),
+            ..self
+        })
     }
 
     /// Normal component of the impact velocity, m/s.
@@ -92,7 +100,7 @@ impl ImpactScene {
     pub(crate) fn rough_max_overlap(&self) -> Real {
         let e = self.normal_kinetic_energy();
         let guess = (e / self.loading_force(1e-6).max(1e-300) * 1e-6).sqrt().max(1e-12);
-        solve_increasing(|s| self.loading_force(s) * s - 2.25 * e, 0.0, guess, 1e-18).map_or(guess, |r| r.x)
+        solve_increasing(|s| self.loading_force(s) * s - 2.25 * e, 0.0, guess, 1e-4 * guess).map_or(guess, |r| r.x)
     }
 
     /// Maximum overlap of the elastic part of the loading (zero rate), from the energy

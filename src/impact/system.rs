@@ -1,7 +1,8 @@
 //! The equations of motion of one impact as an ODE system, its discrete state (phase,
 //! history, stick/slip) and its event functions.
 //!
-//! State layout: `[s, v_n, z]` for normal impacts (D = 3) and
+//! State layout: `[s, v_n]` for normal impacts of laws without internal variable
+//! (D = 2), `[s, v_n, z]` with one (D = 3), and
 //! `[s, v_n, z, τ, u, ω]` for oblique ones (D = 6): overlap, its rate, the law's
 //! internal variable, the tangential spring force, the tangential velocity of the
 //! centre and the angular velocity (contact-point velocity v_c = u + Rω).
@@ -17,6 +18,12 @@ pub(crate) const Z: usize = 2;
 pub(crate) const TAU: usize = 3;
 pub(crate) const U: usize = 4;
 pub(crate) const W: usize = 5;
+
+/// The law's internal variable (0 for states without one).
+#[inline]
+pub(crate) fn internal<const D: usize>(y: &Vector<D>) -> f64 {
+    if D > Z { y[Z] } else { 0.0 }
+}
 
 /// Phase of the contact.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,6 +43,8 @@ pub(crate) enum Event {
     ContactStart,
     MaxOverlap,
     Separation,
+    /// The gap to separation fell to `end_gap` (the analytic end takes over).
+    NearSeparation,
     StickToSlip,
     SlipToStick,
 }
@@ -48,17 +57,31 @@ pub(crate) struct ImpactSystem<'a, const D: usize> {
     pub slip: SlipState,
     /// Time step of the directional finite differences of the event functions, s.
     pub fd_time: f64,
+    /// Gap at which the analytic end takes over (0: integrate to separation).
+    pub end_gap: f64,
     inertia: f64,
 }
 
 impl<'a, const D: usize> ImpactSystem<'a, D> {
     pub fn new(scene: &'a ImpactScene, phase: Phase, fd_time: f64) -> Self {
-        ImpactSystem { scene, phase, history: History::default(), slip: SlipState::Stick, fd_time, inertia: scene.inertia() }
+        ImpactSystem {
+            scene,
+            phase,
+            history: History::default(),
+            slip: SlipState::Stick,
+            fd_time,
+            end_gap: 0.0,
+            inertia: scene.inertia(),
+        }
     }
 
     #[inline]
     pub fn kinematics(y: &Vector<D>) -> Kinematics {
-        Kinematics { overlap: y[S], rate: y[V], internal: y[Z] }
+        Kinematics {
+            overlap: y[S],
+            rate: y[V],
+            internal: internal(y),
+        }
     }
 
     /// Normal force, N.
@@ -91,7 +114,8 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
         }
         let vc = y[U] + self.scene.radius * y[W];
         let ds = 1e-7 * s.abs().max(1e-15);
-        let dkt = (self.tangential_stiffness(s + ds) - self.tangential_stiffness((s - ds).max(0.0))) / (s + ds - (s - ds).max(0.0));
+        let dkt = (self.tangential_stiffness(s + ds) - self.tangential_stiffness((s - ds).max(0.0)))
+            / (s + ds - (s - ds).max(0.0));
         let kt_rate = dkt * y[V];
         kt * vc + kt_rate.min(0.0) / kt * tau
     }
@@ -112,8 +136,10 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
         let mut yp = *y;
         let mut ym = *y;
         for i in [S, V, Z] {
-            yp[i] += dt * d[i];
-            ym[i] -= dt * d[i];
+            if i < D {
+                yp[i] += dt * d[i];
+                ym[i] -= dt * d[i];
+            }
         }
         (self.normal_force(&yp) - self.normal_force(&ym)) / (2.0 * dt)
     }
@@ -123,6 +149,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
         let first = match self.phase {
             Phase::Approach => Event::ContactStart,
             Phase::Loading => Event::MaxOverlap,
+            Phase::Unloading if self.end_gap > 0.0 => Event::NearSeparation,
             Phase::Unloading => Event::Separation,
         };
         if D == 6 && self.phase != Phase::Approach && self.scene.tangential.is_some() {
@@ -142,6 +169,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
             Event::ContactStart => -y[S],
             Event::MaxOverlap => y[V],
             Event::Separation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history),
+            Event::NearSeparation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history) - self.end_gap,
             Event::StickToSlip => self.friction() * self.normal_force(y) - y[TAU].abs(),
             Event::SlipToStick => {
                 let SlipState::Slip(sigma) = self.slip else { return 1.0 };
@@ -162,7 +190,9 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
         let mut probe = *y;
         probe[S] = se;
         let spring = se / 6.0
-            * (self.tangential_stiffness(0.0) + 4.0 * self.tangential_stiffness(0.5 * se) + self.tangential_stiffness(se));
+            * (self.tangential_stiffness(0.0)
+                + 4.0 * self.tangential_stiffness(0.5 * se)
+                + self.tangential_stiffness(se));
         let built = vc.abs() / y[V].max(1e-300) * spring;
         if built <= self.friction() * self.normal_force(&probe) {
             SlipState::Stick
@@ -180,7 +210,7 @@ impl<const D: usize> OdeSystem<D> for ImpactSystem<'_, D> {
         let mut d = Vector::<D>::zeros();
         d[S] = y[V];
         d[V] = -fn_ / m + self.scene.normal_gravity;
-        if self.phase != Phase::Approach && self.scene.law.has_internal_variable() {
+        if D > Z && self.phase != Phase::Approach && self.scene.law.has_internal_variable() {
             d[Z] = self.scene.law.internal_rate(&Self::kinematics(y), &self.history);
         }
         if D == 6 {

@@ -1,1 +1,280 @@
-//! Work-precision sweeps (filled below).
+//! Work-precision sweeps: methods × (tolerance or step) on a scene, each point's error
+//! against the exact answer and its cost, timed as the minimum over repeats (the SciML
+//! convention).
+
+use super::{ImpactScene, OnUnstable, Outcome, SolverOptions, simulate};
+use crate::closed_form::hertz_impact::HertzImpact;
+use crate::closed_form::restitution;
+use crate::contact::elastic_plastic::ElasticPlastic;
+use crate::contact::hertz::Hertz;
+use crate::contact::kelvin_voigt::KelvinVoigt;
+use crate::contact::thornton::Thornton;
+use crate::contact::unloading::Unloading;
+use crate::contact::walton_braun::WaltonBraun;
+use crate::contact::yield_point::YieldPoint;
+use crate::contact::{AnyLaw, ContactEnd};
+use crate::numerics::ode::Method;
+use serde::Serialize;
+use std::time::Instant;
+
+/// The chart scenes (γ-Al2O3: d = 1.8 mm, ρ = 1040 kg/m³, E = 14.5 GPa, ν = 0.25, rigid wall).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ChartScene {
+    /// Hertz at 2 m/s: exact contact time (constant 2.868266, usual modulus), e = 1.
+    Hertz,
+    /// Kelvin–Voigt k = 2e6 N/m, η = 0.358 N s/m, no tension, at 2 m/s: closed form.
+    KelvinVoigt,
+    /// Walton–Braun k_L = 1819, k_U = 3368 N/mm at 2 m/s: e = √(k_L/k_U), exact t_c.
+    WaltonBraun,
+    /// Thornton p_y = 700 MPa at 4 m/s: closed-form e(v).
+    Thornton,
+    /// Elastic-plastic (route-B γ preset, Hertzian unloading) at 4 m/s: reference dop853 at rtol 1e-13.
+    ElasticPlastic,
+}
+
+impl ChartScene {
+    /// Every scene.
+    pub const ALL: [ChartScene; 5] = [
+        ChartScene::Hertz,
+        ChartScene::KelvinVoigt,
+        ChartScene::WaltonBraun,
+        ChartScene::Thornton,
+        ChartScene::ElasticPlastic,
+    ];
+
+    /// API name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ChartScene::Hertz => "hertz",
+            ChartScene::KelvinVoigt => "kelvin-voigt",
+            ChartScene::WaltonBraun => "walton-braun",
+            ChartScene::Thornton => "thornton",
+            ChartScene::ElasticPlastic => "elastic-plastic",
+        }
+    }
+
+    /// Scene from its API name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    /// The scene and its exact answer.
+    pub fn build(self) -> (ImpactScene, Reference) {
+        let d = 1.8e-3;
+        let r = 0.5 * d;
+        let m = crate::contact::geometry::sphere_mass(d, 1040.0);
+        let e_usual = 14.5e9 / (1.0 - 0.25f64.powi(2));
+        let e_star = 2.0 * e_usual;
+        let scene = |law: AnyLaw, v: f64| ImpactScene::normal(law, m, r, v).expect("valid chart scene");
+        match self {
+            ChartScene::Hertz => {
+                let hz = HertzImpact {
+                    mass: m,
+                    velocity: 2.0,
+                    e_star,
+                    radius: r,
+                };
+                (
+                    scene(AnyLaw::Hertz(Hertz::new(e_star, r).expect("valid")), 2.0),
+                    Reference {
+                        restitution: 1.0,
+                        contact_time_s: Some(hz.contact_time()),
+                        source: "exact: e = 1, t_c = 3.784699 (m²/(vRE*²))^{1/5}",
+                    },
+                )
+            }
+            ChartScene::KelvinVoigt => {
+                let (k, eta) = (2e6, 0.358);
+                let (e, tc) = restitution::kelvin_voigt_zero_force(m, k, eta);
+                (
+                    scene(
+                        AnyLaw::KelvinVoigt(KelvinVoigt::new(k, eta, ContactEnd::ZeroForce).expect("valid")),
+                        2.0,
+                    ),
+                    Reference {
+                        restitution: e,
+                        contact_time_s: Some(tc),
+                        source: "closed form, contact ending at zero force",
+                    },
+                )
+            }
+            ChartScene::WaltonBraun => {
+                let (kl, ku) = (1.819e6, 3.368e6);
+                let tc = 0.5 * std::f64::consts::PI * ((m / kl).sqrt() + (m / ku).sqrt());
+                (
+                    scene(AnyLaw::WaltonBraun(WaltonBraun::new(kl, ku).expect("valid")), 2.0),
+                    Reference {
+                        restitution: restitution::walton_braun(kl, ku),
+                        contact_time_s: Some(tc),
+                        source: "exact: e = √(k_L/k_U), t_c = (π/2)(√(m/k_L) + √(m/k_U))",
+                    },
+                )
+            }
+            ChartScene::Thornton => {
+                let law = Thornton::new(e_usual, r, 700e6).expect("valid");
+                let e = restitution::thornton(4.0, law.yield_velocity(1040.0));
+                (
+                    scene(AnyLaw::Thornton(law), 4.0),
+                    Reference {
+                        restitution: e,
+                        contact_time_s: None,
+                        source: "Thornton (1997) closed-form e(v)",
+                    },
+                )
+            }
+            ChartScene::ElasticPlastic => {
+                let y = YieldPoint::from_compression_yield(8.5, 12.5e-6, d).expect("valid");
+                let law = ElasticPlastic::new(y, Unloading::Hertzian).expect("valid");
+                let sc = scene(AnyLaw::ElasticPlastic(law), 4.0);
+                let reference = simulate(
+                    &sc,
+                    &SolverOptions {
+                        method: Method::Dop853,
+                        rtol: 1e-13,
+                        ..Default::default()
+                    },
+                )
+                .expect("reference run");
+                (
+                    sc,
+                    Reference {
+                        restitution: reference.restitution,
+                        contact_time_s: Some(reference.contact_time_s),
+                        source: "dop853 at rtol 1e-13",
+                    },
+                )
+            }
+        }
+    }
+}
+
+/// The exact (or reference) answer of a scene.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Reference {
+    /// Normal restitution.
+    pub restitution: f64,
+    /// Contact time, s, where known.
+    pub contact_time_s: Option<f64>,
+    /// Where it comes from.
+    pub source: &'static str,
+}
+
+/// What to sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepConfig {
+    /// Methods.
+    pub methods: Vec<Method>,
+    /// Tolerances of the adaptive methods.
+    pub tolerances: Vec<f64>,
+    /// Steps per contact time of the fixed-step methods (dt = t_c/n).
+    pub steps_per_contact: Vec<f64>,
+    /// Whether fixed-step methods locate events.
+    pub events: bool,
+    /// Timing repeats (the minimum is kept).
+    pub repeats: usize,
+}
+
+impl Default for SweepConfig {
+    fn default() -> Self {
+        SweepConfig {
+            methods: Method::ALL.to_vec(),
+            tolerances: vec![1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12],
+            steps_per_contact: vec![5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 3000.0, 10000.0],
+            events: true,
+            repeats: 5,
+        }
+    }
+}
+
+/// One point of a work-precision chart.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WorkPrecisionPoint {
+    /// Method name.
+    pub method: &'static str,
+    /// Tolerance (adaptive methods).
+    pub rtol: Option<f64>,
+    /// Steps per contact time (fixed-step methods).
+    pub steps_per_contact: Option<f64>,
+    /// Fixed step, s.
+    pub dt_s: Option<f64>,
+    /// |e − e_ref|.
+    pub restitution_error: f64,
+    /// |t_c − t_ref|/t_ref where the reference has one.
+    pub contact_time_error: Option<f64>,
+    /// max of both errors (the chart's ordinate).
+    pub error: f64,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u64,
+    /// Accepted steps.
+    pub steps: u64,
+    /// Minimum wall time over the repeats, s.
+    pub wall_time_s: f64,
+    /// Solver outcome.
+    pub outcome: Outcome,
+}
+
+/// A whole sweep.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WorkPrecision {
+    /// Scene name.
+    pub scene: &'static str,
+    /// The reference.
+    pub reference: Reference,
+    /// Points, grouped by method.
+    pub points: Vec<WorkPrecisionPoint>,
+}
+
+/// Sweep `config` on `scene`.
+pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
+    let (sc, reference) = scene.build();
+    let tc = reference.contact_time_s.unwrap_or_else(|| sc.contact_time_estimate());
+    let mut points = Vec::new();
+    for &method in &config.methods {
+        let runs: Vec<(Option<f64>, Option<f64>)> = if method.is_adaptive() {
+            config.tolerances.iter().map(|&t| (Some(t), None)).collect()
+        } else {
+            config.steps_per_contact.iter().map(|&n| (None, Some(n))).collect()
+        };
+        for (rtol, n) in runs {
+            let opts = SolverOptions {
+                method,
+                rtol: rtol.unwrap_or(1e-8),
+                dt: n.map(|n| tc / n),
+                events: config.events,
+                on_unstable: OnUnstable::Run,
+                ..Default::default()
+            };
+            let mut best = f64::INFINITY;
+            let mut result = None;
+            for _ in 0..config.repeats.max(1) {
+                let start = Instant::now();
+                let r = simulate(&sc, &opts);
+                best = best.min(start.elapsed().as_secs_f64());
+                result = Some(r);
+            }
+            let Some(Ok(r)) = result else { continue };
+            let de = (r.restitution - reference.restitution).abs();
+            let dtc = reference.contact_time_s.map(|t| (r.contact_time_s - t).abs() / t);
+            let error = de.max(dtc.unwrap_or(0.0));
+            points.push(WorkPrecisionPoint {
+                method: method.name(),
+                rtol,
+                steps_per_contact: n,
+                dt_s: opts.dt,
+                restitution_error: de,
+                contact_time_error: dtc,
+                error: if error.is_finite() { error } else { f64::MAX },
+                rhs_evaluations: r.solver.rhs_evaluations,
+                steps: r.solver.steps,
+                wall_time_s: best,
+                outcome: r.solver.outcome,
+            });
+        }
+    }
+    WorkPrecision {
+        scene: scene.name(),
+        reference,
+        points,
+    }
+}

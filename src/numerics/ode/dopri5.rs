@@ -63,7 +63,16 @@ pub(super) fn step<const D: usize, S: OdeSystem<D>>(
     stats.rhs_evaluations += 6;
     let e = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
     let error = error_norm(&e, y, &y1, rtol, atol);
-    Step { t0: t, h, y0: *y, f0: *f0, y1, f1: k7, error, stages: Stages::Dopri5([k1, k2, k3, k4, k5, k6, k7]) }
+    Step {
+        t0: t,
+        h,
+        y0: *y,
+        f0: *f0,
+        y1,
+        f1: k7,
+        error,
+        stages: Stages::Dopri5([k1, k2, k3, k4, k5, k6, k7]),
+    }
 }
 
 pub(super) fn dense<const D: usize>(s: &Step<D>, k: &[Vector<D>; 7]) -> Dense<D> {

@@ -3,20 +3,51 @@
 use super::method::{Stages, Step};
 use super::{OdeSystem, Stats, Vector};
 
-fn finish<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64, y: &Vector<D>, f0: &Vector<D>, h: f64, y1: Vector<D>, stats: &mut Stats) -> Step<D> {
+fn finish<const D: usize, S: OdeSystem<D>>(
+    sys: &S,
+    t: f64,
+    y: &Vector<D>,
+    f0: &Vector<D>,
+    h: f64,
+    y1: Vector<D>,
+    stats: &mut Stats,
+) -> Step<D> {
     let f1 = sys.rhs(t + h, &y1);
     stats.rhs_evaluations += 1;
-    Step { t0: t, h, y0: *y, f0: *f0, y1, f1, error: 0.0, stages: Stages::Hermite }
+    Step {
+        t0: t,
+        h,
+        y0: *y,
+        f0: *f0,
+        y1,
+        f1,
+        error: 0.0,
+        stages: Stages::Hermite,
+    }
 }
 
 /// Explicit Euler: y1 = y0 + h f0.
-pub(super) fn euler<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64, y: &Vector<D>, f0: &Vector<D>, h: f64, stats: &mut Stats) -> Step<D> {
+pub(super) fn euler<const D: usize, S: OdeSystem<D>>(
+    sys: &S,
+    t: f64,
+    y: &Vector<D>,
+    f0: &Vector<D>,
+    h: f64,
+    stats: &mut Stats,
+) -> Step<D> {
     finish(sys, t, y, f0, h, y + f0 * h, stats)
 }
 
 /// Symplectic Euler: every non-position component by Euler, then the positions with the
 /// new velocities.
-pub(super) fn symplectic_euler<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64, y: &Vector<D>, f0: &Vector<D>, h: f64, stats: &mut Stats) -> Step<D> {
+pub(super) fn symplectic_euler<const D: usize, S: OdeSystem<D>>(
+    sys: &S,
+    t: f64,
+    y: &Vector<D>,
+    f0: &Vector<D>,
+    h: f64,
+    stats: &mut Stats,
+) -> Step<D> {
     let mut y1 = y + f0 * h;
     for &(p, v) in sys.second_order_pairs() {
         y1[p] = y[p] + h * y1[v];
@@ -27,7 +58,14 @@ pub(super) fn symplectic_euler<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64,
 /// Velocity Verlet (LAMMPS' scheme): q1 = q0 + h v0 + ½h² a0, v½ = v0 + ½h a0, forces
 /// at (q1, v½), v1 = v½ + ½h a1. One force evaluation per step; the evaluation at
 /// (q1, v½) is reused as the next step's a0, as in DEM codes.
-pub(super) fn verlet<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64, y: &Vector<D>, f0: &Vector<D>, h: f64, stats: &mut Stats) -> Step<D> {
+pub(super) fn verlet<const D: usize, S: OdeSystem<D>>(
+    sys: &S,
+    t: f64,
+    y: &Vector<D>,
+    f0: &Vector<D>,
+    h: f64,
+    stats: &mut Stats,
+) -> Step<D> {
     let pairs = sys.second_order_pairs();
     // Non-position components (velocities get their half step, others a full Euler step).
     let mut half = y + f0 * h;
@@ -48,11 +86,27 @@ pub(super) fn verlet<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64, y: &Vecto
     for &v in sys.free_velocities() {
         y1[v] = half[v] + 0.5 * h * f1[v];
     }
-    Step { t0: t, h, y0: *y, f0: *f0, y1, f1, error: 0.0, stages: Stages::Hermite }
+    Step {
+        t0: t,
+        h,
+        y0: *y,
+        f0: *f0,
+        y1,
+        f1,
+        error: 0.0,
+        stages: Stages::Hermite,
+    }
 }
 
 /// Classical RK4.
-pub(super) fn rk4<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64, y: &Vector<D>, f0: &Vector<D>, h: f64, stats: &mut Stats) -> Step<D> {
+pub(super) fn rk4<const D: usize, S: OdeSystem<D>>(
+    sys: &S,
+    t: f64,
+    y: &Vector<D>,
+    f0: &Vector<D>,
+    h: f64,
+    stats: &mut Stats,
+) -> Step<D> {
     let k1 = f0;
     let k2 = sys.rhs(t + 0.5 * h, &(y + k1 * (0.5 * h)));
     let k3 = sys.rhs(t + 0.5 * h, &(y + k2 * (0.5 * h)));

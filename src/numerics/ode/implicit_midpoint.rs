@@ -5,7 +5,14 @@ use super::method::{Stages, Step};
 use super::{OdeSystem, Stats, Vector};
 use nalgebra::SMatrix;
 
-pub(super) fn step<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64, y: &Vector<D>, f0: &Vector<D>, h: f64, stats: &mut Stats) -> Step<D> {
+pub(super) fn step<const D: usize, S: OdeSystem<D>>(
+    sys: &S,
+    t: f64,
+    y: &Vector<D>,
+    f0: &Vector<D>,
+    h: f64,
+    stats: &mut Stats,
+) -> Step<D> {
     let tm = t + 0.5 * h;
     // Unknown: the midpoint state Y = y0 + (h/2) f(tm, Y). Start from the explicit guess.
     let mut ym = y + f0 * (0.5 * h);
@@ -42,7 +49,16 @@ pub(super) fn step<const D: usize, S: OdeSystem<D>>(sys: &S, t: f64, y: &Vector<
     let y1 = ym * 2.0 - y;
     let f1 = sys.rhs(t + h, &y1);
     stats.rhs_evaluations += 1;
-    Step { t0: t, h, y0: *y, f0: *f0, y1, f1, error: 0.0, stages: Stages::Hermite }
+    Step {
+        t0: t,
+        h,
+        y0: *y,
+        f0: *f0,
+        y1,
+        f1,
+        error: 0.0,
+        stages: Stages::Hermite,
+    }
 }
 
 /// Gaussian elimination with partial pivoting for the small Newton systems (nalgebra's

@@ -103,7 +103,12 @@ impl<const D: usize> Step<D> {
     /// Dense output of the step (DOP853 needs three more stages, counted in `stats`).
     pub fn dense<S: OdeSystem<D>>(&self, sys: &S, stats: &mut Stats) -> Dense<D> {
         match &self.stages {
-            Stages::Hermite => Dense::Hermite { y0: self.y0, hd0: self.f0 * self.h, y1: self.y1, hd1: self.f1 * self.h },
+            Stages::Hermite => Dense::Hermite {
+                y0: self.y0,
+                hd0: self.f0 * self.h,
+                y1: self.y1,
+                hd1: self.f1 * self.h,
+            },
             Stages::Dopri5(k) => dopri5::dense(self, k),
             Stages::Dop853(k) => dop853::dense(sys, self, k, stats),
         }

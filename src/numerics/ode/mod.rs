@@ -9,12 +9,14 @@
 mod dense;
 mod dop853;
 mod dopri5;
+mod driver;
 mod explicit;
 mod implicit_midpoint;
 mod method;
 mod stability;
 
 pub use dense::Dense;
+pub use driver::{DriverOutcome, DriverResult, integrate, step_factor};
 pub use method::{Method, Step, step};
 pub use stability::imaginary_axis_bound;
 

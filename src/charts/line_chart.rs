@@ -1,0 +1,145 @@
+//! A plain line chart with linear or logarithmic axes.
+
+use plotters::prelude::*;
+
+/// One named line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// Legend label.
+    pub label: String,
+    /// (x, y) points.
+    pub points: Vec<(f64, f64)>,
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+];
+
+fn bounds(series: &[Series], log: bool, pick: impl Fn(&(f64, f64)) -> f64) -> (f64, f64) {
+    let vals = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(&pick))
+        .filter(|v| v.is_finite() && (!log || *v > 0.0));
+    let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    if !lo.is_finite() {
+        return if log { (1e-16, 1.0) } else { (0.0, 1.0) };
+    }
+    if log {
+        let (l, h) = (lo.log10().floor(), hi.log10().ceil());
+        (10f64.powf(l), 10f64.powf(if h > l { h } else { l + 1.0 }))
+    } else {
+        let pad = if hi > lo {
+            0.05 * (hi - lo)
+        } else {
+            0.5 * lo.abs().max(1.0)
+        };
+        (lo - pad, hi + pad)
+    }
+}
+
+/// Draw `series` into an SVG string of `width` × `height` pixels.
+#[allow(clippy::too_many_arguments)]
+pub fn line_chart_svg(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    log_x: bool,
+    log_y: bool,
+    width: u32,
+    height: u32,
+) -> String {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
+        draw(&root, title, x_label, y_label, series, log_x, log_y);
+    }
+    out
+}
+
+/// Draw into an existing area (used for multi-panel charts).
+pub(super) fn draw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    log_x: bool,
+    log_y: bool,
+) {
+    let _ = area.fill(&WHITE);
+    let (x0, x1) = bounds(series, log_x, |p| p.0);
+    let (y0, y1) = bounds(series, log_y, |p| p.1);
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70);
+    macro_rules! finish {
+        ($chart:expr) => {{
+            let mut chart = $chart;
+            let _ = chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc(y_label)
+                .x_labels(6)
+                .y_labels(8)
+                .draw();
+            for (i, s) in series.iter().enumerate() {
+                let color = PALETTE[i % PALETTE.len()];
+                let pts: Vec<(f64, f64)> = s
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|p| p.0.is_finite() && p.1.is_finite() && (!log_x || p.0 > 0.0) && (!log_y || p.1 > 0.0))
+                    .collect();
+                if let Ok(ann) =
+                    chart.draw_series(plotters::series::LineSeries::new(pts.clone(), color.stroke_width(2)))
+                {
+                    ann.label(s.label.clone())
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+                }
+                let _ = chart.draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())));
+            }
+            if series.len() > 1 {
+                let _ = chart
+                    .configure_series_labels()
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(BLACK)
+                    .position(SeriesLabelPosition::UpperRight)
+                    .draw();
+            }
+        }};
+    }
+    match (log_x, log_y) {
+        (true, true) => {
+            if let Ok(c) = builder.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()) {
+                finish!(c)
+            }
+        }
+        (true, false) => {
+            if let Ok(c) = builder.build_cartesian_2d((x0..x1).log_scale(), y0..y1) {
+                finish!(c)
+            }
+        }
+        (false, true) => {
+            if let Ok(c) = builder.build_cartesian_2d(x0..x1, (y0..y1).log_scale()) {
+                finish!(c)
+            }
+        }
+        (false, false) => {
+            if let Ok(c) = builder.build_cartesian_2d(x0..x1, y0..y1) {
+                finish!(c)
+            }
+        }
+    }
+    let _ = area.present();
+}
