@@ -60,6 +60,7 @@ pub fn line_chart_svg(
     {
         let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
         draw(&root, title, x_label, y_label, series, log_x, log_y);
+        let _ = root.present();
     }
     out
 }
@@ -92,6 +93,8 @@ pub(super) fn draw<DB: DrawingBackend>(
                 .y_desc(y_label)
                 .x_labels(6)
                 .y_labels(8)
+                .x_label_formatter(&|v| format_tick(*v))
+                .y_label_formatter(&|v| format_tick(*v))
                 .draw();
             for (i, s) in series.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];
@@ -141,5 +144,17 @@ pub(super) fn draw<DB: DrawingBackend>(
             }
         }
     }
-    let _ = area.present();
+}
+
+/// Short tick labels: 1e-8, 0.001, 250, 3.5e6.
+fn format_tick(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e4).contains(&a) {
+        format!("{v:.1e}").replace(".0e", "e")
+    } else {
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
 }

@@ -56,6 +56,7 @@ impl Hertz {
 }
 
 impl NormalLaw for Hertz {
+    #[inline]
     fn raw_force(&self, k: &Kinematics, _h: &History) -> Real {
         self.force_at(k.overlap)
     }

@@ -113,6 +113,7 @@ pub trait NormalLaw {
 
     /// Contact force, N: [`NormalLaw::raw_force`] clipped at zero unless the law ends its
     /// contacts at zero overlap, and zero for a non-positive overlap.
+    #[inline]
     fn force(&self, k: &Kinematics, h: &History) -> Real {
         match self.contact_end() {
             ContactEnd::ZeroOverlap => {

@@ -104,16 +104,18 @@ impl ImpactScene {
     }
 
     /// Maximum overlap of the elastic part of the loading (zero rate), from the energy
-    /// balance ∫F ds = E_kin by quadrature, m.
+    /// balance ∫F ds = E_kin (closed-form works where the law has them, quadrature
+    /// otherwise), m.
     pub fn max_overlap_estimate(&self) -> Real {
         let e = self.normal_kinetic_energy();
         let kink = self.law.kink_overlap();
-        let work = |s: Real| match kink {
-            Some(k) if k < s => {
+        let work = |s: Real| match (self.law.closed_loading_work(s), kink) {
+            (Some(w), _) => w,
+            (None, Some(k)) if k < s => {
                 integrate(|x| self.loading_force(x), 0.0, k, 1e-12, 0.0).value
                     + integrate(|x| self.loading_force(x), k, s, 1e-12, 0.0).value
             }
-            _ => integrate(|x| self.loading_force(x), 0.0, s, 1e-12, 0.0).value,
+            (None, _) => integrate(|x| self.loading_force(x), 0.0, s, 1e-12, 0.0).value,
         };
         let guess = self.rough_max_overlap();
         solve_increasing(|s| work(s) - e, 0.0, guess, 1e-15 * guess).map_or(guess, |r| r.x)

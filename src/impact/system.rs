@@ -60,6 +60,8 @@ pub(crate) struct ImpactSystem<'a, const D: usize> {
     /// Gap at which the analytic end takes over (0: integrate to separation).
     pub end_gap: f64,
     inertia: f64,
+    inverse_mass: f64,
+    normal_gravity: f64,
 }
 
 impl<'a, const D: usize> ImpactSystem<'a, D> {
@@ -72,6 +74,8 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
             fd_time,
             end_gap: 0.0,
             inertia: scene.inertia(),
+            inverse_mass: 1.0 / scene.mass,
+            normal_gravity: scene.normal_gravity,
         }
     }
 
@@ -206,10 +210,9 @@ impl<const D: usize> OdeSystem<D> for ImpactSystem<'_, D> {
     #[inline]
     fn rhs(&self, _t: f64, y: &Vector<D>) -> Vector<D> {
         let fn_ = self.normal_force(y);
-        let m = self.scene.mass;
         let mut d = Vector::<D>::zeros();
         d[S] = y[V];
-        d[V] = -fn_ / m + self.scene.normal_gravity;
+        d[V] = self.normal_gravity - fn_ * self.inverse_mass;
         if D > Z && self.phase != Phase::Approach && self.scene.law.has_internal_variable() {
             d[Z] = self.scene.law.internal_rate(&Self::kinematics(y), &self.history);
         }
@@ -218,7 +221,7 @@ impl<const D: usize> OdeSystem<D> for ImpactSystem<'_, D> {
             if self.slip == SlipState::Stick && self.phase != Phase::Approach {
                 d[TAU] = self.stick_force_rate(y, y[TAU]);
             }
-            d[U] = ft / m;
+            d[U] = ft * self.inverse_mass;
             d[W] = self.scene.radius * ft / self.inertia;
         }
         d

@@ -238,92 +238,47 @@ pub(super) fn step<const D: usize, S: OdeSystem<D>>(
     atol: &Vector<D>,
     stats: &mut Stats,
 ) -> Step<D> {
-    let a = &A;
     let mut k = [Vector::<D>::zeros(); 13];
     k[0] = *f0;
-    // Stages written out over their non-zero coefficients (the generic loop over the
-    // 16×15 table costs twice as much for small systems).
-    k[1] = sys.rhs(t + C[1] * h, &(y + k[0] * (h * a[1][0])));
-    k[2] = sys.rhs(t + C[2] * h, &(y + (k[0] * a[2][0] + k[1] * a[2][1]) * h));
-    k[3] = sys.rhs(t + C[3] * h, &(y + (k[0] * a[3][0] + k[2] * a[3][2]) * h));
-    k[4] = sys.rhs(
-        t + C[4] * h,
-        &(y + (k[0] * a[4][0] + k[2] * a[4][2] + k[3] * a[4][3]) * h),
-    );
-    k[5] = sys.rhs(
-        t + C[5] * h,
-        &(y + (k[0] * a[5][0] + k[3] * a[5][3] + k[4] * a[5][4]) * h),
-    );
-    k[6] = sys.rhs(
-        t + C[6] * h,
-        &(y + (k[0] * a[6][0] + k[3] * a[6][3] + k[4] * a[6][4] + k[5] * a[6][5]) * h),
-    );
-    k[7] = sys.rhs(
-        t + C[7] * h,
-        &(y + (k[0] * a[7][0] + k[3] * a[7][3] + k[4] * a[7][4] + k[5] * a[7][5] + k[6] * a[7][6]) * h),
-    );
-    k[8] = sys.rhs(
-        t + C[8] * h,
-        &(y + (k[0] * a[8][0] + k[3] * a[8][3] + k[4] * a[8][4] + k[5] * a[8][5] + k[6] * a[8][6] + k[7] * a[8][7])
-            * h),
-    );
-    k[9] = sys.rhs(
-        t + C[9] * h,
-        &(y + (k[0] * a[9][0]
-            + k[3] * a[9][3]
-            + k[4] * a[9][4]
-            + k[5] * a[9][5]
-            + k[6] * a[9][6]
-            + k[7] * a[9][7]
-            + k[8] * a[9][8])
-            * h),
-    );
-    k[10] = sys.rhs(
-        t + C[10] * h,
-        &(y + (k[0] * a[10][0]
-            + k[3] * a[10][3]
-            + k[4] * a[10][4]
-            + k[5] * a[10][5]
-            + k[6] * a[10][6]
-            + k[7] * a[10][7]
-            + k[8] * a[10][8]
-            + k[9] * a[10][9])
-            * h),
-    );
-    k[11] = sys.rhs(
-        t + h,
-        &(y + (k[0] * a[11][0]
-            + k[3] * a[11][3]
-            + k[4] * a[11][4]
-            + k[5] * a[11][5]
-            + k[6] * a[11][6]
-            + k[7] * a[11][7]
-            + k[8] * a[11][8]
-            + k[9] * a[11][9]
-            + k[10] * a[11][10])
-            * h),
-    );
-    let incr = k[0] * B[0]
-        + k[5] * B[5]
-        + k[6] * B[6]
-        + k[7] * B[7]
-        + k[8] * B[8]
-        + k[9] * B[9]
-        + k[10] * B[10]
-        + k[11] * B[11];
-    let y1 = y + incr * h;
+    // Each stage over its non-zero coefficients, unrolled, component by component.
+    macro_rules! stage {
+        ($row:expr; $($j:expr),+) => {{
+            let mut out = *y;
+            for c in 0..D {
+                out[c] += h * (0.0 $(+ $row[$j] * k[$j][c])+);
+            }
+            out
+        }};
+    }
+    k[1] = sys.rhs(t + C[1] * h, &stage!(A[1]; 0));
+    k[2] = sys.rhs(t + C[2] * h, &stage!(A[2]; 0, 1));
+    k[3] = sys.rhs(t + C[3] * h, &stage!(A[3]; 0, 2));
+    k[4] = sys.rhs(t + C[4] * h, &stage!(A[4]; 0, 2, 3));
+    k[5] = sys.rhs(t + C[5] * h, &stage!(A[5]; 0, 3, 4));
+    k[6] = sys.rhs(t + C[6] * h, &stage!(A[6]; 0, 3, 4, 5));
+    k[7] = sys.rhs(t + C[7] * h, &stage!(A[7]; 0, 3, 4, 5, 6));
+    k[8] = sys.rhs(t + C[8] * h, &stage!(A[8]; 0, 3, 4, 5, 6, 7));
+    k[9] = sys.rhs(t + C[9] * h, &stage!(A[9]; 0, 3, 4, 5, 6, 7, 8));
+    k[10] = sys.rhs(t + C[10] * h, &stage!(A[10]; 0, 3, 4, 5, 6, 7, 8, 9));
+    k[11] = sys.rhs(t + h, &stage!(A[11]; 0, 3, 4, 5, 6, 7, 8, 9, 10));
+    let y1 = stage!(B; 0, 5, 6, 7, 8, 9, 10, 11);
     k[12] = sys.rhs(t + h, &y1);
     stats.rhs_evaluations += 12;
     // Hairer's combined error estimate: 5th-order ER and 3rd-order (B − BHH).
-    let e5 = k[0] * ER[0]
-        + k[5] * ER[5]
-        + k[6] * ER[6]
-        + k[7] * ER[7]
-        + k[8] * ER[8]
-        + k[9] * ER[9]
-        + k[10] * ER[10]
-        + k[11] * ER[11];
-    let e3 = incr - k[0] * BHH1 - k[8] * BHH2 - k[11] * BHH3;
+    let mut e5 = Vector::<D>::zeros();
+    let mut e3 = Vector::<D>::zeros();
+    for c in 0..D {
+        let incr = (y1[c] - y[c]) / h;
+        e5[c] = ER[0] * k[0][c]
+            + ER[5] * k[5][c]
+            + ER[6] * k[6][c]
+            + ER[7] * k[7][c]
+            + ER[8] * k[8][c]
+            + ER[9] * k[9][c]
+            + ER[10] * k[10][c]
+            + ER[11] * k[11][c];
+        e3[c] = incr - BHH1 * k[0][c] - BHH2 * k[8][c] - BHH3 * k[11][c];
+    }
     let (mut err5, mut err3) = (0.0, 0.0);
     for i in 0..D {
         let sc = atol[i] + rtol * y[i].abs().max(y1[i].abs());
