@@ -9,7 +9,7 @@
 //! its end point (less work than finding it). scipy's solve_ivp runs in
 //! benches/scipy_impact.py.
 
-use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group, criterion_main};
 use granulab::closed_form::hertz_impact::HertzImpact;
 use granulab::contact::AnyLaw;
 use granulab::contact::geometry::sphere_mass;
@@ -17,6 +17,7 @@ use granulab::contact::hertz::Hertz;
 use granulab::impact::{ImpactScene, SolverOptions, simulate};
 use granulab::numerics::ode::Method;
 use ode_solvers::{Dop853, System, Vector2};
+use std::hint::black_box;
 
 const R: f64 = 0.9e-3;
 const E_STAR: f64 = 2.0 * 14.5e9 / (1.0 - 0.0625);
