@@ -7,6 +7,7 @@
 
 #![warn(missing_docs)]
 
+pub mod api;
 pub mod charts;
 pub mod closed_form;
 pub mod contact;

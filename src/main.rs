@@ -1,66 +1,82 @@
-//! granulab binary. Until the HTTP service lands it prints the built-in material
-//! library and the presets' default laws; it does not serve.
+//! granulab server: `cargo run --release` serves the API and the web page on
+//! 127.0.0.1:8080 with the built-in material library. `--addr HOST:PORT` or the
+//! environment variable `GRANULAB_ADDR` overrides (port 0 picks a free port; the log
+//! says which). SIGINT and SIGTERM shut it down gracefully.
 
-use granulab::contact::{AnyLaw, NormalLaw};
-use granulab::materials::library;
+use std::net::SocketAddr;
+use tracing_subscriber::EnvFilter;
 
-fn describe(law: &AnyLaw) -> String {
-    match law {
-        AnyLaw::WaltonBraun(w) => format!(
-            "walton-braun k_L = {:.1} N/mm, k_U = {:.1} N/mm",
-            w.loading_stiffness / 1e3,
-            w.unloading_stiffness(0.0) / 1e3
-        ),
-        AnyLaw::ElasticPlastic(l) => format!(
-            "elastic-plastic p_F = {:.1} MPa, E* = {:.3} GPa, s_F = {:.2} µm per contact, unloading {}",
-            l.yield_point.yield_pressure / 1e6,
-            l.yield_point.e_star / 1e9,
-            l.yield_overlap() * 1e6,
-            l.unloading.name()
-        ),
-        AnyLaw::Plastic(p) => format!(
-            "plastic p_F = {:.1} MPa, unloading {}",
-            p.yield_pressure / 1e6,
-            p.unloading.name()
-        ),
-        other => other.name().to_string(),
-    }
-}
-
-fn main() {
-    let lib = library();
-    println!(
-        "granulab {} — material library (the HTTP service is not built yet)\n",
-        env!("CARGO_PKG_VERSION")
-    );
-    for m in &lib.materials {
-        println!(
-            "{} ({}): d50 = {:.2} mm, rho = {} kg/m3",
-            m.id,
-            m.name,
-            m.diameter.value * 1e3,
-            m.density.value
-        );
-        println!("  drop rig:        {}", describe(&m.drop_law));
-        println!("  compression rig: {}", describe(&m.compression_law));
-        debug_assert!(!m.compression_law.can_create_energy());
-        for c in &m.calibrations {
-            println!(
-                "    calibrated {} = {:.6e} {}: {}",
-                c.parameter, c.value, c.unit, c.method
-            );
+fn address() -> Result<SocketAddr, String> {
+    let mut args = std::env::args().skip(1);
+    let mut addr = std::env::var("GRANULAB_ADDR").ok();
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--addr" => addr = Some(args.next().ok_or("--addr needs HOST:PORT")?),
+            s if s.starts_with("--addr=") => addr = Some(s["--addr=".len()..].to_string()),
+            "-h" | "--help" => {
+                println!("usage: granulab [--addr HOST:PORT]   (default 127.0.0.1:8080, or GRANULAB_ADDR)");
+                std::process::exit(0);
+            }
+            other => {
+                return Err(format!(
+                    "unknown argument {other:?}; usage: granulab [--addr HOST:PORT]"
+                ));
+            }
         }
     }
-    let t = &lib.target;
-    println!(
-        "\ntarget: steel E = {} GPa, nu = {}, rho = {} kg/m3, thickness {} mm",
-        t.youngs_modulus.value / 1e9,
-        t.poisson_ratio.value,
-        t.density.value,
-        t.thickness.value * 1e3
+    let addr = addr.unwrap_or_else(|| "127.0.0.1:8080".into());
+    addr.parse().map_err(|e| format!("invalid address {addr:?}: {e}"))
+}
+
+async fn shutdown_signal() {
+    let ctrl_c = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let terminate = async {
+        if let Ok(mut s) = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            s.recv().await;
+        }
+    };
+    #[cfg(not(unix))]
+    let terminate = std::future::pending::<()>();
+    tokio::select! {
+        _ = ctrl_c => {},
+        _ = terminate => {},
+    }
+    tracing::info!("shutting down");
+}
+
+#[tokio::main]
+async fn main() {
+    tracing_subscriber::fmt()
+        .with_env_filter(EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new("info,tower_http=info")))
+        .init();
+    let addr = match address() {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("granulab: {e}");
+            std::process::exit(2);
+        }
+    };
+    let listener = match tokio::net::TcpListener::bind(addr).await {
+        Ok(l) => l,
+        Err(e) => {
+            eprintln!("granulab: cannot bind {addr}: {e}");
+            std::process::exit(1);
+        }
+    };
+    let local = listener.local_addr().expect("bound address");
+    tracing::info!(
+        "granulab {} listening on http://{local} ({} materials)",
+        env!("CARGO_PKG_VERSION"),
+        granulab::materials::library().materials.len()
     );
-    println!(
-        "air: eta = {} Pa s, rho = {} kg/m3",
-        lib.air.viscosity.value, lib.air.density.value
-    );
+    if let Err(e) = axum::serve(listener, granulab::api::app())
+        .with_graceful_shutdown(shutdown_signal())
+        .await
+    {
+        eprintln!("granulab: server error: {e}");
+        std::process::exit(1);
+    }
 }

@@ -34,8 +34,10 @@ pub struct SolverReport {
     /// Method name.
     pub method: &'static str,
     /// Relative tolerance (adaptive methods).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub rtol: Option<f64>,
     /// Fixed step, s (fixed-step methods).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub dt_s: Option<f64>,
     /// Whether events were located.
     pub events: bool,
@@ -52,8 +54,10 @@ pub struct SolverReport {
     /// End reason.
     pub end_reason: EndReason,
     /// Largest |λ|·dt of the contact (fixed-step methods).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub omega_dt: Option<f64>,
     /// The method's stability bound on the imaginary axis.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub stability_bound: Option<f64>,
     /// Human-readable warnings.
     pub warnings: Vec<String>,
@@ -114,8 +118,10 @@ pub struct ImpactResult {
     /// Normal rebound velocity (positive away from the target), m/s.
     pub rebound_velocity_m_per_s: f64,
     /// Oblique impacts.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub tangential: Option<TangentialResult>,
     /// Sampled curves, if requested.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub curve: Option<Curves>,
     /// Solver statistics.
     pub solver: SolverReport,

@@ -1,0 +1,411 @@
+//! The `law` object of the API: a `type` and that law's SI parameters, turned into a
+//! core law for a given contact (effective modulus and radius).
+
+use super::error::FieldError;
+use crate::contact::elastic_perfectly_plastic::ElasticPerfectlyPlastic;
+use crate::contact::elastic_plastic::ElasticPlastic;
+use crate::contact::error::LawError;
+use crate::contact::hertz::Hertz;
+use crate::contact::hertz_damped::HertzDamped;
+use crate::contact::kelvin_voigt::KelvinVoigt;
+use crate::contact::maxwell::Maxwell;
+use crate::contact::plastic::Plastic;
+use crate::contact::thornton::Thornton;
+use crate::contact::unloading::Unloading;
+use crate::contact::walton_braun::{WaltonBraun, WaltonBraunUnloading};
+use crate::contact::yield_point::YieldPoint;
+use crate::contact::{AnyLaw, ContactEnd};
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+
+/// Unloading branch name.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum UnloadingName {
+    /// Hertzian unloading of the flattened contact (R_p).
+    #[default]
+    Hertzian,
+    /// Linear with `unloading_stiffness_n_per_m`.
+    Linear,
+    /// No elastic recovery.
+    Rigid,
+}
+
+/// Contact end name.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ContactEndName {
+    /// At zero overlap, tension allowed.
+    ZeroOverlap,
+    /// At zero force, no tension.
+    #[default]
+    ZeroForce,
+}
+
+impl From<ContactEndName> for ContactEnd {
+    fn from(c: ContactEndName) -> Self {
+        match c {
+            ContactEndName::ZeroOverlap => ContactEnd::ZeroOverlap,
+            ContactEndName::ZeroForce => ContactEnd::ZeroForce,
+        }
+    }
+}
+
+/// The law of a request. Elastic constants are the granule's own (E1, ν1); the engine
+/// combines them with the target by Eq. (4). Missing ones come from the preset.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum LawSpec {
+    /// Hertz (Eq. 6).
+    Hertz {
+        /// E1, Pa.
+        youngs_modulus_pa: Option<f64>,
+        /// ν1.
+        poisson_ratio: Option<f64>,
+    },
+    /// Antonyuk–Tomas elastic-plastic (Eqs. 22–32).
+    ElasticPlastic {
+        /// E1, Pa.
+        youngs_modulus_pa: Option<f64>,
+        /// ν1.
+        poisson_ratio: Option<f64>,
+        /// p_F, Pa.
+        yield_pressure_pa: Option<f64>,
+        /// Unloading branch.
+        #[serde(default)]
+        unloading: UnloadingName,
+        /// k_U, N/m (linear unloading).
+        unloading_stiffness_n_per_m: Option<f64>,
+    },
+    /// Perfectly plastic (Eqs. 33–36).
+    Plastic {
+        /// p_F, Pa.
+        yield_pressure_pa: Option<f64>,
+        /// Unloading branch (`linear` or `rigid`).
+        unloading: Option<UnloadingName>,
+        /// k_U, N/m (linear unloading).
+        unloading_stiffness_n_per_m: Option<f64>,
+    },
+    /// Elastic-perfectly plastic, force-continuous (PHYSICS.md §5.9).
+    ElasticPerfectlyPlastic {
+        /// E1, Pa.
+        youngs_modulus_pa: Option<f64>,
+        /// ν1.
+        poisson_ratio: Option<f64>,
+        /// p_F, Pa.
+        yield_pressure_pa: Option<f64>,
+        /// Unloading branch.
+        #[serde(default)]
+        unloading: UnloadingName,
+        /// k_U, N/m (linear unloading).
+        unloading_stiffness_n_per_m: Option<f64>,
+    },
+    /// Walton–Braun (Eq. 46).
+    WaltonBraun {
+        /// k_L, N/m.
+        loading_stiffness_n_per_m: Option<f64>,
+        /// Constant k_U, N/m.
+        unloading_stiffness_n_per_m: Option<f64>,
+        /// S of k_U = k_L + S F_max, 1/m (instead of a constant k_U).
+        unloading_slope_per_m: Option<f64>,
+    },
+    /// Thornton (1997).
+    Thornton {
+        /// E1, Pa.
+        youngs_modulus_pa: Option<f64>,
+        /// ν1.
+        poisson_ratio: Option<f64>,
+        /// p_y, Pa.
+        yield_pressure_pa: Option<f64>,
+    },
+    /// Linear spring-dashpot.
+    KelvinVoigt {
+        /// k, N/m.
+        stiffness_n_per_m: Option<f64>,
+        /// η, N s/m.
+        damping_n_s_per_m: Option<f64>,
+        /// Contact end.
+        #[serde(default)]
+        contact_end: ContactEndName,
+    },
+    /// Spring and dashpot in series.
+    Maxwell {
+        /// k, N/m.
+        stiffness_n_per_m: Option<f64>,
+        /// η, N s/m.
+        damping_n_s_per_m: Option<f64>,
+    },
+    /// Viscoelastic Hertz (Brilliantov).
+    HertzDamped {
+        /// E1, Pa.
+        youngs_modulus_pa: Option<f64>,
+        /// ν1.
+        poisson_ratio: Option<f64>,
+        /// A, s.
+        dissipation_time_s: Option<f64>,
+        /// Contact end.
+        #[serde(default)]
+        contact_end: ContactEndName,
+    },
+}
+
+/// What a law needs from the scene.
+pub struct ContactContext {
+    /// The granule's Young's modulus and Poisson ratio from the preset, if any.
+    pub preset_elastic: Option<(f64, f64)>,
+    /// Compliance term of the partner, (1 − ν2²)/E2, 1/Pa (0: rigid).
+    pub partner_compliance: f64,
+    /// Effective radius R*, m.
+    pub radius: f64,
+}
+
+fn missing(field: &str) -> FieldError {
+    FieldError {
+        field: format!("/law/{field}"),
+        message: "is required for this law (no preset value)".into(),
+    }
+}
+
+fn law_error(e: LawError) -> FieldError {
+    let field = match e.parameter {
+        "radius_m" => "/diameter_m".to_string(),
+        p => format!("/law/{p}"),
+    };
+    FieldError {
+        field,
+        message: format!("{} is out of range: {}", e.value, e.allowed),
+    }
+}
+
+impl LawSpec {
+    /// API name of the law.
+    pub fn name(&self) -> &'static str {
+        match self {
+            LawSpec::Hertz { .. } => "hertz",
+            LawSpec::ElasticPlastic { .. } => "elastic-plastic",
+            LawSpec::Plastic { .. } => "plastic",
+            LawSpec::ElasticPerfectlyPlastic { .. } => "elastic-perfectly-plastic",
+            LawSpec::WaltonBraun { .. } => "walton-braun",
+            LawSpec::Thornton { .. } => "thornton",
+            LawSpec::KelvinVoigt { .. } => "kelvin-voigt",
+            LawSpec::Maxwell { .. } => "maxwell",
+            LawSpec::HertzDamped { .. } => "hertz-damped",
+        }
+    }
+
+    /// The core law for this contact, or the field errors.
+    pub fn build(&self, ctx: &ContactContext) -> Result<AnyLaw, Vec<FieldError>> {
+        let need = |v: Option<f64>, field: &'static str| v.ok_or_else(|| vec![missing(field)]);
+        let e_star = |e: Option<f64>, nu: Option<f64>| -> Result<f64, Vec<FieldError>> {
+            let e1 = e
+                .or(ctx.preset_elastic.map(|p| p.0))
+                .ok_or_else(|| vec![missing("youngs_modulus_pa")])?;
+            let nu1 = nu
+                .or(ctx.preset_elastic.map(|p| p.1))
+                .ok_or_else(|| vec![missing("poisson_ratio")])?;
+            let body = crate::contact::geometry::ElasticBody::new(e1, nu1).map_err(|e| vec![law_error(e)])?;
+            if !e1.is_finite() {
+                return Err(vec![FieldError {
+                    field: "/law/youngs_modulus_pa".into(),
+                    message: format!("{e1} is out of range: a finite number > 0"),
+                }]);
+            }
+            Ok(2.0 / (body.compliance() + ctx.partner_compliance))
+        };
+        let r = ctx.radius;
+        let unloading = |u: UnloadingName, k: Option<f64>| -> Result<Unloading, Vec<FieldError>> {
+            Ok(match u {
+                UnloadingName::Hertzian => Unloading::Hertzian,
+                UnloadingName::Rigid => Unloading::Rigid,
+                UnloadingName::Linear => Unloading::Linear {
+                    stiffness: need(k, "unloading_stiffness_n_per_m")?,
+                },
+            })
+        };
+        let wrap = |r: Result<AnyLaw, LawError>| r.map_err(|e| vec![law_error(e)]);
+        match *self {
+            LawSpec::Hertz {
+                youngs_modulus_pa,
+                poisson_ratio,
+            } => wrap(Hertz::new(e_star(youngs_modulus_pa, poisson_ratio)?, r).map(AnyLaw::Hertz)),
+            LawSpec::ElasticPlastic {
+                youngs_modulus_pa,
+                poisson_ratio,
+                yield_pressure_pa,
+                unloading: u,
+                unloading_stiffness_n_per_m,
+            } => {
+                let y = YieldPoint::new(
+                    e_star(youngs_modulus_pa, poisson_ratio)?,
+                    r,
+                    need(yield_pressure_pa, "yield_pressure_pa")?,
+                )
+                .map_err(|e| vec![law_error(e)])?;
+                wrap(ElasticPlastic::new(y, unloading(u, unloading_stiffness_n_per_m)?).map(AnyLaw::ElasticPlastic))
+            }
+            LawSpec::Plastic {
+                yield_pressure_pa,
+                unloading: u,
+                unloading_stiffness_n_per_m,
+            } => {
+                let u = u.unwrap_or(if unloading_stiffness_n_per_m.is_some() {
+                    UnloadingName::Linear
+                } else {
+                    UnloadingName::Rigid
+                });
+                wrap(
+                    Plastic::new(
+                        r,
+                        need(yield_pressure_pa, "yield_pressure_pa")?,
+                        unloading(u, unloading_stiffness_n_per_m)?,
+                    )
+                    .map(AnyLaw::Plastic),
+                )
+            }
+            LawSpec::ElasticPerfectlyPlastic {
+                youngs_modulus_pa,
+                poisson_ratio,
+                yield_pressure_pa,
+                unloading: u,
+                unloading_stiffness_n_per_m,
+            } => {
+                let y = YieldPoint::new(
+                    e_star(youngs_modulus_pa, poisson_ratio)?,
+                    r,
+                    need(yield_pressure_pa, "yield_pressure_pa")?,
+                )
+                .map_err(|e| vec![law_error(e)])?;
+                wrap(
+                    ElasticPerfectlyPlastic::new(y, unloading(u, unloading_stiffness_n_per_m)?)
+                        .map(AnyLaw::ElasticPerfectlyPlastic),
+                )
+            }
+            LawSpec::WaltonBraun {
+                loading_stiffness_n_per_m,
+                unloading_stiffness_n_per_m,
+                unloading_slope_per_m,
+            } => {
+                let kl = need(loading_stiffness_n_per_m, "loading_stiffness_n_per_m")?;
+                match (unloading_stiffness_n_per_m, unloading_slope_per_m) {
+                    (Some(ku), None) => wrap(WaltonBraun::new(kl, ku).map(AnyLaw::WaltonBraun)),
+                    (None, Some(s)) => wrap(WaltonBraun::force_dependent(kl, s).map(AnyLaw::WaltonBraun)),
+                    _ => Err(vec![FieldError {
+                        field: "/law/unloading_stiffness_n_per_m".into(),
+                        message: "give exactly one of unloading_stiffness_n_per_m (constant k_U) and unloading_slope_per_m (k_U = k_L + S F_max)".into(),
+                    }]),
+                }
+            }
+            LawSpec::Thornton {
+                youngs_modulus_pa,
+                poisson_ratio,
+                yield_pressure_pa,
+            } => {
+                let e = e_star(youngs_modulus_pa, poisson_ratio)?;
+                wrap(Thornton::new(0.5 * e, r, need(yield_pressure_pa, "yield_pressure_pa")?).map(AnyLaw::Thornton))
+            }
+            LawSpec::KelvinVoigt {
+                stiffness_n_per_m,
+                damping_n_s_per_m,
+                contact_end,
+            } => wrap(
+                KelvinVoigt::new(
+                    need(stiffness_n_per_m, "stiffness_n_per_m")?,
+                    need(damping_n_s_per_m, "damping_n_s_per_m")?,
+                    contact_end.into(),
+                )
+                .map(AnyLaw::KelvinVoigt),
+            ),
+            LawSpec::Maxwell {
+                stiffness_n_per_m,
+                damping_n_s_per_m,
+            } => wrap(
+                Maxwell::new(
+                    need(stiffness_n_per_m, "stiffness_n_per_m")?,
+                    need(damping_n_s_per_m, "damping_n_s_per_m")?,
+                )
+                .map(AnyLaw::Maxwell),
+            ),
+            LawSpec::HertzDamped {
+                youngs_modulus_pa,
+                poisson_ratio,
+                dissipation_time_s,
+                contact_end,
+            } => wrap(
+                HertzDamped::new(
+                    e_star(youngs_modulus_pa, poisson_ratio)?,
+                    r,
+                    need(dissipation_time_s, "dissipation_time_s")?,
+                    contact_end.into(),
+                )
+                .map(AnyLaw::HertzDamped),
+            ),
+        }
+    }
+}
+
+/// A core law as API JSON (the effective constants it was built with).
+pub fn law_json(law: &AnyLaw) -> Value {
+    match law {
+        AnyLaw::Hertz(h) => {
+            json!({"type": "hertz", "effective_modulus_paper_pa": h.e_star, "effective_radius_m": h.radius})
+        }
+        AnyLaw::ElasticPlastic(l) => json!({
+            "type": "elastic-plastic",
+            "effective_modulus_paper_pa": l.yield_point.e_star,
+            "effective_radius_m": l.yield_point.radius,
+            "yield_pressure_pa": l.yield_point.yield_pressure,
+            "yield_overlap_m": l.yield_overlap(),
+            "yield_force_n": l.yield_point.yield_force(),
+            "unloading": unloading_json(&l.unloading),
+        }),
+        AnyLaw::Plastic(p) => json!({
+            "type": "plastic",
+            "effective_radius_m": p.radius,
+            "yield_pressure_pa": p.yield_pressure,
+            "loading_stiffness_n_per_m": p.loading_stiffness(),
+            "unloading": unloading_json(&p.unloading),
+        }),
+        AnyLaw::ElasticPerfectlyPlastic(l) => json!({
+            "type": "elastic-perfectly-plastic",
+            "effective_modulus_paper_pa": l.yield_point.e_star,
+            "effective_radius_m": l.yield_point.radius,
+            "yield_pressure_pa": l.yield_point.yield_pressure,
+            "plastic_stiffness_n_per_m": l.plastic_stiffness(),
+            "unloading": unloading_json(&l.unloading),
+        }),
+        AnyLaw::WaltonBraun(w) => match w.unloading {
+            WaltonBraunUnloading::Constant(k) => {
+                json!({"type": "walton-braun", "loading_stiffness_n_per_m": w.loading_stiffness, "unloading_stiffness_n_per_m": k})
+            }
+            WaltonBraunUnloading::ForceDependent(s) => {
+                json!({"type": "walton-braun", "loading_stiffness_n_per_m": w.loading_stiffness, "unloading_slope_per_m": s})
+            }
+        },
+        AnyLaw::Thornton(t) => {
+            json!({"type": "thornton", "effective_modulus_usual_pa": t.e_usual, "yield_pressure_pa": t.yield_pressure})
+        }
+        AnyLaw::KelvinVoigt(k) => {
+            json!({"type": "kelvin-voigt", "stiffness_n_per_m": k.stiffness, "damping_n_s_per_m": k.damping, "contact_end": end_name(k.end)})
+        }
+        AnyLaw::Maxwell(m) => {
+            json!({"type": "maxwell", "stiffness_n_per_m": m.stiffness, "damping_n_s_per_m": m.damping})
+        }
+        AnyLaw::HertzDamped(h) => {
+            json!({"type": "hertz-damped", "effective_modulus_paper_pa": h.e_star, "effective_radius_m": h.radius, "dissipation_time_s": h.dissipation_time, "contact_end": end_name(h.end)})
+        }
+    }
+}
+
+fn end_name(e: ContactEnd) -> &'static str {
+    match e {
+        ContactEnd::ZeroOverlap => "zero-overlap",
+        ContactEnd::ZeroForce => "zero-force",
+    }
+}
+
+fn unloading_json(u: &Unloading) -> Value {
+    match u {
+        Unloading::Linear { stiffness } => json!({"type": "linear", "unloading_stiffness_n_per_m": stiffness}),
+        other => json!({"type": other.name()}),
+    }
+}

@@ -1,0 +1,81 @@
+//! The HTTP service: thin handlers that parse, call the core or the engine, and
+//! serialize. One `app()` is shared by the binary and the tests.
+
+pub mod compute;
+pub mod error;
+pub mod impact;
+pub mod json;
+pub mod law_spec;
+pub mod materials;
+pub mod models;
+pub mod negotiate;
+pub mod static_files;
+pub mod validate;
+pub mod work_precision;
+
+use axum::Router;
+use axum::http::Request;
+use axum::routing::{MethodRouter, get, post};
+use compute::ComputePool;
+use error::ApiError;
+use std::time::Duration;
+use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
+use tower_http::trace::TraceLayer;
+
+/// Shared state of the handlers.
+#[derive(Clone, Debug)]
+pub struct AppState {
+    /// Computation slots and budget.
+    pub pool: ComputePool,
+}
+
+/// Every route: (method, path as in openapi.yaml). The router is built from this list,
+/// and a test checks it against the spec.
+pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
+    vec![
+        ("get", "/healthz", get(static_files::healthz)),
+        ("get", "/openapi.yaml", get(static_files::openapi)),
+        ("get", "/", get(static_files::index)),
+        ("get", "/static/{file}", get(static_files::file)),
+        ("get", "/api/v1/materials", get(materials::list)),
+        ("get", "/api/v1/materials/{id}", get(materials::get_one)),
+        ("get", "/api/v1/models", get(models::list)),
+        ("post", "/api/v1/impact", post(impact::post_impact)),
+        ("post", "/api/v1/work-precision", post(work_precision::post)),
+    ]
+}
+
+/// The application with the default pool (2 jobs per core, 10 s budget each).
+pub fn app() -> Router {
+    let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+    app_with(ComputePool::new(2 * cores, Duration::from_secs(10)))
+}
+
+/// The application with an explicit computation pool.
+pub fn app_with(pool: ComputePool) -> Router {
+    let mut router = Router::new();
+    for (_, path, handler) in routes() {
+        router = router.route(path, handler);
+    }
+    router
+        .fallback(|| async { ApiError::not_found("no such route; see /openapi.yaml") })
+        .method_not_allowed_fallback(|| async {
+            ApiError::new(
+                axum::http::StatusCode::METHOD_NOT_ALLOWED,
+                "Method not allowed",
+                "see /openapi.yaml for the methods of this route",
+            )
+        })
+        .with_state(AppState { pool })
+        .layer(PropagateRequestIdLayer::x_request_id())
+        .layer(TraceLayer::new_for_http().make_span_with(|req: &Request<_>| {
+            let id = req
+                .headers()
+                .get("x-request-id")
+                .and_then(|v| v.to_str().ok())
+                .unwrap_or("-")
+                .to_string();
+            tracing::info_span!("request", method = %req.method(), uri = %req.uri(), request_id = %id)
+        }))
+        .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
+}
