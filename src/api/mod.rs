@@ -20,7 +20,9 @@ use compute::ComputePool;
 use error::ApiError;
 use std::time::Duration;
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
-use tower_http::trace::TraceLayer;
+use tower_http::LatencyUnit;
+use tower_http::trace::{DefaultOnResponse, TraceLayer};
+use tracing::Level;
 
 /// Shared state of the handlers.
 #[derive(Clone, Debug)]
@@ -76,6 +78,7 @@ pub fn app_with(pool: ComputePool) -> Router {
                 .unwrap_or("-")
                 .to_string();
             tracing::info_span!("request", method = %req.method(), uri = %req.uri(), request_id = %id)
-        }))
+        })
+        .on_response(DefaultOnResponse::new().level(Level::INFO).latency_unit(LatencyUnit::Micros)))
         .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
 }
