@@ -13,6 +13,8 @@ struct Server {
 }
 
 impl Server {
+    // The child is reaped by `terminate` or by `Drop`, which clippy cannot see.
+    #[allow(clippy::zombie_processes)]
     fn start() -> Server {
         let mut child = Command::new(env!("CARGO_BIN_EXE_granulab"))
             .args(["--addr", "127.0.0.1:0"])
@@ -30,7 +32,9 @@ impl Server {
         });
         let deadline = Instant::now() + Duration::from_secs(20);
         loop {
-            let line = rx.recv_timeout(deadline.saturating_duration_since(Instant::now())).expect("the server logs its address");
+            let line = rx
+                .recv_timeout(deadline.saturating_duration_since(Instant::now()))
+                .expect("the server logs its address");
             if let Some(rest) = line.split("listening on http://").nth(1) {
                 let addr = rest.split_whitespace().next().unwrap().to_string();
                 assert!(!addr.ends_with(":0"), "port 0 is resolved in the log: {line}");
@@ -50,7 +54,7 @@ impl Server {
         (status, body)
     }
 
-    fn terminate(mut self) -> Vec<String> {
+    fn terminate(&mut self) -> Vec<String> {
         let pid = self.child.id().to_string();
         assert!(Command::new("kill").args(["-TERM", &pid]).status().unwrap().success());
         let deadline = Instant::now() + Duration::from_secs(20);
@@ -66,10 +70,22 @@ impl Server {
     }
 }
 
+impl Drop for Server {
+    fn drop(&mut self) {
+        if self.child.try_wait().ok().flatten().is_none() {
+            let _ = self.child.kill();
+            let _ = self.child.wait();
+        }
+    }
+}
+
 #[test]
 fn binary_serves_on_port_zero_and_stops_on_sigterm() {
-    let server = Server::start();
-    let (status, body) = server.request(&format!("GET /healthz HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n", server.addr));
+    let mut server = Server::start();
+    let (status, body) = server.request(&format!(
+        "GET /healthz HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n",
+        server.addr
+    ));
     assert_eq!(status, 200);
     assert!(body.contains("\"status\":\"ok\""));
     let json = r#"{"material": "zeolite-4a"}"#;
@@ -80,9 +96,17 @@ fn binary_serves_on_port_zero_and_stops_on_sigterm() {
     ));
     assert_eq!(status, 200);
     let v: serde_json::Value = serde_json::from_str(&body).unwrap();
-    assert!((v["restitution"].as_f64().unwrap() - (893.0f64 / 2094.0).sqrt()).abs() < 1e-7, "{}", v["restitution"]);
+    assert!(
+        (v["restitution"].as_f64().unwrap() - (893.0f64 / 2094.0).sqrt()).abs() < 1e-7,
+        "{}",
+        v["restitution"]
+    );
     let log = server.terminate();
-    assert!(log.iter().any(|l| l.contains("request") && l.contains("/api/v1/impact")), "a log line per request: {log:?}");
+    assert!(
+        log.iter()
+            .any(|l| l.contains("request") && l.contains("/api/v1/impact")),
+        "a log line per request: {log:?}"
+    );
     assert!(log.iter().any(|l| l.contains("shutting down")));
 }
 
@@ -93,7 +117,7 @@ fn web_page_in_headless_chromium() {
         dir.join("node_modules/playwright-core").exists(),
         "run `npm ci --prefix tests/browser` first (.ci/run does), and install Debian's chromium"
     );
-    let server = Server::start();
+    let mut server = Server::start();
     let out = Command::new("node")
         .arg(dir.join("page.test.mjs"))
         .arg(format!("http://{}", server.addr))

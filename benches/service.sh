@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Service throughput on loopback with wrk (Debian package): POST /api/v1/impact (default
+# Hertz case, 200 curve points) beside GET /healthz, at 1, 16 and 64 connections.
+#     bash benches/service.sh [seconds per run, default 10]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+command -v wrk >/dev/null || { apt-get update -qq && apt-get install -y -qq wrk >/dev/null; }
+secs="${1:-10}"
+cargo build --release -q
+log=$(mktemp)
+./target/release/granulab --addr 127.0.0.1:0 > "$log" 2>&1 &
+pid=$!
+trap 'kill -TERM $pid 2>/dev/null || true' EXIT
+for _ in $(seq 50); do grep -q "listening on" "$log" && break; sleep 0.1; done
+addr=$(grep -o 'http://127.0.0.1:[0-9]*' "$log" | head -1)
+echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); server $addr; wrk 2 threads, ${secs}s per run"
+printf "%-8s %-12s %10s %10s %10s %10s %8s\n" route connections rps p50_us p99_us requests errors
+for c in 1 16 64; do
+  t=$(( c < 2 ? 1 : 2 ))
+  for route in healthz impact; do
+    if [ "$route" = healthz ]; then url="$addr/healthz"; else url="$addr/api/v1/impact"; fi
+    line=$(wrk -t"$t" -c"$c" -d"${secs}s" --latency -s "benches/$route.lua" "$url" | grep RESULT)
+    eval "$(echo "$line" | sed 's/RESULT //')"
+    printf "%-8s %-12s %10s %10s %10s %10s %8s\n" "$route" "$c" "$rps" "$p50_us" "$p99_us" "$requests" "$errors"
+  done
+done
