@@ -120,6 +120,17 @@ pub struct ModelEcho {
     pub angle_deg: f64,
 }
 
+/// The JSON body of a response: the result and the model simulated.
+#[derive(Serialize)]
+struct ImpactResponse<'a> {
+    #[serde(flatten)]
+    result: &'a ImpactResult,
+    model: &'a ModelEcho,
+}
+
+/// Largest estimated number of fixed steps computed on the async worker itself.
+const LIGHT_STEPS: f64 = 20_000.0;
+
 /// A validated request.
 pub struct ImpactJob {
     /// The scene.
@@ -128,6 +139,18 @@ pub struct ImpactJob {
     pub options: SolverOptions,
     /// What was simulated.
     pub model: ModelEcho,
+}
+
+impl ImpactJob {
+    /// Whether the job is light enough to compute inline: adaptive methods (at most a few
+    /// thousand steps at the tightest tolerance) and short fixed-step runs.
+    pub fn is_light(&self) -> bool {
+        if self.options.method.is_adaptive() {
+            return true;
+        }
+        let tc = self.scene.contact_time_estimate();
+        tc / self.options.dt.unwrap_or(tc / 100.0) <= LIGHT_STEPS
+    }
 }
 
 /// Validate a request and build the scene, without computing.
@@ -452,12 +475,16 @@ pub async fn post_impact(
     if format != Format::Json && job.options.curve_points == 0 {
         job.options.curve_points = 200;
     }
+    let light = job.is_light();
     let ImpactJob { scene, options, model } = job;
-    let result = state
-        .pool
-        .run(move || simulate(&scene, &options))
-        .await?
-        .map_err(engine_error)?;
+    // A light job (well under a millisecond) costs less than the hop to the blocking
+    // pool; heavy ones go to the pool under its time budget.
+    let result = if light {
+        simulate(&scene, &options)
+    } else {
+        state.pool.run(move || simulate(&scene, &options)).await?
+    }
+    .map_err(engine_error)?;
     if !all_finite(&result) {
         return Err(ApiError::field(
             "/solver",
@@ -471,9 +498,15 @@ pub async fn post_impact(
         Format::Csv => Ok(csv_response(&result)),
         Format::Svg => Ok(svg_response(&result, &chart)),
         Format::Json => {
-            let mut body = serde_json::to_value(&result).map_err(internal)?;
-            body["model"] = serde_json::to_value(&model).map_err(internal)?;
-            Ok(axum::Json(body).into_response())
+            let body = serde_json::to_vec(&ImpactResponse {
+                result: &result,
+                model: &model,
+            })
+            .map_err(internal)?;
+            let mut r = body.into_response();
+            r.headers_mut()
+                .insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
+            Ok(r)
         }
     }
 }
