@@ -443,3 +443,47 @@ async fn bad_input_gets_a_clear_problem() {
     let (s, ct, b) = get("/api/v1/impact").await;
     assert_problem(s, &ct, &b, StatusCode::METHOD_NOT_ALLOWED, None);
 }
+
+#[tokio::test]
+async fn a_heavy_request_runs_off_the_workers_and_within_its_budget() {
+    use granulab::api::app_with;
+    use granulab::api::compute::ComputePool;
+    use std::time::Duration;
+    // About 1.5 million RK4 steps: sent to the blocking pool.
+    let heavy = json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "dt_s": 3.6e-12}, "curve_points": 0}).to_string();
+    let router = app();
+    let req = |body: String| {
+        Request::post("/api/v1/impact")
+            .header(header::CONTENT_TYPE, "application/json")
+            .body(Body::from(body))
+            .unwrap()
+    };
+    let slow = tokio::spawn(router.clone().oneshot(req(heavy.clone())));
+    tokio::time::sleep(Duration::from_millis(20)).await;
+    let quick = router
+        .clone()
+        .oneshot(Request::get("/healthz").body(Body::empty()).unwrap())
+        .await
+        .unwrap();
+    assert_eq!(quick.status(), StatusCode::OK);
+    assert!(
+        !slow.is_finished(),
+        "healthz answered while the heavy impact was still computing"
+    );
+    let done = slow.await.unwrap().unwrap();
+    assert_eq!(done.status(), StatusCode::OK);
+    // With a 20 ms budget the same request is refused with a 503 problem.
+    let tight = app_with(ComputePool::new(1, Duration::from_millis(20)));
+    let resp = tight.oneshot(req(heavy)).await.unwrap();
+    let status = resp.status();
+    let ct = resp
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .unwrap()
+        .to_str()
+        .unwrap()
+        .to_string();
+    let body = resp.into_body().collect().await.unwrap().to_bytes().to_vec();
+    let p = assert_problem(status, &ct, &body, StatusCode::SERVICE_UNAVAILABLE, None);
+    assert!(p["detail"].as_str().unwrap().contains("did not finish"));
+}
