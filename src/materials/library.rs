@@ -172,14 +172,17 @@ fn text(v: &Value, key: &str) -> String {
     v.get(key).and_then(Value::as_str).unwrap_or_default().to_string()
 }
 
-/// A `{mean, std, source}` object scaled to SI.
+/// A `{mean, std, source}` object converted to SI: a positive `scale` multiplies
+/// (GPa → Pa: 1e9), a negative one divides by its magnitude (µm → m: −1e6), so that
+/// decimal table values stay exact where they can.
 fn stat(v: &Value, path: &[&str], scale: Real, unit: &'static str) -> Option<Parameter> {
     let mut x = v;
     for p in path {
         x = x.get(p)?;
     }
-    let mean = x.get("mean")?.as_f64()? * scale;
-    let std = x.get("std").and_then(Value::as_f64).map(|s| s * scale);
+    let si = |a: Real| if scale < 0.0 { a / -scale } else { a * scale };
+    let mean = si(x.get("mean")?.as_f64()?);
+    let std = x.get("std").and_then(Value::as_f64).map(si);
     let source = x.get("source").and_then(Value::as_str).unwrap_or("Table 3").to_string();
     Some(Parameter::new(mean, std, unit, source))
 }
@@ -206,8 +209,8 @@ fn parse(data: &str) -> Result<Library, String> {
             "kg/m^3",
             "§3.2 (steel plate)",
         ),
-        thickness: Parameter::new(num(t, &["thickness_mm"]).ok_or("thickness")? * 1e-3, None, "m", "§3.2"),
-        width: Parameter::new(num(t, &["width_mm"]).ok_or("width")? * 1e-3, None, "m", "§3.2"),
+        thickness: Parameter::new(num(t, &["thickness_mm"]).ok_or("thickness")? / 1e3, None, "m", "§3.2"),
+        width: Parameter::new(num(t, &["width_mm"]).ok_or("width")? / 1e3, None, "m", "§3.2"),
     };
     let a = &root["air"];
     let air = Air {
@@ -242,13 +245,13 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
     let id = text(m, "id");
     let c = &m["compression"];
     let imp = &m["impact"];
-    let d50 = num(m, &["diameter_d50_mm"]).ok_or("d50")? * 1e-3;
+    let d50 = num(m, &["diameter_d50_mm"]).ok_or("d50")? / 1e3;
     let range = m["diameter_range_mm"].as_array().ok_or("range")?;
     let diameter_range_m = [
-        range[0].as_f64().ok_or("range")? * 1e-3,
-        range[1].as_f64().ok_or("range")? * 1e-3,
+        range[0].as_f64().ok_or("range")? / 1e3,
+        range[1].as_f64().ok_or("range")? / 1e3,
     ];
-    let d50_std = num(c, &["table4", "d50_um", "std"]).map(|s| s * 1e-6);
+    let d50_std = num(c, &["table4", "d50_um", "std"]).map(|s| s / 1e6);
     let diameter = Parameter::new(d50, d50_std, "m", "Table 2 (d50)");
     let density = Parameter::new(
         num(m, &["granule_density_kg_m3"]).ok_or("rho")?,
@@ -265,7 +268,7 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
     let youngs_modulus = stat(c, &["youngs_modulus_GPa"], 1e9, "Pa");
     let breakage_force = stat(c, &["breakage_force_N"], 1.0, "N").ok_or("F_B")?;
     let yield_force = stat(c, &["yield_force_N"], 1.0, "N");
-    let yield_displacement = stat(c, &["yield_displacement_um"], 1e-6, "m");
+    let yield_displacement = stat(c, &["yield_displacement_um"], -1e6, "m");
     let k_el = stat(c, &["stiffness_el_granule_N_mm_at_FF"], 1e3, "N/m");
     let k_elpl = stat(c, &["stiffness_elpl_granule_N_mm_at_0.98FB"], 1e3, "N/m");
     let k_pl = stat(c, &["stiffness_pl_granule_N_mm"], 1e3, "N/m");
@@ -280,7 +283,7 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
                 num(c, &["table5_energy_uJ", key, "exp"]),
                 num(c, &["table5_energy_uJ", key, "theor"]),
             ) {
-                energies.push((key, e * 1e-6, t * 1e-6));
+                energies.push((key, e / 1e6, t / 1e6));
             }
         }
         Table5 {
@@ -290,7 +293,7 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
     });
     let cyclic_alpha = num(c, &["cyclic", "saturation_alpha"]).map(|a| Parameter::new(a, None, "1", "Eq. 57, Fig. 26"));
     let cyclic_spl = num(c, &["cyclic", "first_cycle_plastic_displacement_um"])
-        .map(|s| Parameter::new(s * 1e-6, None, "m", "Fig. 27 (d = 1.68 mm, F_cyc = 7 N)"));
+        .map(|s| Parameter::new(s / 1e6, None, "m", "Fig. 27 (d = 1.68 mm, F_cyc = 7 N)"));
     let mut calibrations = Vec::new();
 
     // Compression preset.
