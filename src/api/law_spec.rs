@@ -1,3 +1,7 @@
+            } => {
+                let y = yield_point(youngs_modulus_pa, poisson_ratio, yield_pressure_pa)?;
+                wrap(ElasticPlastic::new(y, unloading(u, unloading_stiffness_n_per_m)?).map(AnyLaw::ElasticPlastic))
+            }
 //! The `law` object of the API: a `type` and that law's SI parameters, turned into a
 //! core law for a given contact (effective modulus and radius).
 
@@ -223,6 +227,9 @@ impl LawSpec {
             })
         };
         let wrap = |r: Result<AnyLaw, LawError>| r.map_err(|e| vec![law_error(e)]);
+        let yield_point = |e: Option<f64>, nu: Option<f64>, p: Option<f64>| -> Result<YieldPoint, Vec<FieldError>> {
+            YieldPoint::new(e_star(e, nu)?, r, need(p, "yield_pressure_pa")?).map_err(|e| vec![law_error(e)])
+        };
         match *self {
             LawSpec::Hertz {
                 youngs_modulus_pa,
@@ -269,12 +276,7 @@ impl LawSpec {
                 unloading: u,
                 unloading_stiffness_n_per_m,
             } => {
-                let y = YieldPoint::new(
-                    e_star(youngs_modulus_pa, poisson_ratio)?,
-                    r,
-                    need(yield_pressure_pa, "yield_pressure_pa")?,
-                )
-                .map_err(|e| vec![law_error(e)])?;
+                let y = yield_point(youngs_modulus_pa, poisson_ratio, yield_pressure_pa)?;
                 wrap(
                     ElasticPerfectlyPlastic::new(y, unloading(u, unloading_stiffness_n_per_m)?)
                         .map(AnyLaw::ElasticPerfectlyPlastic),

@@ -1,6 +1,6 @@
 //! Fixed-step explicit methods: Euler, symplectic Euler, velocity Verlet, RK4.
 
-use super::method::{Stages, Step};
+use super::method::Step;
 use super::{OdeSystem, Stats, Vector};
 
 fn finish<const D: usize, S: OdeSystem<D>>(
@@ -14,16 +14,7 @@ fn finish<const D: usize, S: OdeSystem<D>>(
 ) -> Step<D> {
     let f1 = sys.rhs(t + h, &y1);
     stats.rhs_evaluations += 1;
-    Step {
-        t0: t,
-        h,
-        y0: *y,
-        f0: *f0,
-        y1,
-        f1,
-        error: 0.0,
-        stages: Stages::Hermite,
-    }
+    Step::hermite(t, h, *y, *f0, y1, f1)
 }
 
 /// Explicit Euler: y1 = y0 + h f0.
@@ -86,16 +77,7 @@ pub(super) fn verlet<const D: usize, S: OdeSystem<D>>(
     for &v in sys.free_velocities() {
         y1[v] = half[v] + 0.5 * h * f1[v];
     }
-    Step {
-        t0: t,
-        h,
-        y0: *y,
-        f0: *f0,
-        y1,
-        f1,
-        error: 0.0,
-        stages: Stages::Hermite,
-    }
+    Step::hermite(t, h, *y, *f0, y1, f1)
 }
 
 /// Classical RK4.

@@ -1,7 +1,7 @@
 //! Implicit midpoint rule y1 = y0 + h f(t + h/2, (y0 + y1)/2), solved by Newton's
 //! method with a finite-difference Jacobian (A-stable and symplectic).
 
-use super::method::{Stages, Step};
+use super::method::Step;
 use super::{OdeSystem, Stats, Vector};
 use nalgebra::SMatrix;
 
@@ -49,16 +49,7 @@ pub(super) fn step<const D: usize, S: OdeSystem<D>>(
     let y1 = ym * 2.0 - y;
     let f1 = sys.rhs(t + h, &y1);
     stats.rhs_evaluations += 1;
-    Step {
-        t0: t,
-        h,
-        y0: *y,
-        f0: *f0,
-        y1,
-        f1,
-        error: 0.0,
-        stages: Stages::Hermite,
-    }
+    Step::hermite(t, h, *y, *f0, y1, f1)
 }
 
 /// Gaussian elimination with partial pivoting for the small Newton systems (nalgebra's

@@ -100,6 +100,20 @@ pub struct Step<const D: usize> {
 }
 
 impl<const D: usize> Step<D> {
+    /// A step without error estimate, with the cubic Hermite dense output.
+    pub(super) fn hermite(t0: f64, h: f64, y0: Vector<D>, f0: Vector<D>, y1: Vector<D>, f1: Vector<D>) -> Self {
+        Step {
+            t0,
+            h,
+            y0,
+            f0,
+            y1,
+            f1,
+            error: 0.0,
+            stages: Stages::Hermite,
+        }
+    }
+
     /// Dense output of the step (DOP853 needs three more stages, counted in `stats`).
     pub fn dense<S: OdeSystem<D>>(&self, sys: &S, stats: &mut Stats) -> Dense<D> {
         match &self.stages {
