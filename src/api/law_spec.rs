@@ -1,7 +1,3 @@
-            } => {
-                let y = yield_point(youngs_modulus_pa, poisson_ratio, yield_pressure_pa)?;
-                wrap(ElasticPlastic::new(y, unloading(u, unloading_stiffness_n_per_m)?).map(AnyLaw::ElasticPlastic))
-            }
 //! The `law` object of the API: a `type` and that law's SI parameters, turned into a
 //! core law for a given contact (effective modulus and radius).
 
@@ -242,12 +238,7 @@ impl LawSpec {
                 unloading: u,
                 unloading_stiffness_n_per_m,
             } => {
-                let y = YieldPoint::new(
-                    e_star(youngs_modulus_pa, poisson_ratio)?,
-                    r,
-                    need(yield_pressure_pa, "yield_pressure_pa")?,
-                )
-                .map_err(|e| vec![law_error(e)])?;
+                let y = yield_point(youngs_modulus_pa, poisson_ratio, yield_pressure_pa)?;
                 wrap(ElasticPlastic::new(y, unloading(u, unloading_stiffness_n_per_m)?).map(AnyLaw::ElasticPlastic))
             }
             LawSpec::Plastic {
