@@ -10,7 +10,11 @@ fn main() {
     let m = sphere_mass(1.8e-3, 1040.0);
     let law = AnyLaw::Hertz(Hertz::new(e_star, 0.9e-3).unwrap());
     let scene = ImpactScene::normal(law, m, 0.9e-3, 2.0).unwrap();
-    let opts = SolverOptions { method: Method::Dop853, rtol: 1e-7, ..Default::default() };
+    let opts = SolverOptions {
+        method: Method::Dop853,
+        rtol: 1e-7,
+        ..Default::default()
+    };
     let t = std::time::Instant::now();
     let mut acc = 0.0;
     for _ in 0..n {

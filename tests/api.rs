@@ -487,3 +487,31 @@ async fn a_heavy_request_runs_off_the_workers_and_within_its_budget() {
     let p = assert_problem(status, &ct, &body, StatusCode::SERVICE_UNAVAILABLE, None);
     assert!(p["detail"].as_str().unwrap().contains("did not finish"));
 }
+
+#[tokio::test]
+async fn a_preset_fills_every_missing_law_parameter() {
+    let (s, v) =
+        impact(json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 4.0})).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let p_f = v["model"]["law"]["yield_pressure_pa"].as_f64().unwrap();
+    assert!(
+        (p_f / (6.0 * 8.5 / (std::f64::consts::PI * 1.8e-3 * 12.5e-6)) - 1.0).abs() < 1e-12,
+        "route-B p_F: {p_f}"
+    );
+    assert!(v["restitution"].as_f64().unwrap() < 1.0 && v["permanent_overlap_m"].as_f64().unwrap() > 0.0);
+    let (s, v) = impact(json!({"material": "zeolite-13x", "law": {"type": "walton-braun"}})).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert!(
+        (v["restitution"].as_f64().unwrap() - 0.644).abs() < 1e-7,
+        "calibrated 13X k_U"
+    );
+    // sodium benzoate has no measured E1: the request must give it, and says so otherwise
+    let (s, v) = impact(json!({"material": "sodium-benzoate-coarse", "law": {"type": "thornton"}})).await;
+    assert_eq!(
+        (s, v["errors"][0]["field"].as_str()),
+        (StatusCode::UNPROCESSABLE_ENTITY, Some("/law/youngs_modulus_pa"))
+    );
+    let (s, v) = impact(json!({"material": "sodium-benzoate-coarse", "law": {"type": "thornton", "youngs_modulus_pa": 5e9}, "velocity_m_per_s": 3.0})).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert!((v["model"]["law"]["yield_pressure_pa"].as_f64().unwrap() - 1.124e8).abs() < 1e6);
+}

@@ -298,9 +298,13 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
         _ => (r1, m1),
     };
     let ctx = ContactContext {
-        preset_elastic: preset
-            .and_then(|m| m.elastic_body())
-            .map(|b| (b.youngs_modulus, b.poisson_ratio)),
+        preset_youngs_modulus: preset.and_then(|m| m.youngs_modulus.as_ref().map(|e| e.value)),
+        preset_poisson_ratio: preset.map(|m| m.poisson_ratio.value),
+        preset_yield_pressure: preset.map(|m| m.yield_pressure.value),
+        preset_walton_braun: preset.and_then(|m| match m.drop_law {
+            crate::contact::AnyLaw::WaltonBraun(w) => Some((w.loading_stiffness, w.unloading_stiffness(0.0))),
+            _ => None,
+        }),
         partner_compliance: partner.compliance(),
         radius,
     };
@@ -317,7 +321,7 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
                 poisson_ratio: Some(nu),
                 ..
             }) => *nu,
-            _ => ctx.preset_elastic.map_or(0.25, |p| p.1),
+            _ => ctx.preset_poisson_ratio.unwrap_or(0.25),
         };
         let (mu, kappa) = match req.tangential {
             Some(t) => (

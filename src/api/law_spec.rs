@@ -151,8 +151,14 @@ pub enum LawSpec {
 
 /// What a law needs from the scene.
 pub struct ContactContext {
-    /// The granule's Young's modulus and Poisson ratio from the preset, if any.
-    pub preset_elastic: Option<(f64, f64)>,
+    /// The preset's Young's modulus E1, Pa, if measured.
+    pub preset_youngs_modulus: Option<f64>,
+    /// The preset's Poisson ratio (assumed 0.25 for the paper's granules).
+    pub preset_poisson_ratio: Option<f64>,
+    /// The preset's micro-yield pressure p_F, Pa.
+    pub preset_yield_pressure: Option<f64>,
+    /// The preset's Walton–Braun stiffnesses (k_L, k_U), N/m.
+    pub preset_walton_braun: Option<(f64, f64)>,
     /// Compliance term of the partner, (1 − ν2²)/E2, 1/Pa (0: rigid).
     pub partner_compliance: f64,
     /// Effective radius R*, m.
@@ -198,10 +204,10 @@ impl LawSpec {
         let need = |v: Option<f64>, field: &'static str| v.ok_or_else(|| vec![missing(field)]);
         let e_star = |e: Option<f64>, nu: Option<f64>| -> Result<f64, Vec<FieldError>> {
             let e1 = e
-                .or(ctx.preset_elastic.map(|p| p.0))
+                .or(ctx.preset_youngs_modulus)
                 .ok_or_else(|| vec![missing("youngs_modulus_pa")])?;
             let nu1 = nu
-                .or(ctx.preset_elastic.map(|p| p.1))
+                .or(ctx.preset_poisson_ratio)
                 .ok_or_else(|| vec![missing("poisson_ratio")])?;
             let body = crate::contact::geometry::ElasticBody::new(e1, nu1).map_err(|e| vec![law_error(e)])?;
             if !e1.is_finite() {
@@ -224,7 +230,8 @@ impl LawSpec {
         };
         let wrap = |r: Result<AnyLaw, LawError>| r.map_err(|e| vec![law_error(e)]);
         let yield_point = |e: Option<f64>, nu: Option<f64>, p: Option<f64>| -> Result<YieldPoint, Vec<FieldError>> {
-            YieldPoint::new(e_star(e, nu)?, r, need(p, "yield_pressure_pa")?).map_err(|e| vec![law_error(e)])
+            let p = need(p.or(ctx.preset_yield_pressure), "yield_pressure_pa")?;
+            YieldPoint::new(e_star(e, nu)?, r, p).map_err(|e| vec![law_error(e)])
         };
         match *self {
             LawSpec::Hertz {
@@ -254,7 +261,7 @@ impl LawSpec {
                 wrap(
                     Plastic::new(
                         r,
-                        need(yield_pressure_pa, "yield_pressure_pa")?,
+                        need(yield_pressure_pa.or(ctx.preset_yield_pressure), "yield_pressure_pa")?,
                         unloading(u, unloading_stiffness_n_per_m)?,
                     )
                     .map(AnyLaw::Plastic),
@@ -278,8 +285,15 @@ impl LawSpec {
                 unloading_stiffness_n_per_m,
                 unloading_slope_per_m,
             } => {
-                let kl = need(loading_stiffness_n_per_m, "loading_stiffness_n_per_m")?;
-                match (unloading_stiffness_n_per_m, unloading_slope_per_m) {
+                let kl = need(
+                    loading_stiffness_n_per_m.or(ctx.preset_walton_braun.map(|k| k.0)),
+                    "loading_stiffness_n_per_m",
+                )?;
+                let ku = match (unloading_stiffness_n_per_m, unloading_slope_per_m) {
+                    (None, None) => ctx.preset_walton_braun.map(|k| k.1),
+                    (k, _) => k,
+                };
+                match (ku, unloading_slope_per_m) {
                     (Some(ku), None) => wrap(WaltonBraun::new(kl, ku).map(AnyLaw::WaltonBraun)),
                     (None, Some(s)) => wrap(WaltonBraun::force_dependent(kl, s).map(AnyLaw::WaltonBraun)),
                     _ => Err(vec![FieldError {
@@ -294,7 +308,14 @@ impl LawSpec {
                 yield_pressure_pa,
             } => {
                 let e = e_star(youngs_modulus_pa, poisson_ratio)?;
-                wrap(Thornton::new(0.5 * e, r, need(yield_pressure_pa, "yield_pressure_pa")?).map(AnyLaw::Thornton))
+                wrap(
+                    Thornton::new(
+                        0.5 * e,
+                        r,
+                        need(yield_pressure_pa.or(ctx.preset_yield_pressure), "yield_pressure_pa")?,
+                    )
+                    .map(AnyLaw::Thornton),
+                )
             }
             LawSpec::KelvinVoigt {
                 stiffness_n_per_m,
