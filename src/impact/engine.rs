@@ -56,6 +56,10 @@ const FIRST_STEP_FRACTION: f64 = 1e-6;
 /// Local error per step relative to the requested tolerance (see `run`).
 const LOCAL_TOLERANCE_FACTOR: f64 = 0.25;
 
+/// Where an approach to the analytic end aims, as a fraction of its threshold gap: just
+/// past the threshold, as far from the contact point (and its singularity) as possible.
+const LANDING_GAP: f64 = 0.8;
+
 /// Largest step growth per accepted step (Hairer's DOP853 uses 6).
 const GROWTH_LIMIT: f64 = 6.0;
 
@@ -308,7 +312,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
                 let g1 = sys.event_value(ev, &accepted.y1);
                 if g0 > 0.0 && g1 <= 0.0 {
                     let d = dense.get_or_insert_with(|| accepted.dense(&sys, &mut stats));
-                    if let Some(root) = brent(|th| sys.event_value(ev, &d.eval(th)), 0.0, 1.0, 1e-15)
+                    if let Some(root) = brent(|th| sys.event_value(ev, &d.eval(th)), 0.0, 1.0, 1e-13)
                         && best.is_none_or(|b| root.x < b.0)
                     {
                         best = Some((root.x, ev));
@@ -438,7 +442,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
             // Land the approach to the analytic end between its threshold and separation,
             // where the force is still smooth, instead of overshooting into the kink.
             let gap = sys.event_value(Event::Separation, &y);
-            let landing = (gap - 0.5 * sys.end_gap) / -y[V];
+            let landing = (gap - LANDING_GAP * sys.end_gap) / -y[V];
             if landing > 0.0 {
                 h = h.min(landing);
             }
@@ -554,7 +558,7 @@ fn crossing_fraction<const D: usize>(sys: &ImpactSystem<'_, D>, y0: &Vector<D>, 
         let g1 = sys.event_value(ev, y1);
         if g0 > 0.0 && g1 <= 0.0 && g1.is_finite() {
             let target = if ev == Event::NearSeparation {
-                -0.5 * sys.end_gap
+                (LANDING_GAP - 1.0) * sys.end_gap
             } else {
                 -1e-3 * g0
             };
