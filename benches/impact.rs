@@ -65,7 +65,7 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("hertz_impact_1e-8");
     for (method, rtol) in [(Method::Dop853, 1e-7), (Method::Dopri5, 3e-8)] {
         let opts = SolverOptions {
-            method,
+            method: method.into(),
             rtol,
             ..Default::default()
         };
@@ -81,6 +81,18 @@ fn bench(c: &mut Criterion) {
             b.iter(|| simulate(black_box(&scene), black_box(&opts)).unwrap().restitution)
         });
     }
+    // auto (energy-quadrature for this scene) to 1e-10.
+    let opts = SolverOptions::default();
+    let r = simulate(&scene, &opts).unwrap();
+    let (de, dtc) = ((r.restitution - 1.0).abs(), (r.contact_time_s / tc - 1.0).abs());
+    assert!(de <= 1e-10 && dtc <= 1e-10, "auto: {de} {dtc}");
+    eprintln!(
+        "granulab auto ({}): |de| {de:.2e}, |dtc| {dtc:.2e}, {} force/work evaluations",
+        r.solver.method, r.solver.rhs_evaluations
+    );
+    group.bench_function("granulab_auto_1e-10", |b| {
+        b.iter(|| simulate(black_box(&scene), black_box(&opts)).unwrap().restitution)
+    });
     // ode_solvers: the loosest tolerance of a decade scan that reaches |de| ≤ 1e-8.
     let rtol = [1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
         .into_iter()

@@ -21,7 +21,7 @@ fn main() {
             let r = simulate(
                 &scene,
                 &SolverOptions {
-                    method,
+                    method: method.into(),
                     rtol,
                     ..Default::default()
                 },

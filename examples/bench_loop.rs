@@ -1,24 +1,43 @@
-//! Runs the benchmark impact N times (for profiling with callgrind).
+//! Runs the benchmark impact N times with a method (for profiling with callgrind):
+//!     cargo run --release --example bench_loop -- 100000 energy-quadrature
+use granulab::closed_form::hertz_impact::HertzImpact;
 use granulab::contact::AnyLaw;
 use granulab::contact::geometry::sphere_mass;
 use granulab::contact::hertz::Hertz;
-use granulab::impact::{ImpactScene, SolverOptions, simulate};
-use granulab::numerics::ode::Method;
+use granulab::impact::{ImpactScene, MethodChoice, SolverOptions, simulate};
 fn main() {
     let n: usize = std::env::args().nth(1).map(|s| s.parse().unwrap()).unwrap_or(10000);
+    let method = std::env::args().nth(2).unwrap_or_else(|| "auto".into());
     let e_star = 2.0 * 14.5e9 / (1.0 - 0.0625);
     let m = sphere_mass(1.8e-3, 1040.0);
     let law = AnyLaw::Hertz(Hertz::new(e_star, 0.9e-3).unwrap());
     let scene = ImpactScene::normal(law, m, 0.9e-3, 2.0).unwrap();
     let opts = SolverOptions {
-        method: Method::Dop853,
+        method: MethodChoice::from_name(&method).expect("method"),
         rtol: 1e-7,
         ..Default::default()
     };
+    let exact = HertzImpact {
+        mass: m,
+        velocity: 2.0,
+        e_star,
+        radius: 0.9e-3,
+    }
+    .contact_time();
     let t = std::time::Instant::now();
     let mut acc = 0.0;
+    let mut last = None;
     for _ in 0..n {
-        acc += simulate(&scene, &opts).unwrap().restitution;
+        let r = simulate(&scene, &opts).unwrap();
+        acc += r.restitution;
+        last = Some(r);
     }
-    println!("{:.3} us/impact ({acc})", t.elapsed().as_secs_f64() / n as f64 * 1e6);
+    let r = last.unwrap();
+    println!(
+        "{:.3} us/impact ({acc}); |de| = {:.2e}, |dtc|/tc = {:.2e}, evaluations {}",
+        t.elapsed().as_secs_f64() / n as f64 * 1e6,
+        (r.restitution - 1.0).abs(),
+        (r.contact_time_s / exact - 1.0).abs(),
+        r.solver.rhs_evaluations
+    );
 }

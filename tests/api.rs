@@ -180,7 +180,7 @@ async fn impact_numbers_against_closed_forms() {
     assert_eq!(v["solver"]["outcome"], "ok");
     assert_eq!(v["curve"]["time_s"].as_array().unwrap().len(), 200);
     // Hertz on the rigid wall: e = 1 and the exact contact time.
-    let (s, v) = impact(json!({"diameter_m": 1.8e-3, "density_kg_m3": 1040, "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "velocity_m_per_s": 2.0, "solver": {"rtol": 1e-10}})).await;
+    let (s, v) = impact(json!({"diameter_m": 1.8e-3, "density_kg_m3": 1040, "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "target": "rigid", "velocity_m_per_s": 2.0, "solver": {"rtol": 1e-10}})).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let m = std::f64::consts::PI / 6.0 * 1.8e-3f64.powi(3) * 1040.0;
     let e_star = 2.0 * 14.5e9 / 0.9375;

@@ -111,12 +111,40 @@ fn yield_velocity_eq63_and_max_force_eq64() {
             y.yield_force() * 0.5f64.powf(1.2)
         ) < 1e-12
     );
-    // Eq. 66 corrected: the energy lost (1 − e²)mv²/2 equals ¼πR p_F s_max²
+    // The truncation counterpart of Eq. 64 against the energy balance of
+    // F = F_F + 2πRp_F(s − s_F), solved here by bisection on the explicit work
+    let ff = y.yield_force();
+    let sf = y.yield_overlap();
+    let kp = 2.0 * PI * 0.9e-3 * y.yield_pressure;
+    for v in [1.01 * v_f, 2.0 * v_f, 5.0 * v_f] {
+        let work = |s: f64| 0.4 * ff * sf + ff * (s - sf) + 0.5 * kp * (s - sf).powi(2);
+        let (mut lo, mut hi) = (sf, 100.0 * sf);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if work(mid) < 0.5 * m * v * v {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        let f = ff + kp * (0.5 * (lo + hi) - sf);
+        assert!(rel_diff(elastic_plastic_impact::max_force_truncation(&y, rho, v), f) < 1e-12);
+    }
+    // Eq. 66 for the single contact (PHYSICS.md row 66): the energy lost (1 − e²)mv²/2
+    // equals the work ½πR p_F s_max² of F = πR p_F s; the printed form is √2 larger
     let e = 0.735;
     let s = elastic_plastic_impact::max_overlap_from_restitution(0.9e-3, 4.0, rho, e, y.yield_pressure);
     assert!(
         rel_diff(
-            0.25 * PI * 0.9e-3 * y.yield_pressure * s * s,
+            0.5 * PI * 0.9e-3 * y.yield_pressure * s * s,
+            (1.0 - e * e) * 0.5 * m * 16.0
+        ) < 1e-12
+    );
+    let printed = elastic_plastic_impact::max_overlap_from_restitution_printed(0.9e-3, 4.0, rho, e, y.yield_pressure);
+    // the printed 8ρ1 balances the compression form F = πR1 p_F s/2 (total displacement)
+    assert!(
+        rel_diff(
+            0.25 * PI * 0.9e-3 * y.yield_pressure * printed * printed,
             (1.0 - e * e) * 0.5 * m * 16.0
         ) < 1e-12
     );

@@ -45,7 +45,7 @@ fn run(scene: &ImpactScene, opts: SolverOptions) -> ImpactResult {
 
 fn fixed(method: Method, dt: f64, events: bool) -> SolverOptions {
     SolverOptions {
-        method,
+        method: method.into(),
         dt: Some(dt),
         events,
         on_unstable: OnUnstable::Run,
@@ -55,7 +55,7 @@ fn fixed(method: Method, dt: f64, events: bool) -> SolverOptions {
 
 fn adaptive(method: Method, rtol: f64) -> SolverOptions {
     SolverOptions {
-        method,
+        method: method.into(),
         rtol,
         ..Default::default()
     }
@@ -96,7 +96,7 @@ fn euler_gains_energy_with_first_order_error() {
     let refused = simulate(
         &hertz_scene(2.0),
         &SolverOptions {
-            method: Method::Euler,
+            method: Method::Euler.into(),
             dt: Some(tc / 1000.0),
             ..Default::default()
         },
@@ -116,7 +116,7 @@ fn verlet_accuracy_and_the_guard_at_half_the_contact_time() {
     let refused = simulate(
         &hertz_scene(2.0),
         &SolverOptions {
-            method: Method::Verlet,
+            method: Method::Verlet.into(),
             dt: Some(tc / 2.0),
             ..Default::default()
         },
@@ -137,7 +137,7 @@ fn verlet_accuracy_and_the_guard_at_half_the_contact_time() {
     let ok = simulate(
         &hertz_scene(2.0),
         &SolverOptions {
-            method: Method::Verlet,
+            method: Method::Verlet.into(),
             dt: Some(suggested),
             ..Default::default()
         },

@@ -9,9 +9,8 @@ use super::validate::Checker;
 use crate::charts::{Series, line_chart_svg};
 use crate::contact::geometry::{ElasticBody, effective_mass, effective_radius, sphere_mass};
 use crate::contact::tangential::CundallStrack;
-use crate::impact::{ImpactError, ImpactResult, ImpactScene, OnUnstable, SolverOptions, simulate};
+use crate::impact::{ImpactError, ImpactResult, ImpactScene, MethodChoice, OnUnstable, SolverOptions, simulate};
 use crate::materials::library;
-use crate::numerics::ode::Method;
 use axum::extract::{Query, State};
 use axum::http::{HeaderMap, HeaderValue, header};
 use axum::response::{IntoResponse, Response};
@@ -145,7 +144,7 @@ impl ImpactJob {
     /// Whether the job is light enough to compute inline: adaptive methods (at most a few
     /// thousand steps at the tightest tolerance) and short fixed-step runs.
     pub fn is_light(&self) -> bool {
-        if self.options.method.is_adaptive() {
+        if !self.options.method.takes_fixed_step() {
             return true;
         }
         let tc = self.scene.contact_time_estimate();
@@ -204,7 +203,11 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
     // Target.
     let steel = &library().target;
     let (partner, target_name, partner_body) = match &req.target {
-        None => (ElasticBody::RIGID, "rigid wall".to_string(), None),
+        None => (
+            steel.elastic_body(),
+            "steel plate (E = 210 GPa, ν = 0.25), the rig's plate (default)".to_string(),
+            None,
+        ),
         Some(TargetSpec::Named(n)) if n == "rigid" => (ElasticBody::RIGID, "rigid wall".into(), None),
         Some(TargetSpec::Named(n)) if n == "steel" => {
             (steel.elastic_body(), "steel plate (E = 210 GPa, ν = 0.25)".into(), None)
@@ -241,19 +244,42 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
     };
     let solver = req.solver.clone().unwrap_or_default();
     let method = match solver.method.as_deref() {
-        None => Method::Dop853,
-        Some(name) => match Method::from_name(name) {
+        None => MethodChoice::Auto,
+        Some(name) => match MethodChoice::from_name(name) {
             Some(m) => m,
             None => {
-                let known: Vec<_> = Method::ALL.iter().map(|m| m.name()).collect();
                 c.push(
                     "/solver/method",
-                    format!("unknown method {name:?}; known: {}", known.join(", ")),
+                    format!("unknown method {name:?}; known: {}", MethodChoice::names().join(", ")),
                 );
-                Method::Dop853
+                MethodChoice::Auto
             }
         },
     };
+    // Nothing is silently ignored: options the chosen method does not use are answered
+    // with a warning in the response.
+    let mut notes = Vec::new();
+    if solver.rtol.is_some() && !method.takes_rtol() {
+        notes.push(format!("solver.rtol is not used by {} and was ignored", method.name()));
+    }
+    if solver.dt_s.is_some() && !method.takes_fixed_step() {
+        notes.push(format!(
+            "solver.dt_s is not used by {} (it chooses its own steps) and was ignored",
+            method.name()
+        ));
+    }
+    if solver.events.is_some() && !method.takes_fixed_step() {
+        notes.push(format!(
+            "solver.events only switches event location of the fixed-step methods; {} always locates its events",
+            method.name()
+        ));
+    }
+    if solver.on_unstable.is_some() && !method.takes_fixed_step() {
+        notes.push(format!(
+            "solver.on_unstable concerns fixed steps only and was not used by {}",
+            method.name()
+        ));
+    }
     let rtol = c.range("/solver/rtol", solver.rtol.unwrap_or(1e-8), 1e-14, 0.1, false);
     if let Some(dt) = solver.dt_s {
         c.range("/solver/dt_s", dt, 0.0, 1.0, true);
@@ -305,6 +331,9 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
             crate::contact::AnyLaw::WaltonBraun(w) => Some((w.loading_stiffness, w.unloading_stiffness(0.0))),
             _ => None,
         }),
+        preset_route_b: preset.and_then(|m| m.route_b_set(steel.elastic_body())),
+        preset_yield_force: preset.and_then(|m| m.yield_force.as_ref().map(|f| (f.value, m.diameter.value))),
+        plate_compliance: steel.elastic_body().compliance(),
         partner_compliance: partner.compliance(),
         radius,
     };
@@ -316,13 +345,13 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
     let mut scene = ImpactScene::normal(law, mass, r1, v)
         .map_err(|e| ApiError::field(format!("/{}", e.parameter), e.to_string()))?;
     if angle > 0.0 {
-        let nu = match &req.law {
-            Some(LawSpec::Hertz {
-                poisson_ratio: Some(nu),
-                ..
-            }) => *nu,
-            _ => ctx.preset_poisson_ratio.unwrap_or(0.25),
-        };
+        // ν1 from whatever gives it: the law, else the preset, else the assumed 0.25.
+        let nu = req
+            .law
+            .as_ref()
+            .and_then(LawSpec::poisson_ratio)
+            .or(ctx.preset_poisson_ratio)
+            .unwrap_or(0.25);
         let (mu, kappa) = match req.tangential {
             Some(t) => (
                 t.friction_coefficient,
@@ -346,7 +375,7 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
         ..Default::default()
     };
     // Refuse before computing what would take too long.
-    if !method.is_adaptive() {
+    if method.takes_fixed_step() {
         let tc = scene.contact_time_estimate();
         let dt = options.dt.unwrap_or(tc / 100.0);
         let steps = tc / dt;
@@ -376,6 +405,19 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
 /// Map an engine refusal to a 422 naming the step field.
 pub fn engine_error(e: ImpactError) -> ApiError {
     match e {
+        ImpactError::NotApplicable { method, reason } => ApiError::field(
+            "/solver/method",
+            format!("{method} cannot solve this scene: {reason}; use \"auto\" or an integrator"),
+        ),
+        ImpactError::OutOfValidity(v) => {
+            let field = match v.parameter {
+                "velocity_m_per_s" => "/velocity_m_per_s".to_string(),
+                p => format!("/law/{p}"),
+            };
+            let mut err = ApiError::field(field, v.reason);
+            err.title = "Outside the validity of the contact law".into();
+            err
+        }
         ImpactError::Unstable {
             method,
             omega_dt,

@@ -2,7 +2,7 @@
 //! core law for a given contact (effective modulus and radius).
 
 use super::error::FieldError;
-use crate::contact::elastic_perfectly_plastic::ElasticPerfectlyPlastic;
+use crate::contact::elastic_perfectly_plastic::{ElasticPerfectlyPlastic, PlasticGeometry};
 use crate::contact::elastic_plastic::ElasticPlastic;
 use crate::contact::error::LawError;
 use crate::contact::hertz::Hertz;
@@ -29,6 +29,26 @@ pub enum UnloadingName {
     Linear,
     /// No elastic recovery.
     Rigid,
+}
+
+/// Plastic contact geometry of the elastic-perfectly plastic law.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlasticGeometryName {
+    /// a² ≈ 2R s (Eqs. 33–36, 41): plastic stiffness 2πR p_F per contact.
+    #[default]
+    Truncation,
+    /// a² = R s (Thornton 1997; Eq. 64): plastic stiffness πR p_F per contact.
+    Hertz,
+}
+
+impl From<PlasticGeometryName> for PlasticGeometry {
+    fn from(g: PlasticGeometryName) -> Self {
+        match g {
+            PlasticGeometryName::Truncation => PlasticGeometry::Truncation,
+            PlasticGeometryName::Hertz => PlasticGeometry::Hertz,
+        }
+    }
 }
 
 /// Contact end name.
@@ -71,9 +91,8 @@ pub enum LawSpec {
         poisson_ratio: Option<f64>,
         /// p_F, Pa.
         yield_pressure_pa: Option<f64>,
-        /// Unloading branch.
-        #[serde(default)]
-        unloading: UnloadingName,
+        /// Unloading branch (default: linear when k_U is given, else Hertzian).
+        unloading: Option<UnloadingName>,
         /// k_U, N/m (linear unloading).
         unloading_stiffness_n_per_m: Option<f64>,
     },
@@ -94,11 +113,12 @@ pub enum LawSpec {
         poisson_ratio: Option<f64>,
         /// p_F, Pa.
         yield_pressure_pa: Option<f64>,
-        /// Unloading branch.
-        #[serde(default)]
-        unloading: UnloadingName,
+        /// Unloading branch (default: linear when k_U is given, else Hertzian).
+        unloading: Option<UnloadingName>,
         /// k_U, N/m (linear unloading).
         unloading_stiffness_n_per_m: Option<f64>,
+        /// Contact geometry of the plastic range (default truncation).
+        plastic_geometry: Option<PlasticGeometryName>,
     },
     /// Walton–Braun (Eq. 46).
     WaltonBraun {
@@ -159,6 +179,12 @@ pub struct ContactContext {
     pub preset_yield_pressure: Option<f64>,
     /// The preset's Walton–Braun stiffnesses (k_L, k_U), N/m.
     pub preset_walton_braun: Option<(f64, f64)>,
+    /// The preset's route-B set (p_F, E1/(1−ν1²)), Pa, for laws with a yield point.
+    pub preset_route_b: Option<(f64, f64)>,
+    /// The preset's measured yield force F_F (N) and d50 (m), for route C.
+    pub preset_yield_force: Option<(f64, f64)>,
+    /// Compliance term of the rig's plate, (1 − ν2²)/E2, 1/Pa (route C).
+    pub plate_compliance: f64,
     /// Compliance term of the partner, (1 − ν2²)/E2, 1/Pa (0: rigid).
     pub partner_compliance: f64,
     /// Effective radius R*, m.
@@ -199,6 +225,18 @@ impl LawSpec {
         }
     }
 
+    /// The granule's Poisson ratio ν1 given in the law, if the law has one.
+    pub fn poisson_ratio(&self) -> Option<f64> {
+        match *self {
+            LawSpec::Hertz { poisson_ratio, .. }
+            | LawSpec::ElasticPlastic { poisson_ratio, .. }
+            | LawSpec::ElasticPerfectlyPlastic { poisson_ratio, .. }
+            | LawSpec::Thornton { poisson_ratio, .. }
+            | LawSpec::HertzDamped { poisson_ratio, .. } => poisson_ratio,
+            _ => None,
+        }
+    }
+
     /// The core law for this contact, or the field errors.
     pub fn build(&self, ctx: &ContactContext) -> Result<AnyLaw, Vec<FieldError>> {
         let need = |v: Option<f64>, field: &'static str| v.ok_or_else(|| vec![missing(field)]);
@@ -219,18 +257,58 @@ impl LawSpec {
             Ok(2.0 / (body.compliance() + ctx.partner_compliance))
         };
         let r = ctx.radius;
-        let unloading = |u: UnloadingName, k: Option<f64>| -> Result<Unloading, Vec<FieldError>> {
-            Ok(match u {
-                UnloadingName::Hertzian => Unloading::Hertzian,
-                UnloadingName::Rigid => Unloading::Rigid,
-                UnloadingName::Linear => Unloading::Linear {
+        // One rule for every plastic law: k_U alone means linear unloading; k_U with
+        // another unloading is refused (it would be ignored).
+        let unloading = |u: Option<UnloadingName>,
+                         k: Option<f64>,
+                         default: UnloadingName|
+         -> Result<Unloading, Vec<FieldError>> {
+            let u = u.unwrap_or(if k.is_some() { UnloadingName::Linear } else { default });
+            Ok(match (u, k) {
+                (UnloadingName::Linear, _) => Unloading::Linear {
                     stiffness: need(k, "unloading_stiffness_n_per_m")?,
                 },
+                (other, Some(_)) => {
+                    return Err(vec![FieldError {
+                        field: "/law/unloading_stiffness_n_per_m".into(),
+                        message: format!(
+                            "applies to linear unloading only; this law unloads {} (set \"unloading\": \"linear\" or leave the stiffness out)",
+                            match other {
+                                UnloadingName::Hertzian => "hertzian",
+                                UnloadingName::Rigid => "rigid",
+                                UnloadingName::Linear => "linear",
+                            }
+                        ),
+                    }]);
+                }
+                (UnloadingName::Hertzian, None) => Unloading::Hertzian,
+                (UnloadingName::Rigid, None) => Unloading::Rigid,
             })
         };
         let wrap = |r: Result<AnyLaw, LawError>| r.map_err(|e| vec![law_error(e)]);
+        // One consistent parameter set per law (issue: a preset must not mix routes):
+        // nothing given → the preset's route B (p_F and the E1/(1−ν1²) implied by the
+        // measured yield point); E1 or ν1 given → p_F by route C (Eq. 28 from the measured
+        // F_F against the rig's plate); p_F given → as given with Table 3's E1.
         let yield_point = |e: Option<f64>, nu: Option<f64>, p: Option<f64>| -> Result<YieldPoint, Vec<FieldError>> {
-            let p = need(p.or(ctx.preset_yield_pressure), "yield_pressure_pa")?;
+            if let (None, None, None, Some((p_b, reduced))) = (e, nu, p, ctx.preset_route_b) {
+                let e_star = 2.0 / (1.0 / reduced + ctx.partner_compliance);
+                return YieldPoint::new(e_star, r, p_b).map_err(|e| vec![law_error(e)]);
+            }
+            let p = match (p, ctx.preset_yield_force) {
+                (Some(p), _) => p,
+                (None, Some((f_f, d50))) => {
+                    let e1 = e
+                        .or(ctx.preset_youngs_modulus)
+                        .ok_or_else(|| vec![missing("youngs_modulus_pa")])?;
+                    let nu1 = nu
+                        .or(ctx.preset_poisson_ratio)
+                        .ok_or_else(|| vec![missing("poisson_ratio")])?;
+                    let e_plate = 2.0 / ((1.0 - nu1 * nu1) / e1 + ctx.plate_compliance);
+                    YieldPoint::yield_pressure_route_c(e_plate, f_f, 0.5 * d50)
+                }
+                (None, None) => need(ctx.preset_yield_pressure, "yield_pressure_pa")?,
+            };
             YieldPoint::new(e_star(e, nu)?, r, p).map_err(|e| vec![law_error(e)])
         };
         match *self {
@@ -246,23 +324,20 @@ impl LawSpec {
                 unloading_stiffness_n_per_m,
             } => {
                 let y = yield_point(youngs_modulus_pa, poisson_ratio, yield_pressure_pa)?;
-                wrap(ElasticPlastic::new(y, unloading(u, unloading_stiffness_n_per_m)?).map(AnyLaw::ElasticPlastic))
+                let u = unloading(u, unloading_stiffness_n_per_m, UnloadingName::Hertzian)?;
+                wrap(ElasticPlastic::new(y, u).map(AnyLaw::ElasticPlastic))
             }
             LawSpec::Plastic {
                 yield_pressure_pa,
                 unloading: u,
                 unloading_stiffness_n_per_m,
             } => {
-                let u = u.unwrap_or(if unloading_stiffness_n_per_m.is_some() {
-                    UnloadingName::Linear
-                } else {
-                    UnloadingName::Rigid
-                });
+                let u = unloading(u, unloading_stiffness_n_per_m, UnloadingName::Rigid)?;
                 wrap(
                     Plastic::new(
                         r,
                         need(yield_pressure_pa.or(ctx.preset_yield_pressure), "yield_pressure_pa")?,
-                        unloading(u, unloading_stiffness_n_per_m)?,
+                        u,
                     )
                     .map(AnyLaw::Plastic),
                 )
@@ -273,12 +348,12 @@ impl LawSpec {
                 yield_pressure_pa,
                 unloading: u,
                 unloading_stiffness_n_per_m,
+                plastic_geometry,
             } => {
                 let y = yield_point(youngs_modulus_pa, poisson_ratio, yield_pressure_pa)?;
-                wrap(
-                    ElasticPerfectlyPlastic::new(y, unloading(u, unloading_stiffness_n_per_m)?)
-                        .map(AnyLaw::ElasticPerfectlyPlastic),
-                )
+                let u = unloading(u, unloading_stiffness_n_per_m, UnloadingName::Hertzian)?;
+                let g = plastic_geometry.unwrap_or_default().into();
+                wrap(ElasticPerfectlyPlastic::with_geometry(y, g, u).map(AnyLaw::ElasticPerfectlyPlastic))
             }
             LawSpec::WaltonBraun {
                 loading_stiffness_n_per_m,
@@ -385,6 +460,14 @@ pub fn law_json(law: &AnyLaw) -> Value {
             "effective_radius_m": l.yield_point.radius,
             "yield_pressure_pa": l.yield_point.yield_pressure,
             "plastic_stiffness_n_per_m": l.plastic_stiffness(),
+            "plastic_geometry": match l.geometry {
+                PlasticGeometry::Truncation => "truncation",
+                PlasticGeometry::Hertz => "hertz",
+            },
+            "max_force_closed_form": match l.geometry {
+                PlasticGeometry::Truncation => "F_F √((12/5)(v/v_F)² − 7/5) (Eq. 64, truncation counterpart)",
+                PlasticGeometry::Hertz => "F_F √((6/5)(v/v_F)² − 1/5) (Eq. 64)",
+            },
             "unloading": unloading_json(&l.unloading),
         }),
         AnyLaw::WaltonBraun(w) => match w.unloading {

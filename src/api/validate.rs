@@ -1,6 +1,7 @@
 //! Range checks that name the field, the value and the allowed range.
 
 use super::error::FieldError;
+use crate::math::readable;
 
 /// Collects field errors.
 #[derive(Default)]
@@ -17,7 +18,12 @@ impl Checker {
             let open = if lo_open { "(" } else { "[" };
             self.errors.push(FieldError {
                 field: field.into(),
-                message: format!("{value} is out of range: allowed {open}{lo}, {hi}]"),
+                message: format!(
+                    "{} is out of range: allowed {open}{}, {}]",
+                    readable(value),
+                    readable(lo),
+                    readable(hi)
+                ),
             });
         }
         value

@@ -6,8 +6,8 @@ use super::json::ApiJson;
 use super::negotiate::{Format, negotiate};
 use super::validate::Checker;
 use crate::charts::work_precision_svg;
+use crate::impact::MethodChoice;
 use crate::impact::work_precision::{ChartScene, SweepConfig, sweep};
-use crate::numerics::ode::Method;
 use axum::http::{HeaderMap, HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
@@ -54,9 +54,16 @@ fn config(req: &WorkPrecisionRequest) -> Result<(ChartScene, SweepConfig), ApiEr
             c.push("/methods", "must name at least one method");
         }
         for (i, n) in names.iter().enumerate() {
-            match Method::from_name(n) {
+            match MethodChoice::from_name(n) {
+                Some(MethodChoice::Auto) => c.push(
+                    &format!("/methods/{i}"),
+                    "\"auto\" is a choice between methods, not a line of the chart: name energy-quadrature or an integrator",
+                ),
                 Some(m) => methods.push(m),
-                None => c.push(&format!("/methods/{i}"), format!("unknown method {n:?}")),
+                None => c.push(
+                    &format!("/methods/{i}"),
+                    format!("unknown method {n:?}; known: {}", MethodChoice::names()[1..].join(", ")),
+                ),
             }
         }
     } else {
@@ -78,9 +85,10 @@ fn config(req: &WorkPrecisionRequest) -> Result<(ChartScene, SweepConfig), ApiEr
         c.push("/repeats", format!("{repeats} is out of range: allowed [1, 10]"));
     }
     c.finish().map_err(ApiError::invalid)?;
-    let adaptive = methods.iter().filter(|m| m.is_adaptive()).count();
-    let fixed = methods.len() - adaptive;
-    let points = adaptive * tolerances.len() + fixed * steps.len();
+    let adaptive = methods.iter().filter(|m| m.takes_rtol()).count();
+    let fixed = methods.iter().filter(|m| m.takes_fixed_step()).count();
+    let quadrature = methods.len() - adaptive - fixed;
+    let points = adaptive * tolerances.len() + fixed * steps.len() + quadrature * 7;
     if points > MAX_POINTS {
         return Err(ApiError::field(
             "/methods",

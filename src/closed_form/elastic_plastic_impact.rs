@@ -1,5 +1,6 @@
 //! Impact of an elastic-plastic granule: yield velocity (Eq. 63), maximum force
-//! (Eq. 64) and the corrected Eq. (66).
+//! (Eq. 64 and its truncation-geometry counterpart) and Eq. (66) in its single-contact
+//! form (PHYSICS.md row 66) beside the printed one.
 
 use crate::contact::yield_point::{YieldPoint, area_coefficient};
 use crate::math::{PI, Real};
@@ -21,8 +22,23 @@ pub fn max_force(y: &YieldPoint, density: Real, velocity: Real) -> Real {
     }
 }
 
-/// Eq. (66) corrected (PHYSICS.md §1): maximum overlap from the measured restitution,
-/// s_max = R v √(8ρ(1−e²)/(3p_F)), m.
+/// The truncation-geometry counterpart of Eq. (64), derived here from the same energy
+/// balance with F = F_F + 2πR p_F (s − s_F) (Eqs. 33, 41; PHYSICS.md §0.7):
+/// ½m v² = (2/5)F_F s_F + (F² − F_F²)/(2k_p) with k_p = 2πR p_F = 3F_F/s_F gives
+/// F_max = F_F √((12/5)(v/v_F)² − 7/5), N, for v ≥ v_F; Hertz (Eq. 16) below.
+pub fn max_force_truncation(y: &YieldPoint, density: Real, velocity: Real) -> Real {
+    let vf = y.yield_velocity(density);
+    let ff = y.yield_force();
+    if velocity <= vf {
+        ff * (velocity / vf).powf(1.2)
+    } else {
+        ff * (2.4 * (velocity / vf).powi(2) - 1.4).sqrt()
+    }
+}
+
+/// Eq. (66) for the single contact of an impact (PHYSICS.md §1, row 66): the energy
+/// balance ½m1v1²(1−e²) = ∫πR1p_F s ds with m1 = (4/3)πR1³ρ1 gives
+/// s_max = R1 v1 √(4ρ1(1−e²)/(3p_F)), m.
 pub fn max_overlap_from_restitution(
     radius: Real,
     velocity: Real,
@@ -30,7 +46,19 @@ pub fn max_overlap_from_restitution(
     restitution: Real,
     yield_pressure: Real,
 ) -> Real {
-    radius * velocity * (8.0 * density * (1.0 - restitution * restitution) / (3.0 * yield_pressure)).sqrt()
+    radius * velocity * (4.0 * density * (1.0 - restitution * restitution) / (3.0 * yield_pressure)).sqrt()
+}
+
+/// Eq. (66) as printed (with (1−e)v1 read as (1−e²)v1²): s_max = R1 v1 √(8ρ1(1−e²)/(3p_F)),
+/// the total-displacement (compression) form, m. Kept for the reproduction report.
+pub fn max_overlap_from_restitution_printed(
+    radius: Real,
+    velocity: Real,
+    density: Real,
+    restitution: Real,
+    yield_pressure: Real,
+) -> Real {
+    std::f64::consts::SQRT_2 * max_overlap_from_restitution(radius, velocity, density, restitution, yield_pressure)
 }
 
 /// Eq. (66) corrected: maximum force F = πR p_F κ_A(s_max) s_max, N.

@@ -51,6 +51,20 @@ impl AnyLaw {
             AnyLaw::HertzDamped(_) => "hertz-damped",
         }
     }
+
+    /// The parameter that sets the law's stiffness (its API name), the one to change when
+    /// a scene leaves the law's validity domain.
+    pub fn stiffness_parameter(&self) -> &'static str {
+        match self {
+            AnyLaw::Hertz(_) | AnyLaw::HertzDamped(_) => "youngs_modulus_pa",
+            AnyLaw::ElasticPlastic(_)
+            | AnyLaw::ElasticPerfectlyPlastic(_)
+            | AnyLaw::Thornton(_)
+            | AnyLaw::Plastic(_) => "yield_pressure_pa",
+            AnyLaw::WaltonBraun(_) => "loading_stiffness_n_per_m",
+            AnyLaw::KelvinVoigt(_) | AnyLaw::Maxwell(_) => "stiffness_n_per_m",
+        }
+    }
 }
 
 macro_rules! dispatch {

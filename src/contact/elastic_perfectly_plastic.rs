@@ -149,8 +149,14 @@ impl NormalLaw for ElasticPerfectlyPlastic {
                 h.plastic_overlap = 0.0;
                 h.unloading_parameter = self.yield_point.radius;
             } else {
-                self.unloading
-                    .set_curve(self.yield_point.e_star, s, h.max_force, self.contact_radius_sq(s), h);
+                self.unloading.set_curve(
+                    self.yield_point.e_star,
+                    s,
+                    h.max_force,
+                    self.contact_radius_sq(s),
+                    self.loading_work(s),
+                    h,
+                );
             }
         }
     }

@@ -123,8 +123,14 @@ impl NormalLaw for ElasticPlastic {
                 h.plastic_overlap = 0.0;
                 h.unloading_parameter = self.yield_point.radius;
             } else {
-                self.unloading
-                    .set_curve(self.yield_point.e_star, s, h.max_force, self.contact_radius_sq(s), h);
+                self.unloading.set_curve(
+                    self.yield_point.e_star,
+                    s,
+                    h.max_force,
+                    self.contact_radius_sq(s),
+                    self.loading_work(s),
+                    h,
+                );
             }
         }
     }

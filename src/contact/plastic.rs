@@ -80,7 +80,7 @@ impl NormalLaw for Plastic {
         let s = k.overlap;
         if advance_maximum(s, k.rate, self.loading_force(s), h) {
             self.unloading
-                .set_curve(0.0, s, h.max_force, self.contact_radius_sq(s), h);
+                .set_curve(0.0, s, h.max_force, self.contact_radius_sq(s), 0.5 * h.max_force * s, h);
         }
     }
     fn closed_loading_work(&self, s: Real) -> Option<Real> {

@@ -40,8 +40,25 @@ impl Unloading {
     }
 
     /// Set the unloading curve of `h` from the maximum (`s_max`, `f_max`) with contact
-    /// radius² `a_max_sq` (m²) there. `e_star` is the paper's E*, Pa.
-    pub fn set_curve(&self, e_star: Real, s_max: Real, f_max: Real, a_max_sq: Real, h: &mut History) {
+    /// radius² `a_max_sq` (m²) there and the loading work `loading_work` (J) stored up to
+    /// it. `e_star` is the paper's E*, Pa.
+    ///
+    /// Hertzian unloading recovers the flat-contact elastic displacement
+    /// s_e = 3F_max/(2E* a_max) (Thornton's construction), bounded so that the curve
+    /// passes through the maximum (force continuity), leaves 0 ≤ s_p ≤ s_max and never
+    /// releases more work than the loading stored: s_e ≤ min(s_max, (5/2)W_L/F_max).
+    /// The bound is active only where the law's plastic stiffness exceeds the elastic
+    /// unloading stiffness E*a of its contact (the truncation geometry of Eqs. 33–36 just
+    /// above yield, PHYSICS.md §0.7): there the contact returns all the work it stored.
+    pub fn set_curve(
+        &self,
+        e_star: Real,
+        s_max: Real,
+        f_max: Real,
+        a_max_sq: Real,
+        loading_work: Real,
+        h: &mut History,
+    ) {
         if f_max <= 0.0 {
             h.plastic_overlap = s_max;
             h.unloading_parameter = 0.0;
@@ -50,10 +67,12 @@ impl Unloading {
         match *self {
             Unloading::Hertzian => {
                 let a = a_max_sq.sqrt();
-                let r_p = 2.0 / 3.0 * e_star * a * a_max_sq / f_max;
-                let elastic = (1.5 * f_max / (e_star * r_p.sqrt())).powf(2.0 / 3.0);
-                h.unloading_parameter = r_p;
-                h.plastic_overlap = (s_max - elastic).max(0.0);
+                let recovery = 1.5 * f_max / (e_star * a);
+                let elastic = recovery.min(s_max).min(2.5 * loading_work / f_max);
+                // F_max = (2/3)E*√R_p s_e^{3/2} through the maximum.
+                let root = 1.5 * f_max / (e_star * pow3_2(elastic));
+                h.unloading_parameter = root * root;
+                h.plastic_overlap = s_max - elastic;
             }
             Unloading::Linear { stiffness } => {
                 h.unloading_parameter = stiffness;

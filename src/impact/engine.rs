@@ -2,8 +2,9 @@
 //! branch switches, and the results with their diagnostics.
 
 use super::analytic_ends;
+use super::energy_quadrature;
 use super::guard::stability_estimate;
-use super::options::{OnUnstable, SolverOptions};
+use super::options::{MethodChoice, OnUnstable, SolverOptions};
 use super::result::{Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
 use super::scene::ImpactScene;
 use super::system::{Event, ImpactSystem, Phase, S, TAU, U, V, W, Z, internal};
@@ -35,6 +36,17 @@ pub enum ImpactError {
         /// What to do.
         advice: String,
     },
+    /// The scene lies outside the validity domain of its law (see [`super::validity`]).
+    #[error("{}", .0.reason)]
+    OutOfValidity(super::validity::OutOfValidity),
+    /// The requested method cannot solve this scene.
+    #[error("{method} cannot solve this scene: {reason}")]
+    NotApplicable {
+        /// Method name.
+        method: &'static str,
+        /// Why.
+        reason: &'static str,
+    },
     /// A solver option out of range.
     #[error("{parameter} = {value} is out of range: {allowed}")]
     InvalidOption {
@@ -63,6 +75,18 @@ const LANDING_GAP: f64 = 0.8;
 /// Largest step growth per accepted step (Hairer's DOP853 uses 6).
 const GROWTH_LIMIT: f64 = 6.0;
 
+/// Smallest step relative to the estimated contact time; a step below it ends the
+/// integration (`step-too-small`) instead of creeping on.
+const STEP_FLOOR: f64 = 1e-14;
+
+/// The wall-clock budget and the cancellation flag are checked every this many steps.
+const BUDGET_CHECK_EVERY: u64 = 64;
+
+/// Whether the deadline of the options has passed or the process is shutting down.
+fn budget_exhausted(opts: &SolverOptions) -> bool {
+    crate::numerics::budget::cancelled() || opts.deadline.is_some_and(|d| Instant::now() >= d)
+}
+
 /// A recorded step for curve sampling.
 struct Segment<const D: usize> {
     t0: f64,
@@ -73,9 +97,47 @@ struct Segment<const D: usize> {
     slip: SlipState,
 }
 
-/// Simulate one impact.
+/// Simulate one impact with the method of the options (`auto`: energy-quadrature where it
+/// applies, DOP853 otherwise; the result's `solver.method` and `solver.method_reason` say
+/// which ran and why).
 pub fn simulate(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
-    if opts.method.is_adaptive() && !(opts.rtol >= 1e-14 && opts.rtol <= 0.1) {
+    super::validity::check_energy(scene).map_err(ImpactError::OutOfValidity)?;
+    let (method, reason) = match opts.method {
+        MethodChoice::Auto => match energy_quadrature::not_applicable(scene) {
+            None => (
+                MethodChoice::EnergyQuadrature,
+                "auto: a normal impact of a rate-independent law is solved exactly from the energy balance of each branch (error below 1e-12, independent of rtol)".to_string(),
+            ),
+            Some(why) => (
+                MethodChoice::Integrate(Method::Dop853),
+                format!("auto: dop853 at the requested rtol, since energy-quadrature does not apply ({why})"),
+            ),
+        },
+        m => (m, "as requested".to_string()),
+    };
+    let mut result = match method {
+        MethodChoice::EnergyQuadrature => energy_quadrature::solve(scene, opts)?,
+        MethodChoice::Integrate(m) => {
+            super::validity::check_strain(scene, scene.rough_max_overlap()).map_err(ImpactError::OutOfValidity)?;
+            integrate_in_time(
+                scene,
+                &SolverOptions {
+                    method: m.into(),
+                    ..*opts
+                },
+                m,
+            )?
+        }
+        MethodChoice::Auto => unreachable!("auto is resolved above"),
+    };
+    result.solver.method_reason = reason;
+    let validity = super::validity::check_strain(scene, result.max_overlap_m).unwrap_or_default();
+    result.solver.warnings.extend(validity);
+    Ok(result)
+}
+
+fn integrate_in_time(scene: &ImpactScene, opts: &SolverOptions, method: Method) -> Result<ImpactResult, ImpactError> {
+    if method.is_adaptive() && !(opts.rtol >= 1e-14 && opts.rtol <= 0.1) {
         return Err(ImpactError::InvalidOption {
             parameter: "rtol",
             value: opts.rtol,
@@ -92,11 +154,11 @@ pub fn simulate(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResul
         });
     }
     if scene.is_oblique() {
-        run::<6>(scene, opts)
+        run::<6>(scene, opts, method)
     } else if scene.law.has_internal_variable() {
-        run::<3>(scene, opts)
+        run::<3>(scene, opts, method)
     } else {
-        run::<2>(scene, opts)
+        run::<2>(scene, opts, method)
     }
 }
 
@@ -133,9 +195,8 @@ fn initial_step<const D: usize, S: OdeSystem<D>>(
     (100.0 * h0).min(h1)
 }
 
-fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
+fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method) -> Result<ImpactResult, ImpactError> {
     let clock = Instant::now();
-    let method = opts.method;
     let adaptive = method.is_adaptive();
     let events = adaptive || opts.events;
     let law = scene.law;
@@ -264,9 +325,20 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
     let mut v_at_max = f64::NAN;
     let end_reason;
 
+    let floor = STEP_FLOOR * t_est;
+    let mut attempts: u64 = 0;
     loop {
-        if stats.steps >= opts.max_steps {
+        attempts += 1;
+        if stats.steps + stats.rejected_steps >= opts.max_steps {
             end_reason = EndReason::StepLimit;
+            break;
+        }
+        if attempts.is_multiple_of(BUDGET_CHECK_EVERY) && budget_exhausted(opts) {
+            end_reason = EndReason::TimeLimit;
+            break;
+        }
+        if h.is_nan() || h <= floor {
+            end_reason = EndReason::StepTooSmall;
             break;
         }
         if t > t_limit {
@@ -286,10 +358,6 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
                     Some(theta) if theta < 0.9 => theta,
                     _ => fac,
                 };
-                if h < 1e-15 * t_est {
-                    end_reason = EndReason::BlowUp;
-                    break;
-                }
                 continue;
             }
             let fac = step_factor(method, err, GROWTH_LIMIT);
@@ -501,6 +569,16 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
             warnings.push(format!("step limit of {} reached before separation", opts.max_steps));
             Outcome::Inaccurate
         }
+        EndReason::StepTooSmall => {
+            warnings.push(format!(
+                "the adaptive step fell below {STEP_FLOOR:e} of the estimated contact time ({t_est:.3e} s) before separation"
+            ));
+            Outcome::Inaccurate
+        }
+        EndReason::TimeLimit => {
+            warnings.push("the wall-clock budget ran out before separation".into());
+            Outcome::Inaccurate
+        }
         EndReason::Captured => {
             warnings.push("no separation within 1000 estimated contact times: the granule is captured (e = 0)".into());
             Outcome::Ok
@@ -543,6 +621,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions) -> Result<Impa
             omega_dt,
             stability_bound,
             warnings,
+            method_reason: String::new(),
         },
     })
 }

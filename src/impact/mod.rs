@@ -6,16 +6,18 @@
 //! unstable) with warnings, and an `end_reason` (after argmin's termination reasons).
 
 mod analytic_ends;
+pub mod energy_quadrature;
 mod engine;
 mod guard;
 mod options;
 mod result;
 mod scene;
 mod system;
+pub mod validity;
 pub mod work_precision;
 
 pub use engine::{ImpactError, simulate};
 pub use guard::{StabilityEstimate, stability_estimate};
-pub use options::{OnUnstable, SolverOptions};
+pub use options::{MethodChoice, OnUnstable, SolverOptions};
 pub use result::{Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
 pub use scene::ImpactScene;

@@ -12,11 +12,79 @@ pub enum OnUnstable {
     Run,
 }
 
+/// How an impact is computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MethodChoice {
+    /// The cheapest method that meets `rtol` for the scene: `energy-quadrature` where it
+    /// applies (normal impacts of rate-independent laws), DOP853 otherwise.
+    Auto,
+    /// The energy balance of each branch and Gauss quadrature of t = ∫ds/v
+    /// ([`super::energy_quadrature`]).
+    EnergyQuadrature,
+    /// Time integration with one of the integrators.
+    Integrate(Method),
+}
+
+impl From<Method> for MethodChoice {
+    fn from(m: Method) -> Self {
+        MethodChoice::Integrate(m)
+    }
+}
+
+impl MethodChoice {
+    /// API name.
+    pub fn name(self) -> &'static str {
+        match self {
+            MethodChoice::Auto => "auto",
+            MethodChoice::EnergyQuadrature => "energy-quadrature",
+            MethodChoice::Integrate(m) => m.name(),
+        }
+    }
+
+    /// From the API name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "auto" => Some(MethodChoice::Auto),
+            "energy-quadrature" => Some(MethodChoice::EnergyQuadrature),
+            other => Method::from_name(other).map(MethodChoice::Integrate),
+        }
+    }
+
+    /// Every API name, in chart order.
+    pub fn names() -> Vec<&'static str> {
+        let mut v = vec!["auto", "energy-quadrature"];
+        v.extend(Method::ALL.iter().map(|m| m.name()));
+        v
+    }
+
+    /// The integrator when one is named (None for auto and energy-quadrature).
+    pub fn integrator(self) -> Option<Method> {
+        match self {
+            MethodChoice::Integrate(m) => Some(m),
+            _ => None,
+        }
+    }
+
+    /// Whether the method takes `rtol` (adaptive integrators, auto).
+    pub fn takes_rtol(self) -> bool {
+        match self {
+            MethodChoice::Auto => true,
+            MethodChoice::EnergyQuadrature => false,
+            MethodChoice::Integrate(m) => m.is_adaptive(),
+        }
+    }
+
+    /// Whether the method takes `dt_s` and `events` (fixed-step integrators).
+    pub fn takes_fixed_step(self) -> bool {
+        matches!(self, MethodChoice::Integrate(m) if !m.is_adaptive())
+    }
+}
+
 /// Solver settings of one impact.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverOptions {
-    /// Integration method.
-    pub method: Method,
+    /// Method (default `auto`).
+    pub method: MethodChoice,
     /// Relative tolerance of the adaptive methods (on scaled variables).
     pub rtol: f64,
     /// Fixed step, s (fixed-step methods; default: estimated contact time / 100).
@@ -28,31 +96,41 @@ pub struct SolverOptions {
     pub events: bool,
     /// Behaviour beyond the stability bound.
     pub on_unstable: OnUnstable,
-    /// Largest number of steps.
+    /// Largest number of step attempts (accepted and rejected).
     pub max_steps: u64,
+    /// Wall-clock deadline; past it the integration ends with `time-limit`.
+    pub deadline: Option<std::time::Instant>,
     /// Points of the sampled curves (0: none).
     pub curve_points: usize,
+    /// Gauss–Legendre points per piece of the energy-quadrature method (2–64).
+    pub quadrature_points: usize,
 }
+
+/// Gauss–Legendre points per piece of energy-quadrature by default (error below 1e-12 on
+/// every built-in rate-independent law, tests/energy_quadrature.rs).
+pub const DEFAULT_QUADRATURE_POINTS: usize = 12;
 
 impl Default for SolverOptions {
     fn default() -> Self {
         SolverOptions {
-            method: Method::Dop853,
+            method: MethodChoice::Auto,
             rtol: 1e-8,
             dt: None,
             events: true,
             on_unstable: OnUnstable::Refuse,
             max_steps: 2_000_000,
+            deadline: None,
             curve_points: 0,
+            quadrature_points: DEFAULT_QUADRATURE_POINTS,
         }
     }
 }
 
 impl SolverOptions {
     /// Options for a method with its defaults.
-    pub fn with_method(method: crate::numerics::ode::Method) -> Self {
+    pub fn with_method(method: impl Into<MethodChoice>) -> Self {
         SolverOptions {
-            method,
+            method: method.into(),
             ..Default::default()
         }
     }

@@ -26,13 +26,19 @@ pub enum EndReason {
     StepLimit,
     /// The solution blew up (non-finite state).
     BlowUp,
+    /// The adaptive step fell below 1e-14 of the estimated contact time.
+    StepTooSmall,
+    /// The wall-clock budget ran out (or the server is shutting down).
+    TimeLimit,
 }
 
 /// Solver statistics and diagnostics.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SolverReport {
-    /// Method name.
+    /// Method that ran.
     pub method: &'static str,
+    /// Why this method ran (`auto` names its choice).
+    pub method_reason: String,
     /// Relative tolerance (adaptive methods).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rtol: Option<f64>,

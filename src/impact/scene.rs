@@ -5,7 +5,7 @@ use crate::contact::tangential::CundallStrack;
 use crate::contact::{AnyLaw, History, Kinematics, NormalLaw};
 use crate::math::Real;
 use crate::numerics::quadrature::integrate;
-use crate::numerics::roots::solve_increasing;
+use crate::numerics::roots::{bracket_increasing, brent};
 
 /// One impact. The law is the point-contact law between the granule and its partner,
 /// already built with the effective modulus (Eq. 4, including the target's compliance
@@ -96,18 +96,28 @@ impl ImpactScene {
     }
 
     /// Cheap estimate of the maximum overlap from F(s)·s ≈ 2.25 E_kin (between the linear
-    /// 2 and the Hertzian 2.5), m. Used for error scales.
+    /// 2 and the Hertzian 2.5), m; 0 when the impact energy is not representable. Used
+    /// for error scales and budgets.
     pub(crate) fn rough_max_overlap(&self) -> Real {
         let e = self.normal_kinetic_energy();
-        let guess = (e / self.loading_force(1e-6).max(1e-300) * 1e-6).sqrt().max(1e-12);
-        solve_increasing(|s| self.loading_force(s) * s - 2.25 * e, 0.0, guess, 1e-4 * guess).map_or(guess, |r| r.x)
+        if e.is_nan() || e <= 0.0 {
+            return 0.0;
+        }
+        let g = |s: Real| self.loading_force(s) * s - 2.25 * e;
+        match bracket_increasing(g, 1e-3 * self.radius) {
+            Some((lo, hi)) => brent(g, lo, hi, 1e-4 * lo).map_or(hi, |r| r.x),
+            None => Real::INFINITY,
+        }
     }
 
-    /// Maximum overlap of the elastic part of the loading (zero rate), from the energy
-    /// balance ∫F ds = E_kin (closed-form works where the law has them, quadrature
-    /// otherwise), m.
+    /// Maximum overlap of the loading (zero rate), from the energy balance
+    /// ∫F ds = E_kin (closed-form works where the law has them, quadrature otherwise), m.
     pub fn max_overlap_estimate(&self) -> Real {
         let e = self.normal_kinetic_energy();
+        let rough = self.rough_max_overlap();
+        if !(rough > 0.0 && rough.is_finite()) {
+            return rough;
+        }
         let kink = self.law.kink_overlap();
         let work = |s: Real| match (self.law.closed_loading_work(s), kink) {
             (Some(w), _) => w,
@@ -117,8 +127,10 @@ impl ImpactScene {
             }
             (None, _) => integrate(|x| self.loading_force(x), 0.0, s, 1e-12, 0.0).value,
         };
-        let guess = self.rough_max_overlap();
-        solve_increasing(|s| work(s) - e, 0.0, guess, 1e-15 * guess).map_or(guess, |r| r.x)
+        match bracket_increasing(|s| work(s) - e, rough) {
+            Some((lo, hi)) => brent(|s| work(s) - e, lo, hi, 1e-15 * lo).map_or(rough, |r| r.x),
+            None => rough,
+        }
     }
 
     /// Estimated contact time 3 s_max/v (π for a linear spring, 2.94 for Hertz), s.

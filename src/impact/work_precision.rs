@@ -2,7 +2,11 @@
 //! against the exact answer and its cost, timed as the minimum over repeats (the SciML
 //! convention).
 
-use super::{ImpactScene, OnUnstable, Outcome, SolverOptions, simulate};
+use super::options::DEFAULT_QUADRATURE_POINTS;
+use super::{ImpactScene, MethodChoice, OnUnstable, Outcome, SolverOptions, simulate};
+
+/// Gauss points per piece of the energy-quadrature line of the charts.
+const QUADRATURE_POINTS: [usize; 7] = [2, 3, 4, 6, 8, 12, 16];
 use crate::closed_form::hertz_impact::HertzImpact;
 use crate::closed_form::restitution;
 use crate::contact::elastic_plastic::ElasticPlastic;
@@ -130,7 +134,7 @@ impl ChartScene {
                 let reference = simulate(
                     &sc,
                     &SolverOptions {
-                        method: Method::Dop853,
+                        method: Method::Dop853.into(),
                         rtol: 1e-13,
                         ..Default::default()
                     },
@@ -163,8 +167,8 @@ pub struct Reference {
 /// What to sweep.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepConfig {
-    /// Methods.
-    pub methods: Vec<Method>,
+    /// Methods (integrators, and energy-quadrature where the scene allows it).
+    pub methods: Vec<MethodChoice>,
     /// Tolerances of the adaptive methods.
     pub tolerances: Vec<f64>,
     /// Steps per contact time of the fixed-step methods (dt = t_c/n).
@@ -178,7 +182,11 @@ pub struct SweepConfig {
 impl Default for SweepConfig {
     fn default() -> Self {
         SweepConfig {
-            methods: Method::ALL.to_vec(),
+            methods: Method::ALL
+                .iter()
+                .map(|&m| MethodChoice::Integrate(m))
+                .chain([MethodChoice::EnergyQuadrature])
+                .collect(),
             tolerances: vec![1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12],
             steps_per_contact: vec![5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 3000.0, 10000.0],
             events: true,
@@ -196,6 +204,8 @@ pub struct WorkPrecisionPoint {
     pub rtol: Option<f64>,
     /// Steps per contact time (fixed-step methods).
     pub steps_per_contact: Option<f64>,
+    /// Gauss points per piece (energy-quadrature).
+    pub quadrature_points: Option<usize>,
     /// Fixed step, s.
     pub dt_s: Option<f64>,
     /// |e − e_ref|.
@@ -231,18 +241,24 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
     let tc = reference.contact_time_s.unwrap_or_else(|| sc.contact_time_estimate());
     let mut points = Vec::new();
     for &method in &config.methods {
-        let runs: Vec<(Option<f64>, Option<f64>)> = if method.is_adaptive() {
-            config.tolerances.iter().map(|&t| (Some(t), None)).collect()
-        } else {
-            config.steps_per_contact.iter().map(|&n| (None, Some(n))).collect()
+        // (rtol, steps per contact, quadrature points)
+        let runs: Vec<(Option<f64>, Option<f64>, Option<usize>)> = match method {
+            MethodChoice::EnergyQuadrature => QUADRATURE_POINTS.iter().map(|&q| (None, None, Some(q))).collect(),
+            m if m.takes_rtol() => config.tolerances.iter().map(|&t| (Some(t), None, None)).collect(),
+            _ => config
+                .steps_per_contact
+                .iter()
+                .map(|&n| (None, Some(n), None))
+                .collect(),
         };
-        for (rtol, n) in runs {
+        for (rtol, n, q) in runs {
             let opts = SolverOptions {
                 method,
                 rtol: rtol.unwrap_or(1e-8),
                 dt: n.map(|n| tc / n),
                 events: config.events,
                 on_unstable: OnUnstable::Run,
+                quadrature_points: q.unwrap_or(DEFAULT_QUADRATURE_POINTS),
                 ..Default::default()
             };
             let mut best = f64::INFINITY;
@@ -261,6 +277,7 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
                 method: method.name(),
                 rtol,
                 steps_per_contact: n,
+                quadrature_points: q,
                 dt_s: opts.dt,
                 restitution_error: de,
                 contact_time_error: dtc,

@@ -96,6 +96,18 @@ impl Material {
             poisson_ratio: self.poisson_ratio.value,
         })
     }
+    /// Route B as one consistent parameter set for impacts (PHYSICS.md §2.1): the yield
+    /// pressure p_F = 6F_F/(π d50 s_F) and the granule's reduced modulus E1/(1−ν1²) that,
+    /// against the rig's plate `plate`, gives the E* = π p_F √(d50/s_F) passing through the
+    /// measured yield point. (p_F Pa, E1/(1−ν1²) Pa); None for laws without a yield point.
+    pub fn route_b_set(&self, plate: ElasticBody) -> Option<(Real, Real)> {
+        let AnyLaw::ElasticPlastic(l) = self.compression_law else {
+            return None;
+        };
+        let reduced = 1.0 / (2.0 / l.yield_point.e_star - plate.compliance());
+        (reduced > 0.0 && reduced.is_finite()).then_some((l.yield_point.yield_pressure, reduced))
+    }
+
     /// The compression preset in the wall–granule–wall geometry.
     pub fn compression_contact(&self) -> Compressed<AnyLaw> {
         Compressed(self.compression_law)

@@ -1,6 +1,8 @@
 //! Numerical building blocks of the physics core: quadrature and root finding.
 //! The impact engine adds its integrators and event location here.
 
+pub mod budget;
+pub mod gauss_legendre;
 pub mod ode;
 pub mod quadrature;
 pub mod roots;

@@ -138,3 +138,36 @@ pub fn solve_increasing(mut f: impl FnMut(Real) -> Real, lo: Real, guess: Real, 
     }
     brent(f, lo, hi, xtol)
 }
+
+/// A bracket `[lo, hi]` (both > 0) with `f(lo) <= 0 < f(hi)` for a function increasing
+/// on (0, ∞), found by moving geometrically (factor 4) from `x0 > 0` in either direction,
+/// at most 520 moves (from x0 to 1e-313·x0 or 1e313·x0); `None` when there is none there.
+pub fn bracket_increasing(mut f: impl FnMut(Real) -> Real, x0: Real) -> Option<(Real, Real)> {
+    let (mut lo, mut hi) = (x0, x0);
+    let f0 = f(x0);
+    if f0 > 0.0 {
+        for _ in 0..520 {
+            lo *= 0.25;
+            if lo <= 0.0 {
+                return None;
+            }
+            if f(lo) <= 0.0 {
+                return Some((lo, 4.0 * lo));
+            }
+        }
+        None
+    } else if f0 <= 0.0 {
+        for _ in 0..520 {
+            hi *= 4.0;
+            if !hi.is_finite() {
+                return None;
+            }
+            if f(hi) > 0.0 {
+                return Some((0.25 * hi, hi));
+            }
+        }
+        None
+    } else {
+        None
+    }
+}

@@ -1,0 +1,412 @@
+//! Method `energy-quadrature`: a normal impact of a rate-independent law solved from
+//! its energy balance instead of integrated in time.
+//!
+//! On each branch of a rate-independent law the motion is conservative:
+//! ½m v(s)² = ½m v_c² − W_L(s) + m g s while loading, and
+//! ½m v(s)² = W_R(s) − m g (s_max − s) while unloading, with W_R(s) the work the
+//! unloading curve releases from s_max down to s. So
+//! * s_max solves W_L(s_max) − m g s_max = ½m v_c² (safeguarded Newton, f' = F − m g);
+//! * the rebound speed follows from the released work W_R(s_p) (Eq. 43 exactly);
+//! * the contact time is t_c = ∫ ds/v(s) over both branches. With s = s_max sin²φ
+//!   (loading) and s − s_p = (s_max − s_p) sin²φ (unloading) the integrand
+//!   2(s_max − s_0) sinφ cosφ / v is smooth on [0, π/2]: the inverse-square-root
+//!   singularity at s_max and the power-law singularity at the contact point both
+//!   disappear, and Gauss–Legendre converges exponentially. A kink of the loading
+//!   curve (the yield point) splits the interval.
+//!
+//! Applies to normal impacts of Hertz, elastic-plastic, plastic, elastic-perfectly
+//! plastic, Walton–Braun and Thornton, with or without gravity, target compliance and a
+//! starting gap; not to viscous laws, Maxwell or oblique impacts.
+
+use super::engine::ImpactError;
+use super::options::SolverOptions;
+use super::result::{Curves, EndReason, ImpactResult, Outcome, SolverReport};
+use super::scene::ImpactScene;
+use crate::contact::{History, Kinematics, NormalLaw};
+use crate::math::{PI, Real};
+use crate::numerics::gauss_legendre::{quarter_circle, rule};
+use crate::numerics::roots::bracket_increasing;
+use std::cell::Cell;
+use std::time::Instant;
+
+/// Below this cos²φ the loading potential difference is integrated from the force
+/// directly (no cancellation of two nearly equal works).
+const NEAR_MAX: Real = 0.05;
+
+/// Why a scene cannot be solved from its energy balance, or None when it can.
+pub fn not_applicable(scene: &ImpactScene) -> Option<&'static str> {
+    let law = &scene.law;
+    if scene.is_oblique() {
+        Some("oblique impacts couple the tangential motion to the normal one: integrate them in time (dop853)")
+    } else if law.is_rate_dependent() || law.has_internal_variable() {
+        Some(
+            "the law is viscous (rate-dependent): its branches are not conservative, so there is no energy balance to solve",
+        )
+    } else if law.closed_loading_work(1e-3 * scene.radius).is_none() {
+        Some("the law has no closed-form loading work")
+    } else {
+        None
+    }
+}
+
+/// One branch of the contact, for the quadrature of its travel time.
+struct Branch<'a> {
+    /// Overlap where the branch starts (0 for loading, s_p for unloading), m.
+    s0: Real,
+    /// Extent s_max − s0, m.
+    extent: Real,
+    /// ½m v² at overlap s (and cos²φ there), J.
+    kinetic: &'a dyn Fn(Real, Real) -> Real,
+    /// Gauss points of the quadrature.
+    points: usize,
+}
+
+impl Branch<'_> {
+    /// dt/dφ at φ (s = s0 + extent·sin²φ).
+    #[inline]
+    fn rate(&self, phi: Real, mass: Real) -> Real {
+        let (sin, cos) = phi.sin_cos();
+        self.rate_at(sin, cos, mass)
+    }
+
+    /// dt/dφ from sin φ and cos φ.
+    #[inline]
+    fn rate_at(&self, sin: Real, cos: Real, mass: Real) -> Real {
+        let s = self.s0 + self.extent * sin * sin;
+        let ke = (self.kinetic)(s, cos * cos).max(0.0);
+        let v = (2.0 * ke / mass).sqrt();
+        if v > 0.0 {
+            2.0 * self.extent * sin * cos / v
+        } else {
+            0.0
+        }
+    }
+
+    /// Travel time over [φ_a, φ_b], s.
+    fn time(&self, a: Real, b: Real, mass: Real) -> Real {
+        if a == 0.0 && b == 0.5 * PI {
+            // The whole branch: nodes and their sines cached.
+            return quarter_circle(self.points)
+                .iter()
+                .map(|&(sin, cos, w)| w * self.rate_at(sin, cos, mass))
+                .sum();
+        }
+        rule(self.points).integrate(|phi| self.rate(phi, mass), a, b)
+    }
+}
+
+/// Solve one impact from its energy balance.
+pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
+    if let Some(reason) = not_applicable(scene) {
+        return Err(ImpactError::NotApplicable {
+            method: "energy-quadrature",
+            reason,
+        });
+    }
+    let clock = Instant::now();
+    let law = scene.law;
+    let m = scene.mass;
+    let g = scene.normal_gravity;
+    let evaluations = Cell::new(0u64);
+    let force = |s: Real| {
+        evaluations.set(evaluations.get() + 1);
+        law.force(&Kinematics::at(s), &History::default())
+    };
+    let work = |s: Real| {
+        evaluations.set(evaluations.get() + 1);
+        law.closed_loading_work(s).unwrap_or(Real::NAN)
+    };
+    // Free approach over the gap (gravity towards the target).
+    let v0 = scene.normal_velocity();
+    let gap = scene.initial_gap;
+    let v_c = (v0 * v0 + 2.0 * g * gap).sqrt();
+    let e_c = 0.5 * m * v_c * v_c;
+    let mut warnings = Vec::new();
+
+    // s_max: W_L(s) − m g s = E_c.
+    let f = |s: Real| work(s) - m * g * s - e_c;
+    let s_max = max_overlap(&f, &|s| force(s) - m * g, scene.radius).ok_or(ImpactError::NotApplicable {
+        method: "energy-quadrature",
+        reason: "no maximum overlap found from the energy balance (the loading work never reaches the impact energy)",
+    })?;
+    super::validity::check_strain(scene, s_max).map_err(ImpactError::OutOfValidity)?;
+    let f_max = force(s_max);
+    if f_max <= m * g {
+        return Err(ImpactError::NotApplicable {
+            method: "energy-quadrature",
+            reason: "the contact force at the maximum overlap does not exceed the weight: the granule comes to rest on the target",
+        });
+    }
+    let w_l = work(s_max);
+    let phi_max = work(s_max) - m * g * s_max;
+
+    // Loading time.
+    let loading_kinetic = |s: Real, cos2: Real| {
+        if cos2 < NEAR_MAX {
+            rule(4).integrate(&force, s, s_max) - m * g * (s_max - s)
+        } else {
+            phi_max - (work(s) - m * g * s)
+        }
+    };
+    let loading = Branch {
+        s0: 0.0,
+        extent: s_max,
+        kinetic: &loading_kinetic,
+        points: opts.quadrature_points,
+    };
+    let kink = law.kink_overlap().filter(|&k| k > 0.0 && k < s_max);
+    let t_load = match kink {
+        Some(k) => {
+            let phi_k = (k / s_max).sqrt().asin();
+            loading.time(0.0, phi_k, m) + loading.time(phi_k, 0.5 * PI, m)
+        }
+        None => loading.time(0.0, 0.5 * PI, m),
+    };
+
+    // Unloading from the maximum: a power law c x^n of x = s − s_p.
+    let mut history = History::default();
+    law.advance(&Kinematics::moving(s_max, -0.0), &mut history);
+    let s_p = history.plastic_overlap.clamp(0.0, s_max);
+    let x_m = s_max - s_p;
+    let unloading = unloading_power_law(&law, &history, s_max, x_m);
+    let (t_unload, v_sep, w_el, captured) = match unloading {
+        None if x_m > 0.0 => {
+            return Err(ImpactError::NotApplicable {
+                method: "energy-quadrature",
+                reason: "the unloading curve of this law is not a power law",
+            });
+        }
+        // Rigid-plastic: no elastic recovery, the granule stops at s_max.
+        None => (0.0, 0.0, 0.0, true),
+        Some((n, c)) => {
+            let w_el = c * x_m.powf(n + 1.0) / (n + 1.0);
+            // ½m v² = W_R(x) − m g (x_m − x), W_R = c x_m^{n+1}(1 − sin^{2n+2}φ)/(n+1).
+            let kinetic = |s: Real, cos2: Real| {
+                let released = w_el * -((n + 1.0) * (-cos2).ln_1p()).exp_m1();
+                released - m * g * (s_max - s)
+            };
+            let ke_sep = w_el - m * g * x_m;
+            if ke_sep <= 0.0 {
+                warnings.push(
+                    "the released elastic work does not lift the granule off against gravity: captured (e = 0)".into(),
+                );
+                (0.0, 0.0, w_el, true)
+            } else {
+                let branch = Branch {
+                    s0: s_p,
+                    extent: x_m,
+                    kinetic: &kinetic,
+                    points: opts.quadrature_points,
+                };
+                (branch.time(0.0, 0.5 * PI, m), (2.0 * ke_sep / m).sqrt(), w_el, false)
+            }
+        }
+    };
+
+    let contact_time = t_load + t_unload;
+    let restitution = v_sep / v_c;
+    // Impulses of the contact force: m Δv + m g Δt on each branch.
+    let j_c = m * v_c + m * g * t_load;
+    let j_r = m * v_sep + m * g * t_unload;
+    let end_reason = if captured {
+        EndReason::Captured
+    } else {
+        EndReason::Separated
+    };
+    let curve = (opts.curve_points > 0).then(|| {
+        sample_curves(
+            scene,
+            &loading,
+            kink,
+            s_max,
+            (s_p, x_m, unloading, v_sep, t_unload),
+            t_load,
+            opts.curve_points,
+        )
+    });
+    let wall_time_s = clock.elapsed().as_secs_f64();
+    Ok(ImpactResult {
+        restitution,
+        restitution_from_impulse: if captured { 0.0 } else { j_r / j_c },
+        restitution_from_energies: (w_el / w_l).max(0.0).sqrt(),
+        contact_time_s: contact_time,
+        max_force_n: f_max,
+        max_overlap_m: s_max,
+        permanent_overlap_m: s_p,
+        dissipated_energy_j: w_l - w_el,
+        impact_energy_j: e_c,
+        rebound_velocity_m_per_s: v_sep,
+        tangential: None,
+        curve,
+        solver: SolverReport {
+            method: "energy-quadrature",
+            rtol: None,
+            dt_s: None,
+            events: false,
+            steps: 0,
+            rejected_steps: 0,
+            rhs_evaluations: evaluations.get(),
+            wall_time_s,
+            outcome: Outcome::Ok,
+            end_reason,
+            omega_dt: None,
+            stability_bound: None,
+            warnings,
+            method_reason: String::new(),
+        },
+    })
+}
+
+/// Root of the increasing-beyond-its-minimum f (f(0) < 0) by Newton steps kept inside a
+/// shrinking bracket (bisection where Newton leaves it), to 1e-15 relative.
+fn max_overlap(f: &dyn Fn(Real) -> Real, df: &dyn Fn(Real) -> Real, radius: Real) -> Option<Real> {
+    let (mut lo, mut hi) = bracket_increasing(f, 1e-3 * radius)?;
+    let mut x = hi;
+    let mut fx = f(x);
+    for _ in 0..100 {
+        if fx > 0.0 {
+            hi = x;
+        } else {
+            lo = x;
+        }
+        let d = df(x);
+        let newton = x - fx / d;
+        let next = if d > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        let step = (next - x).abs();
+        x = next;
+        fx = f(x);
+        if step <= 1e-15 * x || fx == 0.0 {
+            return Some(x);
+        }
+    }
+    Some(x)
+}
+
+/// The unloading branch from the maximum as F = c x^n, x = s − s_p: (n, c), if it is a
+/// power law (checked at x_m/2 to 1e-12); None for rigid unloading.
+fn unloading_power_law(law: &impl NormalLaw, h: &History, s_max: Real, x_m: Real) -> Option<(Real, Real)> {
+    if x_m <= 0.0 {
+        return None;
+    }
+    let at = |s: Real| Kinematics::moving(s, -1.0);
+    let f = law.force(&at(s_max), h);
+    let k = law.stiffness(&at(s_max), h);
+    if !(f > 0.0 && k > 0.0) {
+        return None;
+    }
+    let n = k * x_m / f;
+    let n = if (n - 1.5).abs() < 1e-9 {
+        1.5
+    } else if (n - 1.0).abs() < 1e-9 {
+        1.0
+    } else {
+        n
+    };
+    let c = f / x_m.powf(n);
+    let half = law.force(&at(h.plastic_overlap + 0.5 * x_m), h);
+    ((c * (0.5 * x_m).powf(n) - half).abs() <= 1e-12 * half && (0.5..=4.0).contains(&n)).then_some((n, c))
+}
+
+/// Intervals of φ per branch for the tabulated curves.
+const CURVE_INTERVALS: usize = 48;
+
+/// Curves at `n` uniform times from a table of (t, s, v) along both branches (cumulative
+/// 12-point quadrature per φ interval), interpolated by cubic Hermite in t.
+fn sample_curves(
+    scene: &ImpactScene,
+    loading: &Branch<'_>,
+    kink: Option<Real>,
+    s_max: Real,
+    unloading: (Real, Real, Option<(Real, Real)>, Real, Real),
+    t_load: Real,
+    n: usize,
+) -> Curves {
+    let m = scene.mass;
+    let g = scene.normal_gravity;
+    let (s_p, x_m, power, v_sep, t_unload) = unloading;
+    // (t, s, ds/dt) nodes.
+    let mut table: Vec<(Real, Real, Real)> = Vec::with_capacity(2 * CURVE_INTERVALS + 4);
+    let speed = |ke: Real| (2.0 * ke.max(0.0) / m).sqrt();
+    let mut phis: Vec<Real> = (0..=CURVE_INTERVALS)
+        .map(|i| 0.5 * PI * i as Real / CURVE_INTERVALS as Real)
+        .collect();
+    if let Some(k) = kink {
+        phis.push((k / s_max).sqrt().asin());
+        phis.sort_by(|a, b| a.total_cmp(b));
+    }
+    let mut t = 0.0;
+    for (i, &phi) in phis.iter().enumerate() {
+        if i > 0 {
+            t += loading.time(phis[i - 1], phi, m);
+        }
+        let (sin, cos) = phi.sin_cos();
+        let s = s_max * sin * sin;
+        table.push((t, s, speed((loading.kinetic)(s, cos * cos))));
+    }
+    let t_load = t_load.max(t);
+    if let Some((nn, c)) = power {
+        let w_el = c * x_m.powf(nn + 1.0) / (nn + 1.0);
+        let kinetic = |s: Real, cos2: Real| w_el * -((nn + 1.0) * (-cos2).ln_1p()).exp_m1() - m * g * (s_max - s);
+        let branch = Branch {
+            s0: s_p,
+            extent: x_m,
+            kinetic: &kinetic,
+            points: loading.points,
+        };
+        let mut t = t_load;
+        let phis: Vec<Real> = (0..=CURVE_INTERVALS)
+            .rev()
+            .map(|i| 0.5 * PI * i as Real / CURVE_INTERVALS as Real)
+            .collect();
+        for (i, &phi) in phis.iter().enumerate() {
+            if i > 0 {
+                t += branch.time(phi, phis[i - 1], m);
+            }
+            let (sin, cos) = phi.sin_cos();
+            let s = s_p + x_m * sin * sin;
+            let v = if i + 1 == phis.len() {
+                v_sep
+            } else {
+                speed(kinetic(s, cos * cos))
+            };
+            table.push((t, s, -v));
+        }
+    }
+    let tc = t_load + t_unload;
+    let law = scene.law;
+    let mut unload_history = History::default();
+    law.advance(&Kinematics::moving(s_max, -0.0), &mut unload_history);
+    let mut c = Curves::default();
+    for i in 0..n {
+        let t = if n > 1 { tc * i as Real / (n - 1) as Real } else { 0.0 };
+        let k = table.partition_point(|r| r.0 <= t).clamp(1, table.len() - 1);
+        let (t0, s0, v0) = table[k - 1];
+        let (t1, s1, v1) = table[k];
+        let h = t1 - t0;
+        let s = if h > 0.0 {
+            let u = ((t - t0) / h).clamp(0.0, 1.0);
+            let (h00, h10, h01, h11) = (
+                (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u),
+                u * (1.0 - u) * (1.0 - u),
+                u * u * (3.0 - 2.0 * u),
+                u * u * (u - 1.0),
+            );
+            h00 * s0 + h10 * h * v0 + h01 * s1 + h11 * h * v1
+        } else {
+            s1
+        };
+        let force = if t <= t_load {
+            law.force(&Kinematics::at(s), &History::default())
+        } else {
+            law.force(&Kinematics::moving(s, -1.0), &unload_history)
+        };
+        c.time_s.push(t);
+        c.overlap_m.push(s);
+        c.force_n.push(force);
+    }
+    c
+}
