@@ -127,6 +127,9 @@ impl NormalLaw for AnyLaw {
     fn permanent_overlap(&self, h: &History) -> Real {
         dispatch!(self, l => l.permanent_overlap(h))
     }
+    fn continues_past_separation(&self) -> bool {
+        dispatch!(self, l => l.continues_past_separation())
+    }
     fn kink_overlap(&self) -> Option<Real> {
         dispatch!(self, l => l.kink_overlap())
     }

@@ -46,6 +46,9 @@ impl NormalLaw for KelvinVoigt {
     fn contact_end(&self) -> ContactEnd {
         self.end
     }
+    fn continues_past_separation(&self) -> bool {
+        true
+    }
     fn separation_gap(&self, k: &Kinematics, h: &History) -> Real {
         match self.end {
             ContactEnd::ZeroOverlap => k.overlap,

@@ -196,6 +196,13 @@ pub trait NormalLaw {
         None
     }
 
+    /// Whether [`NormalLaw::raw_force`] is a smooth formula beyond the end of the contact
+    /// (negative overlap or force), so that an integrator may step across the end with it
+    /// and locate the end as an event on its dense output (linear spring-dashpot).
+    fn continues_past_separation(&self) -> bool {
+        false
+    }
+
     /// Whether the law can create energy along some path (none of the built-in laws can).
     fn can_create_energy(&self) -> bool {
         false

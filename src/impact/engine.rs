@@ -12,7 +12,7 @@ use crate::contact::tangential::SlipState;
 use crate::contact::{History, Kinematics, NormalLaw};
 use crate::numerics::ode::{Dense, Method, OdeSystem, Stats, Vector, step, step_factor};
 use crate::numerics::quadrature::integrate;
-use crate::numerics::roots::brent;
+use crate::numerics::roots::{brent, golden_max};
 use std::time::Instant;
 
 /// Why an impact was not computed.
@@ -64,6 +64,10 @@ pub enum ImpactError {
 /// error estimates underestimate; starting small and letting the controller grow the
 /// step (up to ×10 a step) costs about six steps and removes the dominant global error.
 const FIRST_STEP_FRACTION: f64 = 1e-6;
+
+/// First step of a contact whose force is smooth at the contact point (linear viscous
+/// laws), as a fraction of the estimated contact time.
+const SMOOTH_FIRST_STEP_FRACTION: f64 = 1e-1;
 
 /// Local error per step relative to the requested tolerance (see `run`).
 const LOCAL_TOLERANCE_FACTOR: f64 = 0.25;
@@ -307,7 +311,16 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     let mut stats = Stats::default();
     let mut f = sys.rhs(t, &y);
     stats.rhs_evaluations += 1;
-    let first_step = if analytic { 0.5 * t } else { FIRST_STEP_FRACTION * t_est };
+    let viscous = law.is_rate_dependent() || law.has_internal_variable();
+    // Power-law contact forces are singular at the contact point (start small there);
+    // a viscous law's start is smooth and takes the controller's own first step.
+    let first_step = if analytic {
+        0.5 * t
+    } else if viscous && law.continues_past_separation() {
+        SMOOTH_FIRST_STEP_FRACTION * t_est
+    } else {
+        FIRST_STEP_FRACTION * t_est
+    };
     let mut h = if adaptive {
         initial_step(&sys, &y, &f, method.order(), 0.0, &atol, &mut stats).min(first_step)
     } else {
@@ -405,6 +418,19 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
             }
         }
         stats.steps += 1;
+        if viscous && sys.phase != Phase::Approach {
+            // The force of a viscous law peaks inside a step, before the maximum overlap:
+            // locate the peak on the dense output where dF/dt changes sign.
+            let (theta_end, y_end) = match &landed {
+                Some((h_taken, y_event)) => (h_taken / accepted.h, *y_event),
+                None => (1.0, accepted.y1),
+            };
+            if sys.normal_force_rate(&y) > 0.0 && sys.normal_force_rate(&y_end) <= 0.0 {
+                let d = dense.get_or_insert_with(|| accepted.dense(&sys, &mut stats));
+                let (_, peak) = golden_max(|th| sys.normal_force(&d.eval(th)), 0.0, theta_end, 1e-10);
+                f_max = f_max.max(peak);
+            }
+        }
         if keep_curves && sys.phase != Phase::Approach {
             let dense = dense.take().unwrap_or_else(|| accepted.dense(&sys, &mut stats));
             segments.push(Segment {

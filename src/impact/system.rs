@@ -134,7 +134,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
     }
 
     /// dF_n/dt along the trajectory by a central difference, N/s.
-    fn normal_force_rate(&self, y: &Vector<D>) -> f64 {
+    pub fn normal_force_rate(&self, y: &Vector<D>) -> f64 {
         let d = self.rhs(0.0, y);
         let dt = self.fd_time;
         let mut yp = *y;
@@ -209,7 +209,15 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
 impl<const D: usize> OdeSystem<D> for ImpactSystem<'_, D> {
     #[inline]
     fn rhs(&self, _t: f64, y: &Vector<D>) -> Vector<D> {
-        let fn_ = self.normal_force(y);
+        // In contact, a law whose formula continues smoothly past the ends of the contact
+        // is integrated with it, so that the steps at contact start and across the end stay
+        // smooth and the separation event is found on the dense output (no kink to reject
+        // steps on).
+        let fn_ = if self.phase != Phase::Approach && self.scene.law.continues_past_separation() {
+            self.scene.law.raw_force(&Self::kinematics(y), &self.history)
+        } else {
+            self.normal_force(y)
+        };
         let mut d = Vector::<D>::zeros();
         d[S] = y[V];
         d[V] = self.normal_gravity - fn_ * self.inverse_mass;

@@ -171,3 +171,31 @@ pub fn bracket_increasing(mut f: impl FnMut(Real) -> Real, x0: Real) -> Option<(
         None
     }
 }
+
+/// Maximum of a unimodal `f` on `[a, b]` by golden-section search to `xtol`: (x, f(x)).
+pub fn golden_max(mut f: impl FnMut(Real) -> Real, a: Real, b: Real, xtol: Real) -> (Real, Real) {
+    const R: Real = 0.618_033_988_749_894_8;
+    let (mut a, mut b) = (a, b);
+    let mut c = b - R * (b - a);
+    let mut d = a + R * (b - a);
+    let (mut fc, mut fd) = (f(c), f(d));
+    for _ in 0..200 {
+        if (b - a).abs() <= xtol {
+            break;
+        }
+        if fc > fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - R * (b - a);
+            fc = f(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + R * (b - a);
+            fd = f(d);
+        }
+    }
+    if fc > fd { (c, fc) } else { (d, fd) }
+}
