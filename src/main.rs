@@ -44,7 +44,9 @@ async fn shutdown_signal() {
         _ = ctrl_c => {},
         _ = terminate => {},
     }
-    tracing::info!("shutting down");
+    // Running computations stop at their next budget check (well under a second).
+    granulab::numerics::budget::cancel_all();
+    tracing::info!("shutting down: computations cancelled");
 }
 
 #[tokio::main]

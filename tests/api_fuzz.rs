@@ -4,10 +4,12 @@
 
 use axum::body::Body;
 use axum::http::{Request, StatusCode, header};
-use granulab::api::app;
+use granulab::api::compute::ComputePool;
+use granulab::api::{app, app_with};
 use http_body_util::BodyExt;
 use proptest::prelude::*;
 use serde_json::{Value, json};
+use std::time::{Duration, Instant};
 use tower::ServiceExt;
 
 fn law_strategy() -> impl Strategy<Value = Value> {
@@ -33,9 +35,9 @@ fn request_strategy() -> impl Strategy<Value = Value> {
         law_strategy(),
         prop_oneof![1 => Just(1e-7), 1 => Just(0.2), 12 => 1e-4f64..0.01],
         prop_oneof![1 => Just(0.5), 1 => Just(1e5), 12 => 100.0f64..20000.0],
-        prop_oneof![1 => Just(1e-9), 1 => Just(500.0), 12 => 0.01f64..50.0],
+        prop_oneof![1 => Just(1e-20), 1 => Just(5e-324), 1 => Just(1e-9), 1 => Just(500.0), 12 => 0.01f64..50.0],
         prop_oneof![4 => Just(0.0), 1 => Just(89.9), 4 => 0.0f64..89.0],
-        prop_oneof![Just("dop853"), Just("dopri5"), Just("rk4"), Just("verlet"), Just("euler"), Just("implicit-midpoint"), Just("symplectic-euler")],
+        prop_oneof![Just("auto"), Just("energy-quadrature"), Just("dop853"), Just("dopri5"), Just("rk4"), Just("verlet"), Just("euler"), Just("implicit-midpoint"), Just("symplectic-euler")],
         prop_oneof![8 => Just(None), 1 => Just(Some(1e-3)), 1 => Just(Some(1e-12)), 1 => (1e-8f64..1e-6).prop_map(Some)],
         prop_oneof![Just("rigid"), Just("steel")],
         0usize..300,
@@ -69,14 +71,17 @@ proptest! {
     #[test]
     fn random_requests_never_fail_the_server(body in request_strategy()) {
         let rt = tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap();
+        // A 2 s budget per computation: every request must answer within it (plus the
+        // pool's grace), whatever it asks for.
+        let started = Instant::now();
         let (status, bytes) = rt.block_on(async {
-            let resp = app()
-                .oneshot(Request::post("/api/v1/impact").header(header::CONTENT_TYPE, "application/json").body(Body::from(body.to_string())).unwrap())
-                .await
-                .unwrap();
+            let app = app_with(ComputePool::new(2, Duration::from_secs(2)));
+            let call = app.oneshot(Request::post("/api/v1/impact").header(header::CONTENT_TYPE, "application/json").body(Body::from(body.to_string())).unwrap());
+            let resp = tokio::time::timeout(Duration::from_secs(5), call).await.expect("answers within 5 s").unwrap();
             let status = resp.status();
             (status, resp.into_body().collect().await.unwrap().to_bytes())
         });
+        prop_assert!(started.elapsed() < Duration::from_secs(5), "{body} took {:?}", started.elapsed());
         prop_assert!(status == StatusCode::OK || status.is_client_error() || status == StatusCode::SERVICE_UNAVAILABLE, "{status} for {body}");
         let v: Value = serde_json::from_slice(&bytes).unwrap();
         if status == StatusCode::OK {

@@ -129,3 +129,50 @@ fn web_page_in_headless_chromium() {
     assert!(out.status.success(), "browser tests failed:\n{stdout}");
     assert!(stdout.contains("4 passed, 0 failed"));
 }
+
+#[test]
+fn sigterm_stops_the_server_within_a_second_while_jobs_compute() {
+    let server = Server::start();
+    // Six sweeps of 5 million implicit-midpoint steps each (about 0.6 s apiece here):
+    // without cancellation a graceful shutdown would wait for all of them.
+    let json = r#"{"scene":"hertz","methods":["implicit-midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}"#;
+    let raw = format!(
+        "POST /api/v1/work-precision HTTP/1.1\r\nHost: {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{json}",
+        server.addr,
+        json.len()
+    );
+    let clients: Vec<_> = (0..6)
+        .map(|_| {
+            let (addr, raw) = (server.addr.clone(), raw.clone());
+            std::thread::spawn(move || {
+                let mut s = TcpStream::connect(&addr).unwrap();
+                s.set_read_timeout(Some(Duration::from_secs(30))).unwrap();
+                s.write_all(raw.as_bytes()).unwrap();
+                let mut out = String::new();
+                let _ = s.read_to_string(&mut out);
+                out
+            })
+        })
+        .collect();
+    std::thread::sleep(Duration::from_millis(300));
+    let mut server = server;
+    let pid = server.child.id().to_string();
+    let t = Instant::now();
+    assert!(Command::new("kill").args(["-TERM", &pid]).status().unwrap().success());
+    loop {
+        if let Some(status) = server.child.try_wait().unwrap() {
+            assert!(status.success(), "{status:?}");
+            break;
+        }
+        assert!(
+            t.elapsed() < Duration::from_secs(1),
+            "the server still runs 1 s after SIGTERM"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    for c in clients {
+        let out = c.join().unwrap();
+        // each request got an answer (cancelled jobs a 503) or its connection closed
+        assert!(out.is_empty() || out.starts_with("HTTP/1.1 "), "{out}");
+    }
+}

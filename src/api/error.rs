@@ -25,6 +25,9 @@ pub struct ApiError {
     pub detail: String,
     /// Field errors.
     pub errors: Vec<FieldError>,
+    /// Seconds for a `Retry-After` header (busy answers).
+    #[serde(skip)]
+    pub retry_after: Option<u64>,
 }
 
 impl ApiError {
@@ -35,6 +38,7 @@ impl ApiError {
             title: title.into(),
             detail: detail.into(),
             errors: Vec::new(),
+            retry_after: None,
         }
     }
 
@@ -50,6 +54,7 @@ impl ApiError {
             title: "Invalid request".into(),
             detail,
             errors,
+            retry_after: None,
         }
     }
 
@@ -76,6 +81,9 @@ impl IntoResponse for ApiError {
             header::CONTENT_TYPE,
             HeaderValue::from_static("application/problem+json"),
         );
+        if let Some(s) = self.retry_after {
+            r.headers_mut().insert(header::RETRY_AFTER, HeaderValue::from(s));
+        }
         r
     }
 }

@@ -127,9 +127,6 @@ struct ImpactResponse<'a> {
     model: &'a ModelEcho,
 }
 
-/// Largest estimated number of fixed steps computed on the async worker itself.
-const LIGHT_STEPS: f64 = 20_000.0;
-
 /// A validated request.
 pub struct ImpactJob {
     /// The scene.
@@ -138,18 +135,8 @@ pub struct ImpactJob {
     pub options: SolverOptions,
     /// What was simulated.
     pub model: ModelEcho,
-}
-
-impl ImpactJob {
-    /// Whether the job is light enough to compute inline: adaptive methods (at most a few
-    /// thousand steps at the tightest tolerance) and short fixed-step runs.
-    pub fn is_light(&self) -> bool {
-        if !self.options.method.takes_fixed_step() {
-            return true;
-        }
-        let tc = self.scene.contact_time_estimate();
-        tc / self.options.dt.unwrap_or(tc / 100.0) <= LIGHT_STEPS
-    }
+    /// Warnings about the request itself (options the method does not use).
+    pub notes: Vec<String>,
 }
 
 /// Validate a request and build the scene, without computing.
@@ -399,7 +386,12 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
         velocity_m_per_s: v,
         angle_deg: angle,
     };
-    Ok(ImpactJob { scene, options, model })
+    Ok(ImpactJob {
+        scene,
+        options,
+        model,
+        notes,
+    })
 }
 
 /// Map an engine refusal to a 422 naming the step field.
@@ -521,16 +513,31 @@ pub async fn post_impact(
     if format != Format::Json && job.options.curve_points == 0 {
         job.options.curve_points = 200;
     }
-    let light = job.is_light();
-    let ImpactJob { scene, options, model } = job;
-    // A light job (well under a millisecond) costs less than the hop to the blocking
-    // pool; heavy ones go to the pool under its time budget.
-    let result = if light {
-        simulate(&scene, &options)
-    } else {
-        state.pool.run(move || simulate(&scene, &options)).await?
+    let ImpactJob {
+        scene,
+        options,
+        model,
+        notes,
+    } = job;
+    // Every computation goes to the pool under its budget, whatever its method.
+    let budget = state.pool.budget;
+    let mut result = state
+        .pool
+        .run(move |deadline| {
+            simulate(
+                &scene,
+                &SolverOptions {
+                    deadline: Some(deadline),
+                    ..options
+                },
+            )
+        })
+        .await?
+        .map_err(engine_error)?;
+    if result.solver.end_reason == crate::impact::EndReason::TimeLimit {
+        return Err(super::compute::over_budget(budget));
     }
-    .map_err(engine_error)?;
+    result.solver.warnings.extend(notes);
     if !all_finite(&result) {
         return Err(ApiError::field(
             "/solver",

@@ -55,6 +55,7 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for ApiJson<T> {
                             field: String::new(),
                             message: inner.to_string(),
                         }],
+                        retry_after: None,
                     })
                 } else {
                     let message = inner.to_string();

@@ -113,6 +113,7 @@ fn config(req: &WorkPrecisionRequest) -> Result<(ChartScene, SweepConfig), ApiEr
             steps_per_contact: steps,
             events: req.events.unwrap_or(true),
             repeats,
+            deadline: None,
         },
     ))
 }
@@ -125,7 +126,22 @@ pub async fn post(
 ) -> Result<Response, ApiError> {
     let format = negotiate(&headers, &[Format::Json, Format::Svg])?;
     let (scene, cfg) = config(&req)?;
-    let wp = state.pool.run(move || sweep(scene, &cfg)).await?;
+    let budget = state.pool.budget;
+    let wp = state
+        .pool
+        .run(move |deadline| {
+            sweep(
+                scene,
+                &SweepConfig {
+                    deadline: Some(deadline),
+                    ..cfg
+                },
+            )
+        })
+        .await?;
+    if !wp.complete {
+        return Err(super::compute::over_budget(budget));
+    }
     if format == Format::Svg {
         let mut r = work_precision_svg(&wp).into_response();
         r.headers_mut()

@@ -177,6 +177,8 @@ pub struct SweepConfig {
     pub events: bool,
     /// Timing repeats (the minimum is kept).
     pub repeats: usize,
+    /// Wall-clock deadline of the whole sweep (each run gets it; the sweep stops there).
+    pub deadline: Option<Instant>,
 }
 
 impl Default for SweepConfig {
@@ -191,6 +193,7 @@ impl Default for SweepConfig {
             steps_per_contact: vec![5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 3000.0, 10000.0],
             events: true,
             repeats: 5,
+            deadline: None,
         }
     }
 }
@@ -233,6 +236,8 @@ pub struct WorkPrecision {
     pub reference: Reference,
     /// Points, grouped by method.
     pub points: Vec<WorkPrecisionPoint>,
+    /// False when the deadline or a shutdown stopped the sweep early.
+    pub complete: bool,
 }
 
 /// Sweep `config` on `scene`.
@@ -240,7 +245,8 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
     let (sc, reference) = scene.build();
     let tc = reference.contact_time_s.unwrap_or_else(|| sc.contact_time_estimate());
     let mut points = Vec::new();
-    for &method in &config.methods {
+    let mut complete = true;
+    'methods: for &method in &config.methods {
         // (rtol, steps per contact, quadrature points)
         let runs: Vec<(Option<f64>, Option<f64>, Option<usize>)> = match method {
             MethodChoice::EnergyQuadrature => QUADRATURE_POINTS.iter().map(|&q| (None, None, Some(q))).collect(),
@@ -259,8 +265,13 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
                 events: config.events,
                 on_unstable: OnUnstable::Run,
                 quadrature_points: q.unwrap_or(DEFAULT_QUADRATURE_POINTS),
+                deadline: config.deadline,
                 ..Default::default()
             };
+            if crate::numerics::budget::cancelled() || config.deadline.is_some_and(|d| Instant::now() >= d) {
+                complete = false;
+                break 'methods;
+            }
             let mut best = f64::INFINITY;
             let mut result = None;
             for _ in 0..config.repeats.max(1) {
@@ -270,6 +281,10 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
                 result = Some(r);
             }
             let Some(Ok(r)) = result else { continue };
+            if r.solver.end_reason == super::EndReason::TimeLimit {
+                complete = false;
+                break 'methods;
+            }
             let de = (r.restitution - reference.restitution).abs();
             let dtc = reference.contact_time_s.map(|t| (r.contact_time_s - t).abs() / t);
             let error = de.max(dtc.unwrap_or(0.0));
@@ -293,5 +308,6 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
         scene: scene.name(),
         reference,
         points,
+        complete,
     }
 }
