@@ -394,10 +394,10 @@ components:
         warnings: { type: array, items: { type: string } }
     TangentialResult:
       type: object
-      required: [tangential_restitution, rebound_angle_rad, angular_velocity_rad_per_s, tangential_rebound_velocity_m_per_s, sliding_throughout]
+      required: [rebound_angle_deg, angular_velocity_rad_per_s, tangential_rebound_velocity_m_per_s, sliding_throughout]
       properties:
-        tangential_restitution: { type: number, description: "Eq. (45), e_t = v_t,R / v_t" }
-        rebound_angle_rad: { type: number }
+        tangential_restitution: { type: number, description: "Eq. (45), e_t = v_t,R / v_t (centre velocities); absent for a normal impact of a spinning granule" }
+        rebound_angle_deg: { type: number, description: "angle of the rebound velocity from the normal, degrees, positive in the direction of the tangential impact velocity" }
         angular_velocity_rad_per_s: { type: number }
         tangential_rebound_velocity_m_per_s: { type: number }
         sliding_throughout: { type: boolean }

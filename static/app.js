@@ -120,7 +120,7 @@ async function runImpact(ev) {
     ];
     if (data.tangential) {
       rows.push(["Tangential restitution (Eq. 45)", data.tangential.tangential_restitution.toFixed(6)]);
-      rows.push(["Rebound angle", fmt(data.tangential.rebound_angle_rad, "°", 180 / Math.PI)]);
+      rows.push(["Rebound angle", fmt(data.tangential.rebound_angle_deg, "°")]);
       rows.push(["Angular velocity", fmt(data.tangential.angular_velocity_rad_per_s, "rad/s")]);
     }
     $("result-table").tBodies[0].innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="value">${v}</td></tr>`).join("");

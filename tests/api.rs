@@ -412,10 +412,7 @@ async fn bad_input_gets_a_clear_problem() {
     .await;
     let v = assert_problem(s, &ct, &b, StatusCode::UNPROCESSABLE_ENTITY, Some("/solver/dt_s"));
     let d = v["detail"].as_str().unwrap();
-    assert!(
-        d.contains("stability bound 2.000") && d.contains("suggested dt_s"),
-        "{d}"
-    );
+    assert!(d.contains("stability bound 2 (") && d.contains("suggested dt_s"), "{d}");
     // on_unstable = run reports unstable instead
     let (s, v) = impact(json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "verlet", "dt_s": 3e-6, "on_unstable": "run"}})).await;
     assert_eq!(s, StatusCode::OK);

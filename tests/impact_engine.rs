@@ -345,9 +345,9 @@ fn oblique_normal_restitution_does_not_depend_on_the_angle_and_sliding_matches_c
             assert!(t.sliding_throughout, "{deg}°");
             let et = 1.0 - mu * (1.0 + r.restitution) / th.tan();
             assert!(
-                (t.tangential_restitution - et).abs() < 1e-6,
+                (t.tangential_restitution.unwrap() - et).abs() < 1e-6,
                 "{deg}°: {} vs {et}",
-                t.tangential_restitution
+                t.tangential_restitution.unwrap()
             );
         } else {
             assert!(!t.sliding_throughout, "{deg}°");
@@ -425,7 +425,7 @@ proptest! {
         let ke_end = r.impact_energy_j - r.dissipated_energy_j;
         prop_assert!(ke_end <= r.impact_energy_j * (1.0 + 1e-8), "gained {:.3e}", ke_end / r.impact_energy_j - 1.0);
         let t = r.tangential.unwrap();
-        prop_assert!(t.tangential_restitution <= 1.0 + 1e-8);
+        prop_assert!(t.tangential_restitution.unwrap() <= 1.0 + 1e-8);
         prop_assert!((r.restitution - 1.0).abs() < 1e-6);
     }
 }

@@ -1,7 +1,7 @@
 //! `GET /api/v1/materials` and `GET /api/v1/materials/{id}`.
 
 use super::error::ApiError;
-use super::law_spec::law_json;
+use super::law_echo::law_json;
 use crate::materials::{Material, library};
 use axum::Json;
 use axum::extract::Path;

@@ -4,8 +4,10 @@
 pub mod compute;
 pub mod error;
 pub mod impact;
+pub mod impact_request;
 pub mod json;
-pub mod law_spec;
+pub mod law_echo;
+pub mod law_parse;
 pub mod materials;
 pub mod models;
 pub mod negotiate;

@@ -7,6 +7,7 @@
 //! any path (load, unload, reload, cycle) gives the right force.
 
 pub mod any_law;
+pub mod assembly;
 pub mod compression;
 pub mod cyclic_hardening;
 pub mod elastic_perfectly_plastic;
@@ -16,6 +17,7 @@ pub mod geometry;
 pub mod hertz;
 pub mod hertz_damped;
 pub mod kelvin_voigt;
+pub mod law_table;
 pub mod maxwell;
 pub mod path_work;
 pub mod plastic;

@@ -79,28 +79,47 @@ fn power_law(f: f64, k: f64, f_half: f64, x: f64) -> Option<(f64, f64)> {
     ((predicted - f_half).abs() <= 1e-9 * f_half.abs().max(1e-300) && (0.5..=4.0).contains(&n)).then_some((n, c))
 }
 
+/// Free flight over `gap` (m) from speed `v0` towards the target with `gravity`:
+/// (time, speed at contact).
+pub(crate) fn approach(gap: f64, v0: f64, gravity: f64) -> (f64, f64) {
+    let v_c = (v0 * v0 + 2.0 * gravity * gap).sqrt();
+    let t = if gravity > 0.0 { (v_c - v0) / gravity } else { gap / v0 };
+    (t, v_c)
+}
+
 /// From contact start to the overlap `x` on the loading curve: (time, velocity), if the
-/// loading curve is a power law on [0, x].
-pub(crate) fn start<L: NormalLaw>(law: &L, mass: f64, v0: f64, x: f64) -> Option<(f64, f64)> {
+/// loading curve is a power law on [0, x]; `gravity` (m/s², towards the target) enters
+/// the energy balance ½m v² = ½m v0² − W(y) + m g y.
+pub(crate) fn start<L: NormalLaw>(law: &L, mass: f64, v0: f64, x: f64, gravity: f64) -> Option<(f64, f64)> {
     let h = History::default();
     let f = law.force(&Kinematics::at(x), &h);
     let k = law.stiffness(&Kinematics::moving(x, 1.0), &h);
     let (n, c) = power_law(f, k, law.force(&Kinematics::at(0.5 * x), &h), x)?;
     let work = |y: f64| c * power(y, n + 1.0) / (n + 1.0);
-    let speed = |y: f64| (v0 * v0 - 2.0 * work(y) / mass).sqrt();
+    let speed = |y: f64| (v0 * v0 - 2.0 * work(y) / mass + 2.0 * gravity * y).sqrt();
     let v = speed(x);
     v.is_finite().then(|| (gauss8(|y| 1.0 / speed(y), x), v))
 }
 
 /// From the overlap `s` at the gap `x` = s − s_p before separation, moving with normal
 /// velocity `v` (< 0), to separation on the unloading curve of `h`: (time, velocity at
-/// separation), if the unloading curve is a power law on [s_p, s].
-pub(crate) fn finish<L: NormalLaw>(law: &L, h: &History, mass: f64, s: f64, x: f64, v: f64) -> Option<(f64, f64)> {
+/// separation), if the unloading curve is a power law on [s_p, s]; `gravity` as in
+/// [`start`]. None also when gravity stops the granule before separation.
+pub(crate) fn finish<L: NormalLaw>(
+    law: &L,
+    h: &History,
+    mass: f64,
+    s: f64,
+    x: f64,
+    v: f64,
+    gravity: f64,
+) -> Option<(f64, f64)> {
     let at = |ss: f64| Kinematics::moving(ss, -1.0);
     let f = law.force(&at(s), h);
     let k = law.stiffness(&at(s), h);
     let (n, c) = power_law(f, k, law.force(&at(s - 0.5 * x), h), x)?;
     let work = |y: f64| c * power(y, n + 1.0) / (n + 1.0);
-    let speed = |y: f64| (v * v + 2.0 * (work(x) - work(y)) / mass).sqrt();
-    Some((gauss8(|y| 1.0 / speed(y), x), -speed(0.0)))
+    let speed = |y: f64| (v * v + 2.0 * (work(x) - work(y)) / mass - 2.0 * gravity * (x - y)).sqrt();
+    let v_sep = speed(0.0);
+    (v_sep.is_finite() && v_sep > 0.0).then(|| (gauss8(|y| 1.0 / speed(y), x), -v_sep))
 }

@@ -20,7 +20,7 @@
 
 use super::engine::ImpactError;
 use super::options::SolverOptions;
-use super::result::{Curves, EndReason, ImpactResult, Outcome, SolverReport};
+use super::result::{ContactHistory, Curves, EndReason, ImpactResult, Outcome, SolverReport};
 use super::scene::ImpactScene;
 use crate::contact::{History, Kinematics, NormalLaw};
 use crate::math::{PI, Real};
@@ -108,13 +108,39 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     let m = scene.mass;
     let g = scene.normal_gravity;
     let evaluations = Cell::new(0u64);
+    let h0 = scene.initial_history;
+    // A contact loaded before reloads elastically from its permanent overlap s_p0 along
+    // its unloading curve up to the earlier maximum s_prev, then flows on the virgin
+    // loading curve: W(s) = W_reload(min(s, s_prev)) + W_L(s) − W_L(s_prev) above it.
+    let s0 = h0.plastic_overlap;
+    let s_prev = h0.max_overlap;
+    let reload = if s_prev > s0 {
+        unloading_power_law(&law, &h0, s_prev, s_prev - s0).ok_or(ImpactError::NotApplicable {
+            method: "energy-quadrature",
+            reason: "the reloading curve of this history is not a power law",
+        })?
+    } else {
+        (1.0, 0.0)
+    };
+    let w_l_prev = if s_prev > 0.0 {
+        law.closed_loading_work(s_prev).unwrap_or(Real::NAN)
+    } else {
+        0.0
+    };
+    let w_reload = |s: Real| reload.1 * (s.min(s_prev) - s0).max(0.0).powf(reload.0 + 1.0) / (reload.0 + 1.0);
     let force = |s: Real| {
         evaluations.set(evaluations.get() + 1);
-        law.force(&Kinematics::at(s), &History::default())
+        law.force(&Kinematics::at(s), &h0)
     };
     let work = |s: Real| {
         evaluations.set(evaluations.get() + 1);
-        law.closed_loading_work(s).unwrap_or(Real::NAN)
+        if s_prev <= 0.0 {
+            law.closed_loading_work(s).unwrap_or(Real::NAN)
+        } else if s <= s_prev {
+            w_reload(s)
+        } else {
+            w_reload(s_prev) + law.closed_loading_work(s).unwrap_or(Real::NAN) - w_l_prev
+        }
     };
     // Free approach over the gap (gravity towards the target).
     let v0 = scene.normal_velocity();
@@ -123,12 +149,13 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     let e_c = 0.5 * m * v_c * v_c;
     let mut warnings = Vec::new();
 
-    // s_max: W_L(s) − m g s = E_c.
-    let f = |s: Real| work(s) - m * g * s - e_c;
-    let s_max = max_overlap(&f, &|s| force(s) - m * g, scene.radius).ok_or(ImpactError::NotApplicable {
+    // s_max: W(s) − m g (s − s0) = E_c, searched as the travel x = s − s0.
+    let f = |x: Real| work(s0 + x) - m * g * x - e_c;
+    let x_max = max_overlap(&f, &|x| force(s0 + x) - m * g, scene.radius).ok_or(ImpactError::NotApplicable {
         method: "energy-quadrature",
         reason: "no maximum overlap found from the energy balance (the loading work never reaches the impact energy)",
     })?;
+    let s_max = s0 + x_max;
     super::validity::check_strain(scene, s_max).map_err(ImpactError::OutOfValidity)?;
     let f_max = force(s_max);
     if f_max <= m * g {
@@ -138,33 +165,36 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         });
     }
     let w_l = work(s_max);
-    let phi_max = work(s_max) - m * g * s_max;
+    let phi_max = w_l - m * g * x_max;
 
     // Loading time.
     let loading_kinetic = |s: Real, cos2: Real| {
         if cos2 < NEAR_MAX {
             rule(4).integrate(&force, s, s_max) - m * g * (s_max - s)
         } else {
-            phi_max - (work(s) - m * g * s)
+            phi_max - (work(s) - m * g * (s - s0))
         }
     };
     let loading = Branch {
-        s0: 0.0,
-        extent: s_max,
+        s0,
+        extent: x_max,
         kinetic: &loading_kinetic,
         points: opts.quadrature_points,
     };
-    let kink = law.kink_overlap().filter(|&k| k > 0.0 && k < s_max);
-    let t_load = match kink {
-        Some(k) => {
-            let phi_k = (k / s_max).sqrt().asin();
-            loading.time(0.0, phi_k, m) + loading.time(phi_k, 0.5 * PI, m)
-        }
-        None => loading.time(0.0, 0.5 * PI, m),
-    };
+    let mut kinks: Vec<Real> = [Some(s_prev), law.kink_overlap()]
+        .into_iter()
+        .flatten()
+        .filter(|&k| k > s0 && k < s_max && k >= s_prev)
+        .collect();
+    kinks.sort_by(|a, b| a.total_cmp(b));
+    kinks.dedup();
+    let mut phis: Vec<Real> = vec![0.0];
+    phis.extend(kinks.iter().map(|k| ((k - s0) / x_max).sqrt().asin()));
+    phis.push(0.5 * PI);
+    let t_load: Real = phis.windows(2).map(|w| loading.time(w[0], w[1], m)).sum();
 
     // Unloading from the maximum: a power law c x^n of x = s − s_p.
-    let mut history = History::default();
+    let mut history = h0;
     law.advance(&Kinematics::moving(s_max, -0.0), &mut history);
     let s_p = history.plastic_overlap.clamp(0.0, s_max);
     let x_m = s_max - s_p;
@@ -217,7 +247,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         sample_curves(
             scene,
             &loading,
-            kink,
+            &phis,
             s_max,
             (s_p, x_m, unloading, v_sep, t_unload),
             t_load,
@@ -237,6 +267,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         impact_energy_j: e_c,
         rebound_velocity_m_per_s: v_sep,
         tangential: None,
+        history_after: Some(ContactHistory::from_history(&history)),
         curve,
         solver: SolverReport {
             method: "energy-quadrature",
@@ -319,7 +350,7 @@ const CURVE_INTERVALS: usize = 48;
 fn sample_curves(
     scene: &ImpactScene,
     loading: &Branch<'_>,
-    kink: Option<Real>,
+    breaks: &[Real],
     s_max: Real,
     unloading: (Real, Real, Option<(Real, Real)>, Real, Real),
     t_load: Real,
@@ -333,18 +364,17 @@ fn sample_curves(
     let speed = |ke: Real| (2.0 * ke.max(0.0) / m).sqrt();
     let mut phis: Vec<Real> = (0..=CURVE_INTERVALS)
         .map(|i| 0.5 * PI * i as Real / CURVE_INTERVALS as Real)
+        .chain(breaks.iter().copied())
         .collect();
-    if let Some(k) = kink {
-        phis.push((k / s_max).sqrt().asin());
-        phis.sort_by(|a, b| a.total_cmp(b));
-    }
+    phis.sort_by(|a, b| a.total_cmp(b));
+    phis.dedup();
     let mut t = 0.0;
     for (i, &phi) in phis.iter().enumerate() {
         if i > 0 {
             t += loading.time(phis[i - 1], phi, m);
         }
         let (sin, cos) = phi.sin_cos();
-        let s = s_max * sin * sin;
+        let s = loading.s0 + loading.extent * sin * sin;
         table.push((t, s, speed((loading.kinetic)(s, cos * cos))));
     }
     let t_load = t_load.max(t);
@@ -378,7 +408,7 @@ fn sample_curves(
     }
     let tc = t_load + t_unload;
     let law = scene.law;
-    let mut unload_history = History::default();
+    let mut unload_history = scene.initial_history;
     law.advance(&Kinematics::moving(s_max, -0.0), &mut unload_history);
     let mut c = Curves::default();
     for i in 0..n {
@@ -400,7 +430,7 @@ fn sample_curves(
             s1
         };
         let force = if t <= t_load {
-            law.force(&Kinematics::at(s), &History::default())
+            law.force(&Kinematics::at(s), &scene.initial_history)
         } else {
             law.force(&Kinematics::moving(s, -1.0), &unload_history)
         };

@@ -5,7 +5,7 @@ use super::analytic_ends;
 use super::energy_quadrature;
 use super::guard::stability_estimate;
 use super::options::{MethodChoice, OnUnstable, SolverOptions};
-use super::result::{Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
+use super::result::{ContactHistory, Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
 use super::scene::ImpactScene;
 use super::system::{Event, ImpactSystem, Phase, S, TAU, U, V, W, Z, internal};
 use crate::contact::tangential::SlipState;
@@ -272,11 +272,17 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     let local_tol = LOCAL_TOLERANCE_FACTOR * opts.rtol;
     let atol = Vector::<D>::from_fn(|i, _| local_tol * scales[i]);
 
+    // A contact loaded before starts at its permanent overlap s_p0 (the dent).
+    let s0 = scene.initial_history.plastic_overlap;
+    let virgin = scene.initial_history == History::default();
+    let g = scene.normal_gravity;
     let mut y = Vector::<D>::zeros();
-    y[S] = -scene.initial_gap;
+    y[S] = s0 - scene.initial_gap;
     y[V] = vn0;
     if D == 6 {
         y[U] = vt0;
+        // internal ω: contact-point velocity u + Rω; the scene's spin is positive rolling
+        y[W] = -scene.spin;
     }
     let start_phase = if scene.initial_gap > 0.0 {
         Phase::Approach
@@ -284,24 +290,32 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
         Phase::Loading
     };
     let mut sys = ImpactSystem::<D>::new(scene, start_phase, 1e-7 * t_est);
+    sys.history = scene.initial_history;
+    sys.contact_overlap = s0;
     let mut sliding_throughout = false;
     if D == 6 && start_phase == Phase::Loading {
         sys.slip = sys.initial_slip_state(&y);
         sliding_throughout = matches!(sys.slip, SlipState::Slip(_));
     }
-    // Analytic ends for rate-independent normal impacts (see `analytic_ends`).
-    let mut analytic =
-        D == 2 && events && scene.normal_gravity == 0.0 && start_phase == Phase::Loading && rate_independent_law(scene);
+    // Analytic ends for rate-independent normal impacts of a virgin contact, with or
+    // without gravity and a starting gap (see `analytic_ends`).
+    let mut analytic = D == 2 && events && virgin && rate_independent_law(scene);
     let mut t = 0.0;
     let mut segments: Vec<Segment<D>> = Vec::new();
     let keep_curves = opts.curve_points > 0;
+    let mut t_contact = if start_phase == Phase::Approach { f64::NAN } else { 0.0 };
+    let mut v_contact = if start_phase == Phase::Approach { f64::NAN } else { vn0 };
     if analytic {
+        let (t_app, v_c) = analytic_ends::approach(scene.initial_gap, vn0, g);
         let x = (analytic_ends::END_FRACTION * s_est).min(law.kink_overlap().map_or(f64::INFINITY, |k| 0.5 * k));
-        if let Some((t_start, v_start)) = analytic_ends::start(&law, m, vn0, x) {
+        if let Some((t_start, v_start)) = analytic_ends::start(&law, m, v_c, x, g) {
             if keep_curves {
-                segments.push(bridge(&sys, 0.0, t_start, [0.0, vn0], [x, v_start]));
+                segments.push(bridge(&sys, t_app, t_start, [0.0, v_c], [x, v_start]));
             }
-            t = t_start;
+            sys.phase = Phase::Loading;
+            t_contact = t_app;
+            v_contact = v_c;
+            t = t_app + t_start;
             y[S] = x;
             y[V] = v_start;
         } else {
@@ -326,7 +340,6 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     } else {
         dt
     };
-    let mut t_contact = if start_phase == Phase::Approach { f64::NAN } else { 0.0 };
     let t_limit = 1000.0 * t_est
         + if scene.initial_gap > 0.0 {
             4.0 * scene.initial_gap / vn0
@@ -336,6 +349,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     let mut s_max = 0.0f64;
     let mut f_max = 0.0f64;
     let mut v_at_max = f64::NAN;
+    let mut t_at_max = f64::NAN;
     let end_reason;
 
     let floor = STEP_FLOOR * t_est;
@@ -465,7 +479,8 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
                 Event::ContactStart => {
                     sys.phase = Phase::Loading;
                     t_contact = t;
-                    y[S] = y[S].max(0.0);
+                    v_contact = y[V];
+                    y[S] = y[S].max(s0);
                     h_next = h_next.min(FIRST_STEP_FRACTION * t_est);
                     if D == 6 {
                         sys.slip = sys.initial_slip_state(&y);
@@ -474,8 +489,9 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
                 }
                 Event::MaxOverlap => {
                     v_at_max = y[V];
+                    t_at_max = t;
                     s_max = s_max.max(y[S]);
-                    let mut hist = History::default();
+                    let mut hist = scene.initial_history;
                     law.advance(
                         &Kinematics {
                             overlap: s_max,
@@ -501,7 +517,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
                 }
                 Event::NearSeparation => {
                     let gap = sys.event_value(Event::Separation, &y);
-                    let Some((dt_end, v_sep)) = analytic_ends::finish(&law, &sys.history, m, y[S], gap, y[V]) else {
+                    let Some((dt_end, v_sep)) = analytic_ends::finish(&law, &sys.history, m, y[S], gap, y[V], g) else {
                         // Not a power law there: integrate the rest numerically.
                         sys.end_gap = 0.0;
                         f = sys.rhs(t, &y);
@@ -549,20 +565,24 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     let contact_time = t - t_contact;
     let separated = end_reason == EndReason::Separated;
     let vn_end = y[V];
-    let restitution = if separated { (-vn_end / vn0).max(0.0) } else { 0.0 };
+    let v_contact = if v_contact.is_nan() { vn0 } else { v_contact };
+    let restitution = if separated { (-vn_end / v_contact).max(0.0) } else { 0.0 };
     if v_at_max.is_nan() {
         v_at_max = 0.0;
+        t_at_max = t;
     }
+    // Impulses of the contact force on each branch: m Δv + m g Δt.
     let restitution_from_impulse = if separated {
-        (v_at_max - vn_end) / (vn0 - v_at_max)
+        (v_at_max - vn_end + g * (t - t_at_max)) / (v_contact - v_at_max + g * (t_at_max - t_contact))
     } else {
         0.0
     };
     let (ut, w) = if D == 6 { (y[U], y[W]) } else { (vt0, 0.0) };
-    let ke0 = 0.5 * m * (vn0 * vn0 + vt0 * vt0);
+    let ke0 = 0.5 * m * (v_contact * v_contact + vt0 * vt0) + 0.5 * scene.inertia() * scene.spin * scene.spin;
+    // the work of gravity over the contact belongs to the energy available
+    let ke0 = ke0 + m * g * (y[S] - s0).max(0.0);
     let ke_end = 0.5 * m * (vn_end * vn_end + ut * ut) + 0.5 * scene.inertia() * w * w;
-    let restitution_from_energies = if separated && rate_independent_law(scene) && D < 6 && scene.normal_gravity == 0.0
-    {
+    let restitution_from_energies = if separated && rate_independent_law(scene) && D < 6 && g == 0.0 && virgin {
         energy_restitution(scene, s_max, y[S], &sys.history)
     } else {
         (ke_end / ke0).sqrt()
@@ -613,8 +633,8 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
         EndReason::Separated => Outcome::Ok,
     };
     let tangential = (D == 6).then(|| TangentialResult {
-        tangential_restitution: ut / vt0,
-        rebound_angle_rad: ut.atan2(-vn_end),
+        tangential_restitution: (vt0 != 0.0).then(|| ut / vt0),
+        rebound_angle_deg: ut.atan2(-vn_end).to_degrees(),
         angular_velocity_rad_per_s: -w,
         tangential_rebound_velocity_m_per_s: ut,
         sliding_throughout,
@@ -632,6 +652,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
         impact_energy_j: ke0,
         rebound_velocity_m_per_s: -vn_end,
         tangential,
+        history_after: (!viscous).then(|| ContactHistory::from_history(&sys.history)),
         curve,
         solver: SolverReport {
             method: method.name(),

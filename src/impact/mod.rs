@@ -19,5 +19,5 @@ pub mod work_precision;
 pub use engine::{ImpactError, simulate};
 pub use guard::{StabilityEstimate, stability_estimate};
 pub use options::{MethodChoice, OnUnstable, SolverOptions};
-pub use result::{Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
+pub use result::{ContactHistory, Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
 pub use scene::ImpactScene;

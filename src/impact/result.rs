@@ -72,10 +72,13 @@ pub struct SolverReport {
 /// Tangential results of an oblique impact.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct TangentialResult {
-    /// Eq. (45): e_t = v_t,R/v_t (centre velocities).
-    pub tangential_restitution: f64,
-    /// Rebound angle from the normal, rad.
-    pub rebound_angle_rad: f64,
+    /// Eq. (45): e_t = v_t,R/v_t (centre velocities); absent for a normal impact of a
+    /// spinning granule (v_t = 0).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tangential_restitution: Option<f64>,
+    /// Rebound angle of the centre's velocity from the normal, degrees (positive in the
+    /// direction of the tangential impact velocity).
+    pub rebound_angle_deg: f64,
     /// Angular velocity after rebound, rad/s; positive is the sense of rolling in the
     /// direction of the tangential motion (ω = v_t/R for rolling without slip).
     pub angular_velocity_rad_per_s: f64,
@@ -83,6 +86,29 @@ pub struct TangentialResult {
     pub tangential_rebound_velocity_m_per_s: f64,
     /// Whether the contact slipped during the whole impact.
     pub sliding_throughout: bool,
+}
+
+/// The load history of the contact after the impact (history out), for a later load
+/// of the same contact (rate-independent laws).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ContactHistory {
+    /// Largest overlap reached, m.
+    pub max_overlap_m: f64,
+    /// Force there, N.
+    pub max_force_n: f64,
+    /// Overlap at which the unloading curve reaches zero force, m.
+    pub permanent_overlap_m: f64,
+}
+
+impl ContactHistory {
+    /// From the core's history.
+    pub fn from_history(h: &crate::contact::History) -> Self {
+        ContactHistory {
+            max_overlap_m: h.max_overlap,
+            max_force_n: h.max_force,
+            permanent_overlap_m: h.plastic_overlap,
+        }
+    }
 }
 
 /// Sampled curves of the contact.
@@ -126,6 +152,9 @@ pub struct ImpactResult {
     /// Oblique impacts.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tangential: Option<TangentialResult>,
+    /// History of the contact after the impact (rate-independent laws).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub history_after: Option<ContactHistory>,
     /// Sampled curves, if requested.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub curve: Option<Curves>,

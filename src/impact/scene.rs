@@ -30,6 +30,13 @@ pub struct ImpactScene {
     pub initial_gap: Real,
     /// Body-force acceleration towards the target, m/s² (0: neglected).
     pub normal_gravity: Real,
+    /// Spin at impact about the axis normal to the plane of impact, rad/s; positive is
+    /// the sense of rolling in the direction of the tangential motion (ω = v_t/R rolls
+    /// without slip).
+    pub spin: Real,
+    /// Load history of the contact before this impact (a granule compressed or hit
+    /// before); the default is a virgin contact.
+    pub initial_history: History,
 }
 
 impl ImpactScene {
@@ -45,6 +52,8 @@ impl ImpactScene {
             tangential: None,
             initial_gap: 0.0,
             normal_gravity: 0.0,
+            spin: 0.0,
+            initial_history: History::default(),
         })
     }
 
@@ -75,9 +84,10 @@ impl ImpactScene {
         self.velocity * self.angle.sin()
     }
 
-    /// Whether the tangential degrees of freedom are integrated.
+    /// Whether the tangential degrees of freedom are integrated (an oblique impact, or
+    /// a spinning granule).
     pub fn is_oblique(&self) -> bool {
-        self.tangential.is_some() && self.angle > 0.0
+        self.tangential.is_some() && (self.angle > 0.0 || self.spin != 0.0)
     }
 
     /// Moment of inertia, kg m².

@@ -59,6 +59,8 @@ pub(crate) struct ImpactSystem<'a, const D: usize> {
     pub fd_time: f64,
     /// Gap at which the analytic end takes over (0: integrate to separation).
     pub end_gap: f64,
+    /// Overlap at which the contact starts (the permanent overlap of an earlier load), m.
+    pub contact_overlap: f64,
     inertia: f64,
     inverse_mass: f64,
     normal_gravity: f64,
@@ -73,6 +75,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
             slip: SlipState::Stick,
             fd_time,
             end_gap: 0.0,
+            contact_overlap: 0.0,
             inertia: scene.inertia(),
             inverse_mass: 1.0 / scene.mass,
             normal_gravity: scene.normal_gravity,
@@ -170,7 +173,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
     /// Value of an event function (positive before the event).
     pub fn event_value(&self, event: Event, y: &Vector<D>) -> f64 {
         match event {
-            Event::ContactStart => -y[S],
+            Event::ContactStart => self.contact_overlap - y[S],
             Event::MaxOverlap => y[V],
             Event::Separation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history),
             Event::NearSeparation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history) - self.end_gap,

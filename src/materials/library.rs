@@ -2,6 +2,7 @@
 
 use super::calibration::{Calibration, compression_unloading_for_restitution};
 use super::parameter::Parameter;
+use crate::contact::assembly::PresetValues;
 use crate::contact::elastic_plastic::ElasticPlastic;
 use crate::contact::geometry::ElasticBody;
 use crate::contact::plastic::Plastic;
@@ -106,6 +107,23 @@ impl Material {
         };
         let reduced = 1.0 / (2.0 / l.yield_point.e_star - plate.compliance());
         (reduced > 0.0 && reduced.is_finite()).then_some((l.yield_point.yield_pressure, reduced))
+    }
+
+    /// What the preset supplies to an impact contact ([`crate::contact::assembly`]);
+    /// `plate` is the rig's plate against which the compression data were measured.
+    pub fn preset_values(&self, plate: ElasticBody) -> PresetValues {
+        PresetValues {
+            youngs_modulus: self.youngs_modulus.as_ref().map(|e| e.value),
+            poisson_ratio: Some(self.poisson_ratio.value),
+            yield_pressure: Some(self.yield_pressure.value),
+            route_b: self.route_b_set(plate),
+            yield_force: self.yield_force.as_ref().map(|f| (f.value, self.diameter.value)),
+            walton_braun: match self.drop_law {
+                AnyLaw::WaltonBraun(w) => Some((w.loading_stiffness, w.unloading_stiffness(0.0))),
+                _ => None,
+            },
+            default_law: Some(self.drop_law),
+        }
     }
 
     /// The compression preset in the wall–granule–wall geometry.

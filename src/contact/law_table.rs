@@ -1,0 +1,394 @@
+//! The one table of the normal laws: names, parameters with units, ranges and defaults,
+//! equation numbers and validity. The request parser, `GET /api/v1/models`, the check of
+//! openapi.yaml and the page's form all derive from it.
+
+use crate::math::Real;
+
+/// What values a parameter takes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamKind {
+    /// A number in [min, max] (min excluded when `min_open`).
+    Number {
+        /// Smallest value.
+        min: Real,
+        /// Largest value.
+        max: Real,
+        /// Whether `min` itself is excluded.
+        min_open: bool,
+        /// Whether `max` itself is excluded.
+        max_open: bool,
+    },
+    /// One of these names.
+    Choice(&'static [&'static str]),
+}
+
+/// One parameter of a law.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamSpec {
+    /// API name (SI, unit in the name where it could be guessed wrong).
+    pub name: &'static str,
+    /// Unit ("1" for dimensionless, "" for choices).
+    pub unit: &'static str,
+    /// Values.
+    pub kind: ParamKind,
+    /// What is used when the parameter is absent, in words.
+    pub default: &'static str,
+    /// Meaning, with the equation.
+    pub description: &'static str,
+}
+
+/// One law of the table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LawEntry {
+    /// API name (`type`).
+    pub name: &'static str,
+    /// Display name.
+    pub title: &'static str,
+    /// Equations of the paper (or the source) the law follows.
+    pub equations: &'static str,
+    /// Parameters.
+    pub params: &'static [ParamSpec],
+    /// Validity domain in words.
+    pub validity: &'static str,
+}
+
+impl LawEntry {
+    /// The parameter of this name.
+    pub fn param(&self, name: &str) -> Option<&'static ParamSpec> {
+        self.params.iter().find(|p| p.name == name)
+    }
+}
+
+const fn number(
+    name: &'static str,
+    unit: &'static str,
+    min: Real,
+    max: Real,
+    min_open: bool,
+    default: &'static str,
+    description: &'static str,
+) -> ParamSpec {
+    ParamSpec {
+        name,
+        unit,
+        kind: ParamKind::Number {
+            min,
+            max,
+            min_open,
+            max_open: false,
+        },
+        default,
+        description,
+    }
+}
+
+const fn choice(
+    name: &'static str,
+    values: &'static [&'static str],
+    default: &'static str,
+    description: &'static str,
+) -> ParamSpec {
+    ParamSpec {
+        name,
+        unit: "",
+        kind: ParamKind::Choice(values),
+        default,
+        description,
+    }
+}
+
+const E1: ParamSpec = number(
+    "youngs_modulus_pa",
+    "Pa",
+    0.0,
+    1e13,
+    true,
+    "the preset's E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)",
+    "granule Young's modulus E1; E* follows Eq. (4) with the target",
+);
+const NU1: ParamSpec = ParamSpec {
+    name: "poisson_ratio",
+    unit: "1",
+    kind: ParamKind::Number {
+        min: 0.0,
+        max: 0.5,
+        min_open: false,
+        max_open: true,
+    },
+    default: "the preset's ν1 (0.25, assumed: the paper gives none)",
+    description: "granule Poisson ratio ν1",
+};
+const P_F: ParamSpec = number(
+    "yield_pressure_pa",
+    "Pa",
+    0.0,
+    1e11,
+    true,
+    "the preset's p_F (route B, 6F_F/(π d50 s_F)); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)",
+    "micro-yield pressure p_F (Eqs. 24–28)",
+);
+const UNLOADING: ParamSpec = choice(
+    "unloading",
+    &["hertzian", "linear", "rigid"],
+    "linear when unloading_stiffness_n_per_m is given, else hertzian",
+    "hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery",
+);
+const K_U: ParamSpec = number(
+    "unloading_stiffness_n_per_m",
+    "N/m",
+    0.0,
+    1e12,
+    true,
+    "none (linear unloading needs it)",
+    "k_U of linear unloading, per contact; at least the plastic loading stiffness",
+);
+const STIFFNESS: ParamSpec = number(
+    "stiffness_n_per_m",
+    "N/m",
+    0.0,
+    1e12,
+    true,
+    "none (required)",
+    "spring stiffness k",
+);
+const CONTACT_END: ParamSpec = choice(
+    "contact_end",
+    &["zero-force", "zero-overlap"],
+    "zero-force",
+    "zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (PHYSICS.md §5.8)",
+);
+
+const SMALL_STRAIN: &str = "small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5)";
+
+/// Every law of the core.
+pub const LAWS: &[LawEntry] = &[
+    LawEntry {
+        name: "hertz",
+        title: "Hertz (elastic)",
+        equations: "Eqs. 6, 8, 10–12",
+        params: &[E1, NU1],
+        validity: SMALL_STRAIN,
+    },
+    LawEntry {
+        name: "elastic-plastic",
+        title: "Antonyuk–Tomas elastic-plastic",
+        equations: "Eqs. 22–32 (Hertz below s_F, Eq. 25 above)",
+        params: &[E1, NU1, P_F, UNLOADING, K_U],
+        validity: SMALL_STRAIN,
+    },
+    LawEntry {
+        name: "plastic",
+        title: "Perfectly plastic",
+        equations: "Eqs. 33–36, 40 (F = 2πR p_F s per contact)",
+        params: &[
+            number(
+                "yield_pressure_pa",
+                "Pa",
+                0.0,
+                1e11,
+                true,
+                "the preset's p_F (k_n,pl,g/(2πR1), Table 3)",
+                "plastic yield pressure p_F",
+            ),
+            choice(
+                "unloading",
+                &["linear", "rigid"],
+                "linear when unloading_stiffness_n_per_m is given, else rigid",
+                "linear: k_U ≥ 2πR p_F; rigid: no recovery (e = 0)",
+            ),
+            K_U,
+        ],
+        validity: SMALL_STRAIN,
+    },
+    LawEntry {
+        name: "elastic-perfectly-plastic",
+        title: "Elastic-perfectly plastic (force-continuous)",
+        equations: "Eq. 41 made force-continuous, corrected Eq. 42 (PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart",
+        params: &[
+            E1,
+            NU1,
+            P_F,
+            UNLOADING,
+            K_U,
+            choice(
+                "plastic_geometry",
+                &["truncation", "hertz"],
+                "truncation",
+                "truncation: a² ≈ 2R s, plastic stiffness 2πR p_F per contact (Eqs. 33–36, 41; F_max = F_F√((12/5)(v/v_F)² − 7/5)); hertz: a² = R s, πR p_F (Thornton; Eq. 64)",
+            ),
+        ],
+        validity: SMALL_STRAIN,
+    },
+    LawEntry {
+        name: "walton-braun",
+        title: "Walton–Braun (linear hysteresis)",
+        equations: "Eq. 46 (e = √(k_L/k_U))",
+        params: &[
+            number(
+                "loading_stiffness_n_per_m",
+                "N/m",
+                0.0,
+                1e12,
+                true,
+                "the preset's k_n,el-pl,g (Table 3; PHYSICS.md §2.7)",
+                "loading stiffness k_L",
+            ),
+            number(
+                "unloading_stiffness_n_per_m",
+                "N/m",
+                0.0,
+                1e12,
+                true,
+                "the preset's k_U (§4.5.1, or calibrated to e_n)",
+                "constant unloading stiffness k_U ≥ k_L",
+            ),
+            number(
+                "unloading_slope_per_m",
+                "1/m",
+                0.0,
+                1e9,
+                false,
+                "none (use a constant k_U)",
+                "S of k_U = k_L + S F_max, instead of a constant k_U (PHYSICS.md §4)",
+            ),
+        ],
+        validity: SMALL_STRAIN,
+    },
+    LawEntry {
+        name: "thornton",
+        title: "Thornton (1997) elastic-perfectly plastic",
+        equations: "Table 1, Thornton (1997): Hertz geometry, Hertzian unloading",
+        params: &[
+            E1,
+            NU1,
+            number(
+                "yield_pressure_pa",
+                "Pa",
+                0.0,
+                1e11,
+                true,
+                "the preset's p_F (as for the elastic-plastic law)",
+                "limiting contact pressure p_y",
+            ),
+        ],
+        validity: SMALL_STRAIN,
+    },
+    LawEntry {
+        name: "kelvin-voigt",
+        title: "Kelvin–Voigt (linear spring-dashpot)",
+        equations: "Table 1 (Schäfer et al. 1996)",
+        params: &[
+            STIFFNESS,
+            number(
+                "damping_n_s_per_m",
+                "N s/m",
+                0.0,
+                1e6,
+                false,
+                "none (required)",
+                "dashpot η",
+            ),
+            CONTACT_END,
+        ],
+        validity: SMALL_STRAIN,
+    },
+    LawEntry {
+        name: "maxwell",
+        title: "Maxwell (spring and dashpot in series)",
+        equations: "Table 1 (Stronge); e = exp(−π/√(4η²/(km) − 1))",
+        params: &[
+            STIFFNESS,
+            number(
+                "damping_n_s_per_m",
+                "N s/m",
+                0.0,
+                1e6,
+                true,
+                "none (required)",
+                "series dashpot η > 0 (η = 0 would be a rigid-plastic contact)",
+            ),
+        ],
+        validity: SMALL_STRAIN,
+    },
+    LawEntry {
+        name: "hertz-damped",
+        title: "Viscoelastic Hertz (Brilliantov et al. 1996)",
+        equations: "Table 1 (Brilliantov et al. 1996; PHYSICS.md §4)",
+        params: &[
+            E1,
+            NU1,
+            number(
+                "dissipation_time_s",
+                "s",
+                0.0,
+                1e-2,
+                false,
+                "none (required)",
+                "dissipative constant A",
+            ),
+            CONTACT_END,
+        ],
+        validity: SMALL_STRAIN,
+    },
+];
+
+/// The law of this name.
+pub fn law(name: &str) -> Option<&'static LawEntry> {
+    LAWS.iter().find(|l| l.name == name)
+}
+
+/// Every law name.
+pub fn names() -> Vec<&'static str> {
+    LAWS.iter().map(|l| l.name).collect()
+}
+
+/// A value given for a parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamValue {
+    /// A number (SI).
+    Number(Real),
+    /// A choice.
+    Choice(&'static str),
+}
+
+/// A law asked for: its table entry and the parameters given (checked against the
+/// table's kinds and ranges by whoever builds it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LawParams {
+    /// The law.
+    pub law: &'static LawEntry,
+    /// The given parameters.
+    pub values: Vec<(&'static str, ParamValue)>,
+}
+
+impl LawParams {
+    /// A law with no parameters given (everything from the preset).
+    pub fn named(law: &'static LawEntry) -> Self {
+        LawParams {
+            law,
+            values: Vec::new(),
+        }
+    }
+
+    /// The number given for `name`.
+    pub fn number(&self, name: &str) -> Option<Real> {
+        self.values.iter().find_map(|(n, v)| match v {
+            ParamValue::Number(x) if *n == name => Some(*x),
+            _ => None,
+        })
+    }
+
+    /// The choice given for `name`.
+    pub fn choice(&self, name: &str) -> Option<&'static str> {
+        self.values.iter().find_map(|(n, v)| match v {
+            ParamValue::Choice(c) if *n == name => Some(*c),
+            _ => None,
+        })
+    }
+
+    /// With one more parameter.
+    pub fn with(mut self, name: &'static str, value: ParamValue) -> Self {
+        self.values.push((name, value));
+        self
+    }
+}
