@@ -80,7 +80,9 @@ fn yield_velocity_eq63_and_max_force_eq64() {
     let y = YieldPoint::new(e_star, 0.9e-3, 795e6).unwrap();
     let rho = 1040.0;
     let v_f = elastic_plastic_impact::yield_velocity(y.yield_pressure, e_star, rho);
-    assert!(rel_diff(v_f, y.yield_velocity(rho)) < 1e-14);
+    // Eq. 63 written out with the numbers: (π·795e6/E*)²·√(2·795e6/(5·1040))
+    let independent = (PI * 795e6 / (2.0 * 14.5e9 / 0.9375)).powi(2) * (2.0 * 795e6 / (5.0 * 1040.0f64)).sqrt();
+    assert!(rel_diff(v_f, independent) < 1e-14);
     // Eq. 16 at v_F gives exactly F_F (PHYSICS.md Eq. 63)
     let m = sphere_mass(1.8e-3, rho);
     let hz = hertz_impact::HertzImpact {

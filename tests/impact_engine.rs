@@ -210,16 +210,14 @@ fn walton_braun_thornton_and_kelvin_voigt_against_closed_forms() {
     let r = run(&wbf, tight);
     assert!((r.restitution - rc::walton_braun_force_dependent(kl, s, mass(), 2.0)).abs() < 1e-10);
 
+    // Thornton (1997) for E1 = 14.5 GPa, ν = 0.25, p_y = 700 MPa, d = 1.8 mm,
+    // ρ = 1040 kg/m³ on a rigid wall: e from his closed form, evaluated independently
+    // (0.969183 at 4 m/s, 0.820677 at 10 m/s)
     let th = Thornton::new(E_USUAL, R, 700e6).unwrap();
-    let vy = th.yield_velocity(1040.0);
-    for v in [4.0, 10.0] {
+    for (v, e_thornton) in [(4.0, 0.969183), (10.0, 0.820677)] {
         let sc = ImpactScene::normal(AnyLaw::Thornton(th), mass(), R, v).unwrap();
         let r = run(&sc, tight);
-        assert!(
-            (r.restitution - rc::thornton(v, vy)).abs() < 1e-8,
-            "v = {v}: {}",
-            r.restitution
-        );
+        assert!((r.restitution - e_thornton).abs() < 5e-7, "v = {v}: {}", r.restitution);
         assert!(r.permanent_overlap_m > 0.0 && r.permanent_overlap_m < r.max_overlap_m);
     }
     for end in [ContactEnd::ZeroOverlap, ContactEnd::ZeroForce] {
@@ -263,8 +261,10 @@ fn maxwell_and_viscoelastic_hertz_against_their_closed_forms() {
         let law = HertzDamped::new(E_STAR, R, a, ContactEnd::ZeroOverlap).unwrap();
         let sc = ImpactScene::normal(AnyLaw::HertzDamped(law), mass(), R, 2.0).unwrap();
         let r = run(&sc, tight);
-        let eps = rc::brilliantov_epsilon(a, law.coefficient(), mass(), 2.0);
-        let series = rc::brilliantov(a, law.coefficient(), mass(), 2.0);
+        // the Hertz coefficient (2/3)E*√R of the paper's convention, written out here
+        let k = 2.0 / 3.0 * E_STAR * R.sqrt();
+        let eps = rc::brilliantov_epsilon(a, k, mass(), 2.0);
+        let series = rc::brilliantov(a, k, mass(), 2.0);
         assert!(eps < 0.01);
         assert!(
             (r.restitution - series).abs() < 2.0 * eps.powi(3),

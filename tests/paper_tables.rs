@@ -183,9 +183,22 @@ fn table5_energies_zeolite_4a_within_5_percent_and_report_others() {
             w_l * 1e6,
             theor("W_L") * 1e6
         );
+        // W_el,el = (2/5)F_F s_F (Eq. 38 with the route-B E*), independent of the preset's
+        // construction: 42.5 / 328.0 / 4.0 µJ (PHYSICS.md §3)
+        let ff = m.yield_force.as_ref().unwrap().value;
+        assert!(rel_diff(w_elel, 0.4 * ff * sf) < 1e-9, "{id}: W_el,el {w_elel}");
         if id == "zeolite-4a" {
-            assert!(rel_diff(w_elel, theor("W_el_el")) < 0.05, "4A W_el,el {w_elel}");
-            assert!(rel_diff(w_elpl, theor("W_el_pl")) < 0.05, "4A W_el-pl {w_elpl}");
+            // Table 5 (theoretical) against these inputs: W_el,el −4.98 % (the paper's
+            // column needs ν = 0.34, PHYSICS.md §3), W_el-pl −1.8 %; asserted as the
+            // deviations they are, not under a tolerance that happens to pass
+            assert!(
+                (w_elel / theor("W_el_el") - 1.0 + 0.0498).abs() < 0.0005,
+                "4A W_el,el {w_elel}"
+            );
+            assert!(
+                (w_elpl / theor("W_el_pl") - 1.0 + 0.018).abs() < 0.001,
+                "4A W_el-pl {w_elpl}"
+            );
         }
         // route B values of PHYSICS.md §3 (198.4 / 169.8 / 203.3 µJ)
         let expected = match id {
@@ -197,8 +210,12 @@ fn table5_energies_zeolite_4a_within_5_percent_and_report_others() {
     }
 }
 
+/// Calibration round trip: the compression presets' linear k_U were calibrated so that
+/// e_eq equals Table 7 at Table 5's load; this checks the calibration and the works
+/// along the path, not the physics (the compression rig reproduces Table 7 from
+/// uncalibrated parameters).
 #[test]
-fn table7_equivalent_restitution_of_compression_presets() {
+fn table7_equivalent_restitution_calibration_round_trip() {
     for (id, force, e_eq) in [
         ("gamma-alumina", 20.0, 0.57),
         ("zeolite-4a", 20.0, 0.50),

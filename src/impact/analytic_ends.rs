@@ -90,11 +90,20 @@ pub(crate) fn approach(gap: f64, v0: f64, gravity: f64) -> (f64, f64) {
 /// From contact start to the overlap `x` on the loading curve: (time, velocity), if the
 /// loading curve is a power law on [0, x]; `gravity` (m/s², towards the target) enters
 /// the energy balance ½m v² = ½m v0² − W(y) + m g y.
-pub(crate) fn start<L: NormalLaw>(law: &L, mass: f64, v0: f64, x: f64, gravity: f64) -> Option<(f64, f64)> {
-    let h = History::default();
-    let f = law.force(&Kinematics::at(x), &h);
-    let k = law.stiffness(&Kinematics::moving(x, 1.0), &h);
-    let (n, c) = power_law(f, k, law.force(&Kinematics::at(0.5 * x), &h), x)?;
+/// A contact with an earlier history `h` starts at its permanent overlap `s0` and
+/// reloads along its unloading curve, again a power law of x = s − s0.
+pub(crate) fn start<L: NormalLaw>(
+    law: &L,
+    h: &History,
+    s0: f64,
+    mass: f64,
+    v0: f64,
+    x: f64,
+    gravity: f64,
+) -> Option<(f64, f64)> {
+    let f = law.force(&Kinematics::at(s0 + x), h);
+    let k = law.stiffness(&Kinematics::moving(s0 + x, 1.0), h);
+    let (n, c) = power_law(f, k, law.force(&Kinematics::at(s0 + 0.5 * x), h), x)?;
     let work = |y: f64| c * power(y, n + 1.0) / (n + 1.0);
     let speed = |y: f64| (v0 * v0 - 2.0 * work(y) / mass + 2.0 * gravity * y).sqrt();
     let v = speed(x);

@@ -299,7 +299,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     }
     // Analytic ends for rate-independent normal impacts of a virgin contact, with or
     // without gravity and a starting gap (see `analytic_ends`).
-    let mut analytic = D == 2 && events && virgin && rate_independent_law(scene);
+    let mut analytic = D == 2 && events && rate_independent_law(scene);
     let mut t = 0.0;
     let mut segments: Vec<Segment<D>> = Vec::new();
     let keep_curves = opts.curve_points > 0;
@@ -307,16 +307,22 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     let mut v_contact = if start_phase == Phase::Approach { f64::NAN } else { vn0 };
     if analytic {
         let (t_app, v_c) = analytic_ends::approach(scene.initial_gap, vn0, g);
-        let x = (analytic_ends::END_FRACTION * s_est).min(law.kink_overlap().map_or(f64::INFINITY, |k| 0.5 * k));
-        if let Some((t_start, v_start)) = analytic_ends::start(&law, m, v_c, x, g) {
+        // the first kink above the start: the yield point, or an earlier maximum
+        let kink = [law.kink_overlap(), Some(scene.initial_history.max_overlap)]
+            .into_iter()
+            .flatten()
+            .filter(|&k| k > s0)
+            .fold(f64::INFINITY, f64::min);
+        let x = (analytic_ends::END_FRACTION * s_est).min(0.5 * (kink - s0));
+        if let Some((t_start, v_start)) = analytic_ends::start(&law, &scene.initial_history, s0, m, v_c, x, g) {
             if keep_curves {
-                segments.push(bridge(&sys, t_app, t_start, [0.0, v_c], [x, v_start]));
+                segments.push(bridge(&sys, t_app, t_start, [s0, v_c], [s0 + x, v_start]));
             }
             sys.phase = Phase::Loading;
             t_contact = t_app;
             v_contact = v_c;
             t = t_app + t_start;
-            y[S] = x;
+            y[S] = s0 + x;
             y[V] = v_start;
         } else {
             analytic = false;
