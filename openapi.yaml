@@ -10,7 +10,22 @@ info:
     the usual Hertz modulus is `effective_modulus_usual_pa`.
 
     Every error is `application/problem+json` (`Problem`) with the offending fields as
-    JSON pointers and messages that name the value and the allowed range.
+    JSON pointers and messages that name the value and the allowed range; every problem
+    of a request is reported at once. Bodies are JSON objects of at most 64 KiB (65536
+    bytes; 413 beyond); trailing characters after the object are refused (400), and an
+    explicit `null` is refused (422): leave a field out to use its default.
+
+    Conventions a user could guess wrong: angles are in degrees, measured from the
+    normal of the target (`angle_deg` in, `rebound_angle_deg` out); the default target
+    is the rig's steel plate (`"steel"`, E = 210 GPa, ν = 0.25; `"rigid"` on request);
+    `rebound_velocity_m_per_s` is the normal component at separation;
+    `tangential_force_n` in the curve is the force on the granule along the tangential
+    impact velocity (negative: it opposes it); `spin_rad_per_s` is positive in the rolling
+    sense of the tangential motion.
+
+    Every computation runs under a wall-time budget (10 s) on a pool of slots: a request
+    too large for one computation is refused before computing with a 422 that names the
+    estimate; a full queue answers 503 `Busy` with `Retry-After`.
 servers:
   - url: http://127.0.0.1:8080
 paths:
@@ -90,7 +105,7 @@ paths:
               schema: { $ref: "#/components/schemas/Problem" }
   /api/v1/models:
     get:
-      summary: Every contact law and integrator with parameters, units, defaults and equation numbers
+      summary: Every contact law (from the core's law table) and method with parameters, units, ranges, defaults and equation numbers
       responses:
         "200":
           description: The catalogue.
@@ -274,17 +289,43 @@ components:
         description: { type: string }
     Models:
       type: object
-      required: [laws, integrators, tangential, conventions]
+      required: [laws, methods, integrators, tangential, conventions]
       properties:
         laws:
           type: array
           items:
             type: object
-            required: [type, equations, parameters]
+            required: [type, title, equations, validity, parameters]
             properties:
               type: { type: string }
+              title: { type: string }
               equations: { type: string }
-              parameters: { type: array, items: { $ref: "#/components/schemas/ModelParameter" } }
+              validity: { type: string }
+              parameters:
+                type: array
+                items:
+                  type: object
+                  required: [name, unit, kind, default, description]
+                  properties:
+                    name: { type: string }
+                    unit: { type: string }
+                    kind: { type: string, enum: [number, choice] }
+                    default: { type: string }
+                    description: { type: string }
+                    minimum: { type: number }
+                    maximum: { type: number }
+                    minimum_excluded: { type: boolean }
+                    maximum_excluded: { type: boolean }
+                    values: { type: array, items: { type: string } }
+        methods:
+          type: array
+          items:
+            type: object
+            required: [method, default, description]
+            properties:
+              method: { type: string, enum: [auto, energy-quadrature] }
+              default: { type: boolean }
+              description: { type: string }
         integrators:
           type: array
           items:
@@ -299,27 +340,270 @@ components:
         tangential: { type: object }
         conventions: { type: string }
     Law:
-      type: object
-      description: |
-        A normal force law: `type` and that law's parameters (SI). Elastic constants are
-        the granule's own (E1, ν1) and default to the preset's; the engine combines them
-        with the target by Eq. (4). Which parameters each law takes is listed by
-        `GET /api/v1/models`; others are refused.
-      required: [type]
+      description: 'A normal force law: `type` and that law''s parameters (SI). Elastic constants are the granule''s own (E1, ν1) and default to the preset''s; the engine combines them with the target by Eq. (4). Generated from the core''s law table (GET /api/v1/models lists the same); other fields are refused, every problem reported at once.'
+      oneOf:
+      - $ref: '#/components/schemas/LawHertz'
+      - $ref: '#/components/schemas/LawElasticPlastic'
+      - $ref: '#/components/schemas/LawPlastic'
+      - $ref: '#/components/schemas/LawElasticPerfectlyPlastic'
+      - $ref: '#/components/schemas/LawWaltonBraun'
+      - $ref: '#/components/schemas/LawThornton'
+      - $ref: '#/components/schemas/LawKelvinVoigt'
+      - $ref: '#/components/schemas/LawMaxwell'
+      - $ref: '#/components/schemas/LawHertzDamped'
+    LawElasticPerfectlyPlastic:
       additionalProperties: false
+      description: 'Elastic-perfectly plastic (force-continuous). Equations: Eq. 41 made force-continuous, corrected Eq. 42 (PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart. Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
       properties:
-        type: { type: string, enum: [hertz, elastic-plastic, plastic, elastic-perfectly-plastic, walton-braun, thornton, kelvin-voigt, maxwell, hertz-damped] }
-        youngs_modulus_pa: { type: number, exclusiveMinimum: 0 }
-        poisson_ratio: { type: number, minimum: 0, exclusiveMaximum: 0.5 }
-        yield_pressure_pa: { type: number, exclusiveMinimum: 0 }
-        unloading: { type: string, enum: [hertzian, linear, rigid] }
-        unloading_stiffness_n_per_m: { type: number, exclusiveMinimum: 0 }
-        loading_stiffness_n_per_m: { type: number, exclusiveMinimum: 0 }
-        unloading_slope_per_m: { type: number, minimum: 0 }
-        stiffness_n_per_m: { type: number, exclusiveMinimum: 0 }
-        damping_n_s_per_m: { type: number, minimum: 0 }
-        dissipation_time_s: { type: number, minimum: 0 }
-        contact_end: { type: string, enum: [zero-overlap, zero-force] }
+        plastic_geometry:
+          description: 'truncation: a² ≈ 2R s, plastic stiffness 2πR p_F per contact (Eqs. 33–36, 41; F_max = F_F√((12/5)(v/v_F)² − 7/5)); hertz: a² = R s, πR p_F (Thornton; Eq. 64); default: truncation'
+          enum:
+          - truncation
+          - hertz
+          type: string
+        poisson_ratio:
+          description: 'granule Poisson ratio ν1; default: the preset''s ν1 (0.25, assumed: the paper gives none)'
+          exclusiveMaximum: 0.5
+          minimum: 0.0
+          type: number
+        type:
+          const: elastic-perfectly-plastic
+        unloading:
+          description: 'hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery; default: linear when unloading_stiffness_n_per_m is given, else hertzian'
+          enum:
+          - hertzian
+          - linear
+          - rigid
+          type: string
+        unloading_stiffness_n_per_m:
+          description: 'k_U of linear unloading, per contact; at least the plastic loading stiffness, N/m; default: none (linear unloading needs it)'
+          exclusiveMinimum: 0.0
+          maximum: 1000000000000.0
+          type: number
+        yield_pressure_pa:
+          description: 'micro-yield pressure p_F (Eqs. 24–28), Pa; default: the preset''s p_F (route B, 6F_F/(π d50 s_F)); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)'
+          exclusiveMinimum: 0.0
+          maximum: 100000000000.0
+          type: number
+        youngs_modulus_pa:
+          description: 'granule Young''s modulus E1; E* follows Eq. (4) with the target, Pa; default: the preset''s E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)'
+          exclusiveMinimum: 0.0
+          maximum: 10000000000000.0
+          type: number
+      required:
+      - type
+      title: Elastic-perfectly plastic (force-continuous)
+      type: object
+    LawElasticPlastic:
+      additionalProperties: false
+      description: 'Antonyuk–Tomas elastic-plastic. Equations: Eqs. 22–32 (Hertz below s_F, Eq. 25 above). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      properties:
+        poisson_ratio:
+          description: 'granule Poisson ratio ν1; default: the preset''s ν1 (0.25, assumed: the paper gives none)'
+          exclusiveMaximum: 0.5
+          minimum: 0.0
+          type: number
+        type:
+          const: elastic-plastic
+        unloading:
+          description: 'hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery; default: linear when unloading_stiffness_n_per_m is given, else hertzian'
+          enum:
+          - hertzian
+          - linear
+          - rigid
+          type: string
+        unloading_stiffness_n_per_m:
+          description: 'k_U of linear unloading, per contact; at least the plastic loading stiffness, N/m; default: none (linear unloading needs it)'
+          exclusiveMinimum: 0.0
+          maximum: 1000000000000.0
+          type: number
+        yield_pressure_pa:
+          description: 'micro-yield pressure p_F (Eqs. 24–28), Pa; default: the preset''s p_F (route B, 6F_F/(π d50 s_F)); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)'
+          exclusiveMinimum: 0.0
+          maximum: 100000000000.0
+          type: number
+        youngs_modulus_pa:
+          description: 'granule Young''s modulus E1; E* follows Eq. (4) with the target, Pa; default: the preset''s E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)'
+          exclusiveMinimum: 0.0
+          maximum: 10000000000000.0
+          type: number
+      required:
+      - type
+      title: Antonyuk–Tomas elastic-plastic
+      type: object
+    LawHertz:
+      additionalProperties: false
+      description: 'Hertz (elastic). Equations: Eqs. 6, 8, 10–12. Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      properties:
+        poisson_ratio:
+          description: 'granule Poisson ratio ν1; default: the preset''s ν1 (0.25, assumed: the paper gives none)'
+          exclusiveMaximum: 0.5
+          minimum: 0.0
+          type: number
+        type:
+          const: hertz
+        youngs_modulus_pa:
+          description: 'granule Young''s modulus E1; E* follows Eq. (4) with the target, Pa; default: the preset''s E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)'
+          exclusiveMinimum: 0.0
+          maximum: 10000000000000.0
+          type: number
+      required:
+      - type
+      title: Hertz (elastic)
+      type: object
+    LawHertzDamped:
+      additionalProperties: false
+      description: 'Viscoelastic Hertz (Brilliantov et al. 1996). Equations: Table 1 (Brilliantov et al. 1996; PHYSICS.md §4). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      properties:
+        contact_end:
+          description: 'zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (PHYSICS.md §5.8); default: zero-force'
+          enum:
+          - zero-force
+          - zero-overlap
+          type: string
+        dissipation_time_s:
+          description: 'dissipative constant A, s; default: none (required)'
+          maximum: 0.01
+          minimum: 0.0
+          type: number
+        poisson_ratio:
+          description: 'granule Poisson ratio ν1; default: the preset''s ν1 (0.25, assumed: the paper gives none)'
+          exclusiveMaximum: 0.5
+          minimum: 0.0
+          type: number
+        type:
+          const: hertz-damped
+        youngs_modulus_pa:
+          description: 'granule Young''s modulus E1; E* follows Eq. (4) with the target, Pa; default: the preset''s E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)'
+          exclusiveMinimum: 0.0
+          maximum: 10000000000000.0
+          type: number
+      required:
+      - type
+      title: Viscoelastic Hertz (Brilliantov et al. 1996)
+      type: object
+    LawKelvinVoigt:
+      additionalProperties: false
+      description: 'Kelvin–Voigt (linear spring-dashpot). Equations: Table 1 (Schäfer et al. 1996). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      properties:
+        contact_end:
+          description: 'zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (PHYSICS.md §5.8); default: zero-force'
+          enum:
+          - zero-force
+          - zero-overlap
+          type: string
+        damping_n_s_per_m:
+          description: 'dashpot η, N s/m; default: none (required)'
+          maximum: 1000000.0
+          minimum: 0.0
+          type: number
+        stiffness_n_per_m:
+          description: 'spring stiffness k, N/m; default: none (required)'
+          exclusiveMinimum: 0.0
+          maximum: 1000000000000.0
+          type: number
+        type:
+          const: kelvin-voigt
+      required:
+      - type
+      title: Kelvin–Voigt (linear spring-dashpot)
+      type: object
+    LawMaxwell:
+      additionalProperties: false
+      description: 'Maxwell (spring and dashpot in series). Equations: Table 1 (Stronge); e = exp(−π/√(4η²/(km) − 1)). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      properties:
+        damping_n_s_per_m:
+          description: 'series dashpot η > 0 (η = 0 would be a rigid-plastic contact), N s/m; default: none (required)'
+          exclusiveMinimum: 0.0
+          maximum: 1000000.0
+          type: number
+        stiffness_n_per_m:
+          description: 'spring stiffness k, N/m; default: none (required)'
+          exclusiveMinimum: 0.0
+          maximum: 1000000000000.0
+          type: number
+        type:
+          const: maxwell
+      required:
+      - type
+      title: Maxwell (spring and dashpot in series)
+      type: object
+    LawPlastic:
+      additionalProperties: false
+      description: 'Perfectly plastic. Equations: Eqs. 33–36, 40 (F = 2πR p_F s per contact). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      properties:
+        type:
+          const: plastic
+        unloading:
+          description: 'linear: k_U ≥ 2πR p_F; rigid: no recovery (e = 0); default: linear when unloading_stiffness_n_per_m is given, else rigid'
+          enum:
+          - linear
+          - rigid
+          type: string
+        unloading_stiffness_n_per_m:
+          description: 'k_U of linear unloading, per contact; at least the plastic loading stiffness, N/m; default: none (linear unloading needs it)'
+          exclusiveMinimum: 0.0
+          maximum: 1000000000000.0
+          type: number
+        yield_pressure_pa:
+          description: 'plastic yield pressure p_F, Pa; default: the preset''s p_F (k_n,pl,g/(2πR1), Table 3)'
+          exclusiveMinimum: 0.0
+          maximum: 100000000000.0
+          type: number
+      required:
+      - type
+      title: Perfectly plastic
+      type: object
+    LawThornton:
+      additionalProperties: false
+      description: 'Thornton (1997) elastic-perfectly plastic. Equations: Table 1, Thornton (1997): Hertz geometry, Hertzian unloading. Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      properties:
+        poisson_ratio:
+          description: 'granule Poisson ratio ν1; default: the preset''s ν1 (0.25, assumed: the paper gives none)'
+          exclusiveMaximum: 0.5
+          minimum: 0.0
+          type: number
+        type:
+          const: thornton
+        yield_pressure_pa:
+          description: 'limiting contact pressure p_y, Pa; default: the preset''s p_F (as for the elastic-plastic law)'
+          exclusiveMinimum: 0.0
+          maximum: 100000000000.0
+          type: number
+        youngs_modulus_pa:
+          description: 'granule Young''s modulus E1; E* follows Eq. (4) with the target, Pa; default: the preset''s E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)'
+          exclusiveMinimum: 0.0
+          maximum: 10000000000000.0
+          type: number
+      required:
+      - type
+      title: Thornton (1997) elastic-perfectly plastic
+      type: object
+    LawWaltonBraun:
+      additionalProperties: false
+      description: 'Walton–Braun (linear hysteresis). Equations: Eq. 46 (e = √(k_L/k_U)). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      properties:
+        loading_stiffness_n_per_m:
+          description: 'loading stiffness k_L, N/m; default: the preset''s k_n,el-pl,g (Table 3; PHYSICS.md §2.7)'
+          exclusiveMinimum: 0.0
+          maximum: 1000000000000.0
+          type: number
+        type:
+          const: walton-braun
+        unloading_slope_per_m:
+          description: 'S of k_U = k_L + S F_max, instead of a constant k_U (PHYSICS.md §4), 1/m; default: none (use a constant k_U)'
+          maximum: 1000000000.0
+          minimum: 0.0
+          type: number
+        unloading_stiffness_n_per_m:
+          description: 'constant unloading stiffness k_U ≥ k_L, N/m; default: the preset''s k_U (§4.5.1, or calibrated to e_n)'
+          exclusiveMinimum: 0.0
+          maximum: 1000000000000.0
+          type: number
+      required:
+      - type
+      title: Walton–Braun (linear hysteresis)
+      type: object
     LawEcho:
       type: object
       description: A law with the effective constants it was built with.
@@ -328,11 +612,11 @@ components:
         type: { type: string }
     Target:
       oneOf:
-        - { type: string, enum: [rigid, steel], description: "steel: the library's plate (E = 210 GPa, ν = 0.25)" }
+        - { type: string, enum: [steel, rigid], default: steel, description: "steel (the default): the rig's plate (E = 210 GPa, ν = 0.25), its compliance in E* by Eq. 4; rigid: E2 → ∞" }
         - type: object
           additionalProperties: false
           required: [youngs_modulus_pa, poisson_ratio]
-          description: An elastic wall, or a second granule when diameter_m is given (Eqs. 5, 14).
+          description: An elastic wall, or a second granule when diameter_m and density_kg_m3 are given (Eqs. 5, 14); density_kg_m3 without diameter_m is refused (a wall's density does not enter).
           properties:
             youngs_modulus_pa: { type: number, exclusiveMinimum: 0 }
             poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
@@ -342,10 +626,14 @@ components:
       type: object
       additionalProperties: false
       properties:
-        method: { type: string, enum: [euler, symplectic-euler, verlet, rk4, dopri5, dop853, implicit-midpoint], default: dop853 }
-        rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8, description: target relative accuracy of e and t_c (adaptive methods) }
-        dt_s: { type: number, exclusiveMinimum: 0, description: "fixed step, s (default: estimated contact time / 100); refused beyond the stability bound unless on_unstable = run, and beyond 2e6 steps" }
-        events: { type: boolean, default: true }
+        method:
+          type: string
+          enum: [auto, energy-quadrature, euler, symplectic-euler, verlet, rk4, dopri5, dop853, implicit-midpoint]
+          default: auto
+          description: "auto: energy-quadrature for normal impacts of rate-independent laws, dop853 otherwise (solver.method and solver.method_reason say which ran). Options a method does not use are answered with a warning in solver.warnings."
+        rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8, description: target relative accuracy of e and t_c (adaptive methods and auto) }
+        dt_s: { type: number, exclusiveMinimum: 0, maximum: 1, description: "fixed step, s (fixed-step methods; default: estimated contact time / 100); refused beyond the stability bound unless on_unstable = run, and beyond 2e6 steps" }
+        events: { type: boolean, default: true, description: "fixed-step methods: locate events and restart the step there" }
         on_unstable: { type: string, enum: [refuse, run], default: refuse }
     ImpactRequest:
       type: object
@@ -356,8 +644,10 @@ components:
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
         target: { $ref: "#/components/schemas/Target" }
-        velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, default: 2 }
-        angle_deg: { type: number, minimum: 0, maximum: 89.9, default: 0 }
+        velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, default: 2, description: "impact speed (magnitude), m/s" }
+        angle_deg: { type: number, minimum: 0, maximum: 89.9, default: 0, description: "impact angle, degrees from the normal of the target (0: normal impact)" }
+        spin_rad_per_s: { type: number, minimum: -1.0e6, maximum: 1.0e6, default: 0, description: "spin at impact about the axis normal to the plane of impact, rad/s, positive in the rolling sense of the tangential motion (ω = v_t/R rolls without slip); needs tangential for friction" }
+        prior_max_overlap_m: { type: number, minimum: 0, description: "largest overlap of an earlier load of the same contact (history in), m, at most the granule radius / 2: the contact reloads elastically up to it; rate-independent laws" }
         tangential:
           type: object
           additionalProperties: false
@@ -374,10 +664,10 @@ components:
         time_s: { type: array, items: { type: number } }
         overlap_m: { type: array, items: { type: number } }
         force_n: { type: array, items: { type: number } }
-        tangential_force_n: { type: array, items: { type: number } }
+        tangential_force_n: { type: array, items: { type: number }, description: "force on the granule along the tangential impact velocity, N (negative: opposing it)" }
     SolverReport:
       type: object
-      required: [method, events, steps, rejected_steps, rhs_evaluations, wall_time_s, outcome, end_reason, warnings]
+      required: [method, method_reason, events, steps, rejected_steps, rhs_evaluations, wall_time_s, outcome, end_reason, warnings]
       properties:
         method: { type: string }
         rtol: { type: number }
@@ -385,10 +675,11 @@ components:
         events: { type: boolean }
         steps: { type: integer, minimum: 0 }
         rejected_steps: { type: integer, minimum: 0 }
-        rhs_evaluations: { type: integer, minimum: 0 }
+        rhs_evaluations: { type: integer, minimum: 0, description: "right-hand-side evaluations (integrators) or force and work evaluations (energy-quadrature)" }
         wall_time_s: { type: number, minimum: 0 }
         outcome: { type: string, enum: [ok, inaccurate, unstable] }
-        end_reason: { type: string, enum: [separated, captured, step-limit, blow-up] }
+        end_reason: { type: string, enum: [separated, captured, step-limit, blow-up, step-too-small, time-limit] }
+        method_reason: { type: string, description: "why this method ran (auto names its choice)" }
         omega_dt: { type: number }
         stability_bound: { type: number }
         warnings: { type: array, items: { type: string } }
@@ -414,17 +705,28 @@ components:
         permanent_overlap_m: { type: number }
         dissipated_energy_j: { type: number }
         impact_energy_j: { type: number }
-        rebound_velocity_m_per_s: { type: number }
+        rebound_velocity_m_per_s: { type: number, description: "normal component of the velocity at separation, positive away from the target, m/s" }
         tangential: { $ref: "#/components/schemas/TangentialResult" }
+        history_after:
+          type: object
+          description: the contact's history after the impact (rate-independent laws), for a later load (prior_max_overlap_m)
+          required: [max_overlap_m, max_force_n, permanent_overlap_m]
+          properties:
+            max_overlap_m: { type: number }
+            max_force_n: { type: number }
+            permanent_overlap_m: { type: number }
         curve: { $ref: "#/components/schemas/Curves" }
         solver: { $ref: "#/components/schemas/SolverReport" }
         model:
           type: object
-          required: [law, target, effective_mass_kg, diameter_m, density_kg_m3, velocity_m_per_s, angle_deg]
+          required: [law, parameter_route, target, target_compliance, effective_mass_kg, diameter_m, density_kg_m3, velocity_m_per_s, angle_deg, spin_rad_per_s]
           properties:
             material: { type: [string, "null"] }
             law: { $ref: "#/components/schemas/LawEcho" }
+            parameter_route: { type: string, description: "where the law's parameters came from (route B/C of PHYSICS.md §2, given, preset)" }
             target: { type: string }
+            target_compliance: { type: string, description: "whether the target's compliance entered E* (laws with direct stiffnesses ignore it)" }
+            spin_rad_per_s: { type: number }
             effective_mass_kg: { type: number }
             diameter_m: { type: number }
             density_kg_m3: { type: number }
@@ -436,7 +738,7 @@ components:
       required: [scene]
       properties:
         scene: { type: string, enum: [hertz, kelvin-voigt, walton-braun, thornton, elastic-plastic] }
-        methods: { type: array, items: { type: string }, minItems: 1 }
+        methods: { type: array, items: { type: string, enum: [energy-quadrature, euler, symplectic-euler, verlet, rk4, dopri5, dop853, implicit-midpoint] }, minItems: 1, description: "default: every integrator and energy-quadrature where the scene allows it" }
         tolerances: { type: array, items: { type: number, minimum: 1.0e-14, maximum: 0.1 } }
         steps_per_contact: { type: array, items: { type: number, minimum: 1, maximum: 100000 } }
         events: { type: boolean, default: true }
@@ -444,9 +746,11 @@ components:
         svg: { type: boolean, default: false }
     WorkPrecisionResponse:
       type: object
-      required: [scene, reference, points]
+      required: [scene, description, reference, points, complete]
       properties:
         scene: { type: string }
+        description: { type: string, description: "the scene: material, law, velocity, target" }
+        complete: { type: boolean }
         reference:
           type: object
           required: [restitution, source]
@@ -463,6 +767,7 @@ components:
               method: { type: string }
               rtol: { type: [number, "null"] }
               steps_per_contact: { type: [number, "null"] }
+              quadrature_points: { type: [integer, "null"] }
               dt_s: { type: [number, "null"] }
               restitution_error: { type: number }
               contact_time_error: { type: [number, "null"] }

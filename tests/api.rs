@@ -97,6 +97,28 @@ fn served_routes_and_the_spec_agree() {
     assert_eq!(spec["openapi"], "3.1.0");
 }
 
+#[test]
+fn the_specs_law_schemas_are_the_core_law_table() {
+    // openapi.yaml holds the law schemas generated from the table (cargo run --example
+    // law_schemas prints them): a law or parameter added to one and not the other fails
+    let spec = spec();
+    for (name, expected) in granulab::api::law_schema::law_schemas() {
+        let documented = &spec["components"]["schemas"][&name];
+        assert_eq!(
+            documented, &expected,
+            "openapi.yaml's {name} differs from the law table; regenerate with `cargo run --example law_schemas`"
+        );
+    }
+    // and every law schema validates a request the parser accepts, and refuses what it refuses
+    for law in granulab::contact::law_table::LAWS {
+        let ok = json!({"type": law.name});
+        assert_schema("Law", &ok);
+        let bad = json!({"type": law.name, "no_such_parameter": 1});
+        let schema = json!({"$ref": "#/components/schemas/Law", "components": spec["components"]});
+        assert!(!jsonschema::validator_for(&schema).unwrap().is_valid(&bad));
+    }
+}
+
 #[tokio::test]
 async fn every_documented_route_answers() {
     for (method, path, _) in routes() {

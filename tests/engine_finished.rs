@@ -717,3 +717,43 @@ fn a_spinning_granule_hitting_a_wall_normally() {
     assert!((t.tangential_rebound_velocity_m_per_s - mu * j_n / m).abs() < 1e-9);
     assert!((r.restitution - 1.0).abs() < 1e-8);
 }
+
+#[test]
+fn auto_meets_1e_10_on_every_rate_independent_scene_from_1_to_10_m_per_s() {
+    // auto (energy-quadrature) against DOP853 at rtol 1e-12, an independent method
+    // whose own error on the closed-form scenes is below 1e-12 (docs/work-precision)
+    let y = YieldPoint::from_compression_yield(8.5, 12.5e-6, 1.8e-3).unwrap();
+    let laws = [
+        AnyLaw::Hertz(Hertz::new(E_STAR, R).unwrap()),
+        AnyLaw::ElasticPlastic(ElasticPlastic::new(y, Unloading::Hertzian).unwrap()),
+        AnyLaw::ElasticPlastic(ElasticPlastic::new(y, Unloading::Linear { stiffness: 3e7 }).unwrap()),
+        AnyLaw::ElasticPerfectlyPlastic(
+            ElasticPerfectlyPlastic::with_geometry(y, PlasticGeometry::Truncation, Unloading::Hertzian).unwrap(),
+        ),
+        AnyLaw::ElasticPerfectlyPlastic(
+            ElasticPerfectlyPlastic::with_geometry(y, PlasticGeometry::Hertz, Unloading::Hertzian).unwrap(),
+        ),
+        AnyLaw::Plastic(
+            granulab::contact::plastic::Plastic::new(R, 110e6, Unloading::Linear { stiffness: 4e6 }).unwrap(),
+        ),
+        AnyLaw::WaltonBraun(WaltonBraun::new(1.819e6, 3.368e6).unwrap()),
+        AnyLaw::WaltonBraun(WaltonBraun::force_dependent(1.819e6, 2e4).unwrap()),
+        AnyLaw::Thornton(granulab::contact::thornton::Thornton::new(0.5 * E_STAR, R, 700e6).unwrap()),
+    ];
+    for law in laws {
+        for v in [1.0, 2.0, 4.0, 7.0, 10.0] {
+            let sc = ImpactScene::normal(law, mass(), R, v).unwrap();
+            let a = simulate(&sc, &SolverOptions::default()).unwrap();
+            let d = simulate(&sc, &with(Method::Dop853, 1e-12)).unwrap();
+            assert_eq!(a.solver.method, "energy-quadrature", "{}", law.name());
+            let de = (a.restitution - d.restitution).abs();
+            let dt = (a.contact_time_s / d.contact_time_s - 1.0).abs();
+            assert!(
+                de < 1e-10 && dt < 1e-10,
+                "{} at {v}: |Δe| {de:e}, |Δt_c|/t_c {dt:e}",
+                law.name()
+            );
+            assert!((a.max_force_n / d.max_force_n - 1.0).abs() < 1e-10);
+        }
+    }
+}

@@ -8,6 +8,7 @@ pub mod impact_request;
 pub mod json;
 pub mod law_echo;
 pub mod law_parse;
+pub mod law_schema;
 pub mod materials;
 pub mod models;
 pub mod negotiate;

@@ -29,8 +29,8 @@ use crate::numerics::roots::bracket_increasing;
 use std::cell::Cell;
 use std::time::Instant;
 
-/// Below this cos²φ the loading potential difference is integrated from the force
-/// directly (no cancellation of two nearly equal works).
+/// Below this fraction of the travel from the maximum, the loading potential difference is
+/// integrated from the force directly (no cancellation of two nearly equal works).
 const NEAR_MAX: Real = 0.05;
 
 /// Why a scene cannot be solved from its energy balance, or None when it can.
@@ -55,7 +55,8 @@ struct Branch<'a> {
     s0: Real,
     /// Extent s_max − s0, m.
     extent: Real,
-    /// ½m v² at overlap s (and cos²φ there), J.
+    /// ½m v² at overlap s, J, given s and its distance to the maximum s_max − s
+    /// (computed as extent·cos²φ, free of cancellation near the maximum).
     kinetic: &'a dyn Fn(Real, Real) -> Real,
     /// Gauss points of the quadrature.
     points: usize,
@@ -73,7 +74,7 @@ impl Branch<'_> {
     #[inline]
     fn rate_at(&self, sin: Real, cos: Real, mass: Real) -> Real {
         let s = self.s0 + self.extent * sin * sin;
-        let ke = (self.kinetic)(s, cos * cos).max(0.0);
+        let ke = (self.kinetic)(s, self.extent * cos * cos).max(0.0);
         let v = (2.0 * ke / mass).sqrt();
         if v > 0.0 {
             2.0 * self.extent * sin * cos / v
@@ -168,9 +169,17 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     let phi_max = w_l - m * g * x_max;
 
     // Loading time.
-    let loading_kinetic = |s: Real, cos2: Real| {
-        if cos2 < NEAR_MAX {
-            rule(4).integrate(&force, s, s_max) - m * g * (s_max - s)
+    let loading_kinetic = |s: Real, gap: Real| {
+        if gap < NEAR_MAX * x_max {
+            // ∫_{s_max − gap}^{s_max} F ds as gap × the mean force (4 Gauss points)
+            let r = rule(4);
+            let mean: Real = r
+                .nodes
+                .iter()
+                .zip(&r.weights)
+                .map(|(u, w)| 0.5 * w * force(s_max - 0.5 * gap * (1.0 + u)))
+                .sum();
+            gap * (mean - m * g)
         } else {
             phi_max - (work(s) - m * g * (s - s0))
         }
@@ -211,9 +220,9 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         Some((n, c)) => {
             let w_el = c * x_m.powf(n + 1.0) / (n + 1.0);
             // ½m v² = W_R(x) − m g (x_m − x), W_R = c x_m^{n+1}(1 − sin^{2n+2}φ)/(n+1).
-            let kinetic = |s: Real, cos2: Real| {
-                let released = w_el * -((n + 1.0) * (-cos2).ln_1p()).exp_m1();
-                released - m * g * (s_max - s)
+            let kinetic = |_s: Real, gap: Real| {
+                let released = w_el * -((n + 1.0) * (-gap / x_m).ln_1p()).exp_m1();
+                released - m * g * gap
             };
             let ke_sep = w_el - m * g * x_m;
             if ke_sep <= 0.0 {
@@ -375,12 +384,12 @@ fn sample_curves(
         }
         let (sin, cos) = phi.sin_cos();
         let s = loading.s0 + loading.extent * sin * sin;
-        table.push((t, s, speed((loading.kinetic)(s, cos * cos))));
+        table.push((t, s, speed((loading.kinetic)(s, loading.extent * cos * cos))));
     }
     let t_load = t_load.max(t);
     if let Some((nn, c)) = power {
         let w_el = c * x_m.powf(nn + 1.0) / (nn + 1.0);
-        let kinetic = |s: Real, cos2: Real| w_el * -((nn + 1.0) * (-cos2).ln_1p()).exp_m1() - m * g * (s_max - s);
+        let kinetic = |_s: Real, gap: Real| w_el * -((nn + 1.0) * (-gap / x_m).ln_1p()).exp_m1() - m * g * gap;
         let branch = Branch {
             s0: s_p,
             extent: x_m,
@@ -401,7 +410,7 @@ fn sample_curves(
             let v = if i + 1 == phis.len() {
                 v_sep
             } else {
-                speed(kinetic(s, cos * cos))
+                speed(kinetic(s, x_m * cos * cos))
             };
             table.push((t, s, -v));
         }

@@ -33,7 +33,8 @@ pub enum ChartScene {
     WaltonBraun,
     /// Thornton p_y = 700 MPa at 4 m/s: closed-form e(v).
     Thornton,
-    /// Elastic-plastic (route-B γ preset, Hertzian unloading) at 4 m/s: reference dop853 at rtol 1e-13.
+    /// Elastic-plastic (route-B γ preset, Hertzian unloading) at 4 m/s: reference from an
+    /// independent quadrature of Eq. 25 written out in this file.
     ElasticPlastic,
 }
 
@@ -55,6 +56,27 @@ impl ChartScene {
             ChartScene::WaltonBraun => "walton-braun",
             ChartScene::Thornton => "thornton",
             ChartScene::ElasticPlastic => "elastic-plastic",
+        }
+    }
+
+    /// The scene in words: material, law, velocity, target.
+    pub fn description(self) -> &'static str {
+        match self {
+            ChartScene::Hertz => {
+                "γ-Al2O3 granule (d = 1.8 mm, ρ = 1040 kg/m³, E1 = 14.5 GPa, ν1 = 0.25), Hertz law, 2 m/s, rigid wall"
+            }
+            ChartScene::KelvinVoigt => {
+                "γ-Al2O3 granule (d = 1.8 mm, ρ = 1040 kg/m³), Kelvin–Voigt k = 2e6 N/m, η = 0.358 N s/m, no tension, 2 m/s, rigid wall"
+            }
+            ChartScene::WaltonBraun => {
+                "γ-Al2O3 granule (d = 1.8 mm, ρ = 1040 kg/m³), Walton–Braun k_L = 1819, k_U = 3368 N/mm, 2 m/s, rigid wall"
+            }
+            ChartScene::Thornton => {
+                "γ-Al2O3 granule (d = 1.8 mm, ρ = 1040 kg/m³, E1 = 14.5 GPa, ν1 = 0.25), Thornton p_y = 700 MPa, 4 m/s, rigid wall"
+            }
+            ChartScene::ElasticPlastic => {
+                "γ-Al2O3 granule (d = 1.8 mm, ρ = 1040 kg/m³), elastic-plastic Eq. 25 with the route-B preset (F_F = 8.5 N, s_F = 12.5 µm), Hertzian unloading, 4 m/s, rigid wall"
+            }
         }
     }
 
@@ -131,26 +153,87 @@ impl ChartScene {
                 let y = YieldPoint::from_compression_yield(8.5, 12.5e-6, d).expect("valid");
                 let law = ElasticPlastic::new(y, Unloading::Hertzian).expect("valid");
                 let sc = scene(AnyLaw::ElasticPlastic(law), 4.0);
-                let reference = simulate(
-                    &sc,
-                    &SolverOptions {
-                        method: Method::Dop853.into(),
-                        rtol: 1e-13,
-                        ..Default::default()
-                    },
-                )
-                .expect("reference run");
+                let (restitution, contact_time) = eq25_reference(y.e_star, r, y.yield_pressure, m, 4.0);
                 (
                     sc,
                     Reference {
-                        restitution: reference.restitution,
-                        contact_time_s: Some(reference.contact_time_s),
-                        source: "dop853 at rtol 1e-13",
+                        restitution,
+                        contact_time_s: Some(contact_time),
+                        source: "independent of both methods: Eq. 25 written out, s_max by bisection of its closed-form work (Eq. 39), loading time by adaptive Gauss–Kronrod (1e-14) of ds/v, Hertzian unloading (radius R_p) in closed form",
                     },
                 )
             }
         }
     }
+}
+
+/// Reference e and t_c of the Eq. 25 impact with Hertzian unloading (PHYSICS.md §5.7a),
+/// from formulas written out here rather than the law objects.
+fn eq25_reference(e_star: f64, r: f64, p_f: f64, m: f64, v0: f64) -> (f64, f64) {
+    use crate::numerics::quadrature::integrate;
+    use std::f64::consts::PI;
+    let s_f = PI * PI * r * p_f * p_f / (e_star * e_star);
+    let f_f = 2.0 / 3.0 * e_star * r.sqrt() * s_f.powf(1.5);
+    let force = |s: f64| {
+        if s <= s_f {
+            2.0 / 3.0 * e_star * r.sqrt() * s.max(0.0).powf(1.5)
+        } else {
+            PI * r * p_f * (1.0 - (s_f / s).cbrt() / 3.0) * s
+        }
+    };
+    // W(s) = (2/5)F_F s_F + ∫_{s_F}^{s} πRp_F (u − (1/3)s_F^{1/3} u^{2/3}) du, whose
+    // primitive is πRp_F [u²/2 − (1/5) s_F^{1/3} u^{5/3}] (Eq. 39 for a point contact)
+    let prim = |s: f64| PI * r * p_f * (0.5 * s * s - 0.2 * s_f.cbrt() * s.powf(5.0 / 3.0));
+    let work = |s: f64| {
+        if s <= s_f {
+            0.4 * force(s) * s
+        } else {
+            0.4 * f_f * s_f + prim(s) - prim(s_f)
+        }
+    };
+    let e0 = 0.5 * m * v0 * v0;
+    let (mut lo, mut hi) = (0.0, 1e-3 * r);
+    while work(hi) < e0 {
+        hi *= 2.0;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if work(mid) < e0 { lo = mid } else { hi = mid }
+    }
+    let s_max = 0.5 * (lo + hi);
+    // t = ∫ ds/v with s = s_max sin²φ (smooth integrand), split at the yield point
+    let rate = |phi: f64| {
+        let (sin, cos) = phi.sin_cos();
+        let s = s_max * sin * sin;
+        // near the maximum: ∫_{s_max − gap}^{s_max} F ds = gap × its mean (Gauss–Kronrod
+        // on [0, 1]), with gap = s_max cos²φ free of cancellation
+        let gap = s_max * cos * cos;
+        let ke = if cos * cos < 0.05 {
+            gap * integrate(|u| force(s_max - gap * u), 0.0, 1.0, 1e-15, 0.0).value
+        } else {
+            e0 - work(s)
+        };
+        let v = (2.0 * ke.max(0.0) / m).sqrt();
+        if v > 0.0 { 2.0 * s_max * sin * cos / v } else { 0.0 }
+    };
+    let phi_f = (s_f / s_max).sqrt().asin();
+    let t_load = integrate(rate, 0.0, phi_f, 1e-14, 0.0).value + integrate(rate, phi_f, 0.5 * PI, 1e-14, 0.0).value;
+    let f_max = force(s_max);
+    let a = (r * s_max).sqrt();
+    let r_p = 2.0 / 3.0 * e_star * a.powi(3) / f_max;
+    let s_e = (1.5 * f_max / (e_star * r_p.sqrt())).powf(2.0 / 3.0);
+    let w_el = 0.4 * f_max * s_e;
+    let v_sep = (2.0 * w_el / m).sqrt();
+    // the unloading branch is half a Hertz impact of radius R_p at v_sep (Eq. 17, exact)
+    let t_unload = 0.5
+        * HertzImpact {
+            mass: m,
+            velocity: v_sep,
+            e_star,
+            radius: r_p,
+        }
+        .contact_time();
+    (v_sep / v0, t_load + t_unload)
 }
 
 /// The exact (or reference) answer of a scene.
@@ -232,6 +315,8 @@ pub struct WorkPrecisionPoint {
 pub struct WorkPrecision {
     /// Scene name.
     pub scene: &'static str,
+    /// The scene in words.
+    pub description: &'static str,
     /// The reference.
     pub reference: Reference,
     /// Points, grouped by method.
@@ -306,6 +391,7 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
     }
     WorkPrecision {
         scene: scene.name(),
+        description: scene.description(),
         reference,
         points,
         complete,
