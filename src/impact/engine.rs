@@ -10,9 +10,9 @@ use super::scene::ImpactScene;
 use super::system::{Event, ImpactSystem, Phase, S, TAU, U, V, W, Z, internal};
 use crate::contact::tangential::SlipState;
 use crate::contact::{History, Kinematics, NormalLaw};
-use crate::numerics::ode::{Dense, Method, OdeSystem, Stats, Vector, step, step_factor};
+use crate::numerics::ode::{Dense, Limit, Method, OdeSystem, Stats, StepOutcome, Stepper, StepperConfig, Vector};
 use crate::numerics::quadrature::integrate;
-use crate::numerics::roots::{brent, golden_max};
+use crate::numerics::roots::golden_max;
 use std::time::Instant;
 
 /// Why an impact was not computed.
@@ -74,7 +74,7 @@ const LOCAL_TOLERANCE_FACTOR: f64 = 0.25;
 
 /// Where an approach to the analytic end aims, as a fraction of its threshold gap: just
 /// past the threshold, as far from the contact point (and its singularity) as possible.
-const LANDING_GAP: f64 = 0.8;
+pub(crate) const LANDING_GAP: f64 = 0.8;
 
 /// Largest step growth per accepted step (Hairer's DOP853 uses 6).
 const GROWTH_LIMIT: f64 = 6.0;
@@ -82,14 +82,6 @@ const GROWTH_LIMIT: f64 = 6.0;
 /// Smallest step relative to the estimated contact time; a step below it ends the
 /// integration (`step-too-small`) instead of creeping on.
 const STEP_FLOOR: f64 = 1e-14;
-
-/// The wall-clock budget and the cancellation flag are checked every this many steps.
-const BUDGET_CHECK_EVERY: u64 = 64;
-
-/// Whether the deadline of the options has passed or the process is shutting down.
-fn budget_exhausted(opts: &SolverOptions) -> bool {
-    crate::numerics::budget::cancelled() || opts.deadline.is_some_and(|d| Instant::now() >= d)
-}
 
 /// A recorded step for curve sampling.
 struct Segment<const D: usize> {
@@ -328,25 +320,38 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
             analytic = false;
         }
     }
-    let mut stats = Stats::default();
-    let mut f = sys.rhs(t, &y);
-    stats.rhs_evaluations += 1;
     let viscous = law.is_rate_dependent() || law.has_internal_variable();
     // Power-law contact forces are singular at the contact point (start small there);
-    // a viscous law's start is smooth and takes the controller's own first step.
+    // a viscous law's start is smooth and takes a sizeable first step.
     let first_step = if analytic {
-        0.5 * t
+        0.5 * (t - t_contact)
     } else if viscous && law.continues_past_separation() {
         SMOOTH_FIRST_STEP_FRACTION * t_est
     } else {
         FIRST_STEP_FRACTION * t_est
     };
-    let mut h = if adaptive {
-        initial_step(&sys, &y, &f, method.order(), 0.0, &atol, &mut stats).min(first_step)
+    let mut init_stats = Stats::default();
+    let h0 = if adaptive {
+        let f0 = sys.rhs(t, &y);
+        initial_step(&sys, &y, &f0, method.order(), 0.0, &atol, &mut init_stats).min(first_step)
     } else {
         dt
     };
-    let t_limit = 1000.0 * t_est
+    let config = StepperConfig {
+        method,
+        atol,
+        dt,
+        events,
+        max_attempts: opts.max_steps,
+        floor: STEP_FLOOR * t_est,
+        max_step: 0.25 * t_est,
+        growth: GROWTH_LIMIT,
+        deadline: opts.deadline,
+    };
+    let mut stepper = Stepper::new(&sys, t, y, h0, config);
+    stepper.stats.rhs_evaluations += init_stats.rhs_evaluations;
+    let t_limit = t_contact.max(0.0)
+        + 1000.0 * t_est
         + if scene.initial_gap > 0.0 {
             4.0 * scene.initial_gap / vn0
         } else {
@@ -358,127 +363,62 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     let mut t_at_max = f64::NAN;
     let end_reason;
 
-    let floor = STEP_FLOOR * t_est;
-    let mut attempts: u64 = 0;
     loop {
-        attempts += 1;
-        if stats.steps + stats.rejected_steps >= opts.max_steps {
-            end_reason = EndReason::StepLimit;
-            break;
-        }
-        if attempts.is_multiple_of(BUDGET_CHECK_EVERY) && budget_exhausted(opts) {
-            end_reason = EndReason::TimeLimit;
-            break;
-        }
-        if h.is_nan() || h <= floor {
-            end_reason = EndReason::StepTooSmall;
-            break;
-        }
-        if t > t_limit {
+        if stepper.t > t_limit {
             end_reason = EndReason::Captured;
             break;
         }
-        let st = step(method, &sys, t, &y, &f, h, 0.0, &atol, &mut stats);
-        let mut h_next = dt;
-        if adaptive {
-            let err = st.error;
-            if err.is_nan() || err > 1.0 {
-                stats.rejected_steps += 1;
-                let fac = step_factor(method, err, 1.0);
-                // A step that crosses an event is usually rejected for the kink of the
-                // force beyond it: aim the retry just past the event instead.
-                h *= match crossing_fraction(&sys, &st.y0, &st.y1) {
-                    Some(theta) if theta < 0.9 => theta,
-                    _ => fac,
+        let y_start = stepper.y;
+        let (t0, h_taken, mut event) = match stepper.step(&sys) {
+            StepOutcome::Limit(limit) => {
+                end_reason = match limit {
+                    Limit::Steps => EndReason::StepLimit,
+                    Limit::Time => EndReason::TimeLimit,
+                    Limit::StepTooSmall => EndReason::StepTooSmall,
+                    Limit::BlowUp => EndReason::BlowUp,
                 };
-                continue;
+                break;
             }
-            let fac = step_factor(method, err, GROWTH_LIMIT);
-            h_next = (st.h * fac).min(0.25 * t_est);
-        }
-        if !st.y1.iter().all(|x| x.is_finite()) {
-            end_reason = EndReason::BlowUp;
-            break;
-        }
-        // Event location on the dense output, then a restart of the step at the event.
-        let mut event = None;
-        let mut accepted = st;
-        let mut dense: Option<Dense<D>> = None;
-        let mut landed: Option<(f64, Vector<D>)> = None;
-        if events {
-            let (active, n) = sys.active_events();
-            let mut best: Option<(f64, Event)> = None;
-            for &ev in &active[..n] {
-                let g0 = sys.event_value(ev, &accepted.y0);
-                let g1 = sys.event_value(ev, &accepted.y1);
-                if g0 > 0.0 && g1 <= 0.0 {
-                    let d = dense.get_or_insert_with(|| accepted.dense(&sys, &mut stats));
-                    if let Some(root) = brent(|th| sys.event_value(ev, &d.eval(th)), 0.0, 1.0, 1e-13)
-                        && best.is_none_or(|b| root.x < b.0)
-                    {
-                        best = Some((root.x, ev));
-                    }
-                }
-            }
-            if let Some((theta, ev)) = best {
-                if theta < 1.0 {
-                    if method == Method::Dop853 {
-                        // DOP853's 7th-order dense output is as accurate as its steps:
-                        // restart from the interpolated state at the event.
-                        let d = dense.as_ref().expect("dense output of the event step");
-                        landed = Some((theta * accepted.h, d.eval(theta)));
-                    } else {
-                        // Lower-order dense outputs: redo the step to land on the event.
-                        let h_event = (theta * accepted.h).max(1e-300);
-                        accepted = step(method, &sys, t, &y, &f, h_event, 0.0, &atol, &mut stats);
-                        dense = None;
-                    }
-                }
-                event = Some(ev);
-            }
-        }
-        stats.steps += 1;
+            StepOutcome::Accepted { t0, h } => (t0, h, None),
+            StepOutcome::Event { event, t0, h } => (t0, h, Some(event)),
+        };
         if viscous && sys.phase != Phase::Approach {
             // The force of a viscous law peaks inside a step, before the maximum overlap:
             // locate the peak on the dense output where dF/dt changes sign.
-            let (theta_end, y_end) = match &landed {
-                Some((h_taken, y_event)) => (h_taken / accepted.h, *y_event),
-                None => (1.0, accepted.y1),
-            };
-            if sys.normal_force_rate(&y) > 0.0 && sys.normal_force_rate(&y_end) <= 0.0 {
-                let d = dense.get_or_insert_with(|| accepted.dense(&sys, &mut stats));
-                let (_, peak) = golden_max(|th| sys.normal_force(&d.eval(th)), 0.0, theta_end, 1e-10);
+            if sys.normal_force_rate(&y_start) > 0.0
+                && sys.normal_force_rate(&stepper.y) <= 0.0
+                && let Some((d, h_full)) = stepper.dense(&sys)
+            {
+                let (_, peak) = golden_max(|th| sys.normal_force(&d.eval(th)), 0.0, h_taken / h_full, 1e-10);
                 f_max = f_max.max(peak);
             }
         }
-        if keep_curves && sys.phase != Phase::Approach {
-            let dense = dense.take().unwrap_or_else(|| accepted.dense(&sys, &mut stats));
+        if keep_curves
+            && sys.phase != Phase::Approach
+            && let Some((d, h_full)) = stepper.dense(&sys)
+        {
             segments.push(Segment {
-                t0: t,
-                h: accepted.h,
-                dense,
+                t0,
+                h: h_full,
+                dense: d.clone(),
                 phase: sys.phase,
                 history: sys.history,
                 slip: sys.slip,
             });
         }
-        match landed {
-            Some((h_taken, y_event)) => {
-                t += h_taken;
-                y = y_event;
-            }
-            None => {
-                t += accepted.h;
-                y = accepted.y1;
-                f = accepted.f1;
-            }
-        }
+        let mut y = stepper.y;
+        let t = stepper.t;
         if sys.phase != Phase::Approach {
             s_max = s_max.max(y[S]);
             f_max = f_max.max(sys.normal_force(&y));
         }
         if !events {
+            let before = y;
             event = step_end_switch(&mut sys, &mut y, friction);
+            if event.is_none() && y != before {
+                stepper.y = y;
+                stepper.restart(&sys);
+            }
         }
         if let Some(ev) = event {
             match ev {
@@ -487,7 +427,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
                     t_contact = t;
                     v_contact = y[V];
                     y[S] = y[S].max(s0);
-                    h_next = h_next.min(FIRST_STEP_FRACTION * t_est);
+                    stepper.h = stepper.h.min(FIRST_STEP_FRACTION * t_est);
                     if D == 6 {
                         sys.slip = sys.initial_slip_state(&y);
                         sliding_throughout = matches!(sys.slip, SlipState::Slip(_));
@@ -526,17 +466,17 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
                     let Some((dt_end, v_sep)) = analytic_ends::finish(&law, &sys.history, m, y[S], gap, y[V], g) else {
                         // Not a power law there: integrate the rest numerically.
                         sys.end_gap = 0.0;
-                        f = sys.rhs(t, &y);
-                        stats.rhs_evaluations += 1;
+                        stepper.restart(&sys);
                         continue;
                     };
                     let s_sep = y[S] - gap;
                     if keep_curves {
                         segments.push(bridge(&sys, t, dt_end, [y[S], y[V]], [s_sep, v_sep]));
                     }
-                    t += dt_end;
+                    stepper.t = t + dt_end;
                     y[S] = s_sep;
                     y[V] = v_sep;
+                    stepper.y = y;
                     end_reason = EndReason::Separated;
                     break;
                 }
@@ -550,20 +490,20 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
                     sliding_throughout = false;
                 }
             }
-            f = sys.rhs(t, &y);
-            stats.rhs_evaluations += 1;
+            stepper.y = y;
+            stepper.restart(&sys);
         }
-        h = if adaptive { h_next } else { dt };
         if adaptive && sys.phase == Phase::Unloading && sys.end_gap > 0.0 && y[V] < 0.0 {
             // Land the approach to the analytic end between its threshold and separation,
             // where the force is still smooth, instead of overshooting into the kink.
             let gap = sys.event_value(Event::Separation, &y);
             let landing = (gap - LANDING_GAP * sys.end_gap) / -y[V];
             if landing > 0.0 {
-                h = h.min(landing);
+                stepper.h = stepper.h.min(landing);
             }
         }
     }
+    let (t, y, stats) = (stepper.t, stepper.y, stepper.stats);
     let wall_time_s = clock.elapsed().as_secs_f64();
 
     // Results.
@@ -677,28 +617,6 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
             method_reason: String::new(),
         },
     })
-}
-
-/// Fraction of a step at which it reaches just past an active event, by linear
-/// interpolation of the event function; past the analytic-end threshold it aims halfway
-/// to separation, so that the retried step does not reach the kink at separation.
-fn crossing_fraction<const D: usize>(sys: &ImpactSystem<'_, D>, y0: &Vector<D>, y1: &Vector<D>) -> Option<f64> {
-    let (active, n) = sys.active_events();
-    let mut best: Option<f64> = None;
-    for &ev in &active[..n] {
-        let g0 = sys.event_value(ev, y0);
-        let g1 = sys.event_value(ev, y1);
-        if g0 > 0.0 && g1 <= 0.0 && g1.is_finite() {
-            let target = if ev == Event::NearSeparation {
-                (LANDING_GAP - 1.0) * sys.end_gap
-            } else {
-                -1e-3 * g0
-            };
-            let theta = ((g0 - target) / (g0 - g1)).clamp(1e-3, 1.0);
-            best = Some(best.map_or(theta, |b: f64| b.min(theta)));
-        }
-    }
-    best
 }
 
 /// Whether the normal force depends on the overlap and the history only.

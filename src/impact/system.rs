@@ -10,7 +10,7 @@
 use super::scene::ImpactScene;
 use crate::contact::tangential::SlipState;
 use crate::contact::{History, Kinematics, NormalLaw};
-use crate::numerics::ode::{OdeSystem, Vector};
+use crate::numerics::ode::{EventSystem, OdeSystem, Vector};
 
 pub(crate) const S: usize = 0;
 pub(crate) const V: usize = 1;
@@ -205,6 +205,25 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
             SlipState::Stick
         } else {
             SlipState::Slip(vc.signum())
+        }
+    }
+}
+
+impl<const D: usize> EventSystem<D> for ImpactSystem<'_, D> {
+    type Event = Event;
+    fn active_events(&self) -> ([Event; 2], usize) {
+        ImpactSystem::active_events(self)
+    }
+    fn event_value(&self, event: Event, y: &Vector<D>) -> f64 {
+        ImpactSystem::event_value(self, event, y)
+    }
+    /// Past the analytic-end threshold a retry aims between the threshold and separation
+    /// (where the force is still smooth); elsewhere just past the event.
+    fn retry_target(&self, event: Event, g0: f64) -> f64 {
+        if event == Event::NearSeparation {
+            (super::engine::LANDING_GAP - 1.0) * self.end_gap
+        } else {
+            -1e-3 * g0
         }
     }
 }

@@ -14,11 +14,13 @@ mod explicit;
 mod implicit_midpoint;
 mod method;
 mod stability;
+mod stepper;
 
 pub use dense::Dense;
 pub use driver::{DriverOutcome, DriverResult, integrate, step_factor};
 pub use method::{Method, Step, step};
 pub use stability::imaginary_axis_bound;
+pub use stepper::{EventSystem, Limit, StepOutcome, Stepper, StepperConfig};
 
 use nalgebra::SVector;
 
