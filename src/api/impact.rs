@@ -3,11 +3,11 @@
 use super::AppState;
 use super::error::ApiError;
 use super::impact_request::{ImpactJob, ImpactRequest, ModelEcho, engine_error, prepare};
-use super::json::ApiJson;
+use super::json::{ApiJson, ApiQuery};
 use super::negotiate::{Format, negotiate};
 use crate::charts::{Series, line_chart_svg};
 use crate::impact::{ImpactResult, SolverOptions, simulate};
-use axum::extract::{Query, State};
+use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Serialize};
@@ -81,7 +81,7 @@ pub struct ImpactQuery {
 pub async fn post_impact(
     State(state): State<AppState>,
     headers: HeaderMap,
-    Query(q): Query<ImpactQuery>,
+    ApiQuery(q): ApiQuery<ImpactQuery>,
     ApiJson(req): ApiJson<ImpactRequest>,
 ) -> Result<Response, ApiError> {
     let format = negotiate(&headers, &[Format::Json, Format::Csv, Format::Svg])?;
@@ -155,6 +155,11 @@ fn internal(e: impl std::fmt::Display) -> ApiError {
     )
 }
 
+/// A number for CSV: the shortest exact form, and 0 for a negative zero.
+fn csv_number(x: f64) -> String {
+    if x == 0.0 { "0".into() } else { x.to_string() }
+}
+
 /// The curve as CSV with units in the header.
 pub fn csv_response(r: &ImpactResult) -> Response {
     let mut w = csv::Writer::from_writer(Vec::new());
@@ -167,12 +172,12 @@ pub fn csv_response(r: &ImpactResult) -> Response {
     let _ = w.write_record(&header);
     for i in 0..c.time_s.len() {
         let mut row = vec![
-            c.time_s[i].to_string(),
-            c.overlap_m[i].to_string(),
-            c.force_n[i].to_string(),
+            csv_number(c.time_s[i]),
+            csv_number(c.overlap_m[i]),
+            csv_number(c.force_n[i]),
         ];
         if let Some(t) = tangential {
-            row.push(t[i].to_string());
+            row.push(csv_number(t[i]));
         }
         let _ = w.write_record(&row);
     }

@@ -47,8 +47,15 @@ pub fn negotiate(headers: &HeaderMap, offered: &[Format]) -> Result<Format, ApiE
         if q <= 0.0 {
             continue;
         }
-        if mime == "*/*" || mime == "application/*" || mime == "application/problem+json" {
+        if mime == "*/*" || mime == "application/problem+json" {
             return Ok(Format::Json);
+        }
+        // a type wildcard (`text/*`, `image/*`, `application/*`) takes the first offered
+        // format of that type
+        if let Some(kind) = mime.strip_suffix("/*")
+            && let Some(f) = offered.iter().find(|f| f.mime().split('/').next() == Some(kind))
+        {
+            return Ok(*f);
         }
         if let Some(f) = offered.iter().find(|f| f.mime() == mime) {
             return Ok(*f);

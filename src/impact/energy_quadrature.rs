@@ -216,7 +216,12 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
             });
         }
         // Rigid-plastic: no elastic recovery, the granule stops at s_max.
-        None => (0.0, 0.0, 0.0, true),
+        None => {
+            warnings.push(
+                "the unloading curve has no elastic recovery: the granule stops on the target at the maximum overlap (captured, e = 0)".into(),
+            );
+            (0.0, 0.0, 0.0, true)
+        }
         Some((n, c)) => {
             let w_el = c * x_m.powf(n + 1.0) / (n + 1.0);
             // ½m v² = W_R(x) − m g (x_m − x), W_R = c x_m^{n+1}(1 − sin^{2n+2}φ)/(n+1).

@@ -450,7 +450,9 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
                     sys.phase = Phase::Unloading;
                     f_max = f_max.max(sys.normal_force(&y));
                     if sys.event_value(Event::Separation, &y) <= 0.0 {
-                        end_reason = EndReason::Separated;
+                        // no elastic recovery (rigid-plastic unloading): the granule stays
+                        warnings.push("the unloading curve has no elastic recovery: the granule stops on the target at the maximum overlap (captured, e = 0)".into());
+                        end_reason = EndReason::Captured;
                         break;
                     }
                     if analytic {
@@ -572,7 +574,10 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
             Outcome::Inaccurate
         }
         EndReason::Captured => {
-            warnings.push("no separation within 1000 estimated contact times: the granule is captured (e = 0)".into());
+            if !warnings.iter().any(|w| w.contains("captured")) {
+                warnings
+                    .push("no separation within 1000 estimated contact times: the granule is captured (e = 0)".into());
+            }
             Outcome::Ok
         }
         EndReason::Separated if gain > energy_tol || (!adaptive && contact_time / dt < 20.0) => Outcome::Inaccurate,

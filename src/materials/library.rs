@@ -373,7 +373,7 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
             method: "route B (PHYSICS.md §2.1): p_F = 6F_F/(π d50 s_F) from Table 3, continuous with the measured yield point".into(),
         });
         calibrations.push(Calibration {
-            parameter: "compression_law.youngs_modulus_pa",
+            parameter: "compression_law.effective_modulus_paper_pa",
             value: y.e_star,
             unit: "Pa",
             method: format!(
