@@ -657,6 +657,7 @@ components:
             stiffness_ratio: { type: number, exclusiveMinimum: 0, maximum: 10 }
         solver: { $ref: "#/components/schemas/Solver" }
         curve_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
+        svg: { type: boolean, default: false, description: "add both charts (force against overlap and against time, SVG) to the JSON response as svg.force_overlap and svg.force_time" }
     Curves:
       type: object
       required: [time_s, overlap_m, force_n]
@@ -717,6 +718,12 @@ components:
             permanent_overlap_m: { type: number }
         curve: { $ref: "#/components/schemas/Curves" }
         solver: { $ref: "#/components/schemas/SolverReport" }
+        svg:
+          type: object
+          required: [force_overlap, force_time]
+          properties:
+            force_overlap: { type: string }
+            force_time: { type: string }
         model:
           type: object
           required: [law, parameter_route, target, target_compliance, effective_mass_kg, diameter_m, density_kg_m3, velocity_m_per_s, angle_deg, spin_rad_per_s]

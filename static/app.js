@@ -1,9 +1,11 @@
-// granulab web page: a form for one impact and a work-precision tab. Plain JavaScript,
-// no library; charts are the server's SVG.
+// granulab web page: a form for one impact, built from the server's law table
+// (GET /api/v1/models), and a work-precision tab. Plain JavaScript, no library; charts
+// are the server's SVG.
 "use strict";
 
 const $ = (id) => document.getElementById(id);
 let materials = [];
+let laws = [];
 
 function showTab(name) {
   for (const t of document.querySelectorAll(".tab")) t.classList.toggle("active", t.dataset.tab === name);
@@ -11,24 +13,77 @@ function showTab(name) {
   $("panel-wp").hidden = name !== "wp";
 }
 
-function showLawFields() {
-  const law = $("law-type").value;
-  for (const el of document.querySelectorAll("[data-laws]")) {
-    el.hidden = !el.dataset.laws.split(" ").includes(law);
+function currentPreset() {
+  return materials.find((x) => x.id === $("material").value);
+}
+
+// What the preset supplies for a law parameter (shown as a placeholder, sent by the
+// server when the field is left empty).
+function presetValue(name) {
+  const m = currentPreset();
+  if (!m) return undefined;
+  const drop = m.default_laws.drop || {};
+  switch (name) {
+    case "youngs_modulus_pa": return m.youngs_modulus ? m.youngs_modulus.value : undefined;
+    case "poisson_ratio": return m.poisson_ratio.value;
+    case "yield_pressure_pa": return m.yield_pressure.value;
+    case "loading_stiffness_n_per_m": return drop.loading_stiffness_n_per_m;
+    case "unloading_stiffness_n_per_m": return $("law-type").value === "walton-braun" ? drop.unloading_stiffness_n_per_m : undefined;
+    default: return undefined;
   }
 }
 
+// The fields of the chosen law, from the law table: numbers as inputs, choices as
+// selects; every field starts empty (the default, stated as a placeholder).
+function buildLawFields() {
+  const box = $("law-fields");
+  box.innerHTML = "";
+  const law = laws.find((l) => l.type === $("law-type").value);
+  $("law-equations").textContent = law ? `${law.title}: ${law.equations}` : "the preset's Walton–Braun law (k_L, k_U of Table 3 and §4.5.1)";
+  if (!law) return;
+  for (const p of law.parameters) {
+    const label = document.createElement("label");
+    const unit = p.unit && p.unit !== "1" ? `, ${p.unit}` : "";
+    label.append(`${p.name.replace(/_(pa|n_per_m|n_s_per_m|per_m|s)$/, "")}${unit} `);
+    let input;
+    if (p.kind === "choice") {
+      input = document.createElement("select");
+      const d = document.createElement("option");
+      d.value = "";
+      d.textContent = `(default: ${p.default})`;
+      input.append(d);
+      for (const v of p.values) {
+        const o = document.createElement("option");
+        o.value = v;
+        o.textContent = v;
+        input.append(o);
+      }
+    } else {
+      input = document.createElement("input");
+      input.type = "number";
+      input.step = "any";
+      const pv = presetValue(p.name);
+      input.placeholder = pv !== undefined ? `preset: ${Number(pv).toPrecision(4)}` : p.default.startsWith("none") ? "required" : "default";
+    }
+    input.id = `law-${p.name}`;
+    input.dataset.param = p.name;
+    input.dataset.kind = p.kind;
+    input.title = `${p.description}; default: ${p.default}`;
+    const err = document.createElement("span");
+    err.className = "err";
+    err.dataset.for = `/law/${p.name}`;
+    label.append(input, err);
+    box.append(label);
+  }
+}
+
+// Choosing a preset fills the granule and clears every law field (the preset's values
+// become the placeholders): nothing of another preset is sent without a word.
 function fillPreset() {
-  const m = materials.find((x) => x.id === $("material").value);
-  if (!m) return;
-  $("diameter_m").value = m.diameter.value;
-  $("density_kg_m3").value = m.density.value;
-  if (m.youngs_modulus) $("law-youngs_modulus_pa").value = m.youngs_modulus.value;
-  $("law-poisson_ratio").value = m.poisson_ratio.value;
-  $("law-yield_pressure_pa").value = m.yield_pressure.value;
-  const drop = m.default_laws.drop;
-  if (drop.loading_stiffness_n_per_m) $("law-loading_stiffness_n_per_m").value = drop.loading_stiffness_n_per_m;
-  if (drop.unloading_stiffness_n_per_m) $("law-unloading_stiffness_n_per_m").value = drop.unloading_stiffness_n_per_m;
+  const m = currentPreset();
+  $("diameter_m").value = m ? m.diameter.value : "";
+  $("density_kg_m3").value = m ? m.density.value : "";
+  buildLawFields();
 }
 
 function num(id) {
@@ -46,11 +101,10 @@ function requestBody() {
   const law = $("law-type").value;
   if (law !== "preset") {
     body.law = { type: law };
-    for (const el of document.querySelectorAll("[data-laws]")) {
-      if (el.hidden) continue;
-      const input = el.querySelector("input");
-      const v = num(input.id);
-      if (v !== undefined) body.law[input.id.slice(4)] = v;
+    for (const input of $("law-fields").querySelectorAll("[data-param]")) {
+      const v = input.value.trim();
+      if (v === "") continue;
+      body.law[input.dataset.param] = input.dataset.kind === "number" ? Number(v) : v;
     }
   }
   body.target = $("target").value;
@@ -59,10 +113,11 @@ function requestBody() {
   }
   const method = $("solver-method").value;
   body.solver = { method };
-  const adaptive = method === "dop853" || method === "dopri5";
-  if (adaptive && num("solver-rtol") !== undefined) body.solver.rtol = num("solver-rtol");
-  if (!adaptive && num("solver-dt_s") !== undefined) body.solver.dt_s = num("solver-dt_s");
+  const fixed = !["auto", "energy-quadrature", "dop853", "dopri5"].includes(method);
+  if (["auto", "dop853", "dopri5"].includes(method) && num("solver-rtol") !== undefined) body.solver.rtol = num("solver-rtol");
+  if (fixed && num("solver-dt_s") !== undefined) body.solver.dt_s = num("solver-dt_s");
   body.curve_points = 200;
+  body.svg = true;
   return body;
 }
 
@@ -94,6 +149,13 @@ async function post(url, body, accept) {
 
 const fmt = (x, unit, scale = 1) => `${(x * scale).toPrecision(6)} ${unit}`;
 
+function csvOf(curve) {
+  const cols = ["time_s", "overlap_m", "force_n"].concat(curve.tangential_force_n ? ["tangential_force_n"] : []);
+  const rows = curve.time_s.map((_, i) => cols.map((c) => curve[c][i]).join(","));
+  return [cols.join(","), ...rows].join("\n") + "\n";
+}
+
+// One click, one simulation: the JSON answer carries the charts and the curve.
 async function runImpact(ev) {
   ev.preventDefault();
   clearErrors();
@@ -110,31 +172,29 @@ async function runImpact(ev) {
       ["Restitution e (Eq. 44)", data.restitution.toFixed(6)],
       ["e from impulses", data.restitution_from_impulse.toFixed(6)],
       ["e from energies (Eq. 43)", data.restitution_from_energies.toFixed(6)],
+      ["Rebound velocity (normal)", fmt(data.rebound_velocity_m_per_s, "m/s")],
+      ["Impact energy", fmt(data.impact_energy_j, "µJ", 1e6)],
+      ["Dissipated energy", fmt(data.dissipated_energy_j, "µJ", 1e6)],
       ["Contact time", fmt(data.contact_time_s, "µs", 1e6)],
       ["Maximum force", fmt(data.max_force_n, "N")],
       ["Maximum overlap", fmt(data.max_overlap_m, "µm", 1e6)],
       ["Permanent overlap", fmt(data.permanent_overlap_m, "µm", 1e6)],
-      ["Dissipated energy", fmt(data.dissipated_energy_j, "µJ", 1e6)],
-      ["Steps / RHS evaluations", `${data.solver.steps} / ${data.solver.rhs_evaluations}`],
+      ["Steps / evaluations", `${data.solver.steps} / ${data.solver.rhs_evaluations}`],
       ["Wall time", fmt(data.solver.wall_time_s, "µs", 1e6)],
     ];
     if (data.tangential) {
-      rows.push(["Tangential restitution (Eq. 45)", data.tangential.tangential_restitution.toFixed(6)]);
+      if (data.tangential.tangential_restitution !== undefined) rows.push(["Tangential restitution (Eq. 45)", data.tangential.tangential_restitution.toFixed(6)]);
       rows.push(["Rebound angle", fmt(data.tangential.rebound_angle_deg, "°")]);
       rows.push(["Angular velocity", fmt(data.tangential.angular_velocity_rad_per_s, "rad/s")]);
     }
     $("result-table").tBodies[0].innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td class="value">${v}</td></tr>`).join("");
     $("outcome").textContent = data.solver.outcome;
     $("warnings").textContent = data.solver.warnings.join(" ");
+    $("method").textContent = `${data.solver.method} — ${data.solver.method_reason}`;
     $("results").hidden = false;
-    const [fs, ft, csv] = await Promise.all([
-      post("/api/v1/impact?chart=force-overlap", body, "image/svg+xml").then((r) => r.text()),
-      post("/api/v1/impact?chart=force-time", body, "image/svg+xml").then((r) => r.text()),
-      post("/api/v1/impact", body, "text/csv").then((r) => r.blob()),
-    ]);
-    $("chart-fs").innerHTML = fs;
-    $("chart-ft").innerHTML = ft;
-    $("csv-link").href = URL.createObjectURL(csv);
+    $("chart-fs").innerHTML = data.svg.force_overlap;
+    $("chart-ft").innerHTML = data.svg.force_time;
+    $("csv-link").href = URL.createObjectURL(new Blob([csvOf(data.curve)], { type: "text/csv" }));
   } catch (e) {
     $("form-error").textContent = String(e);
   } finally {
@@ -150,13 +210,15 @@ async function runWorkPrecision(ev) {
   try {
     const resp = await post("/api/v1/work-precision", { scene: $("wp-scene").value, repeats: 1 }, "image/svg+xml");
     if (!resp.ok) {
-      const p = await resp.json();
+      // the server's message, never raw JSON in the chart's place
+      const p = await resp.json().catch(() => ({ detail: `the server answered ${resp.status}` }));
       $("wp-error").textContent = p.detail;
       $("wp-status").textContent = "";
+      $("wp-chart").innerHTML = "";
       return;
     }
     $("wp-chart").innerHTML = await resp.text();
-    $("wp-status").textContent = `scene ${$("wp-scene").value}: error against wall time and against RHS evaluations`;
+    $("wp-status").textContent = `scene ${$("wp-scene").value}: error against wall time and against evaluations`;
   } finally {
     $("wp-run").disabled = false;
   }
@@ -164,14 +226,25 @@ async function runWorkPrecision(ev) {
 
 async function init() {
   for (const t of document.querySelectorAll(".tab")) t.addEventListener("click", () => showTab(t.dataset.tab));
-  $("law-type").addEventListener("change", showLawFields);
+  $("law-type").addEventListener("change", buildLawFields);
   $("material").addEventListener("change", fillPreset);
   $("impact-form").addEventListener("submit", runImpact);
   $("wp-form").addEventListener("submit", runWorkPrecision);
-  showLawFields();
-  const resp = await fetch("/api/v1/materials");
-  const lib = await resp.json();
+  const [lib, models] = await Promise.all([fetch("/api/v1/materials").then((r) => r.json()), fetch("/api/v1/models").then((r) => r.json())]);
   materials = lib.materials;
+  laws = models.laws;
+  for (const l of laws) {
+    const o = document.createElement("option");
+    o.value = l.type;
+    o.textContent = `${l.type} — ${l.title}`;
+    $("law-type").appendChild(o);
+  }
+  for (const m of models.methods.map((x) => x.method).concat(models.integrators.map((x) => x.method))) {
+    const o = document.createElement("option");
+    o.value = m;
+    o.textContent = m;
+    $("solver-method").appendChild(o);
+  }
   for (const m of materials) {
     const o = document.createElement("option");
     o.value = m.id;

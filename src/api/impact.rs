@@ -20,6 +20,15 @@ struct ImpactResponse<'a> {
     #[serde(flatten)]
     result: &'a ImpactResult,
     model: &'a ModelEcho,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    svg: Option<Charts>,
+}
+
+/// Both charts of an impact as SVG.
+#[derive(Serialize)]
+struct Charts {
+    force_overlap: String,
+    force_time: String,
 }
 
 /// Whether every number of a result is finite (non-finite numbers never reach the output).
@@ -132,11 +141,22 @@ pub async fn post_impact(
     }
     match format {
         Format::Csv => Ok(csv_response(&result)),
-        Format::Svg => Ok(svg_response(&result, &chart)),
+        Format::Svg => {
+            let mut resp = chart_svg(&result, &model, &chart).into_response();
+            resp.headers_mut()
+                .insert(header::CONTENT_TYPE, HeaderValue::from_static("image/svg+xml"));
+            Ok(resp)
+        }
         Format::Json => {
+            // `svg: true` adds both charts, so that a page needs one request per run
+            let svg = req.svg.unwrap_or(false).then(|| Charts {
+                force_overlap: chart_svg(&result, &model, "force-overlap"),
+                force_time: chart_svg(&result, &model, "force-time"),
+            });
             let body = serde_json::to_vec(&ImpactResponse {
                 result: &result,
                 model: &model,
+                svg,
             })
             .map_err(internal)?;
             let mut r = body.into_response();
@@ -190,9 +210,17 @@ pub fn csv_response(r: &ImpactResult) -> Response {
     resp
 }
 
-fn svg_response(r: &ImpactResult, chart: &str) -> Response {
+/// A chart of the curve; the title names the scene (material, law, velocity, target).
+fn chart_svg(r: &ImpactResult, model: &ModelEcho, chart: &str) -> String {
     let c = r.curve.clone().unwrap_or_default();
-    let (title, xl, pts): (&str, &str, Vec<(f64, f64)>) = if chart == "force-time" {
+    let scene = format!(
+        "{}{} at {} m/s on {}",
+        model.material.as_deref().map(|m| format!("{m}, ")).unwrap_or_default(),
+        model.law["type"].as_str().unwrap_or("law"),
+        crate::math::readable(model.velocity_m_per_s),
+        model.target.split(" (").next().unwrap_or("the target"),
+    );
+    let (what, xl, pts): (&str, &str, Vec<(f64, f64)>) = if chart == "force-time" {
         (
             "Contact force against time",
             "time, µs",
@@ -205,21 +233,14 @@ fn svg_response(r: &ImpactResult, chart: &str) -> Response {
             c.overlap_m.iter().zip(&c.force_n).map(|(s, f)| (s * 1e6, *f)).collect(),
         )
     };
-    let svg = line_chart_svg(
-        title,
+    line_chart_svg(
+        &format!("{what}: {scene}"),
         xl,
         "force, N",
-        &[Series {
-            label: "normal force".into(),
-            points: pts,
-        }],
+        &[Series::new("normal force", pts)],
         false,
         false,
         640,
         400,
-    );
-    let mut resp = svg.into_response();
-    resp.headers_mut()
-        .insert(header::CONTENT_TYPE, HeaderValue::from_static("image/svg+xml"));
-    resp
+    )
 }

@@ -74,6 +74,8 @@ pub struct ImpactRequest {
     pub solver: Option<SolverSpec>,
     /// Points of the sampled curves (default 200).
     pub curve_points: Option<usize>,
+    /// Add both charts (SVG) to the JSON response.
+    pub svg: Option<bool>,
 }
 
 /// The model actually simulated, echoed in the response.

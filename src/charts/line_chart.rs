@@ -9,6 +9,24 @@ pub struct Series {
     pub label: String,
     /// (x, y) points.
     pub points: Vec<(f64, f64)>,
+    /// Points drawn hollow (a failed check: inaccurate or unstable), by index.
+    pub hollow: Vec<bool>,
+}
+
+impl Series {
+    /// A line whose points are all good.
+    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Series {
+            label: label.into(),
+            points,
+            hollow: Vec::new(),
+        }
+    }
+}
+
+/// The colour of the i-th series.
+pub(super) fn colour(i: usize) -> RGBColor {
+    PALETTE[i % PALETTE.len()]
 }
 
 const PALETTE: [RGBColor; 8] = [
@@ -59,13 +77,14 @@ pub fn line_chart_svg(
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
-        draw(&root, title, x_label, y_label, series, log_x, log_y);
+        draw(&root, title, x_label, y_label, series, log_x, log_y, true);
         let _ = root.present();
     }
     out
 }
 
-/// Draw into an existing area (used for multi-panel charts).
+/// Draw into an existing area (used for multi-panel charts), with the legend inside the
+/// plot when `legend_inside`.
 pub(super) fn draw<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
@@ -74,6 +93,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     series: &[Series],
     log_x: bool,
     log_y: bool,
+    legend_inside: bool,
 ) {
     let _ = area.fill(&WHITE);
     let (x0, x1) = bounds(series, log_x, |p| p.0);
@@ -98,11 +118,16 @@ pub(super) fn draw<DB: DrawingBackend>(
                 .draw();
             for (i, s) in series.iter().enumerate() {
                 let color = PALETTE[i % PALETTE.len()];
-                let pts: Vec<(f64, f64)> = s
+                let keep = |p: &(f64, f64)| {
+                    p.0.is_finite() && p.1.is_finite() && (!log_x || p.0 > 0.0) && (!log_y || p.1 > 0.0)
+                };
+                let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(keep).collect();
+                let hollow: Vec<bool> = s
                     .points
                     .iter()
-                    .copied()
-                    .filter(|p| p.0.is_finite() && p.1.is_finite() && (!log_x || p.0 > 0.0) && (!log_y || p.1 > 0.0))
+                    .enumerate()
+                    .filter(|(_, p)| keep(p))
+                    .map(|(i, _)| s.hollow.get(i).copied().unwrap_or(false))
                     .collect();
                 if let Ok(ann) =
                     chart.draw_series(plotters::series::LineSeries::new(pts.clone(), color.stroke_width(2)))
@@ -110,9 +135,15 @@ pub(super) fn draw<DB: DrawingBackend>(
                     ann.label(s.label.clone())
                         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
                 }
-                let _ = chart.draw_series(pts.iter().map(|p| Circle::new(*p, 3, color.filled())));
+                let _ = chart.draw_series(pts.iter().zip(&hollow).map(|(p, h)| {
+                    if *h {
+                        Circle::new(*p, 4, color.stroke_width(2))
+                    } else {
+                        Circle::new(*p, 3, color.filled())
+                    }
+                }));
             }
-            if series.len() > 1 {
+            if series.len() > 1 && legend_inside {
                 let _ = chart
                     .configure_series_labels()
                     .background_style(WHITE.mix(0.85))

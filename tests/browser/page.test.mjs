@@ -44,24 +44,80 @@ await check("the page loads without console errors and fills the preset", async 
   assert(options === 6, `6 preset options, got ${options}`);
 });
 
-await check("submitting the form draws the charts and shows the restitution", async (page, errors) => {
+await check("one click runs one simulation, and draws charts that name the scene", async (page, errors) => {
   await page.goto(base + "/");
   await page.waitForSelector("body[data-ready=true]");
+  const posts = [];
+  page.on("request", (r) => { if (r.method() === "POST") posts.push(r.url()); });
   await page.selectOption("#law-type", "hertz");
+  await page.selectOption("#target", "rigid");
   await page.fill("#velocity_m_per_s", "2");
   await page.click("#run");
   await page.waitForSelector("#chart-fs svg", { timeout: 15000 });
   await page.waitForSelector("#chart-ft svg", { timeout: 15000 });
+  assert(posts.length === 1, `one request per click, got ${posts.length}`);
   const first = await page.locator("#result-table td.value").first().textContent();
-  assert(Math.abs(Number(first) - 1.0) < 1e-6, `Hertz restitution 1, got ${first}`);
+  assert(Math.abs(Number(first) - 1.0) < 1e-9, `Hertz restitution 1, got ${first}`);
   assert((await page.textContent("#outcome")) === "ok", "outcome ok");
+  const table = await page.textContent("#result-table");
+  assert(table.includes("Rebound velocity") && table.includes("Impact energy"), "rebound velocity and impact energy in the table");
+  const title = await page.textContent("#chart-fs svg");
+  assert(title.includes("gamma-alumina") && title.includes("hertz") && title.includes("2 m/s"), `chart title names the scene: ${title.slice(0, 120)}`);
+  assert((await page.textContent("#method")).startsWith("energy-quadrature"), "auto ran energy-quadrature");
   const href = await page.getAttribute("#csv-link", "href");
   assert(href && href.startsWith("blob:"), "CSV download link");
   // the preset's Walton–Braun law gives e = 0.73490
   await page.selectOption("#law-type", "preset");
   await page.click("#run");
   await page.waitForFunction(() => document.querySelector("#result-table td.value").textContent.startsWith("0.7349"), null, { timeout: 15000 });
+  assert(posts.length === 2, `still one request per click, got ${posts.length}`);
   assert(errors.length === 0, "console errors: " + errors.join("; "));
+});
+
+await check("the form offers every law of the table with its parameters", async (page) => {
+  await page.goto(base + "/");
+  await page.waitForSelector("body[data-ready=true]");
+  const models = await (await page.request.get(base + "/api/v1/models")).json();
+  const options = await page.locator("#law-type option").evaluateAll((os) => os.map((o) => o.value));
+  assert(options.length === models.laws.length + 1, `every law offered: ${options}`);
+  for (const law of models.laws) {
+    await page.selectOption("#law-type", law.type);
+    const fields = await page.locator("#law-fields [data-param]").evaluateAll((es) => es.map((e) => e.dataset.param));
+    const want = law.parameters.map((p) => p.name);
+    assert(JSON.stringify(fields) === JSON.stringify(want), `${law.type}: ${fields} vs ${want}`);
+  }
+  // a choice of the table is offered and runs: elastic-perfectly plastic in Hertz geometry
+  await page.selectOption("#law-type", "elastic-perfectly-plastic");
+  await page.selectOption("#law-plastic_geometry", "hertz");
+  await page.selectOption("#law-unloading", "hertzian");
+  await page.fill("#velocity_m_per_s", "6");
+  await page.click("#run");
+  await page.waitForSelector("#chart-fs svg", { timeout: 15000 });
+  const e = Number(await page.locator("#result-table td.value").first().textContent());
+  assert(e > 0.5 && e < 1.0, `a plastic impact rebounds with e < 1: ${e}`);
+  // Maxwell and the viscoelastic Hertz law run with their own parameters
+  await page.selectOption("#law-type", "maxwell");
+  await page.fill("#law-stiffness_n_per_m", "2e6");
+  await page.fill("#law-damping_n_s_per_m", "20");
+  await page.fill("#velocity_m_per_s", "1");
+  await page.click("#run");
+  await page.waitForFunction(() => document.querySelector("#method").textContent.startsWith("dop853"), null, { timeout: 15000 });
+});
+
+await check("choosing a preset clears every law field", async (page) => {
+  await page.goto(base + "/");
+  await page.waitForSelector("body[data-ready=true]");
+  await page.selectOption("#law-type", "hertz");
+  await page.fill("#law-youngs_modulus_pa", "1.45e10");
+  await page.selectOption("#material", "sodium-benzoate-coarse");
+  assert((await page.inputValue("#law-youngs_modulus_pa")) === "", "E1 of the previous preset cleared");
+  const sent = [];
+  page.on("request", (r) => { if (r.method() === "POST") sent.push(r.postDataJSON()); });
+  await page.fill("#law-youngs_modulus_pa", "5e9");
+  await page.click("#run");
+  await page.waitForSelector("#chart-fs svg", { timeout: 15000 });
+  assert(sent.length === 1 && sent[0].law.youngs_modulus_pa === 5e9 && sent[0].material === "sodium-benzoate-coarse", JSON.stringify(sent));
+  assert(Math.abs(sent[0].diameter_m - 1.39e-3) < 1e-9, `the preset's diameter: ${sent[0].diameter_m}`);
 });
 
 await check("a bad value shows the server's error next to the field", async (page) => {
@@ -81,7 +137,7 @@ await check("a bad value shows the server's error next to the field", async (pag
   await page.waitForFunction(() => document.querySelector('.err[data-for="/velocity_m_per_s"]').textContent.includes("-3"), null, { timeout: 15000 });
 });
 
-await check("the work-precision tab draws the chart", async (page, errors) => {
+await check("the work-precision tab draws the chart with its legend outside the curves", async (page, errors) => {
   await page.goto(base + "/");
   await page.waitForSelector("body[data-ready=true]");
   await page.click("#tab-wp");
@@ -89,8 +145,32 @@ await check("the work-precision tab draws the chart", async (page, errors) => {
   await page.click("#wp-run");
   await page.waitForSelector("#wp-chart svg", { timeout: 60000 });
   const lines = await page.locator("#wp-chart svg polyline").count();
-  assert(lines >= 7, `one line per method, got ${lines}`);
+  assert(lines >= 16, `one line per method and panel (8 methods), got ${lines}`);
+  const text = await page.textContent("#wp-chart svg");
+  assert(text.includes("max(|Δe|, |Δt_c|/t_c)"), "the error axis is defined");
+  assert(text.includes("hollow points: inaccurate or unstable"), "the legend explains the markers");
+  assert(text.includes("Walton–Braun k_L = 1819"), "the chart states its scene");
+  // the legend lies below both plots: every legend label is lower than every data point
+  const box = await page.locator("#wp-chart svg").boundingBox();
+  const legendY = await page.locator("#wp-chart svg text", { hasText: "energy-quadrature" }).first().boundingBox();
+  assert(legendY.y - box.y > 0.8 * box.height, `legend below the plots (${legendY.y - box.y} of ${box.height})`);
+  // inaccurate points (explicit Euler) are drawn hollow
+  const hollow = await page.locator('#wp-chart svg circle[fill="none"]').count();
+  assert(hollow > 0, "hollow markers for inaccurate or unstable points");
   assert(errors.length === 0, "console errors: " + errors.join("; "));
+});
+
+await check("a failed chart shows the server's message, not raw JSON", async (page) => {
+  await page.route("**/api/v1/work-precision", (route) => route.fulfill({
+    status: 503, contentType: "application/problem+json", headers: { "retry-after": "1" },
+    body: JSON.stringify({ status: 503, title: "Busy", detail: "the server is busy: retry in a moment", errors: [] }),
+  }));
+  await page.goto(base + "/");
+  await page.waitForSelector("body[data-ready=true]");
+  await page.click("#tab-wp");
+  await page.click("#wp-run");
+  await page.waitForFunction(() => document.querySelector("#wp-error").textContent.includes("busy"), null, { timeout: 15000 });
+  assert((await page.innerHTML("#wp-chart")) === "", "no raw JSON in the chart's place");
 });
 
 await browser.close();
