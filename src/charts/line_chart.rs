@@ -85,6 +85,7 @@ pub fn line_chart_svg(
 
 /// Draw into an existing area (used for multi-panel charts), with the legend inside the
 /// plot when `legend_inside`.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn draw<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
