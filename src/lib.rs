@@ -1,9 +1,17 @@
 //! granulab: a virtual testing machine for single granules.
 //!
-//! The physics core ([`contact`], [`numerics`], [`materials`], [`closed_form`]) knows
-//! nothing of HTTP; the rigs ([`rigs`]) drive the core; the service (to come) is a thin
-//! layer on top. Physics after Antonyuk et al., Granular Matter 12 (2010) 15–47, with
-//! the corrections of PHYSICS.md.
+//! Physics after Antonyuk et al., Granular Matter 12 (2010) 15–47, with the corrections
+//! of PHYSICS.md.
+//!
+//! Dependency rule (each layer uses only those below it; nothing below [`api`] knows
+//! HTTP or JSON):
+//! * the core — [`math`], [`numerics`], [`contact`] (laws, the law table, contact
+//!   assembly), [`closed_form`], [`materials`] (the presets, built from the core's laws);
+//! * [`impact`] — the impact engine, driving the core;
+//! * [`rigs`] — the compression tester and the free-fall rig, using impact, contact,
+//!   numerics, materials and closed_form;
+//! * [`charts`] — SVG charts of results;
+//! * [`api`] — the HTTP service: parse, call, serialize, map errors to JSON pointers.
 
 #![warn(missing_docs)]
 

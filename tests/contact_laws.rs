@@ -131,11 +131,11 @@ fn unloading_released_work_equals_quadrature() {
     let a = (R * s_max).sqrt();
     assert!(
         rel_diff(
-            h.unloading_parameter,
+            h.unloading.radius(),
             2.0 / 3.0 * E_STAR * a.powi(3) / law.loading_force(s_max)
         ) < 1e-12
     );
-    assert!(h.unloading_parameter > R);
+    assert!(h.unloading.radius() > R);
 }
 
 /// dF/ds of `law` against a central difference on the loading curve and, after a

@@ -601,7 +601,7 @@ fn history_in_and_out() {
     let mut hist = History::default();
     law.advance(&Kinematics::moving(h.max_overlap_m, 1.0), &mut hist);
     law.advance(&Kinematics::moving(h.max_overlap_m, -0.0), &mut hist);
-    let r_p = hist.unloading_parameter;
+    let r_p = hist.unloading.radius();
     for v in [2.0, 4.0] {
         let again = ImpactScene {
             initial_history: hist,

@@ -13,12 +13,17 @@ pub fn yield_velocity(yield_pressure: Real, e_star: Real, density: Real) -> Real
 /// Eq. (64): maximum force for v ≥ v_F, F_max = F_F √((6/5)(v/v_F)² − 1/5), N; the Hertz
 /// value (Eq. 16) below v_F. Derived for F = F_F + πR p_F (s − s_F) (PHYSICS.md §1).
 pub fn max_force(y: &YieldPoint, density: Real, velocity: Real) -> Real {
+    max_force_beyond_yield(y, density, velocity, 1.2, 0.2)
+}
+
+/// F_F √(a (v/v_F)² − b) beyond the yield velocity, Hertz (Eq. 16) below it, N.
+fn max_force_beyond_yield(y: &YieldPoint, density: Real, velocity: Real, a: Real, b: Real) -> Real {
     let vf = y.yield_velocity(density);
     let ff = y.yield_force();
     if velocity <= vf {
         ff * (velocity / vf).powf(1.2)
     } else {
-        ff * (1.2 * (velocity / vf).powi(2) - 0.2).sqrt()
+        ff * (a * (velocity / vf).powi(2) - b).sqrt()
     }
 }
 
@@ -27,13 +32,7 @@ pub fn max_force(y: &YieldPoint, density: Real, velocity: Real) -> Real {
 /// ½m v² = (2/5)F_F s_F + (F² − F_F²)/(2k_p) with k_p = 2πR p_F = 3F_F/s_F gives
 /// F_max = F_F √((12/5)(v/v_F)² − 7/5), N, for v ≥ v_F; Hertz (Eq. 16) below.
 pub fn max_force_truncation(y: &YieldPoint, density: Real, velocity: Real) -> Real {
-    let vf = y.yield_velocity(density);
-    let ff = y.yield_force();
-    if velocity <= vf {
-        ff * (velocity / vf).powf(1.2)
-    } else {
-        ff * (2.4 * (velocity / vf).powi(2) - 1.4).sqrt()
-    }
+    max_force_beyond_yield(y, density, velocity, 2.4, 1.4)
 }
 
 /// Eq. (66) for the single contact of an impact (PHYSICS.md §1, row 66): the energy

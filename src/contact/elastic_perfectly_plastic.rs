@@ -7,7 +7,8 @@
 use super::error::LawError;
 use super::unloading::Unloading;
 use super::yield_point::YieldPoint;
-use super::{History, Kinematics, NormalLaw, advance_maximum, on_loading_curve};
+use super::yield_then_unload::{YieldThenUnload, yield_then_unload_law};
+use super::{History, Kinematics, NormalLaw};
 use crate::math::{PI, Real, pow3_2};
 
 /// Contact geometry of the plastic range.
@@ -118,62 +119,31 @@ impl ElasticPerfectlyPlastic {
     }
 }
 
-impl NormalLaw for ElasticPerfectlyPlastic {
-    fn raw_force(&self, k: &Kinematics, h: &History) -> Real {
-        let s = k.overlap;
-        if s >= h.max_overlap || h.max_overlap <= self.yield_overlap {
-            self.loading_force(s)
-        } else {
-            self.unloading.force(self.yield_point.e_star, s, h)
-        }
+impl YieldThenUnload for ElasticPerfectlyPlastic {
+    fn e_star(&self) -> Real {
+        self.yield_point.e_star
     }
-    fn stiffness(&self, k: &Kinematics, h: &History) -> Real {
-        let s = k.overlap;
-        if on_loading_curve(s, k.rate, h) {
-            return self.loading_stiffness(s);
-        }
-        let mut hh = *h;
-        if s > h.max_overlap {
-            self.advance(k, &mut hh);
-        }
-        if hh.max_overlap <= self.yield_overlap {
-            self.loading_stiffness(s)
-        } else {
-            self.unloading.stiffness(self.yield_point.e_star, s, &hh)
-        }
+    fn radius(&self) -> Real {
+        self.yield_point.radius
     }
-    fn advance(&self, k: &Kinematics, h: &mut History) {
-        let s = k.overlap;
-        if advance_maximum(s, k.rate, self.loading_force(s), h) {
-            if s <= self.yield_overlap {
-                h.plastic_overlap = 0.0;
-                h.unloading_parameter = self.yield_point.radius;
-            } else {
-                self.unloading.set_curve(
-                    self.yield_point.e_star,
-                    s,
-                    h.max_force,
-                    self.contact_radius_sq(s),
-                    self.loading_work(s),
-                    h,
-                );
-            }
-        }
+    fn yield_overlap(&self) -> Real {
+        ElasticPerfectlyPlastic::yield_overlap(self)
     }
-    fn kink_overlap(&self) -> Option<Real> {
-        Some(self.yield_overlap)
+    fn unloading(&self) -> &Unloading {
+        &self.unloading
     }
-    fn closed_loading_work(&self, s: Real) -> Option<Real> {
-        Some(self.loading_work(s))
+    fn loading_force(&self, s: Real) -> Real {
+        ElasticPerfectlyPlastic::loading_force(self, s)
     }
-    fn closed_released_work(&self, h: &History) -> Option<Real> {
-        Some(if h.max_overlap <= self.yield_overlap {
-            self.loading_work(h.max_overlap)
-        } else {
-            self.unloading.released_work(h)
-        })
+    fn loading_stiffness(&self, s: Real) -> Real {
+        ElasticPerfectlyPlastic::loading_stiffness(self, s)
     }
-    fn separation_gap(&self, k: &Kinematics, h: &History) -> Real {
-        k.overlap - h.plastic_overlap
+    fn loading_work(&self, s: Real) -> Real {
+        ElasticPerfectlyPlastic::loading_work(self, s)
+    }
+    fn contact_radius_sq(&self, s: Real) -> Real {
+        ElasticPerfectlyPlastic::contact_radius_sq(self, s)
     }
 }
+
+yield_then_unload_law!(ElasticPerfectlyPlastic);

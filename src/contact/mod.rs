@@ -26,6 +26,7 @@ pub mod thornton;
 pub mod unloading;
 pub mod walton_braun;
 pub mod yield_point;
+mod yield_then_unload;
 
 pub use any_law::AnyLaw;
 pub use compression::Compressed;
@@ -86,11 +87,45 @@ pub struct History {
     /// Overlap at which the current unloading curve reaches zero force (permanent
     /// overlap after full unloading), m.
     pub plastic_overlap: Real,
-    /// Radius of curvature of the flattened contact for Hertzian unloading (R_p), m;
-    /// for linear unloading the unloading stiffness k_U, N/m.
-    pub unloading_parameter: Real,
+    /// The unloading curve from the maximum.
+    pub unloading: UnloadingCurve,
     /// Branch of the last accepted point.
     pub branch: Branch,
+}
+
+/// The unloading curve a history has recorded.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum UnloadingCurve {
+    /// None recorded (virgin, elastic, or rigid-plastic: no recovery).
+    #[default]
+    None,
+    /// Hertzian from the flattened contact with radius of curvature R_p, m.
+    Hertz {
+        /// R_p, m.
+        radius: Real,
+    },
+    /// Linear with stiffness k_U, N/m.
+    Linear {
+        /// k_U, N/m.
+        stiffness: Real,
+    },
+}
+
+impl UnloadingCurve {
+    /// R_p of a Hertzian curve, m (0 otherwise).
+    pub fn radius(&self) -> Real {
+        match self {
+            UnloadingCurve::Hertz { radius } => *radius,
+            _ => 0.0,
+        }
+    }
+    /// k_U of a linear curve, N/m (0 otherwise).
+    pub fn stiffness(&self) -> Real {
+        match self {
+            UnloadingCurve::Linear { stiffness } => *stiffness,
+            _ => 0.0,
+        }
+    }
 }
 
 /// How a contact ends (PHYSICS.md §4, §5.8).

@@ -2,8 +2,8 @@
 //!
 //! Reloading below the previous maximum follows the same curve (elastic reloading).
 
-use super::History;
 use super::error::{LawError, positive};
+use super::{History, UnloadingCurve};
 use crate::math::{Real, pow3_2};
 
 /// How a plastically deformed contact unloads.
@@ -61,7 +61,7 @@ impl Unloading {
     ) {
         if f_max <= 0.0 {
             h.plastic_overlap = s_max;
-            h.unloading_parameter = 0.0;
+            h.unloading = UnloadingCurve::None;
             return;
         }
         match *self {
@@ -71,15 +71,15 @@ impl Unloading {
                 let elastic = recovery.min(s_max).min(2.5 * loading_work / f_max);
                 // F_max = (2/3)E*√R_p s_e^{3/2} through the maximum.
                 let root = 1.5 * f_max / (e_star * pow3_2(elastic));
-                h.unloading_parameter = root * root;
+                h.unloading = UnloadingCurve::Hertz { radius: root * root };
                 h.plastic_overlap = s_max - elastic;
             }
             Unloading::Linear { stiffness } => {
-                h.unloading_parameter = stiffness;
+                h.unloading = UnloadingCurve::Linear { stiffness };
                 h.plastic_overlap = (s_max - f_max / stiffness).max(0.0);
             }
             Unloading::Rigid => {
-                h.unloading_parameter = 0.0;
+                h.unloading = UnloadingCurve::None;
                 h.plastic_overlap = s_max;
             }
         }
@@ -93,8 +93,8 @@ impl Unloading {
             return 0.0;
         }
         match self {
-            Unloading::Hertzian => 2.0 / 3.0 * e_star * h.unloading_parameter.sqrt() * pow3_2(x),
-            Unloading::Linear { .. } => h.unloading_parameter * x,
+            Unloading::Hertzian => 2.0 / 3.0 * e_star * h.unloading.radius().sqrt() * pow3_2(x),
+            Unloading::Linear { .. } => h.unloading.stiffness() * x,
             Unloading::Rigid => 0.0,
         }
     }
@@ -107,8 +107,8 @@ impl Unloading {
             return 0.0;
         }
         match self {
-            Unloading::Hertzian => e_star * (h.unloading_parameter * x).sqrt(),
-            Unloading::Linear { .. } => h.unloading_parameter,
+            Unloading::Hertzian => e_star * (h.unloading.radius() * x).sqrt(),
+            Unloading::Linear { .. } => h.unloading.stiffness(),
             Unloading::Rigid => 0.0,
         }
     }

@@ -2,7 +2,7 @@
 //! unloading F = k_U (s − s_p), with constant k_U or k_U = k_L + S F_max.
 
 use super::error::{LawError, non_negative, positive};
-use super::{History, Kinematics, NormalLaw, advance_maximum, on_loading_curve};
+use super::{History, Kinematics, NormalLaw, UnloadingCurve, advance_maximum, on_loading_curve};
 use crate::math::Real;
 
 /// The unloading stiffness rule.
@@ -64,7 +64,7 @@ impl NormalLaw for WaltonBraun {
         if s >= h.max_overlap {
             self.loading_stiffness * s
         } else {
-            (h.unloading_parameter * (s - h.plastic_overlap)).max(0.0)
+            (h.unloading.stiffness() * (s - h.plastic_overlap)).max(0.0)
         }
     }
     fn stiffness(&self, k: &Kinematics, h: &History) -> Real {
@@ -74,7 +74,7 @@ impl NormalLaw for WaltonBraun {
         } else if s >= h.max_overlap {
             self.unloading_stiffness(self.loading_stiffness * s)
         } else if s > h.plastic_overlap {
-            h.unloading_parameter
+            h.unloading.stiffness()
         } else {
             0.0
         }
@@ -83,7 +83,7 @@ impl NormalLaw for WaltonBraun {
         let s = k.overlap;
         if advance_maximum(s, k.rate, self.loading_stiffness * s, h) {
             let ku = self.unloading_stiffness(h.max_force);
-            h.unloading_parameter = ku;
+            h.unloading = UnloadingCurve::Linear { stiffness: ku };
             h.plastic_overlap = s - h.max_force / ku;
         }
     }

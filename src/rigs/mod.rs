@@ -1,2 +1,7 @@
 //! The virtual instruments that drive the core: the compression tester and the
-//! free-fall rig. They use the core's laws and know nothing of JSON or HTTP.
+//! free-fall rig.
+//!
+//! Dependency rule: the rigs use [`crate::impact`], [`crate::contact`],
+//! [`crate::numerics`], [`crate::materials`] and [`crate::closed_form`]; the API uses
+//! the rigs; nothing here knows JSON or HTTP. (The rigs are the next issues: this
+//! module is still empty.)
