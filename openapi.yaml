@@ -658,6 +658,24 @@ components:
         solver: { $ref: "#/components/schemas/Solver" }
         curve_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
         svg: { type: boolean, default: false, description: "add both charts (force against overlap and against time, SVG) to the JSON response as svg.force_overlap and svg.force_time" }
+        initial_gap_m: { type: number, minimum: 0, maximum: 10, default: 0, description: "distance to the target at t = 0, m; the approach is free flight (exact), the contact curve starts at contact" }
+        gravity_m_per_s2: { type: number, minimum: 0, maximum: 10000, default: 0, description: "body-force acceleration towards the target, m/s² (0: neglected; 9.81 for a drop); kept exactly by energy-quadrature and by the integrators' analytic ends" }
+        record_flight:
+          type: object
+          additionalProperties: false
+          required: [rebound_time_s]
+          description: record the free flight (no drag) before contact and for rebound_time_s after separation; times from t = 0 at the starting gap
+          properties:
+            rebound_time_s: { type: number, minimum: 0, maximum: 10 }
+            points: { type: integer, minimum: 2, maximum: 10000, default: 50 }
+    Trajectory:
+      type: object
+      description: free flight along the normal; height from the target's surface (positive away), velocity positive away from the target
+      required: [time_s, height_m, velocity_m_per_s]
+      properties:
+        time_s: { type: array, items: { type: number } }
+        height_m: { type: array, items: { type: number } }
+        velocity_m_per_s: { type: array, items: { type: number } }
     Curves:
       type: object
       required: [time_s, overlap_m, force_n]
@@ -708,6 +726,12 @@ components:
         impact_energy_j: { type: number }
         rebound_velocity_m_per_s: { type: number, description: "normal component of the velocity at separation, positive away from the target, m/s" }
         tangential: { $ref: "#/components/schemas/TangentialResult" }
+        flight:
+          type: object
+          required: [approach, rebound]
+          properties:
+            approach: { $ref: "#/components/schemas/Trajectory" }
+            rebound: { $ref: "#/components/schemas/Trajectory" }
         history_after:
           type: object
           description: the contact's history after the impact (rate-independent laws), for a later load (prior_max_overlap_m)

@@ -757,3 +757,40 @@ fn auto_meets_1e_10_on_every_rate_independent_scene_from_1_to_10_m_per_s() {
         }
     }
 }
+
+#[test]
+fn approach_and_rebound_recorded_on_request() {
+    // a drop from 2 mm above the plate at 1 m/s with gravity, through the API
+    let (scene, opts) = request(
+        json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 1.0,
+        "initial_gap_m": 2e-3, "gravity_m_per_s2": 9.81, "record_flight": {"rebound_time_s": 0.01, "points": 21}}),
+    );
+    for o in [
+        opts,
+        SolverOptions {
+            method: Method::Dop853.into(),
+            rtol: 1e-10,
+            ..opts
+        },
+    ] {
+        let r = simulate(&scene, &o).unwrap();
+        let f = r.flight.as_ref().unwrap();
+        // free fall: v_c = √(v0² + 2 g h), reached at t = (v_c − v0)/g
+        let v_c = (1.0f64 + 2.0 * 9.81 * 2e-3).sqrt();
+        let t_c = (v_c - 1.0) / 9.81;
+        assert!((f.approach.time_s[20] - t_c).abs() < 1e-12 * t_c.max(1.0) + 1e-15);
+        assert!(f.approach.height_m[20].abs() < 1e-15 && (f.approach.velocity_m_per_s[20] + v_c).abs() < 1e-12);
+        assert!((r.impact_energy_j / (0.5 * scene.mass * v_c * v_c) - 1.0).abs() < 1e-12);
+        // the rebound starts at separation with the rebound speed and decelerates by g
+        assert!((f.rebound.velocity_m_per_s[0] - r.rebound_velocity_m_per_s).abs() < 1e-15);
+        assert!(
+            (f.rebound.time_s[0] - (t_c + r.contact_time_s)).abs() < 1e-9 * t_c,
+            "{} vs {}",
+            f.rebound.time_s[0],
+            t_c + r.contact_time_s
+        );
+        let v_end = r.rebound_velocity_m_per_s - 9.81 * 0.01;
+        assert!((f.rebound.velocity_m_per_s[20] - v_end).abs() < 1e-12);
+        assert_eq!(f.rebound.time_s.len(), 21);
+    }
+}

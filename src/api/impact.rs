@@ -58,6 +58,15 @@ pub fn all_finite(r: &ImpactResult) -> bool {
         .iter()
         .all(|x| x.is_finite())
     });
+    let flight = r.flight.as_ref().is_none_or(|f| {
+        [&f.approach, &f.rebound].iter().all(|t| {
+            t.time_s
+                .iter()
+                .chain(&t.height_m)
+                .chain(&t.velocity_m_per_s)
+                .all(|x| x.is_finite())
+        })
+    });
     let curve = r.curve.as_ref().is_none_or(|c| {
         c.time_s
             .iter()
@@ -75,7 +84,7 @@ pub fn all_finite(r: &ImpactResult) -> bool {
     .iter()
     .flatten()
     .all(|x| x.is_finite());
-    scalars.iter().all(|x| x.is_finite()) && tangential && curve && solver
+    scalars.iter().all(|x| x.is_finite()) && tangential && curve && solver && flight
 }
 
 /// Query parameters of the impact route.

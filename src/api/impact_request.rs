@@ -76,6 +76,22 @@ pub struct ImpactRequest {
     pub curve_points: Option<usize>,
     /// Add both charts (SVG) to the JSON response.
     pub svg: Option<bool>,
+    /// Distance to the target at t = 0, m (default 0: start at contact).
+    pub initial_gap_m: Option<f64>,
+    /// Body-force acceleration towards the target, m/s² (default 0: neglected).
+    pub gravity_m_per_s2: Option<f64>,
+    /// Record the free flight before and after the contact.
+    pub record_flight: Option<FlightSpec>,
+}
+
+/// What free flight to record.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlightSpec {
+    /// Time to record after separation, s.
+    pub rebound_time_s: f64,
+    /// Points of each trajectory (default 50).
+    pub points: Option<usize>,
 }
 
 /// The model actually simulated, echoed in the response.
@@ -334,6 +350,24 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
             c.range("/tangential/stiffness_ratio", k, 0.0, 10.0, true);
         }
     }
+    let gap = c.range("/initial_gap_m", req.initial_gap_m.unwrap_or(0.0), 0.0, 10.0, false);
+    let gravity = c.range(
+        "/gravity_m_per_s2",
+        req.gravity_m_per_s2.unwrap_or(0.0),
+        0.0,
+        1e4,
+        false,
+    );
+    if let Some(f) = req.record_flight {
+        c.range("/record_flight/rebound_time_s", f.rebound_time_s, 0.0, 10.0, false);
+        let n = f.points.unwrap_or(50);
+        if !(2..=10_000).contains(&n) {
+            c.push(
+                "/record_flight/points",
+                format!("{n} is out of range: allowed [2, 10000]"),
+            );
+        }
+    }
     if let Some(s) = req.prior_max_overlap_m {
         c.range("/prior_max_overlap_m", s, 0.0, 0.5 * d, false);
     }
@@ -366,7 +400,9 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
         plate,
     )
     .map_err(|ps| ApiError::invalid(problems(law_pointer, ps)))?;
-    let scene = scene(req, &contact, v, angle, spin)?;
+    let mut scene = scene(req, &contact, v, angle, spin)?;
+    scene.initial_gap = gap;
+    scene.normal_gravity = gravity;
     let options = SolverOptions {
         method,
         rtol,
@@ -374,6 +410,10 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
         events: req.solver.as_ref().and_then(|s| s.events).unwrap_or(true),
         on_unstable,
         curve_points: points,
+        flight: req.record_flight.map(|f| crate::impact::flight::FlightRequest {
+            rebound_time: f.rebound_time_s,
+            points: f.points.unwrap_or(50),
+        }),
         ..Default::default()
     };
     refuse_too_long(&scene, &options)?;

@@ -282,6 +282,10 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         rebound_velocity_m_per_s: v_sep,
         tangential: None,
         history_after: Some(ContactHistory::from_history(&history)),
+        flight: opts.flight.map(|req| {
+            let t_app = super::analytic_ends::approach(gap, v0, g).0;
+            super::flight::record(scene, req, t_app, t_app + contact_time, v_sep, s_p)
+        }),
         curve,
         solver: SolverReport {
             method: "energy-quadrature",

@@ -191,6 +191,65 @@ fn initial_step<const D: usize, S: OdeSystem<D>>(
     (100.0 * h0).min(h1)
 }
 
+/// What the stability guard found for a fixed step.
+#[derive(Default)]
+struct FixedStepGuard {
+    unstable: bool,
+    omega_dt: Option<f64>,
+    stability_bound: Option<f64>,
+}
+
+/// The stability guard of a fixed step: refuse beyond the bound (or run and report
+/// `unstable` when asked), warn below 20 steps per contact.
+fn fixed_step_guard(
+    scene: &ImpactScene,
+    opts: &SolverOptions,
+    method: Method,
+    t_est: f64,
+    dt: f64,
+    warnings: &mut Vec<String>,
+) -> Result<FixedStepGuard, ImpactError> {
+    let est = stability_estimate(scene, method, dt);
+    let mut guard = FixedStepGuard {
+        unstable: false,
+        omega_dt: Some(est.omega_dt),
+        stability_bound: est.bound,
+    };
+    if !est.stable {
+        let bound = est.bound.unwrap_or(0.0);
+        let advice = match est.suggested_dt {
+            Some(s) => format!(
+                "use dt <= {s:.3e} s (estimated contact time / {:.0}), or on_unstable = \"run\" to see it fail",
+                t_est / s
+            ),
+            None => "explicit Euler gains energy at every step on an oscillator: no step is stable; choose another method, or on_unstable = \"run\" to see it fail".into(),
+        };
+        if opts.on_unstable == OnUnstable::Refuse {
+            return Err(ImpactError::Unstable {
+                method: method.name(),
+                omega_dt: est.omega_dt,
+                bound,
+                suggested_dt: est.suggested_dt,
+                contact_time_over_dt: est.contact_time_over_dt,
+                advice,
+            });
+        }
+        guard.unstable = true;
+        warnings.push(format!(
+            "ω_max·dt = {:.3} exceeds the {} stability bound {bound:.3}: {advice}",
+            est.omega_dt,
+            method.name()
+        ));
+    }
+    if est.contact_time_over_dt < 20.0 {
+        warnings.push(format!(
+            "only {:.1} steps per contact time: expect large errors",
+            est.contact_time_over_dt
+        ));
+    }
+    Ok(guard)
+}
+
 fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method) -> Result<ImpactResult, ImpactError> {
     let clock = Instant::now();
     let adaptive = method.is_adaptive();
@@ -204,46 +263,11 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
     let f_est = scene.loading_force(s_est);
     let dt = opts.dt.unwrap_or(t_est / 100.0);
     let mut warnings = Vec::new();
-    let mut unstable = false;
-    let mut omega_dt = None;
-    let mut stability_bound = None;
-    if !adaptive {
-        let est = stability_estimate(scene, method, dt);
-        omega_dt = Some(est.omega_dt);
-        stability_bound = est.bound;
-        if !est.stable {
-            let bound = est.bound.unwrap_or(0.0);
-            let advice = match est.suggested_dt {
-                Some(s) => format!(
-                    "use dt <= {s:.3e} s (estimated contact time / {:.0}), or on_unstable = \"run\" to see it fail",
-                    t_est / s
-                ),
-                None => "explicit Euler gains energy at every step on an oscillator: no step is stable; choose another method, or on_unstable = \"run\" to see it fail".into(),
-            };
-            if opts.on_unstable == OnUnstable::Refuse {
-                return Err(ImpactError::Unstable {
-                    method: method.name(),
-                    omega_dt: est.omega_dt,
-                    bound,
-                    suggested_dt: est.suggested_dt,
-                    contact_time_over_dt: est.contact_time_over_dt,
-                    advice,
-                });
-            }
-            unstable = true;
-            warnings.push(format!(
-                "omega_max*dt = {:.3} exceeds the {} stability bound {bound:.3}: {advice}",
-                est.omega_dt,
-                method.name()
-            ));
-        }
-        if est.contact_time_over_dt < 20.0 {
-            warnings.push(format!(
-                "only {:.1} steps per contact time: expect large errors",
-                est.contact_time_over_dt
-            ));
-        }
-    }
+    let guard = if adaptive {
+        FixedStepGuard::default()
+    } else {
+        fixed_step_guard(scene, opts, method, t_est, dt, &mut warnings)?
+    };
 
     // Error scales of the state components (error control on scaled variables).
     let friction = scene.tangential.map_or(0.0, |t| t.friction);
@@ -541,6 +565,7 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
         law.permanent_overlap(&sys.history)
     };
     // Energy checks (no built-in law can create energy).
+    let mut unstable_energy = false;
     let gain = (ke_end - ke0) / ke0;
     let energy_tol = if adaptive { (100.0 * opts.rtol).max(1e-12) } else { 1e-6 };
     if !law.can_create_energy() && gain > energy_tol {
@@ -550,39 +575,17 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
             law.name()
         ));
         if gain > 1e-2 {
-            unstable = true;
+            unstable_energy = true;
         }
     }
-    let outcome = match end_reason {
-        EndReason::BlowUp => {
-            warnings.push("the solution blew up (non-finite state)".into());
-            Outcome::Unstable
-        }
-        _ if unstable => Outcome::Unstable,
-        EndReason::StepLimit => {
-            warnings.push(format!("step limit of {} reached before separation", opts.max_steps));
-            Outcome::Inaccurate
-        }
-        EndReason::StepTooSmall => {
-            warnings.push(format!(
-                "the adaptive step fell below {STEP_FLOOR:e} of the estimated contact time ({t_est:.3e} s) before separation"
-            ));
-            Outcome::Inaccurate
-        }
-        EndReason::TimeLimit => {
-            warnings.push("the wall-clock budget ran out before separation".into());
-            Outcome::Inaccurate
-        }
-        EndReason::Captured => {
-            if !warnings.iter().any(|w| w.contains("captured")) {
-                warnings
-                    .push("no separation within 1000 estimated contact times: the granule is captured (e = 0)".into());
-            }
-            Outcome::Ok
-        }
-        EndReason::Separated if gain > energy_tol || (!adaptive && contact_time / dt < 20.0) => Outcome::Inaccurate,
-        EndReason::Separated => Outcome::Ok,
+    let verdict = Verdict {
+        unstable: guard.unstable || unstable_energy,
+        energy_drift: gain > energy_tol,
+        too_few_steps: !adaptive && contact_time / dt < 20.0,
+        max_steps: opts.max_steps,
+        t_est,
     };
+    let outcome = verdict.outcome(end_reason, &mut warnings);
     let tangential = (D == 6).then(|| TangentialResult {
         tangential_restitution: (vt0 != 0.0).then(|| ut / vt0),
         rebound_angle_deg: ut.atan2(-vn_end).to_degrees(),
@@ -604,6 +607,9 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
         rebound_velocity_m_per_s: -vn_end,
         tangential,
         history_after: (!viscous).then(|| ContactHistory::from_history(&sys.history)),
+        flight: opts
+            .flight
+            .map(|req| super::flight::record(scene, req, t_contact, t, -vn_end, y[S])),
         curve,
         solver: SolverReport {
             method: method.name(),
@@ -616,12 +622,62 @@ fn run<const D: usize>(scene: &ImpactScene, opts: &SolverOptions, method: Method
             wall_time_s,
             outcome,
             end_reason,
-            omega_dt,
-            stability_bound,
+            omega_dt: guard.omega_dt,
+            stability_bound: guard.stability_bound,
             warnings,
             method_reason: String::new(),
         },
     })
+}
+
+/// The checks behind a result's outcome.
+struct Verdict {
+    /// Beyond the stability bound, or energy created.
+    unstable: bool,
+    /// Kinetic energy grew beyond the tolerance.
+    energy_drift: bool,
+    /// Fewer than 20 fixed steps per contact.
+    too_few_steps: bool,
+    max_steps: u64,
+    t_est: f64,
+}
+
+impl Verdict {
+    /// The outcome for an end reason, with the warning that explains it.
+    fn outcome(&self, end_reason: EndReason, warnings: &mut Vec<String>) -> Outcome {
+        match end_reason {
+            EndReason::BlowUp => {
+                warnings.push("the solution blew up (non-finite state)".into());
+                Outcome::Unstable
+            }
+            _ if self.unstable => Outcome::Unstable,
+            EndReason::StepLimit => {
+                warnings.push(format!("step limit of {} reached before separation", self.max_steps));
+                Outcome::Inaccurate
+            }
+            EndReason::StepTooSmall => {
+                warnings.push(format!(
+                    "the adaptive step fell below {STEP_FLOOR:e} of the estimated contact time ({:.3e} s) before separation",
+                    self.t_est
+                ));
+                Outcome::Inaccurate
+            }
+            EndReason::TimeLimit => {
+                warnings.push("the wall-clock budget ran out before separation".into());
+                Outcome::Inaccurate
+            }
+            EndReason::Captured => {
+                if !warnings.iter().any(|w| w.contains("captured")) {
+                    warnings.push(
+                        "no separation within 1000 estimated contact times: the granule is captured (e = 0)".into(),
+                    );
+                }
+                Outcome::Ok
+            }
+            EndReason::Separated if self.energy_drift || self.too_few_steps => Outcome::Inaccurate,
+            EndReason::Separated => Outcome::Ok,
+        }
+    }
 }
 
 /// Whether the normal force depends on the overlap and the history only.

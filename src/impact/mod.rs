@@ -8,6 +8,7 @@
 mod analytic_ends;
 pub mod energy_quadrature;
 mod engine;
+pub mod flight;
 mod guard;
 mod options;
 mod result;

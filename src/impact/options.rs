@@ -104,6 +104,8 @@ pub struct SolverOptions {
     pub curve_points: usize,
     /// Gauss–Legendre points per piece of the energy-quadrature method (2–64).
     pub quadrature_points: usize,
+    /// Record the free flight before and after the contact.
+    pub flight: Option<super::flight::FlightRequest>,
 }
 
 /// Gauss–Legendre points per piece of energy-quadrature by default (error below 1e-12 on
@@ -122,6 +124,7 @@ impl Default for SolverOptions {
             deadline: None,
             curve_points: 0,
             quadrature_points: DEFAULT_QUADRATURE_POINTS,
+            flight: None,
         }
     }
 }

@@ -155,6 +155,9 @@ pub struct ImpactResult {
     /// History of the contact after the impact (rate-independent laws).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub history_after: Option<ContactHistory>,
+    /// Free flight before and after the contact, if requested.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flight: Option<super::flight::Flight>,
     /// Sampled curves, if requested.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub curve: Option<Curves>,
