@@ -24,3 +24,15 @@ for c in 1 16 64; do
     printf "%-8s %-12s %10s %10s %10s %10s %8s\n" "$route" "$c" "$rps" "$p50_us" "$p99_us" "$requests" "$errors"
   done
 done
+# /healthz while heavy computations run: 4 clients keep posting 1.5-million-step RK4
+# impacts (about 0.2 s each, on the pool) for the whole run.
+heavy='{"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "dt_s": 3.6e-12}, "curve_points": 0}'
+end=$(( $(date +%s) + secs + 1 ))
+for _ in 1 2 3 4; do
+  ( while [ "$(date +%s)" -lt "$end" ]; do curl -s -o /dev/null -H 'content-type: application/json' -d "$heavy" "$addr/api/v1/impact"; done ) &
+done
+sleep 0.5
+line=$(wrk -t2 -c16 -d"${secs}s" --latency -s benches/healthz.lua "$addr/healthz" | grep RESULT)
+eval "$(echo "$line" | sed 's/RESULT //')"
+printf "%-8s %-12s %10s %10s %10s %10s %8s   (while 4 clients post heavy RK4 jobs)\n" healthz 16 "$rps" "$p50_us" "$p99_us" "$requests" "$errors"
+wait

@@ -6,7 +6,7 @@ use super::impact_request::{ImpactJob, ImpactRequest, ModelEcho, engine_error, p
 use super::json::{ApiJson, ApiQuery};
 use super::negotiate::{Format, negotiate};
 use crate::charts::{Series, line_chart_svg};
-use crate::impact::{ImpactResult, SolverOptions, simulate};
+use crate::impact::{ImpactResult, MethodChoice, SolverOptions, simulate};
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, header};
 use axum::response::{IntoResponse, Response};
@@ -120,21 +120,30 @@ pub async fn post_impact(
         model,
         notes,
     } = job;
-    // Every computation goes to the pool under its budget, whatever its method.
+    // Every integration goes to the pool under its budget. Energy-quadrature alone is
+    // computed inline: its work is bounded by construction (at most a few thousand force
+    // evaluations plus ten per curve point, tens of microseconds), less than the hop to
+    // the pool costs.
     let budget = state.pool.budget;
-    let mut result = state
-        .pool
-        .run(move |deadline| {
-            simulate(
-                &scene,
-                &SolverOptions {
-                    deadline: Some(deadline),
-                    ..options
-                },
-            )
-        })
-        .await?
-        .map_err(engine_error)?;
+    let bounded = matches!(options.method, MethodChoice::Auto | MethodChoice::EnergyQuadrature)
+        && crate::impact::energy_quadrature::not_applicable(&scene).is_none();
+    let mut result = if bounded {
+        simulate(&scene, &options)
+    } else {
+        state
+            .pool
+            .run(move |deadline| {
+                simulate(
+                    &scene,
+                    &SolverOptions {
+                        deadline: Some(deadline),
+                        ..options
+                    },
+                )
+            })
+            .await?
+    }
+    .map_err(engine_error)?;
     if result.solver.end_reason == crate::impact::EndReason::TimeLimit {
         return Err(super::compute::over_budget(budget));
     }

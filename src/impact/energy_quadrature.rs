@@ -83,6 +83,11 @@ impl Branch<'_> {
         }
     }
 
+    /// Travel time over [φ_a, φ_b] with an n-point rule, s.
+    fn time_with(&self, a: Real, b: Real, mass: Real, n: usize) -> Real {
+        rule(n).integrate(|phi| self.rate(phi, mass), a, b)
+    }
+
     /// Travel time over [φ_a, φ_b], s.
     fn time(&self, a: Real, b: Real, mass: Real) -> Real {
         if a == 0.0 && b == 0.5 * PI {
@@ -361,7 +366,10 @@ fn unloading_power_law(law: &impl NormalLaw, h: &History, s_max: Real, x_m: Real
 }
 
 /// Intervals of φ per branch for the tabulated curves.
-const CURVE_INTERVALS: usize = 48;
+const CURVE_INTERVALS: usize = 32;
+
+/// Gauss points per interval of the curve table (each interval is 1/32 of the branch).
+const CURVE_POINTS_PER_INTERVAL: usize = 6;
 
 /// Curves at `n` uniform times from a table of (t, s, v) along both branches (cumulative
 /// 12-point quadrature per φ interval), interpolated by cubic Hermite in t.
@@ -389,7 +397,7 @@ fn sample_curves(
     let mut t = 0.0;
     for (i, &phi) in phis.iter().enumerate() {
         if i > 0 {
-            t += loading.time(phis[i - 1], phi, m);
+            t += loading.time_with(phis[i - 1], phi, m, CURVE_POINTS_PER_INTERVAL);
         }
         let (sin, cos) = phi.sin_cos();
         let s = loading.s0 + loading.extent * sin * sin;
@@ -412,7 +420,7 @@ fn sample_curves(
             .collect();
         for (i, &phi) in phis.iter().enumerate() {
             if i > 0 {
-                t += branch.time(phi, phis[i - 1], m);
+                t += branch.time_with(phi, phis[i - 1], m, CURVE_POINTS_PER_INTERVAL);
             }
             let (sin, cos) = phi.sin_cos();
             let s = s_p + x_m * sin * sin;
