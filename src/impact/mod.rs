@@ -10,6 +10,7 @@ pub mod energy_quadrature;
 mod engine;
 pub mod flight;
 mod guard;
+mod integration;
 mod options;
 mod result;
 mod scene;

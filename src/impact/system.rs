@@ -221,7 +221,7 @@ impl<const D: usize> EventSystem<D> for ImpactSystem<'_, D> {
     /// (where the force is still smooth); elsewhere just past the event.
     fn retry_target(&self, event: Event, g0: f64) -> f64 {
         if event == Event::NearSeparation {
-            (super::engine::LANDING_GAP - 1.0) * self.end_gap
+            (super::integration::LANDING_GAP - 1.0) * self.end_gap
         } else {
             -1e-3 * g0
         }
