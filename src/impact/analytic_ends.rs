@@ -13,19 +13,20 @@
 //! it does not hold the engine integrates the ends numerically instead.
 
 use crate::contact::{History, Kinematics, NormalLaw};
+use crate::math::Real;
 
 /// Fraction of the maximum overlap bridged at each end.
-pub(crate) const END_FRACTION: f64 = 5e-2;
+pub(crate) const END_FRACTION: Real = 5e-2;
 
 #[allow(clippy::excessive_precision)]
-const GL_X: [f64; 4] = [
+const GL_X: [Real; 4] = [
     0.183_434_642_495_649_8,
     0.525_532_409_916_329_0,
     0.796_666_477_413_626_7,
     0.960_289_856_497_536_2,
 ];
 #[allow(clippy::excessive_precision)]
-const GL_W: [f64; 4] = [
+const GL_W: [Real; 4] = [
     0.362_683_783_378_362_0,
     0.313_706_645_877_887_3,
     0.222_381_034_453_374_5,
@@ -35,7 +36,7 @@ const GL_W: [f64; 4] = [
 /// y^p for y ≥ 0, with the exponents of the built-in laws (1, 3/2, 2, 5/2) done
 /// without `powf`.
 #[inline]
-fn power(y: f64, p: f64) -> f64 {
+fn power(y: Real, p: Real) -> Real {
     if p == 2.5 {
         y * y * y.sqrt()
     } else if p == 2.0 {
@@ -50,7 +51,7 @@ fn power(y: f64, p: f64) -> f64 {
 }
 
 /// ∫₀^δ f(x) dx by 8-point Gauss–Legendre.
-fn gauss8(f: impl Fn(f64) -> f64, delta: f64) -> f64 {
+fn gauss8(f: impl Fn(Real) -> Real, delta: Real) -> Real {
     let half = 0.5 * delta;
     let mut sum = 0.0;
     for (x, w) in GL_X.iter().zip(GL_W) {
@@ -61,7 +62,7 @@ fn gauss8(f: impl Fn(f64) -> f64, delta: f64) -> f64 {
 
 /// Exponent n and coefficient c of F = c x^n from the force and stiffness at distance
 /// `x`, if the power law holds at x/2 to 1e-9.
-fn power_law(f: f64, k: f64, f_half: f64, x: f64) -> Option<(f64, f64)> {
+fn power_law(f: Real, k: Real, f_half: Real, x: Real) -> Option<(Real, Real)> {
     if !(f > 0.0 && k > 0.0 && x > 0.0) {
         return None;
     }
@@ -81,7 +82,7 @@ fn power_law(f: f64, k: f64, f_half: f64, x: f64) -> Option<(f64, f64)> {
 
 /// Free flight over `gap` (m) from speed `v0` towards the target with `gravity`:
 /// (time, speed at contact).
-pub(crate) fn approach(gap: f64, v0: f64, gravity: f64) -> (f64, f64) {
+pub(crate) fn approach(gap: Real, v0: Real, gravity: Real) -> (Real, Real) {
     let v_c = (v0 * v0 + 2.0 * gravity * gap).sqrt();
     let t = if gravity > 0.0 { (v_c - v0) / gravity } else { gap / v0 };
     (t, v_c)
@@ -95,17 +96,17 @@ pub(crate) fn approach(gap: f64, v0: f64, gravity: f64) -> (f64, f64) {
 pub(crate) fn start<L: NormalLaw>(
     law: &L,
     h: &History,
-    s0: f64,
-    mass: f64,
-    v0: f64,
-    x: f64,
-    gravity: f64,
-) -> Option<(f64, f64)> {
+    s0: Real,
+    mass: Real,
+    v0: Real,
+    x: Real,
+    gravity: Real,
+) -> Option<(Real, Real)> {
     let f = law.force(&Kinematics::at(s0 + x), h);
     let k = law.stiffness(&Kinematics::moving(s0 + x, 1.0), h);
     let (n, c) = power_law(f, k, law.force(&Kinematics::at(s0 + 0.5 * x), h), x)?;
-    let work = |y: f64| c * power(y, n + 1.0) / (n + 1.0);
-    let speed = |y: f64| (v0 * v0 - 2.0 * work(y) / mass + 2.0 * gravity * y).sqrt();
+    let work = |y: Real| c * power(y, n + 1.0) / (n + 1.0);
+    let speed = |y: Real| (v0 * v0 - 2.0 * work(y) / mass + 2.0 * gravity * y).sqrt();
     let v = speed(x);
     v.is_finite().then(|| (gauss8(|y| 1.0 / speed(y), x), v))
 }
@@ -117,18 +118,18 @@ pub(crate) fn start<L: NormalLaw>(
 pub(crate) fn finish<L: NormalLaw>(
     law: &L,
     h: &History,
-    mass: f64,
-    s: f64,
-    x: f64,
-    v: f64,
-    gravity: f64,
-) -> Option<(f64, f64)> {
-    let at = |ss: f64| Kinematics::moving(ss, -1.0);
+    mass: Real,
+    s: Real,
+    x: Real,
+    v: Real,
+    gravity: Real,
+) -> Option<(Real, Real)> {
+    let at = |ss: Real| Kinematics::moving(ss, -1.0);
     let f = law.force(&at(s), h);
     let k = law.stiffness(&at(s), h);
     let (n, c) = power_law(f, k, law.force(&at(s - 0.5 * x), h), x)?;
-    let work = |y: f64| c * power(y, n + 1.0) / (n + 1.0);
-    let speed = |y: f64| (v * v + 2.0 * (work(x) - work(y)) / mass - 2.0 * gravity * (x - y)).sqrt();
+    let work = |y: Real| c * power(y, n + 1.0) / (n + 1.0);
+    let speed = |y: Real| (v * v + 2.0 * (work(x) - work(y)) / mass - 2.0 * gravity * (x - y)).sqrt();
     let v_sep = speed(0.0);
     (v_sep.is_finite() && v_sep > 0.0).then(|| (gauss8(|y| 1.0 / speed(y), x), -v_sep))
 }

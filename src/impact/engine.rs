@@ -7,6 +7,7 @@ use super::options::{MethodChoice, SolverOptions};
 use super::result::ImpactResult;
 use super::scene::ImpactScene;
 use crate::contact::NormalLaw;
+use crate::math::Real;
 use crate::numerics::ode::Method;
 
 /// Why an impact was not computed.
@@ -20,13 +21,13 @@ pub enum ImpactError {
         /// Method name.
         method: &'static str,
         /// ω_max·dt of the request.
-        omega_dt: f64,
+        omega_dt: Real,
         /// The method's bound.
-        bound: f64,
+        bound: Real,
         /// Largest recommended step, s (None for explicit Euler, which has no stable step).
-        suggested_dt: Option<f64>,
+        suggested_dt: Option<Real>,
         /// Estimated contact time / dt.
-        contact_time_over_dt: f64,
+        contact_time_over_dt: Real,
         /// What to do.
         advice: String,
     },
@@ -47,7 +48,7 @@ pub enum ImpactError {
         /// Option name.
         parameter: &'static str,
         /// Its value.
-        value: f64,
+        value: Real,
         /// Allowed range.
         allowed: String,
     },

@@ -4,6 +4,7 @@
 
 use super::scene::ImpactScene;
 use crate::contact::{History, Kinematics, NormalLaw};
+use crate::math::Real;
 use crate::numerics::ode::{Method, imaginary_axis_bound};
 use serde::Serialize;
 
@@ -11,21 +12,21 @@ use serde::Serialize;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct StabilityEstimate {
     /// Largest eigenvalue magnitude of the contact (stiffness, damping, tangential), 1/s.
-    pub omega_max: f64,
+    pub omega_max: Real,
     /// ω_max·dt.
-    pub omega_dt: f64,
+    pub omega_dt: Real,
     /// The method's bound (None: unconditionally stable).
-    pub bound: Option<f64>,
+    pub bound: Option<Real>,
     /// Estimated contact time over dt.
-    pub contact_time_over_dt: f64,
+    pub contact_time_over_dt: Real,
     /// Suggested largest step (80 % of the bound), s.
-    pub suggested_dt: Option<f64>,
+    pub suggested_dt: Option<Real>,
     /// Whether ω_max·dt is within the bound.
     pub stable: bool,
 }
 
 /// Estimate ω_max and compare ω_max·dt with the bound of `method`.
-pub fn stability_estimate(scene: &ImpactScene, method: Method, dt: f64) -> StabilityEstimate {
+pub fn stability_estimate(scene: &ImpactScene, method: Method, dt: Real) -> StabilityEstimate {
     let s = scene.max_overlap_estimate();
     let law = &scene.law;
     let mut h = History::default();

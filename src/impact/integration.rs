@@ -21,30 +21,30 @@ use std::time::Instant;
 /// Contact forces like s^{3/2} have a derivative singularity at s = 0 that embedded
 /// error estimates underestimate; starting small and letting the controller grow the
 /// step (up to ×10 a step) costs about six steps and removes the dominant global error.
-const FIRST_STEP_FRACTION: f64 = 1e-6;
+const FIRST_STEP_FRACTION: Real = 1e-6;
 
 /// First step of a contact whose force is smooth at the contact point (linear viscous
 /// laws), as a fraction of the estimated contact time.
-const SMOOTH_FIRST_STEP_FRACTION: f64 = 1e-1;
+const SMOOTH_FIRST_STEP_FRACTION: Real = 1e-1;
 
 /// Local error per step relative to the requested tolerance (see `run`).
-const LOCAL_TOLERANCE_FACTOR: f64 = 0.25;
+const LOCAL_TOLERANCE_FACTOR: Real = 0.25;
 
 /// Where an approach to the analytic end aims, as a fraction of its threshold gap: just
 /// past the threshold, as far from the contact point (and its singularity) as possible.
-pub(crate) const LANDING_GAP: f64 = 0.8;
+pub(crate) const LANDING_GAP: Real = 0.8;
 
 /// Largest step growth per accepted step (Hairer's DOP853 uses 6).
-const GROWTH_LIMIT: f64 = 6.0;
+const GROWTH_LIMIT: Real = 6.0;
 
 /// Smallest step relative to the estimated contact time; a step below it ends the
 /// integration (`step-too-small`) instead of creeping on.
-const STEP_FLOOR: f64 = 1e-14;
+const STEP_FLOOR: Real = 1e-14;
 
 /// A recorded step for curve sampling.
 struct Segment<const D: usize> {
-    t0: f64,
-    h: f64,
+    t0: Real,
+    h: Real,
     dense: Dense<D>,
     phase: Phase,
     history: History,
@@ -542,17 +542,17 @@ fn initial_step<const D: usize, S: OdeSystem<D>>(
     y: &Vector<D>,
     f: &Vector<D>,
     order: u32,
-    rtol: f64,
+    rtol: Real,
     atol: &Vector<D>,
     stats: &mut Stats,
-) -> f64 {
+) -> Real {
     let rms = |v: &Vector<D>| {
         let mut sum = 0.0;
         for i in 0..D {
             let sc = atol[i] + rtol * y[i].abs();
             sum += (v[i] / sc).powi(2);
         }
-        (sum / D as f64).sqrt()
+        (sum / D as Real).sqrt()
     };
     let d0 = rms(y);
     let d1 = rms(f);
@@ -565,7 +565,7 @@ fn initial_step<const D: usize, S: OdeSystem<D>>(
     let h1 = if dm <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
     } else {
-        (0.01 / dm).powf(1.0 / (order as f64 + 1.0))
+        (0.01 / dm).powf(1.0 / (order as Real + 1.0))
     };
     (100.0 * h0).min(h1)
 }
@@ -574,8 +574,8 @@ fn initial_step<const D: usize, S: OdeSystem<D>>(
 #[derive(Default)]
 struct FixedStepGuard {
     unstable: bool,
-    omega_dt: Option<f64>,
-    stability_bound: Option<f64>,
+    omega_dt: Option<Real>,
+    stability_bound: Option<Real>,
 }
 
 /// The stability guard of a fixed step: refuse beyond the bound (or run and report
@@ -584,8 +584,8 @@ fn fixed_step_guard(
     scene: &ImpactScene,
     opts: &SolverOptions,
     method: Method,
-    t_est: f64,
-    dt: f64,
+    t_est: Real,
+    dt: Real,
     warnings: &mut Vec<String>,
 ) -> Result<FixedStepGuard, ImpactError> {
     let est = stability_estimate(scene, method, dt);
@@ -638,7 +638,7 @@ struct Verdict {
     /// Fewer than 20 fixed steps per contact.
     too_few_steps: bool,
     max_steps: u64,
-    t_est: f64,
+    t_est: Real,
 }
 
 impl Verdict {
@@ -685,7 +685,7 @@ fn rate_independent_law(scene: &ImpactScene) -> bool {
 }
 
 /// A curve segment over an analytic end: cubic Hermite through the end states.
-fn bridge<const D: usize>(sys: &ImpactSystem<'_, D>, t0: f64, h: f64, a: [f64; 2], b: [f64; 2]) -> Segment<D> {
+fn bridge<const D: usize>(sys: &ImpactSystem<'_, D>, t0: Real, h: Real, a: [Real; 2], b: [Real; 2]) -> Segment<D> {
     let mut y0 = Vector::<D>::zeros();
     let mut y1 = Vector::<D>::zeros();
     y0[S] = a[0];
@@ -706,7 +706,7 @@ fn bridge<const D: usize>(sys: &ImpactSystem<'_, D>, t0: f64, h: f64, a: [f64; 2
 
 /// Branch switches at the end of a step when events are off (the DEM way), and the
 /// Coulomb clip of the tangential spring.
-fn step_end_switch<const D: usize>(sys: &mut ImpactSystem<'_, D>, y: &mut Vector<D>, friction: f64) -> Option<Event> {
+fn step_end_switch<const D: usize>(sys: &mut ImpactSystem<'_, D>, y: &mut Vector<D>, friction: Real) -> Option<Event> {
     if D == 6 && sys.phase != Phase::Approach {
         let cap = friction * sys.normal_force(y);
         if y[TAU].abs() > cap {
@@ -724,23 +724,23 @@ fn step_end_switch<const D: usize>(sys: &mut ImpactSystem<'_, D>, y: &mut Vector
 /// Eq. (43) from the law's works: √(W_el/W_L) with the loading work to s_max and the
 /// work released from s_max down to the separation overlap (closed forms where the law
 /// has them, adaptive quadrature otherwise).
-fn energy_restitution(scene: &ImpactScene, s_max: f64, s_sep: f64, unloading: &History) -> f64 {
+fn energy_restitution(scene: &ImpactScene, s_max: Real, s_sep: Real, unloading: &History) -> Real {
     let law = &scene.law;
     let w_l = law.closed_loading_work(s_max).unwrap_or_else(|| {
-        let fl = |x: f64| law.force(&Kinematics::at(x), &History::default());
+        let fl = |x: Real| law.force(&Kinematics::at(x), &History::default());
         match law.kink_overlap() {
             Some(k) if k < s_max => integrate(fl, 0.0, k, 1e-13, 0.0).value + integrate(fl, k, s_max, 1e-13, 0.0).value,
             _ => integrate(fl, 0.0, s_max, 1e-13, 0.0).value,
         }
     });
     let w_el = law.closed_released_work(unloading).unwrap_or_else(|| {
-        let fu = |x: f64| law.force(&Kinematics::moving(x, -1.0), unloading);
+        let fu = |x: Real| law.force(&Kinematics::moving(x, -1.0), unloading);
         integrate(fu, s_sep.max(0.0), s_max, 1e-13, 0.0).value
     });
     (w_el / w_l).max(0.0).sqrt()
 }
 
-fn sample_curves<const D: usize>(scene: &ImpactScene, segments: &[Segment<D>], t0: f64, tc: f64, n: usize) -> Curves {
+fn sample_curves<const D: usize>(scene: &ImpactScene, segments: &[Segment<D>], t0: Real, tc: Real, n: usize) -> Curves {
     let mut sys = ImpactSystem::<D>::new(scene, Phase::Loading, 0.0);
     let mut c = Curves {
         tangential_force_n: (D == 6).then(Vec::new),
@@ -750,7 +750,7 @@ fn sample_curves<const D: usize>(scene: &ImpactScene, segments: &[Segment<D>], t
         return c;
     }
     for i in 0..n {
-        let t = t0 + if n > 1 { tc * i as f64 / (n - 1) as f64 } else { 0.0 };
+        let t = t0 + if n > 1 { tc * i as Real / (n - 1) as Real } else { 0.0 };
         let k = segments.partition_point(|sg| sg.t0 <= t).saturating_sub(1);
         let sg = &segments[k];
         let theta = ((t - sg.t0) / sg.h).clamp(0.0, 1.0);

@@ -1,5 +1,6 @@
 //! How to integrate.
 
+use crate::math::Real;
 use crate::numerics::ode::Method;
 
 /// What to do when a fixed step exceeds the method's stability bound.
@@ -86,9 +87,9 @@ pub struct SolverOptions {
     /// Method (default `auto`).
     pub method: MethodChoice,
     /// Relative tolerance of the adaptive methods (on scaled variables).
-    pub rtol: f64,
+    pub rtol: Real,
     /// Fixed step, s (fixed-step methods; default: estimated contact time / 100).
-    pub dt: Option<f64>,
+    pub dt: Option<Real>,
     /// Locate events and restart the step there (fixed-step methods; adaptive ones
     /// always do). Without events, branch switches and separation happen at step ends,
     /// and the tangential spring is clipped to the Coulomb limit after each step, as in

@@ -1,5 +1,6 @@
 //! Results of one impact.
 
+use crate::math::Real;
 use serde::Serialize;
 
 /// How much the result can be trusted.
@@ -41,10 +42,10 @@ pub struct SolverReport {
     pub method_reason: String,
     /// Relative tolerance (adaptive methods).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub rtol: Option<f64>,
+    pub rtol: Option<Real>,
     /// Fixed step, s (fixed-step methods).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub dt_s: Option<f64>,
+    pub dt_s: Option<Real>,
     /// Whether events were located.
     pub events: bool,
     /// Accepted steps.
@@ -54,17 +55,17 @@ pub struct SolverReport {
     /// Right-hand-side evaluations.
     pub rhs_evaluations: u64,
     /// Wall time of the computation, s.
-    pub wall_time_s: f64,
+    pub wall_time_s: Real,
     /// Outcome.
     pub outcome: Outcome,
     /// End reason.
     pub end_reason: EndReason,
     /// Largest |λ|·dt of the contact (fixed-step methods).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub omega_dt: Option<f64>,
+    pub omega_dt: Option<Real>,
     /// The method's stability bound on the imaginary axis.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub stability_bound: Option<f64>,
+    pub stability_bound: Option<Real>,
     /// Human-readable warnings.
     pub warnings: Vec<String>,
 }
@@ -75,15 +76,15 @@ pub struct TangentialResult {
     /// Eq. (45): e_t = v_t,R/v_t (centre velocities); absent for a normal impact of a
     /// spinning granule (v_t = 0).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub tangential_restitution: Option<f64>,
+    pub tangential_restitution: Option<Real>,
     /// Rebound angle of the centre's velocity from the normal, degrees (positive in the
     /// direction of the tangential impact velocity).
-    pub rebound_angle_deg: f64,
+    pub rebound_angle_deg: Real,
     /// Angular velocity after rebound, rad/s; positive is the sense of rolling in the
     /// direction of the tangential motion (ω = v_t/R for rolling without slip).
-    pub angular_velocity_rad_per_s: f64,
+    pub angular_velocity_rad_per_s: Real,
     /// Tangential velocity after rebound, m/s.
-    pub tangential_rebound_velocity_m_per_s: f64,
+    pub tangential_rebound_velocity_m_per_s: Real,
     /// Whether the contact slipped during the whole impact.
     pub sliding_throughout: bool,
 }
@@ -93,11 +94,11 @@ pub struct TangentialResult {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct ContactHistory {
     /// Largest overlap reached, m.
-    pub max_overlap_m: f64,
+    pub max_overlap_m: Real,
     /// Force there, N.
-    pub max_force_n: f64,
+    pub max_force_n: Real,
     /// Overlap at which the unloading curve reaches zero force, m.
-    pub permanent_overlap_m: f64,
+    pub permanent_overlap_m: Real,
 }
 
 impl ContactHistory {
@@ -115,40 +116,40 @@ impl ContactHistory {
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Curves {
     /// Time since contact start, s.
-    pub time_s: Vec<f64>,
+    pub time_s: Vec<Real>,
     /// Normal overlap, m.
-    pub overlap_m: Vec<f64>,
+    pub overlap_m: Vec<Real>,
     /// Normal force, N.
-    pub force_n: Vec<f64>,
+    pub force_n: Vec<Real>,
     /// Tangential force, N (oblique impacts).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub tangential_force_n: Option<Vec<f64>>,
+    pub tangential_force_n: Option<Vec<Real>>,
 }
 
 /// Result of one impact.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ImpactResult {
     /// Eq. (44): normal restitution, rebound/impact normal velocity.
-    pub restitution: f64,
+    pub restitution: Real,
     /// Restitution from the impulse ratio J_restitution/J_compression.
-    pub restitution_from_impulse: f64,
+    pub restitution_from_impulse: Real,
     /// Eq. (43): restitution from energies (rate-independent laws: √(W_el/W_L) by
     /// quadrature of the law along the computed maximum; otherwise kinetic energies).
-    pub restitution_from_energies: f64,
+    pub restitution_from_energies: Real,
     /// Contact time, s.
-    pub contact_time_s: f64,
+    pub contact_time_s: Real,
     /// Maximum normal force, N.
-    pub max_force_n: f64,
+    pub max_force_n: Real,
     /// Maximum overlap, m.
-    pub max_overlap_m: f64,
+    pub max_overlap_m: Real,
     /// Permanent overlap after the contact, m.
-    pub permanent_overlap_m: f64,
+    pub permanent_overlap_m: Real,
     /// Kinetic energy lost, J.
-    pub dissipated_energy_j: f64,
+    pub dissipated_energy_j: Real,
     /// Kinetic energy at impact, J.
-    pub impact_energy_j: f64,
+    pub impact_energy_j: Real,
     /// Normal rebound velocity (positive away from the target), m/s.
-    pub rebound_velocity_m_per_s: f64,
+    pub rebound_velocity_m_per_s: Real,
     /// Oblique impacts.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tangential: Option<TangentialResult>,

@@ -10,6 +10,7 @@
 use super::scene::ImpactScene;
 use crate::contact::tangential::SlipState;
 use crate::contact::{History, Kinematics, NormalLaw};
+use crate::math::Real;
 use crate::numerics::ode::{EventSystem, OdeSystem, Vector};
 
 pub(crate) const S: usize = 0;
@@ -21,7 +22,7 @@ pub(crate) const W: usize = 5;
 
 /// The law's internal variable (0 for states without one).
 #[inline]
-pub(crate) fn internal<const D: usize>(y: &Vector<D>) -> f64 {
+pub(crate) fn internal<const D: usize>(y: &Vector<D>) -> Real {
     if D > Z { y[Z] } else { 0.0 }
 }
 
@@ -56,18 +57,18 @@ pub(crate) struct ImpactSystem<'a, const D: usize> {
     pub history: History,
     pub slip: SlipState,
     /// Time step of the directional finite differences of the event functions, s.
-    pub fd_time: f64,
+    pub fd_time: Real,
     /// Gap at which the analytic end takes over (0: integrate to separation).
-    pub end_gap: f64,
+    pub end_gap: Real,
     /// Overlap at which the contact starts (the permanent overlap of an earlier load), m.
-    pub contact_overlap: f64,
-    inertia: f64,
-    inverse_mass: f64,
-    normal_gravity: f64,
+    pub contact_overlap: Real,
+    inertia: Real,
+    inverse_mass: Real,
+    normal_gravity: Real,
 }
 
 impl<'a, const D: usize> ImpactSystem<'a, D> {
-    pub fn new(scene: &'a ImpactScene, phase: Phase, fd_time: f64) -> Self {
+    pub fn new(scene: &'a ImpactScene, phase: Phase, fd_time: Real) -> Self {
         ImpactSystem {
             scene,
             phase,
@@ -93,7 +94,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
 
     /// Normal force, N.
     #[inline]
-    pub fn normal_force(&self, y: &Vector<D>) -> f64 {
+    pub fn normal_force(&self, y: &Vector<D>) -> Real {
         if self.phase == Phase::Approach || y[S] <= 0.0 {
             0.0
         } else {
@@ -102,18 +103,18 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
     }
 
     /// Tangential stiffness κ·k_n(s) of the current branch, N/m.
-    fn tangential_stiffness(&self, s: f64) -> f64 {
+    fn tangential_stiffness(&self, s: Real) -> Real {
         let kappa = self.scene.tangential.map_or(0.0, |t| t.stiffness_ratio);
         kappa * self.scene.law.stiffness(&Kinematics::at(s), &self.history).max(0.0)
     }
 
-    fn friction(&self) -> f64 {
+    fn friction(&self) -> Real {
         self.scene.tangential.map_or(0.0, |t| t.friction)
     }
 
     /// Rate of the spring force in stick: k_t v_c, plus the proportional reduction when
     /// k_t decreases (no energy is created).
-    fn stick_force_rate(&self, y: &Vector<D>, tau: f64) -> f64 {
+    fn stick_force_rate(&self, y: &Vector<D>, tau: Real) -> Real {
         let s = y[S];
         let kt = self.tangential_stiffness(s);
         if kt <= 0.0 {
@@ -129,7 +130,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
 
     /// Tangential force on the granule, N.
     #[inline]
-    pub fn tangential_force(&self, y: &Vector<D>, fn_: f64) -> f64 {
+    pub fn tangential_force(&self, y: &Vector<D>, fn_: Real) -> Real {
         match self.slip {
             SlipState::Stick => -y[TAU],
             SlipState::Slip(sigma) => -sigma * self.friction() * fn_,
@@ -137,7 +138,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
     }
 
     /// dF_n/dt along the trajectory by a central difference, N/s.
-    pub fn normal_force_rate(&self, y: &Vector<D>) -> f64 {
+    pub fn normal_force_rate(&self, y: &Vector<D>) -> Real {
         let d = self.rhs(0.0, y);
         let dt = self.fd_time;
         let mut yp = *y;
@@ -171,7 +172,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
     }
 
     /// Value of an event function (positive before the event).
-    pub fn event_value(&self, event: Event, y: &Vector<D>) -> f64 {
+    pub fn event_value(&self, event: Event, y: &Vector<D>) -> Real {
         match event {
             Event::ContactStart => self.contact_overlap - y[S],
             Event::MaxOverlap => y[V],
@@ -214,12 +215,12 @@ impl<const D: usize> EventSystem<D> for ImpactSystem<'_, D> {
     fn active_events(&self) -> ([Event; 2], usize) {
         ImpactSystem::active_events(self)
     }
-    fn event_value(&self, event: Event, y: &Vector<D>) -> f64 {
+    fn event_value(&self, event: Event, y: &Vector<D>) -> Real {
         ImpactSystem::event_value(self, event, y)
     }
     /// Past the analytic-end threshold a retry aims between the threshold and separation
     /// (where the force is still smooth); elsewhere just past the event.
-    fn retry_target(&self, event: Event, g0: f64) -> f64 {
+    fn retry_target(&self, event: Event, g0: Real) -> Real {
         if event == Event::NearSeparation {
             (super::integration::LANDING_GAP - 1.0) * self.end_gap
         } else {
@@ -230,7 +231,7 @@ impl<const D: usize> EventSystem<D> for ImpactSystem<'_, D> {
 
 impl<const D: usize> OdeSystem<D> for ImpactSystem<'_, D> {
     #[inline]
-    fn rhs(&self, _t: f64, y: &Vector<D>) -> Vector<D> {
+    fn rhs(&self, _t: Real, y: &Vector<D>) -> Vector<D> {
         // In contact, a law whose formula continues smoothly past the ends of the contact
         // is integrated with it, so that the steps at contact start and across the end stay
         // smooth and the separation event is found on the dense output (no kink to reject

@@ -4,6 +4,7 @@
 
 use super::options::DEFAULT_QUADRATURE_POINTS;
 use super::{ImpactScene, MethodChoice, OnUnstable, Outcome, SolverOptions, simulate};
+use crate::math::Real;
 
 /// Gauss points per piece of the energy-quadrature line of the charts.
 const QUADRATURE_POINTS: [usize; 7] = [2, 3, 4, 6, 8, 12, 16];
@@ -92,7 +93,7 @@ impl ChartScene {
         let m = crate::contact::geometry::sphere_mass(d, 1040.0);
         let e_usual = 14.5e9 / (1.0 - 0.25f64.powi(2));
         let e_star = 2.0 * e_usual;
-        let scene = |law: AnyLaw, v: f64| ImpactScene::normal(law, m, r, v).expect("valid chart scene");
+        let scene = |law: AnyLaw, v: Real| ImpactScene::normal(law, m, r, v).expect("valid chart scene");
         match self {
             ChartScene::Hertz => {
                 let hz = HertzImpact {
@@ -169,12 +170,12 @@ impl ChartScene {
 
 /// Reference e and t_c of the Eq. 25 impact with Hertzian unloading (PHYSICS.md §5.7a),
 /// from formulas written out here rather than the law objects.
-fn eq25_reference(e_star: f64, r: f64, p_f: f64, m: f64, v0: f64) -> (f64, f64) {
+fn eq25_reference(e_star: Real, r: Real, p_f: Real, m: Real, v0: Real) -> (Real, Real) {
     use crate::numerics::quadrature::integrate;
     use std::f64::consts::PI;
     let s_f = PI * PI * r * p_f * p_f / (e_star * e_star);
     let f_f = 2.0 / 3.0 * e_star * r.sqrt() * s_f.powf(1.5);
-    let force = |s: f64| {
+    let force = |s: Real| {
         if s <= s_f {
             2.0 / 3.0 * e_star * r.sqrt() * s.max(0.0).powf(1.5)
         } else {
@@ -183,8 +184,8 @@ fn eq25_reference(e_star: f64, r: f64, p_f: f64, m: f64, v0: f64) -> (f64, f64) 
     };
     // W(s) = (2/5)F_F s_F + ∫_{s_F}^{s} πRp_F (u − (1/3)s_F^{1/3} u^{2/3}) du, whose
     // primitive is πRp_F [u²/2 − (1/5) s_F^{1/3} u^{5/3}] (Eq. 39 for a point contact)
-    let prim = |s: f64| PI * r * p_f * (0.5 * s * s - 0.2 * s_f.cbrt() * s.powf(5.0 / 3.0));
-    let work = |s: f64| {
+    let prim = |s: Real| PI * r * p_f * (0.5 * s * s - 0.2 * s_f.cbrt() * s.powf(5.0 / 3.0));
+    let work = |s: Real| {
         if s <= s_f {
             0.4 * force(s) * s
         } else {
@@ -202,7 +203,7 @@ fn eq25_reference(e_star: f64, r: f64, p_f: f64, m: f64, v0: f64) -> (f64, f64) 
     }
     let s_max = 0.5 * (lo + hi);
     // t = ∫ ds/v with s = s_max sin²φ (smooth integrand), split at the yield point
-    let rate = |phi: f64| {
+    let rate = |phi: Real| {
         let (sin, cos) = phi.sin_cos();
         let s = s_max * sin * sin;
         // near the maximum: ∫_{s_max − gap}^{s_max} F ds = gap × its mean (Gauss–Kronrod
@@ -240,9 +241,9 @@ fn eq25_reference(e_star: f64, r: f64, p_f: f64, m: f64, v0: f64) -> (f64, f64) 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Reference {
     /// Normal restitution.
-    pub restitution: f64,
+    pub restitution: Real,
     /// Contact time, s, where known.
-    pub contact_time_s: Option<f64>,
+    pub contact_time_s: Option<Real>,
     /// Where it comes from.
     pub source: &'static str,
 }
@@ -253,9 +254,9 @@ pub struct SweepConfig {
     /// Methods (integrators, and energy-quadrature where the scene allows it).
     pub methods: Vec<MethodChoice>,
     /// Tolerances of the adaptive methods.
-    pub tolerances: Vec<f64>,
+    pub tolerances: Vec<Real>,
     /// Steps per contact time of the fixed-step methods (dt = t_c/n).
-    pub steps_per_contact: Vec<f64>,
+    pub steps_per_contact: Vec<Real>,
     /// Whether fixed-step methods locate events.
     pub events: bool,
     /// Timing repeats (the minimum is kept).
@@ -287,25 +288,25 @@ pub struct WorkPrecisionPoint {
     /// Method name.
     pub method: &'static str,
     /// Tolerance (adaptive methods).
-    pub rtol: Option<f64>,
+    pub rtol: Option<Real>,
     /// Steps per contact time (fixed-step methods).
-    pub steps_per_contact: Option<f64>,
+    pub steps_per_contact: Option<Real>,
     /// Gauss points per piece (energy-quadrature).
     pub quadrature_points: Option<usize>,
     /// Fixed step, s.
-    pub dt_s: Option<f64>,
+    pub dt_s: Option<Real>,
     /// |e − e_ref|.
-    pub restitution_error: f64,
+    pub restitution_error: Real,
     /// |t_c − t_ref|/t_ref where the reference has one.
-    pub contact_time_error: Option<f64>,
+    pub contact_time_error: Option<Real>,
     /// max of both errors (the chart's ordinate).
-    pub error: f64,
+    pub error: Real,
     /// Right-hand-side evaluations.
     pub rhs_evaluations: u64,
     /// Accepted steps.
     pub steps: u64,
     /// Minimum wall time over the repeats, s.
-    pub wall_time_s: f64,
+    pub wall_time_s: Real,
     /// Solver outcome.
     pub outcome: Outcome,
 }
@@ -333,7 +334,7 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
     let mut complete = true;
     'methods: for &method in &config.methods {
         // (rtol, steps per contact, quadrature points)
-        let runs: Vec<(Option<f64>, Option<f64>, Option<usize>)> = match method {
+        let runs: Vec<(Option<Real>, Option<Real>, Option<usize>)> = match method {
             MethodChoice::EnergyQuadrature => QUADRATURE_POINTS.iter().map(|&q| (None, None, Some(q))).collect(),
             m if m.takes_rtol() => config.tolerances.iter().map(|&t| (Some(t), None, None)).collect(),
             _ => config
@@ -357,7 +358,7 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
                 complete = false;
                 break 'methods;
             }
-            let mut best = f64::INFINITY;
+            let mut best = Real::INFINITY;
             let mut result = None;
             for _ in 0..config.repeats.max(1) {
                 let start = Instant::now();
@@ -381,7 +382,7 @@ pub fn sweep(scene: ChartScene, config: &SweepConfig) -> WorkPrecision {
                 dt_s: opts.dt,
                 restitution_error: de,
                 contact_time_error: dtc,
-                error: if error.is_finite() { error } else { f64::MAX },
+                error: if error.is_finite() { error } else { Real::MAX },
                 rhs_evaluations: r.solver.rhs_evaluations,
                 steps: r.solver.steps,
                 wall_time_s: best,

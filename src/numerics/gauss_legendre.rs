@@ -109,7 +109,7 @@ mod tests {
         // exact to degree 2n − 1
         let i = rule(10).integrate(|x| x.powi(19) + x.powi(18), -1.0, 1.0);
         assert!((i - 2.0 / 19.0).abs() < 1e-14);
-        let e = rule(20).integrate(|x: f64| x.exp(), 0.0, 1.0);
+        let e = rule(20).integrate(|x: Real| x.exp(), 0.0, 1.0);
         assert!((e - (1f64.exp() - 1.0)).abs() < 1e-15);
     }
 }

@@ -116,9 +116,9 @@ mod tests {
         let q = integrate(|x| 3.0 * x * x, 0.0, 2.0, 1e-14, 0.0);
         assert!((q.value - 8.0).abs() < 1e-13);
         // integrable derivative singularity at 0 (like Hertz s^{3/2})
-        let q = integrate(|x: f64| x.sqrt(), 0.0, 1.0, 1e-12, 0.0);
+        let q = integrate(|x: Real| x.sqrt(), 0.0, 1.0, 1e-12, 0.0);
         assert!((q.value - 2.0 / 3.0).abs() < 1e-11, "{q:?}");
-        let q = integrate(|x: f64| x.sin(), 0.0, std::f64::consts::PI, 1e-13, 0.0);
+        let q = integrate(|x: Real| x.sin(), 0.0, std::f64::consts::PI, 1e-13, 0.0);
         assert!((q.value - 2.0).abs() < 1e-12);
     }
 }

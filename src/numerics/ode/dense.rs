@@ -1,6 +1,7 @@
 //! Dense output of a step: y(t0 + θh) for θ ∈ [0, 1].
 
 use super::Vector;
+use crate::math::Real;
 
 /// Continuous extension of one step.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,7 +27,7 @@ pub enum Dense<const D: usize> {
 impl<const D: usize> Dense<D> {
     /// Value at θ ∈ [0, 1].
     #[inline]
-    pub fn eval(&self, theta: f64) -> Vector<D> {
+    pub fn eval(&self, theta: Real) -> Vector<D> {
         let s = theta;
         let s1 = 1.0 - theta;
         match self {

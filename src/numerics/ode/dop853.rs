@@ -3,10 +3,12 @@
 //! Coefficients from Hairer, Nørsett & Wanner, Solving ODEs I (the published dop853.f).
 #![allow(clippy::excessive_precision, clippy::unreadable_literal)]
 
+use crate::math::Real;
+
 use super::method::{Stages, Step};
 use super::{Dense, OdeSystem, Stats, Vector};
 
-const C: [f64; 16] = [
+const C: [Real; 16] = [
     0.0,
     0.526001519587677318785587544488e-01,
     0.789002279381515978178381316732e-01,
@@ -27,7 +29,7 @@ const C: [f64; 16] = [
 
 /// Rows of the Runge–Kutta matrix for stages 2–12, 14–16 (index = stage − 1; stage 13
 /// is f(t + h, y1)). Zero entries are kept for clarity.
-const A: [[f64; 15]; 16] = {
+const A: [[Real; 15]; 16] = {
     let mut a = [[0.0; 15]; 16];
     a[1][0] = 5.26001519587677318785587544488e-2;
     a[2][0] = 1.97250569845378994544595329183e-2;
@@ -109,7 +111,7 @@ const A: [[f64; 15]; 16] = {
     a
 };
 
-const B: [f64; 12] = [
+const B: [Real; 12] = [
     5.42937341165687622380535766363e-2,
     0.0,
     0.0,
@@ -123,10 +125,10 @@ const B: [f64; 12] = [
     2.01365400804030348374776537501e-1,
     4.47106157277725905176885569043e-2,
 ];
-const BHH1: f64 = 0.244094488188976377952755905512e+00;
-const BHH2: f64 = 0.733846688281611857341361741547e+00;
-const BHH3: f64 = 0.220588235294117647058823529412e-01;
-const ER: [f64; 12] = [
+const BHH1: Real = 0.244094488188976377952755905512e+00;
+const BHH2: Real = 0.733846688281611857341361741547e+00;
+const BHH3: Real = 0.220588235294117647058823529412e-01;
+const ER: [Real; 12] = [
     0.1312004499419488073250102996e-01,
     0.0,
     0.0,
@@ -141,7 +143,7 @@ const ER: [f64; 12] = [
     -0.2235530786388629525884427845e-01,
 ];
 /// Dense-output coefficients d4*, d5*, d6*, d7* over stages 1–16.
-const DD: [[f64; 16]; 4] = [
+const DD: [[Real; 16]; 4] = [
     [
         -0.84289382761090128651353491142e+01,
         0.0,
@@ -217,7 +219,7 @@ const DD: [[f64; 16]; 4] = [
 ];
 
 #[inline]
-fn combine<const D: usize>(k: &[Vector<D>], row: &[f64]) -> Vector<D> {
+fn combine<const D: usize>(k: &[Vector<D>], row: &[Real]) -> Vector<D> {
     let mut acc = Vector::<D>::zeros();
     for (kj, &a) in k.iter().zip(row) {
         if a != 0.0 {
@@ -230,11 +232,11 @@ fn combine<const D: usize>(k: &[Vector<D>], row: &[f64]) -> Vector<D> {
 #[allow(clippy::too_many_arguments)]
 pub(super) fn step<const D: usize, S: OdeSystem<D>>(
     sys: &S,
-    t: f64,
+    t: Real,
     y: &Vector<D>,
     f0: &Vector<D>,
-    h: f64,
-    rtol: f64,
+    h: Real,
+    rtol: Real,
     atol: &Vector<D>,
     stats: &mut Stats,
 ) -> Step<D> {
@@ -289,7 +291,7 @@ pub(super) fn step<const D: usize, S: OdeSystem<D>>(
     if deno <= 0.0 {
         deno = 1.0;
     }
-    let error = h.abs() * err5 * (1.0 / (D as f64 * deno)).sqrt();
+    let error = h.abs() * err5 * (1.0 / (D as Real * deno)).sqrt();
     Step {
         t0: t,
         h,

@@ -3,6 +3,7 @@
 //! loop for events; this one serves smooth problems and the cross-checks.
 
 use super::{Method, OdeSystem, Stats, Vector, step};
+use crate::math::Real;
 
 /// Why an integration stopped (after argmin's termination reasons).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -19,7 +20,7 @@ pub enum DriverOutcome {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DriverResult<const D: usize> {
     /// Time reached.
-    pub t: f64,
+    pub t: Real,
     /// State there.
     pub y: Vector<D>,
     /// Counters.
@@ -30,7 +31,7 @@ pub struct DriverResult<const D: usize> {
 
 /// Step-size factor after an error estimate `err` for a method of error order `q`
 /// (err^(1/q) with q = 5 for DOPRI5 and 8 for DOP853).
-pub fn step_factor(method: Method, err: f64, max_growth: f64) -> f64 {
+pub fn step_factor(method: Method, err: Real, max_growth: Real) -> Real {
     if !err.is_finite() {
         return 0.2;
     }
@@ -51,11 +52,11 @@ pub fn step_factor(method: Method, err: f64, max_growth: f64) -> f64 {
 pub fn integrate<const D: usize, S: OdeSystem<D>>(
     method: Method,
     sys: &S,
-    t0: f64,
+    t0: Real,
     y0: Vector<D>,
-    t1: f64,
-    h0: f64,
-    rtol: f64,
+    t1: Real,
+    h0: Real,
+    rtol: Real,
     atol: &Vector<D>,
     max_steps: u64,
 ) -> DriverResult<D> {

@@ -2,13 +2,14 @@
 
 use super::method::Step;
 use super::{OdeSystem, Stats, Vector};
+use crate::math::Real;
 
 fn finish<const D: usize, S: OdeSystem<D>>(
     sys: &S,
-    t: f64,
+    t: Real,
     y: &Vector<D>,
     f0: &Vector<D>,
-    h: f64,
+    h: Real,
     y1: Vector<D>,
     stats: &mut Stats,
 ) -> Step<D> {
@@ -20,10 +21,10 @@ fn finish<const D: usize, S: OdeSystem<D>>(
 /// Explicit Euler: y1 = y0 + h f0.
 pub(super) fn euler<const D: usize, S: OdeSystem<D>>(
     sys: &S,
-    t: f64,
+    t: Real,
     y: &Vector<D>,
     f0: &Vector<D>,
-    h: f64,
+    h: Real,
     stats: &mut Stats,
 ) -> Step<D> {
     finish(sys, t, y, f0, h, y + f0 * h, stats)
@@ -33,10 +34,10 @@ pub(super) fn euler<const D: usize, S: OdeSystem<D>>(
 /// new velocities.
 pub(super) fn symplectic_euler<const D: usize, S: OdeSystem<D>>(
     sys: &S,
-    t: f64,
+    t: Real,
     y: &Vector<D>,
     f0: &Vector<D>,
-    h: f64,
+    h: Real,
     stats: &mut Stats,
 ) -> Step<D> {
     let mut y1 = y + f0 * h;
@@ -51,10 +52,10 @@ pub(super) fn symplectic_euler<const D: usize, S: OdeSystem<D>>(
 /// (q1, v½) is reused as the next step's a0, as in DEM codes.
 pub(super) fn verlet<const D: usize, S: OdeSystem<D>>(
     sys: &S,
-    t: f64,
+    t: Real,
     y: &Vector<D>,
     f0: &Vector<D>,
-    h: f64,
+    h: Real,
     stats: &mut Stats,
 ) -> Step<D> {
     let pairs = sys.second_order_pairs();
@@ -83,10 +84,10 @@ pub(super) fn verlet<const D: usize, S: OdeSystem<D>>(
 /// Classical RK4.
 pub(super) fn rk4<const D: usize, S: OdeSystem<D>>(
     sys: &S,
-    t: f64,
+    t: Real,
     y: &Vector<D>,
     f0: &Vector<D>,
-    h: f64,
+    h: Real,
     stats: &mut Stats,
 ) -> Step<D> {
     let k1 = f0;

@@ -3,14 +3,15 @@
 
 use super::method::Step;
 use super::{OdeSystem, Stats, Vector};
+use crate::math::Real;
 use nalgebra::SMatrix;
 
 pub(super) fn step<const D: usize, S: OdeSystem<D>>(
     sys: &S,
-    t: f64,
+    t: Real,
     y: &Vector<D>,
     f0: &Vector<D>,
-    h: f64,
+    h: Real,
     stats: &mut Stats,
 ) -> Step<D> {
     let tm = t + 0.5 * h;
@@ -18,7 +19,7 @@ pub(super) fn step<const D: usize, S: OdeSystem<D>>(
     let mut ym = y + f0 * (0.5 * h);
     let mut fm = sys.rhs(tm, &ym);
     stats.rhs_evaluations += 1;
-    let mut jac = SMatrix::<f64, D, D>::zeros();
+    let mut jac = SMatrix::<Real, D, D>::zeros();
     let mut have_jacobian = false;
     for iteration in 0..50 {
         let g = ym - y - fm * (0.5 * h);
@@ -37,7 +38,7 @@ pub(super) fn step<const D: usize, S: OdeSystem<D>>(
             stats.rhs_evaluations += D as u64;
             have_jacobian = true;
         }
-        let m = SMatrix::<f64, D, D>::identity() - jac * (0.5 * h);
+        let m = SMatrix::<Real, D, D>::identity() - jac * (0.5 * h);
         let Some(delta) = solve(m, g) else { break };
         ym -= delta;
         fm = sys.rhs(tm, &ym);
@@ -54,7 +55,7 @@ pub(super) fn step<const D: usize, S: OdeSystem<D>>(
 
 /// Gaussian elimination with partial pivoting for the small Newton systems (nalgebra's
 /// LU needs type-level dimensions that a const-generic `D` does not provide).
-fn solve<const D: usize>(mut m: SMatrix<f64, D, D>, mut b: Vector<D>) -> Option<Vector<D>> {
+fn solve<const D: usize>(mut m: SMatrix<Real, D, D>, mut b: Vector<D>) -> Option<Vector<D>> {
     for col in 0..D {
         let pivot = (col..D).max_by(|&i, &j| m[(i, col)].abs().total_cmp(&m[(j, col)].abs()))?;
         if m[(pivot, col)] == 0.0 || !m[(pivot, col)].is_finite() {

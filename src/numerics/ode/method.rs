@@ -1,6 +1,7 @@
 //! The methods and one step of any of them.
 
 use super::{Dense, OdeSystem, Stats, Vector, dop853, dopri5, explicit, implicit_midpoint};
+use crate::math::Real;
 
 /// An integration method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -83,9 +84,9 @@ pub(super) enum Stages<const D: usize> {
 #[derive(Clone, Debug)]
 pub struct Step<const D: usize> {
     /// Start time.
-    pub t0: f64,
+    pub t0: Real,
     /// Step size.
-    pub h: f64,
+    pub h: Real,
     /// Start state.
     pub y0: Vector<D>,
     /// f at the start.
@@ -95,13 +96,13 @@ pub struct Step<const D: usize> {
     /// f at the end (reused as the next step's f0).
     pub f1: Vector<D>,
     /// Scaled error estimate (adaptive methods; 0 otherwise). Accept when ≤ 1.
-    pub error: f64,
+    pub error: Real,
     pub(super) stages: Stages<D>,
 }
 
 impl<const D: usize> Step<D> {
     /// A step without error estimate, with the cubic Hermite dense output.
-    pub(super) fn hermite(t0: f64, h: f64, y0: Vector<D>, f0: Vector<D>, y1: Vector<D>, f1: Vector<D>) -> Self {
+    pub(super) fn hermite(t0: Real, h: Real, y0: Vector<D>, f0: Vector<D>, y1: Vector<D>, f1: Vector<D>) -> Self {
         Step {
             t0,
             h,
@@ -135,11 +136,11 @@ impl<const D: usize> Step<D> {
 pub fn step<const D: usize, S: OdeSystem<D>>(
     method: Method,
     sys: &S,
-    t: f64,
+    t: Real,
     y: &Vector<D>,
     f0: &Vector<D>,
-    h: f64,
-    rtol: f64,
+    h: Real,
+    rtol: Real,
     atol: &Vector<D>,
     stats: &mut Stats,
 ) -> Step<D> {

@@ -6,6 +6,7 @@
 //! (the DEM schemes, for second-order systems), classical RK4, Dormand–Prince 5(4) and
 //! 8(5,3) with dense output, and the implicit midpoint rule.
 
+use crate::math::Real;
 mod dense;
 mod dop853;
 mod dopri5;
@@ -25,12 +26,12 @@ pub use stepper::{EventSystem, Limit, StepOutcome, Stepper, StepperConfig};
 use nalgebra::SVector;
 
 /// State vector of dimension `D`.
-pub type Vector<const D: usize> = SVector<f64, D>;
+pub type Vector<const D: usize> = SVector<Real, D>;
 
 /// A first-order system y' = f(t, y).
 pub trait OdeSystem<const D: usize> {
     /// Right-hand side f(t, y).
-    fn rhs(&self, t: f64, y: &Vector<D>) -> Vector<D>;
+    fn rhs(&self, t: Real, y: &Vector<D>) -> Vector<D>;
     /// Pairs (position index, velocity index) with `y[pos]' = y[vel]`, used by the
     /// second-order DEM schemes (Verlet, symplectic Euler). Other components are
     /// advanced by an explicit Euler step with the force evaluation, as DEM codes do.
@@ -56,12 +57,12 @@ pub struct Stats {
 }
 
 /// Weighted RMS norm of `e` with scales `atol + rtol·max(|y0|, |y1|)`.
-pub fn error_norm<const D: usize>(e: &Vector<D>, y0: &Vector<D>, y1: &Vector<D>, rtol: f64, atol: &Vector<D>) -> f64 {
+pub fn error_norm<const D: usize>(e: &Vector<D>, y0: &Vector<D>, y1: &Vector<D>, rtol: Real, atol: &Vector<D>) -> Real {
     let mut sum = 0.0;
     for i in 0..D {
         let sc = atol[i] + rtol * y0[i].abs().max(y1[i].abs());
         let r = e[i] / sc;
         sum += r * r;
     }
-    (sum / D as f64).sqrt()
+    (sum / D as Real).sqrt()
 }

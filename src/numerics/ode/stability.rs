@@ -3,12 +3,13 @@
 //! which the step's amplification does not exceed 1.
 
 use super::{Method, OdeSystem, Stats, Vector, step};
+use crate::math::Real;
 use std::sync::OnceLock;
 
 struct Oscillator;
 
 impl OdeSystem<2> for Oscillator {
-    fn rhs(&self, _t: f64, y: &Vector<2>) -> Vector<2> {
+    fn rhs(&self, _t: Real, y: &Vector<2>) -> Vector<2> {
         Vector::<2>::new(y[1], -y[0])
     }
     fn second_order_pairs(&self) -> &[(usize, usize)] {
@@ -17,7 +18,7 @@ impl OdeSystem<2> for Oscillator {
 }
 
 /// Spectral radius of the step map of `method` at ω·dt = `h` on the oscillator.
-fn amplification(method: Method, h: f64) -> f64 {
+fn amplification(method: Method, h: Real) -> Real {
     let atol = Vector::<2>::repeat(1.0);
     let col = |y: Vector<2>| {
         let mut st = Stats::default();
@@ -42,17 +43,17 @@ fn amplification(method: Method, h: f64) -> f64 {
 /// Largest ω·dt on the imaginary axis for which `method` is stable (amplification ≤ 1),
 /// scanning (0, 10] in steps of 1e-3 then bisecting. `None` for A-stable methods
 /// (no bound), `Some(0.0)` for methods never stable there (explicit Euler).
-pub fn imaginary_axis_bound(method: Method) -> Option<f64> {
-    static BOUNDS: OnceLock<Vec<(Method, Option<f64>)>> = OnceLock::new();
+pub fn imaginary_axis_bound(method: Method) -> Option<Real> {
+    static BOUNDS: OnceLock<Vec<(Method, Option<Real>)>> = OnceLock::new();
     let table = BOUNDS.get_or_init(|| Method::ALL.iter().map(|&m| (m, compute(m))).collect());
     table.iter().find(|(m, _)| *m == method).and_then(|(_, b)| *b)
 }
 
-fn compute(method: Method) -> Option<f64> {
+fn compute(method: Method) -> Option<Real> {
     if method == Method::ImplicitMidpoint {
         return None;
     }
-    let stable = |h: f64| amplification(method, h) <= 1.0 + 1e-12;
+    let stable = |h: Real| amplification(method, h) <= 1.0 + 1e-12;
     let mut h = 1e-3;
     if !stable(h) {
         return Some(0.0);

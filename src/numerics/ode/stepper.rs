@@ -6,6 +6,7 @@
 //! [`Stepper::restart`]; the step control exists here once.
 
 use super::{Dense, Method, OdeSystem, Stats, Step, Vector, step, step_factor};
+use crate::math::Real;
 use crate::numerics::roots::brent;
 use std::time::Instant;
 
@@ -17,11 +18,11 @@ pub trait EventSystem<const D: usize>: OdeSystem<D> {
     /// The events that can end the current step (at most 2).
     fn active_events(&self) -> ([Self::Event; 2], usize);
     /// Value of an event function at `y`.
-    fn event_value(&self, event: Self::Event, y: &Vector<D>) -> f64;
+    fn event_value(&self, event: Self::Event, y: &Vector<D>) -> Real;
     /// The value of the event function a retried step should aim at, after a step that
     /// crossed the event was rejected (`g0` the value at the step's start): just past the
     /// event by default.
-    fn retry_target(&self, _event: Self::Event, g0: f64) -> f64 {
+    fn retry_target(&self, _event: Self::Event, g0: Real) -> Real {
         -1e-3 * g0
     }
 }
@@ -45,9 +46,9 @@ pub enum StepOutcome<const D: usize, E> {
     /// A step from `t0` of length `h` without event.
     Accepted {
         /// Start time.
-        t0: f64,
+        t0: Real,
         /// Length.
-        h: f64,
+        h: Real,
     },
     /// A step from `t0` that ended on an event after `h`; the stepper's state is the
     /// state at the event.
@@ -55,9 +56,9 @@ pub enum StepOutcome<const D: usize, E> {
         /// The event.
         event: E,
         /// Start time.
-        t0: f64,
+        t0: Real,
         /// Length up to the event.
-        h: f64,
+        h: Real,
     },
     /// No step: a limit was reached.
     Limit(Limit),
@@ -72,17 +73,17 @@ pub struct StepperConfig<const D: usize> {
     /// norm).
     pub atol: Vector<D>,
     /// Fixed step (fixed-step methods).
-    pub dt: f64,
+    pub dt: Real,
     /// Whether events are located (always for adaptive methods).
     pub events: bool,
     /// Largest number of attempts, accepted and rejected.
     pub max_attempts: u64,
     /// Smallest adaptive step, s.
-    pub floor: f64,
+    pub floor: Real,
     /// Largest adaptive step, s.
-    pub max_step: f64,
+    pub max_step: Real,
     /// Largest growth of the step per accepted step.
-    pub growth: f64,
+    pub growth: Real,
     /// Wall-clock deadline.
     pub deadline: Option<Instant>,
 }
@@ -94,13 +95,13 @@ const BUDGET_CHECK_EVERY: u64 = 64;
 #[derive(Clone, Debug)]
 pub struct Stepper<const D: usize> {
     /// Time.
-    pub t: f64,
+    pub t: Real,
     /// State.
     pub y: Vector<D>,
     /// f(t, y).
     pub f: Vector<D>,
     /// Next step size.
-    pub h: f64,
+    pub h: Real,
     /// Counters.
     pub stats: Stats,
     /// Settings.
@@ -113,7 +114,7 @@ pub struct Stepper<const D: usize> {
 
 impl<const D: usize> Stepper<D> {
     /// A stepper at (t, y) with first step `h`.
-    pub fn new<S: OdeSystem<D>>(sys: &S, t: f64, y: Vector<D>, h: f64, config: StepperConfig<D>) -> Self {
+    pub fn new<S: OdeSystem<D>>(sys: &S, t: Real, y: Vector<D>, h: Real, config: StepperConfig<D>) -> Self {
         let mut stats = Stats::default();
         let f = sys.rhs(t, &y);
         stats.rhs_evaluations += 1;
@@ -139,7 +140,7 @@ impl<const D: usize> Stepper<D> {
 
     /// The dense output of the last step and that step's full length (for a landing on
     /// an event by DOP853 the step reaches past the event), built on demand.
-    pub fn dense<S: OdeSystem<D>>(&mut self, sys: &S) -> Option<(&Dense<D>, f64)> {
+    pub fn dense<S: OdeSystem<D>>(&mut self, sys: &S) -> Option<(&Dense<D>, Real)> {
         let last = self.last.as_ref()?;
         let h = last.h;
         if self.dense.is_none() {
@@ -205,7 +206,7 @@ impl<const D: usize> Stepper<D> {
             // Event location on the dense output, then a restart at the event.
             if events {
                 let (active, n) = sys.active_events();
-                let mut best: Option<(f64, S::Event)> = None;
+                let mut best: Option<(Real, S::Event)> = None;
                 for &ev in &active[..n] {
                     let g0 = sys.event_value(ev, &st.y0);
                     let g1 = sys.event_value(ev, &st.y1);
@@ -272,16 +273,16 @@ impl<const D: usize> Stepper<D> {
 
 /// Fraction of a step at which it reaches just past an active event (the system's retry
 /// target), by linear interpolation of the event function.
-fn crossing_fraction<const D: usize, S: EventSystem<D>>(sys: &S, y0: &Vector<D>, y1: &Vector<D>) -> Option<f64> {
+fn crossing_fraction<const D: usize, S: EventSystem<D>>(sys: &S, y0: &Vector<D>, y1: &Vector<D>) -> Option<Real> {
     let (active, n) = sys.active_events();
-    let mut best: Option<f64> = None;
+    let mut best: Option<Real> = None;
     for &ev in &active[..n] {
         let g0 = sys.event_value(ev, y0);
         let g1 = sys.event_value(ev, y1);
         if g0 > 0.0 && g1 <= 0.0 && g1.is_finite() {
             let target = sys.retry_target(ev, g0);
             let theta = ((g0 - target) / (g0 - g1)).clamp(1e-3, 1.0);
-            best = Some(best.map_or(theta, |b: f64| b.min(theta)));
+            best = Some(best.map_or(theta, |b: Real| b.min(theta)));
         }
     }
     best
