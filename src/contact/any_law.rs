@@ -130,6 +130,9 @@ impl NormalLaw for AnyLaw {
     fn continues_past_separation(&self) -> bool {
         dispatch!(self, l => l.continues_past_separation())
     }
+    fn max_displacement(&self, h: &History) -> Real {
+        dispatch!(self, l => l.max_displacement(h))
+    }
     fn kink_overlap(&self) -> Option<Real> {
         dispatch!(self, l => l.kink_overlap())
     }

@@ -66,6 +66,10 @@ impl<L: NormalLaw> NormalLaw for Compressed<L> {
     fn kink_overlap(&self) -> Option<Real> {
         self.0.kink_overlap().map(|s| 2.0 * s)
     }
+    /// Largest total displacement (both contacts), m.
+    fn max_displacement(&self, h: &History) -> Real {
+        2.0 * h.max_overlap
+    }
     fn closed_loading_work(&self, s: Real) -> Option<Real> {
         self.0.closed_loading_work(0.5 * s).map(|w| 2.0 * w)
     }

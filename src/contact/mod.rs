@@ -228,6 +228,12 @@ pub trait NormalLaw {
         None
     }
 
+    /// The largest displacement of the history in this law's own coordinates, m (the
+    /// history keeps per-contact overlaps; in compression the displacement is twice it).
+    fn max_displacement(&self, h: &History) -> Real {
+        h.max_overlap
+    }
+
     /// Overlap where the loading curve has a kink (the yield point), m, if any.
     fn kink_overlap(&self) -> Option<Real> {
         None

@@ -92,7 +92,7 @@ fn quadrature_segment<L: NormalLaw>(law: &L, a: Real, b: Real, rate: Real, h: &m
     let mut total = 0.0;
     if b > a {
         // Reloading below the maximum follows the unloading curve, beyond it the loading law.
-        let knee = h.max_overlap.clamp(a, b);
+        let knee = law.max_displacement(h).clamp(a, b);
         total += seg(h, a, knee);
         match law.kink_overlap() {
             Some(y) if y > knee && y < b => total += seg(h, knee, y) + seg(h, y, b),
