@@ -5,3 +5,5 @@
 //! [`crate::numerics`], [`crate::materials`] and [`crate::closed_form`]; the API uses
 //! the rigs; nothing here knows JSON or HTTP. (The rigs are the next issues: this
 //! module is still empty.)
+
+pub mod compression;

@@ -1,0 +1,21 @@
+//! The compression tester (the paper's Fig. 12): a punch presses one granule against a
+//! plate while the machine records time, displacement and force, running a program of
+//! load, hold, unload, cycle and rotate steps, each ending on a criterion.
+//!
+//! Built so far: programs with end criteria and limits, quasi-static equilibrium of the
+//! two contacts in series with the machine frame, every law of the core through
+//! [`crate::contact::Compressed`], the seeded force sensor, breakage and its detection
+//! as a drop from the peak, events, one row per cycle (works, e_eq of Eq. 61, plastic
+//! displacement) and the summary. Still to come (the compression-rig issue): cyclic
+//! hardening tied to the history (Eqs. 54–60), creep at holds, the pretest, the curve
+//! analysis, series of granules, and the HTTP route.
+
+pub mod machine;
+pub mod program;
+pub mod result;
+pub mod run;
+
+pub use machine::{Breakage, Machine};
+pub use program::{Control, Program, Step, Until};
+pub use result::{CompressionResult, EndReason};
+pub use run::{Specimen, estimate_samples, run};

@@ -1,0 +1,521 @@
+//! One compression test: the punch follows the program, the granule's two contacts in
+//! series carry the force (Eqs. 10–11), the frame is in series with them. At 0.02 mm/s
+//! inertia is negligible, so each sample solves force equilibrium along the path
+//! (x = s + F(s)/k_frame) instead of an ODE.
+
+use super::machine::{Breakage, Machine, Sensor};
+use super::program::{Control, ExecutedStep, Step, Until};
+use super::result::{CompressionResult, Curve, CycleRow, EndReason, Event, EventKind, Summary};
+use crate::contact::{AnyLaw, Compressed, History, Kinematics, NormalLaw};
+use crate::math::Real;
+use crate::numerics::roots::brent;
+
+/// A granule on the rig.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Specimen {
+    /// Point law of each contact (granule against a plate), with the plates' E*.
+    pub law: AnyLaw,
+    /// Diameter d1, m.
+    pub diameter: Real,
+    /// Mass m1, kg.
+    pub mass: Real,
+}
+
+/// Why a test could not be run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TooLarge {
+    /// Estimated samples.
+    pub samples: Real,
+    /// The limit.
+    pub limit: Real,
+}
+
+/// Largest number of samples of one test.
+pub const MAX_SAMPLES: Real = 2.0e6;
+
+/// The machine's state along the test.
+struct State {
+    /// Time since the trigger, s.
+    t: Real,
+    /// Punch displacement (granule + frame), m.
+    x: Real,
+    /// Granule displacement (total of both contacts), m.
+    s: Real,
+    /// True force, N.
+    f: Real,
+    /// Contact history (per contact).
+    h: History,
+    /// Whether the granule has broken.
+    broken: bool,
+}
+
+/// Drives one test.
+struct Rig<'a> {
+    law: Compressed<AnyLaw>,
+    machine: &'a Machine,
+    breakage: &'a Breakage,
+    sensor: Sensor,
+    st: State,
+    curve: Curve,
+    events: Vec<Event>,
+    cycles: Vec<CycleRow>,
+    open_cycle: Option<CycleRow>,
+    peak_reading: Real,
+    armed: bool,
+    yielded: bool,
+    x_max: Real,
+    summary: Summary,
+    step_index: Vec<usize>,
+    samples: u64,
+}
+
+/// Stop reasons inside a step.
+enum StepEnd {
+    Done,
+    Test(EndReason),
+}
+
+/// Run a program (expanded) on a specimen.
+pub fn run(spec: &Specimen, steps: &[ExecutedStep], machine: &Machine, breakage: &Breakage) -> CompressionResult {
+    let clock = std::time::Instant::now();
+    let mut rig = Rig {
+        law: Compressed(spec.law),
+        machine,
+        breakage,
+        sensor: Sensor::new(machine),
+        st: State {
+            t: 0.0,
+            x: 0.0,
+            s: 0.0,
+            f: 0.0,
+            h: History::default(),
+            broken: false,
+        },
+        curve: Curve::default(),
+        events: Vec::new(),
+        cycles: Vec::new(),
+        open_cycle: None,
+        peak_reading: 0.0,
+        armed: false,
+        yielded: false,
+        x_max: 0.5 * spec.diameter,
+        summary: Summary::default(),
+        step_index: Vec::new(),
+        samples: 0,
+    };
+    rig.sample();
+    let mut end = EndReason::ProgramComplete;
+    for es in steps {
+        rig.step_index = es.path.clone();
+        match rig.execute(&es.step) {
+            StepEnd::Done => {}
+            StepEnd::Test(e) => {
+                end = e;
+                break;
+            }
+        }
+    }
+    rig.close_cycle();
+    rig.summary.max_force_n = rig.curve.force_n.iter().copied().fold(0.0, Real::max);
+    CompressionResult {
+        end_reason: end,
+        curve: rig.curve,
+        events: rig.events,
+        cycles: rig.cycles,
+        summary: rig.summary,
+        samples: rig.samples,
+        wall_time_s: clock.elapsed().as_secs_f64(),
+    }
+}
+
+impl Rig<'_> {
+    fn dt(&self) -> Real {
+        1.0 / self.machine.sampling_hz
+    }
+
+    fn compliance(&self) -> Real {
+        self.machine.frame_stiffness.map_or(0.0, |k| 1.0 / k)
+    }
+
+    /// Force of the granule at displacement s on the current history (true force).
+    fn force_at(&self, s: Real, rate: Real) -> Real {
+        if self.st.broken {
+            0.0
+        } else {
+            self.law.force(&Kinematics::moving(s, rate), &self.st.h)
+        }
+    }
+
+    /// Granule displacement for a punch displacement x: x = s + F(s)/k_frame.
+    fn solve_position(&self, x: Real, rate: Real) -> Real {
+        let c = self.compliance();
+        if c == 0.0 || self.st.broken {
+            return x;
+        }
+        let g = |s: Real| s + self.force_at(s, rate) * c - x;
+        let lo = (x - 2.0 * (self.st.f.max(1.0) * c + (x - self.st.x).abs())).min(self.st.s) - 1e-12;
+        brent(g, lo, x, 1e-15 * x.abs().max(1e-9)).map_or(x, |r| r.x)
+    }
+
+    /// Granule displacement where the force equals `f` on the branch of `rate`.
+    fn solve_force(&self, f: Real, rate: Real) -> Option<Real> {
+        let lo = self.law.permanent_overlap(&self.st.h).min(self.st.s);
+        let g = |s: Real| self.force_at(s, rate) - f;
+        let mut hi = self.st.s.max(lo) + 1e-9;
+        let mut n = 0;
+        while g(hi) < 0.0 {
+            hi = lo + 2.0 * (hi - lo);
+            n += 1;
+            if n > 80 || hi > self.x_max * 4.0 {
+                return None;
+            }
+        }
+        brent(g, lo, hi, 1e-15 * hi).map(|r| r.x)
+    }
+
+    /// Move to (x, s) at time t, update the history, record a sample.
+    fn move_to(&mut self, t: Real, x: Real, s: Real, rate: Real) {
+        let f_before = self.st.f;
+        let s_before = self.st.s;
+        let f = self.force_at(s, rate);
+        self.law.advance(&Kinematics::moving(s, rate), &mut self.st.h);
+        self.st.t = t;
+        self.st.x = x;
+        self.st.s = s;
+        self.st.f = f;
+        // work on the granule (trapezoid along its displacement); the fragments of a
+        // broken granule take none
+        let dw = if self.st.broken {
+            0.0
+        } else {
+            0.5 * (f + f_before) * (s - s_before)
+        };
+        if let Some(c) = self.open_cycle.as_mut() {
+            if dw > 0.0 {
+                c.loading_work_j += dw;
+            } else {
+                c.elastic_work_j -= dw;
+            }
+            c.max_force_n = c.max_force_n.max(f);
+            c.max_displacement_m = c.max_displacement_m.max(s);
+        }
+        if !self.yielded
+            && let Some(k) = self.law.kink_overlap()
+            && s >= k
+            && s_before < k
+        {
+            self.yielded = true;
+            let fk = self.law.force(&Kinematics::at(k), &History::default());
+            self.summary.yield_force_n = Some(fk);
+            self.summary.yield_displacement_m = Some(k);
+            self.event(EventKind::Yield, t, k, fk);
+        }
+        self.sample();
+    }
+
+    fn sample(&mut self) {
+        let reading = self.sensor.read(self.st.f);
+        self.curve.time_s.push(self.st.t);
+        self.curve.displacement_m.push(self.st.x);
+        self.curve.force_n.push(reading);
+        self.samples += 1;
+        self.peak_reading = self.peak_reading.max(reading);
+        if self.peak_reading > self.breakage.activation_force {
+            self.armed = true;
+        }
+    }
+
+    fn event(&mut self, kind: EventKind, t: Real, s: Real, f: Real) {
+        self.events.push(Event {
+            kind,
+            time_s: t,
+            displacement_m: s,
+            force_n: f,
+            step_index: self.step_index.clone(),
+        });
+    }
+
+    fn open_cycle_if_none(&mut self) {
+        if self.open_cycle.is_none() {
+            self.open_cycle = Some(CycleRow {
+                index: self.cycles.len() as u32 + 1,
+                ..Default::default()
+            });
+        }
+    }
+
+    fn close_cycle(&mut self) {
+        if let Some(mut c) = self.open_cycle.take() {
+            c.dissipated_work_j = c.loading_work_j - c.elastic_work_j;
+            c.equivalent_restitution = if c.loading_work_j > 0.0 {
+                (c.elastic_work_j / c.loading_work_j).max(0.0).sqrt()
+            } else {
+                0.0
+            };
+            let permanent = self.law.permanent_overlap(&self.st.h);
+            let before = self.cycles.last().map_or(0.0, |p| p.accumulated_plastic_displacement_m);
+            c.accumulated_plastic_displacement_m = permanent;
+            c.plastic_displacement_m = permanent - before;
+            self.cycles.push(c);
+        }
+    }
+
+    fn execute(&mut self, step: &Step) -> StepEnd {
+        match *step {
+            Step::Load {
+                control,
+                speed,
+                force_rate,
+                until,
+            } => {
+                if self.open_cycle.as_ref().is_some_and(|c| c.elastic_work_j > 0.0) {
+                    self.close_cycle();
+                }
+                self.open_cycle_if_none();
+                match control {
+                    Control::Position => self.load_position(speed, until),
+                    Control::Force => self.load_force(force_rate, until),
+                }
+            }
+            Step::Unload { speed, until } => {
+                self.event(EventKind::Reversal, self.st.t, self.st.s, self.st.f);
+                self.unload(speed, until)
+            }
+            Step::Hold { duration, .. } => {
+                self.event(EventKind::HoldStart, self.st.t, self.st.s, self.st.f);
+                let n = (duration * self.machine.sampling_hz).round().max(1.0) as u64;
+                let t0 = self.st.t;
+                for i in 1..=n {
+                    let t = t0 + duration * i as Real / n as Real;
+                    let (x, s) = (self.st.x, self.st.s);
+                    self.move_to(t, x, s, 0.0);
+                }
+                self.event(EventKind::HoldEnd, self.st.t, self.st.s, self.st.f);
+                StepEnd::Done
+            }
+            Step::Rotate => {
+                self.close_cycle();
+                self.st.h = History::default();
+                self.st.x = 0.0;
+                self.st.s = 0.0;
+                self.st.f = 0.0;
+                self.yielded = false;
+                self.event(EventKind::Rotated, self.st.t, 0.0, 0.0);
+                self.sample();
+                StepEnd::Done
+            }
+            Step::Cycle { .. } => StepEnd::Done,
+        }
+    }
+
+    /// Whether the granule breaks between the current state and displacement s: then
+    /// move to the breakage point and drop the force.
+    fn breaks_before(&mut self, s: Real, x: Real, t_of: &dyn Fn(Real) -> Real) -> bool {
+        let Some(fb) = self.breakage.force else { return false };
+        if self.st.broken || self.force_at(s, 1.0) < fb {
+            return false;
+        }
+        let sb = self.solve_force(fb, 1.0).unwrap_or(s).min(s);
+        let xb = sb + fb * self.compliance();
+        let tb = t_of(xb.min(x));
+        self.move_to(tb, xb.min(x), sb, 1.0);
+        self.summary.breakage_force_n = Some(fb);
+        self.summary.breakage_displacement_m = Some(sb);
+        self.summary.work_to_breakage_j = Some(
+            self.cycles.iter().map(|c| c.loading_work_j).sum::<Real>()
+                + self.open_cycle.as_ref().map_or(0.0, |c| c.loading_work_j),
+        );
+        self.event(EventKind::Break, tb, sb, fb);
+        self.st.broken = true;
+        true
+    }
+
+    /// The machine's break detection on the last reading.
+    fn break_detected(&self) -> bool {
+        let last = *self.curve.force_n.last().unwrap_or(&0.0);
+        self.armed && last < (1.0 - self.breakage.drop_percent_of_peak / 100.0) * self.peak_reading
+    }
+
+    fn load_position(&mut self, speed: Real, until: Until) -> StepEnd {
+        let dt = self.dt();
+        loop {
+            let (t0, x0) = (self.st.t, self.st.x);
+            let mut x = x0 + speed * dt;
+            if let Until::Displacement(d) = until
+                && x >= d
+            {
+                x = d.max(x0);
+            }
+            if x > self.x_max {
+                let s = self.solve_position(self.x_max, 1.0);
+                self.move_to(t0 + (self.x_max - x0) / speed, self.x_max, s, 1.0);
+                return StepEnd::Test(EndReason::PositionLimit {
+                    max_displacement_m: self.x_max,
+                });
+            }
+            let s = self.solve_position(x, 1.0);
+            let t_of = |xx: Real| t0 + (xx - x0) / speed;
+            if self.breaks_before(s, x, &t_of) {
+                // the fragments carry nothing: the next sample shows the drop
+                let t = self.st.t + dt;
+                let x = self.st.x + speed * dt;
+                self.move_to(t, x, x, 1.0);
+                if self.break_detected() {
+                    self.event(EventKind::BreakDetected, self.st.t, self.st.s, self.st.f);
+                    return StepEnd::Test(EndReason::BreakDetected);
+                }
+                continue;
+            }
+            if let Until::Force(f) = until
+                && self.force_at(s, 1.0) >= f
+            {
+                let sf = self.solve_force(f, 1.0).unwrap_or(s);
+                let xf = sf + f * self.compliance();
+                self.move_to(t_of(xf), xf, sf, 1.0);
+                return StepEnd::Done;
+            }
+            self.move_to(t_of(x), x, s, 1.0);
+            if self.st.broken && self.break_detected() {
+                self.event(EventKind::BreakDetected, self.st.t, self.st.s, self.st.f);
+                return StepEnd::Test(EndReason::BreakDetected);
+            }
+            if let Until::Displacement(d) = until
+                && self.st.x >= d
+            {
+                return StepEnd::Done;
+            }
+            if self.samples as Real > MAX_SAMPLES {
+                return StepEnd::Test(EndReason::Aborted {
+                    why: format!("the sample limit of {MAX_SAMPLES:e} was reached"),
+                });
+            }
+        }
+    }
+
+    fn load_force(&mut self, rate: Real, until: Until) -> StepEnd {
+        let dt = self.dt();
+        let target = match until {
+            Until::Force(f) => f,
+            _ => Real::INFINITY,
+        };
+        loop {
+            let f = (self.st.f + rate * dt).min(target);
+            if let Some(fb) = self.breakage.force
+                && f >= fb
+            {
+                let sb = self.solve_force(fb, 1.0).unwrap_or(self.st.s);
+                let tb = self.st.t + (fb - self.st.f) / rate;
+                let t_of = move |_: Real| tb;
+                let _ = self.breaks_before(sb, sb + fb * self.compliance(), &t_of);
+                // under force control the broken granule gives way: the punch runs on
+                let t = self.st.t + dt;
+                let x = self.st.x;
+                self.move_to(t, x, x, 1.0);
+                self.event(EventKind::BreakDetected, self.st.t, self.st.s, self.st.f);
+                return StepEnd::Test(EndReason::BreakDetected);
+            }
+            let Some(s) = self.solve_force(f, 1.0).filter(|s| *s <= self.x_max) else {
+                let s = self.solve_position(self.x_max, 1.0);
+                self.move_to(self.st.t + dt, self.x_max, s, 1.0);
+                return StepEnd::Test(EndReason::PositionLimit {
+                    max_displacement_m: self.x_max,
+                });
+            };
+            let t = self.st.t + (f - self.st.f) / rate;
+            self.move_to(t, s + f * self.compliance(), s, 1.0);
+            if let Until::Displacement(d) = until
+                && self.st.x >= d
+            {
+                return StepEnd::Done;
+            }
+            if f >= target {
+                return StepEnd::Done;
+            }
+        }
+    }
+
+    fn unload(&mut self, speed: Real, until: Until) -> StepEnd {
+        let dt = self.dt();
+        let f_end = match until {
+            Until::Force(f) => f,
+            _ => 0.0,
+        };
+        let x_end = match until {
+            Until::Displacement(d) => d,
+            _ => Real::NEG_INFINITY,
+        };
+        loop {
+            let (t0, x0) = (self.st.t, self.st.x);
+            let x = (x0 - speed * dt).max(x_end).max(0.0);
+            let s = self.solve_position(x, -1.0);
+            let f = self.force_at(s, -1.0);
+            let t_of = |xx: Real| t0 + (x0 - xx) / speed;
+            if matches!(until, Until::Force(_)) && f <= f_end {
+                // the exact point where the force reaches the criterion
+                let sf = if f_end > 0.0 {
+                    self.solve_force(f_end, -1.0).unwrap_or(s)
+                } else {
+                    self.law.permanent_overlap(&self.st.h).max(s)
+                };
+                let xf = sf + f_end * self.compliance();
+                self.move_to(t_of(xf), xf, sf, -1.0);
+                if f_end == 0.0 {
+                    self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
+                    self.close_cycle();
+                }
+                return StepEnd::Done;
+            }
+            self.move_to(t_of(x), x, s, -1.0);
+            if x <= x_end || x <= 0.0 {
+                if self.st.f == 0.0 {
+                    self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
+                    self.close_cycle();
+                }
+                return StepEnd::Done;
+            }
+        }
+    }
+}
+
+/// Upper bound of the samples a program takes on a specimen (refused before computing
+/// beyond [`MAX_SAMPLES`]).
+pub fn estimate_samples(spec: &Specimen, steps: &[ExecutedStep], machine: &Machine) -> Real {
+    let law = Compressed(spec.law);
+    let x_max = 0.5 * spec.diameter;
+    let c = machine.frame_stiffness.map_or(0.0, |k| 1.0 / k);
+    let virgin = |f: Real| {
+        let g = |s: Real| law.force(&Kinematics::at(s), &History::default()) - f;
+        brent(g, 0.0, x_max, 1e-12 * x_max).map_or(x_max, |r| r.x)
+    };
+    let hz = machine.sampling_hz;
+    steps
+        .iter()
+        .map(|es| match es.step {
+            Step::Load {
+                control: Control::Position,
+                speed,
+                until,
+                ..
+            } => {
+                let x = match until {
+                    Until::Force(f) => (virgin(f) + f * c).min(x_max),
+                    Until::Displacement(d) => d.min(x_max),
+                    Until::Break => x_max,
+                };
+                x / speed * hz + 1.0
+            }
+            Step::Load {
+                control: Control::Force,
+                force_rate,
+                until,
+                ..
+            } => match until {
+                Until::Force(f) => f / force_rate * hz + 1.0,
+                _ => 1e4 / force_rate * hz,
+            },
+            Step::Unload { speed, .. } => x_max.min(virgin(1e4)) / speed * hz + 1.0,
+            Step::Hold { duration, .. } => duration * hz + 1.0,
+            _ => 1.0,
+        })
+        .sum()
+}
