@@ -168,6 +168,43 @@ paths:
         "415": { $ref: "#/components/responses/Problem" }
         "422": { $ref: "#/components/responses/Problem" }
         "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/compression:
+    post:
+      summary: One test on the compression rig (a program of load, hold, unload, cycle and rotate steps)
+      description: |
+        A punch presses one granule against a plate (two contacts in series, displacement
+        the total of both, Eqs. 10–11) at the program's speeds; at 0.02 mm/s inertia is
+        negligible, so every sample solves force equilibrium (stated in model_report).
+        `Accept: text/csv` gives the curve (`time_s,displacement_m,force_n` and a units
+        row); `Accept: image/svg+xml` a chart (`?chart=force-displacement`, the default,
+        or `force-time`). Still to come: cyclic hardening (Eqs. 54–60) and creep, listed
+        as not modelled in model_report.
+      parameters:
+        - name: chart
+          in: query
+          required: false
+          schema: { type: string, enum: [force-displacement, force-time] }
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/CompressionRequest" }
+      responses:
+        "200":
+          description: The test.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/CompressionResponse" }
+            text/csv:
+              schema: { type: string }
+            image/svg+xml:
+              schema: { type: string }
+        "400": { $ref: "#/components/responses/Problem" }
+        "406": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
 components:
   responses:
     Problem:
@@ -676,6 +713,140 @@ components:
         time_s: { type: array, items: { type: number } }
         height_m: { type: array, items: { type: number } }
         velocity_m_per_s: { type: array, items: { type: number } }
+    CompressionStep:
+      type: object
+      description: "one step: load (control position|force, speed_m_per_s or force_rate_n_per_s, until), unload (speed_m_per_s, until, default force 0), hold (duration_s, control), cycle (count, steps), rotate"
+      required: [type]
+      properties:
+        type: { type: string, enum: [load, unload, hold, cycle, rotate] }
+        control: { type: string, enum: [position, force], default: position }
+        speed_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 0.01, default: 2.0e-5 }
+        force_rate_n_per_s: { type: number, exclusiveMinimum: 0, maximum: 10000, default: 1 }
+        duration_s: { type: number, exclusiveMinimum: 0, maximum: 3600 }
+        count: { type: integer, minimum: 1, maximum: 10000 }
+        steps: { type: array, items: { $ref: "#/components/schemas/CompressionStep" } }
+        until:
+          type: object
+          description: exactly one end criterion
+          minProperties: 1
+          maxProperties: 1
+          properties:
+            force_n: { type: number, minimum: 0, maximum: 10000 }
+            displacement_m: { type: number, minimum: 0, maximum: 0.05 }
+            break: { type: boolean, const: true }
+    CompressionRequest:
+      type: object
+      additionalProperties: false
+      required: [program]
+      properties:
+        material: { type: string, description: preset id (its compression law, d50, ρ and breakage force) }
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+        law: { $ref: "#/components/schemas/Law" }
+        plates: { type: string, enum: [steel, rigid], default: steel }
+        machine:
+          type: object
+          additionalProperties: false
+          properties:
+            sampling_hz: { type: number, minimum: 1, maximum: 100000, default: 1000 }
+            frame_stiffness_n_per_m: { type: number, exclusiveMinimum: 0, maximum: 1.0e12 }
+            force_noise_n: { type: number, minimum: 0, maximum: 100, default: 0 }
+            force_resolution_n: { type: number, minimum: 0, maximum: 10, default: 0 }
+            seed: { type: integer, minimum: 0, default: 1 }
+        breakage:
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: { type: boolean, description: "default: true with a preset or a force_n" }
+            force_n: { type: number, exclusiveMinimum: 0, maximum: 10000, description: "default: drawn from the preset's mean and std (Table 3), seeded" }
+            seed: { type: integer, minimum: 0, default: 1 }
+        break_detection:
+          type: object
+          additionalProperties: false
+          properties:
+            drop_percent_of_peak: { type: number, exclusiveMinimum: 0, maximum: 100, default: 80 }
+            activation_force_n: { type: number, minimum: 0, maximum: 10000, default: 0.1 }
+        program:
+          type: object
+          additionalProperties: false
+          required: [steps]
+          properties:
+            pretest:
+              type: object
+              required: [speed_m_per_s, trigger_force_n]
+              properties:
+                speed_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 0.01 }
+                trigger_force_n: { type: number, exclusiveMinimum: 0, maximum: 100 }
+            steps: { type: array, minItems: 1, items: { $ref: "#/components/schemas/CompressionStep" } }
+        svg: { type: boolean, default: false }
+    CompressionResponse:
+      type: object
+      required: [end_reason, end_detail, curve, events, cycles, summary, model_report, model, solver]
+      properties:
+        end_reason: { type: string, enum: [program_complete, break_detected, position_limit, aborted] }
+        end_detail: { type: string }
+        curve:
+          type: object
+          required: [time_s, displacement_m, force_n]
+          properties:
+            time_s: { type: array, items: { type: number } }
+            displacement_m: { type: array, items: { type: number }, description: "punch displacement: granule (both contacts) and frame, m" }
+            force_n: { type: array, items: { type: number }, description: the sensor's reading }
+        events:
+          type: array
+          items:
+            type: object
+            required: [type, time_s, displacement_m, force_n, step_index]
+            properties:
+              type: { type: string, enum: [yield, reversal, unloaded, hold_start, hold_end, rotated, break, break_detected] }
+              time_s: { type: number }
+              displacement_m: { type: number }
+              force_n: { type: number }
+              step_index: { type: array, items: { type: integer } }
+        cycles:
+          type: array
+          items:
+            type: object
+            required: [index, max_force_n, max_displacement_m, loading_work_j, elastic_work_j, dissipated_work_j, equivalent_restitution, plastic_displacement_m, accumulated_plastic_displacement_m]
+            properties:
+              index: { type: integer }
+              max_force_n: { type: number }
+              max_displacement_m: { type: number }
+              loading_work_j: { type: number }
+              elastic_work_j: { type: number }
+              dissipated_work_j: { type: number }
+              equivalent_restitution: { type: number, description: "Eq. (61)" }
+              plastic_displacement_m: { type: number }
+              accumulated_plastic_displacement_m: { type: number }
+        summary:
+          type: object
+          required: [max_force_n]
+          properties:
+            max_force_n: { type: number }
+            yield_force_n: { type: [number, "null"] }
+            yield_displacement_m: { type: [number, "null"] }
+            breakage_force_n: { type: [number, "null"] }
+            breakage_displacement_m: { type: [number, "null"] }
+            work_to_breakage_j: { type: [number, "null"] }
+        model_report:
+          type: array
+          items:
+            type: object
+            required: [effect, estimate, included, reason]
+            properties:
+              effect: { type: string }
+              estimate: { type: number }
+              included: { type: boolean }
+              reason: { type: string }
+        model: { type: object }
+        solver:
+          type: object
+          required: [wall_time_s, samples, method]
+          properties:
+            wall_time_s: { type: number }
+            samples: { type: integer }
+            method: { type: string }
+        svg: { type: object }
     Curves:
       type: object
       required: [time_s, overlap_m, force_n]

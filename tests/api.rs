@@ -128,6 +128,8 @@ async fn every_documented_route_answers() {
         } else {
             let body = if path.ends_with("impact") {
                 json!({"material": "gamma-alumina"})
+            } else if path.ends_with("compression") {
+                json!({"material": "gamma-alumina", "program": {"steps": [{"type": "load", "until": {"force_n": 5}}]}})
             } else {
                 json!({"scene": "walton-braun", "methods": ["dop853"], "tolerances": [1e-6], "repeats": 1})
             };

@@ -42,7 +42,7 @@ fn load_unload(f: f64) -> Program {
 
 fn test(spec: &Specimen, p: &Program, m: &Machine, b: &Breakage) -> granulab::rigs::compression::CompressionResult {
     let steps = p.expand().unwrap();
-    run(spec, &steps, m, b)
+    run(spec, p.pretest, &steps, m, b, None)
 }
 
 #[test]
@@ -183,12 +183,8 @@ fn breakage_is_detected_as_a_drop_from_the_peak() {
 #[test]
 fn an_unreachable_force_ends_at_the_position_limit() {
     let r = test(&hertz(), &load_unload(9e3), &Machine::default(), &Breakage::default());
-    assert_eq!(
-        r.end_reason,
-        EndReason::PositionLimit {
-            max_displacement_m: 0.5 * D
-        }
-    );
+    assert_eq!(r.end_reason, EndReason::PositionLimit);
+    assert!(r.end_detail.contains("9e-4 m"), "{}", r.end_detail);
     assert!((r.curve.displacement_m.last().unwrap() - 0.5 * D).abs() < 1e-15);
 }
 

@@ -1,6 +1,7 @@
 //! The HTTP service: thin handlers that parse, call the core or the engine, and
 //! serialize. One `app()` is shared by the binary and the tests.
 
+pub mod compression;
 pub mod compute;
 pub mod error;
 pub mod impact;
@@ -47,6 +48,7 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("get", "/api/v1/models", get(models::list)),
         ("post", "/api/v1/impact", post(impact::post_impact)),
         ("post", "/api/v1/work-precision", post(work_precision::post)),
+        ("post", "/api/v1/compression", post(compression::post)),
     ]
 }
 

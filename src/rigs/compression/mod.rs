@@ -7,7 +7,7 @@
 //! [`crate::contact::Compressed`], the seeded force sensor, breakage and its detection
 //! as a drop from the peak, events, one row per cycle (works, e_eq of Eq. 61, plastic
 //! displacement) and the summary. Still to come (the compression-rig issue): cyclic
-//! hardening tied to the history (Eqs. 54–60), creep at holds, the pretest, the curve
+//! hardening tied to the history (Eqs. 54–60), creep at holds, the curve
 //! analysis, series of granules, and the HTTP route.
 
 pub mod machine;
@@ -16,6 +16,6 @@ pub mod result;
 pub mod run;
 
 pub use machine::{Breakage, Machine};
-pub use program::{Control, Program, Step, Until};
+pub use program::{Control, Pretest, Program, Step, Until};
 pub use result::{CompressionResult, EndReason};
 pub use run::{Specimen, estimate_samples, run};

@@ -6,22 +6,16 @@ use serde::Serialize;
 
 /// Why the test ended.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(tag = "reason", rename_all = "snake_case")]
+#[serde(rename_all = "snake_case")]
 pub enum EndReason {
     /// Every step ran to its criterion.
     ProgramComplete,
     /// The machine detected breakage (a drop from the peak).
     BreakDetected,
     /// The punch reached the largest displacement of the rig (half the diameter).
-    PositionLimit {
-        /// That displacement, m.
-        max_displacement_m: Real,
-    },
-    /// Stopped for another reason.
-    Aborted {
-        /// Why.
-        why: String,
-    },
+    PositionLimit,
+    /// Stopped for another reason (`end_detail` says which).
+    Aborted,
 }
 
 /// The recorded curve at the sampling rate (and at each step's end criterion).
@@ -118,6 +112,8 @@ pub struct Summary {
 pub struct CompressionResult {
     /// Why it ended.
     pub end_reason: EndReason,
+    /// The end reason in words, with its numbers.
+    pub end_detail: String,
     /// The curve.
     pub curve: Curve,
     /// The events.
@@ -127,7 +123,9 @@ pub struct CompressionResult {
     /// The summary.
     pub summary: Summary,
     /// Samples recorded.
+    #[serde(skip)]
     pub samples: u64,
     /// Wall time, s.
+    #[serde(skip)]
     pub wall_time_s: Real,
 }

@@ -4,7 +4,7 @@
 //! (x = s + F(s)/k_frame) instead of an ODE.
 
 use super::machine::{Breakage, Machine, Sensor};
-use super::program::{Control, ExecutedStep, Step, Until};
+use super::program::{Control, ExecutedStep, Pretest, Step, Until};
 use super::result::{CompressionResult, Curve, CycleRow, EndReason, Event, EventKind, Summary};
 use crate::contact::{AnyLaw, Compressed, History, Kinematics, NormalLaw};
 use crate::math::Real;
@@ -67,16 +67,26 @@ struct Rig<'a> {
     summary: Summary,
     step_index: Vec<usize>,
     samples: u64,
+    /// Whether samples are recorded (not during the pretest).
+    recording: bool,
+    deadline: Option<std::time::Instant>,
 }
 
 /// Stop reasons inside a step.
 enum StepEnd {
     Done,
-    Test(EndReason),
+    Test((EndReason, String)),
 }
 
 /// Run a program (expanded) on a specimen.
-pub fn run(spec: &Specimen, steps: &[ExecutedStep], machine: &Machine, breakage: &Breakage) -> CompressionResult {
+pub fn run(
+    spec: &Specimen,
+    pretest: Option<Pretest>,
+    steps: &[ExecutedStep],
+    machine: &Machine,
+    breakage: &Breakage,
+    deadline: Option<std::time::Instant>,
+) -> CompressionResult {
     let clock = std::time::Instant::now();
     let mut rig = Rig {
         law: Compressed(spec.law),
@@ -102,10 +112,27 @@ pub fn run(spec: &Specimen, steps: &[ExecutedStep], machine: &Machine, breakage:
         summary: Summary::default(),
         step_index: Vec::new(),
         samples: 0,
+        recording: true,
+        deadline,
     };
-    rig.sample();
-    let mut end = EndReason::ProgramComplete;
-    for es in steps {
+    if pretest.is_none() {
+        rig.sample();
+    }
+    let mut end = (
+        EndReason::ProgramComplete,
+        "every step of the program ran to its end criterion".to_string(),
+    );
+    if let Some(p) = pretest {
+        rig.recording = false;
+        let e = rig.load_position(p.speed, Until::Force(p.trigger_force));
+        rig.recording = true;
+        rig.st.t = 0.0;
+        rig.sample();
+        if let StepEnd::Test(e) = e {
+            end = e;
+        }
+    }
+    for es in steps.iter().take_while(|_| end.0 == EndReason::ProgramComplete) {
         rig.step_index = es.path.clone();
         match rig.execute(&es.step) {
             StepEnd::Done => {}
@@ -118,7 +145,8 @@ pub fn run(spec: &Specimen, steps: &[ExecutedStep], machine: &Machine, breakage:
     rig.close_cycle();
     rig.summary.max_force_n = rig.curve.force_n.iter().copied().fold(0.0, Real::max);
     CompressionResult {
-        end_reason: end,
+        end_reason: end.0,
+        end_detail: end.1,
         curve: rig.curve,
         events: rig.events,
         cycles: rig.cycles,
@@ -213,7 +241,36 @@ impl Rig<'_> {
         self.sample();
     }
 
+    fn position_limit(&self) -> (EndReason, String) {
+        (
+            EndReason::PositionLimit,
+            format!(
+                "the punch reached the rig's largest displacement, {} m (half the granule diameter), before the step's end criterion",
+                crate::math::readable(self.x_max)
+            ),
+        )
+    }
+
+    /// The sample limit, the deadline, or a shutdown.
+    fn over_budget(&self) -> Option<(EndReason, String)> {
+        if self.samples as Real > MAX_SAMPLES {
+            return Some((
+                EndReason::Aborted,
+                format!("the sample limit of {MAX_SAMPLES:e} was reached"),
+            ));
+        }
+        if self.samples.is_multiple_of(1024)
+            && (crate::numerics::budget::cancelled() || self.deadline.is_some_and(|d| std::time::Instant::now() >= d))
+        {
+            return Some((EndReason::Aborted, "the wall-clock budget ran out".into()));
+        }
+        None
+    }
+
     fn sample(&mut self) {
+        if !self.recording {
+            return;
+        }
         let reading = self.sensor.read(self.st.f);
         self.curve.time_s.push(self.st.t);
         self.curve.displacement_m.push(self.st.x);
@@ -330,6 +387,18 @@ impl Rig<'_> {
         true
     }
 
+    fn detected(&self) -> (EndReason, String) {
+        (
+            EndReason::BreakDetected,
+            format!(
+                "the force fell by more than {} % of its peak {} N (armed above {} N): breakage detected",
+                crate::math::readable(self.breakage.drop_percent_of_peak),
+                crate::math::readable(self.peak_reading),
+                crate::math::readable(self.breakage.activation_force)
+            ),
+        )
+    }
+
     /// The machine's break detection on the last reading.
     fn break_detected(&self) -> bool {
         let last = *self.curve.force_n.last().unwrap_or(&0.0);
@@ -349,9 +418,7 @@ impl Rig<'_> {
             if x > self.x_max {
                 let s = self.solve_position(self.x_max, 1.0);
                 self.move_to(t0 + (self.x_max - x0) / speed, self.x_max, s, 1.0);
-                return StepEnd::Test(EndReason::PositionLimit {
-                    max_displacement_m: self.x_max,
-                });
+                return StepEnd::Test(self.position_limit());
             }
             let s = self.solve_position(x, 1.0);
             let t_of = |xx: Real| t0 + (xx - x0) / speed;
@@ -362,7 +429,7 @@ impl Rig<'_> {
                 self.move_to(t, x, x, 1.0);
                 if self.break_detected() {
                     self.event(EventKind::BreakDetected, self.st.t, self.st.s, self.st.f);
-                    return StepEnd::Test(EndReason::BreakDetected);
+                    return StepEnd::Test(self.detected());
                 }
                 continue;
             }
@@ -377,17 +444,15 @@ impl Rig<'_> {
             self.move_to(t_of(x), x, s, 1.0);
             if self.st.broken && self.break_detected() {
                 self.event(EventKind::BreakDetected, self.st.t, self.st.s, self.st.f);
-                return StepEnd::Test(EndReason::BreakDetected);
+                return StepEnd::Test(self.detected());
             }
             if let Until::Displacement(d) = until
                 && self.st.x >= d
             {
                 return StepEnd::Done;
             }
-            if self.samples as Real > MAX_SAMPLES {
-                return StepEnd::Test(EndReason::Aborted {
-                    why: format!("the sample limit of {MAX_SAMPLES:e} was reached"),
-                });
+            if let Some(end) = self.over_budget() {
+                return StepEnd::Test(end);
             }
         }
     }
@@ -412,14 +477,12 @@ impl Rig<'_> {
                 let x = self.st.x;
                 self.move_to(t, x, x, 1.0);
                 self.event(EventKind::BreakDetected, self.st.t, self.st.s, self.st.f);
-                return StepEnd::Test(EndReason::BreakDetected);
+                return StepEnd::Test(self.detected());
             }
             let Some(s) = self.solve_force(f, 1.0).filter(|s| *s <= self.x_max) else {
                 let s = self.solve_position(self.x_max, 1.0);
                 self.move_to(self.st.t + dt, self.x_max, s, 1.0);
-                return StepEnd::Test(EndReason::PositionLimit {
-                    max_displacement_m: self.x_max,
-                });
+                return StepEnd::Test(self.position_limit());
             };
             let t = self.st.t + (f - self.st.f) / rate;
             self.move_to(t, s + f * self.compliance(), s, 1.0);

@@ -1,0 +1,198 @@
+//! `POST /api/v1/compression` through the real router: numbers against closed forms,
+//! every format, the spec's schema, and every bad program refused with its pointer.
+
+use axum::body::Body;
+use axum::http::{Request, StatusCode, header};
+use granulab::api::app;
+use http_body_util::BodyExt;
+use serde_json::{Value, json};
+use tower::ServiceExt;
+
+async fn post(body: &Value, accept: &str) -> (StatusCode, String, Vec<u8>) {
+    let resp = app()
+        .oneshot(
+            Request::post("/api/v1/compression")
+                .header(header::CONTENT_TYPE, "application/json")
+                .header(header::ACCEPT, accept)
+                .body(Body::from(body.to_string()))
+                .unwrap(),
+        )
+        .await
+        .unwrap();
+    let s = resp.status();
+    let ct = resp
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .map(|v| v.to_str().unwrap().to_string())
+        .unwrap_or_default();
+    (s, ct, resp.into_body().collect().await.unwrap().to_bytes().to_vec())
+}
+
+async fn json_of(body: Value) -> (StatusCode, Value) {
+    let (s, _, b) = post(&body, "application/json").await;
+    (s, serde_json::from_slice(&b).unwrap())
+}
+
+fn assert_schema(name: &str, value: &Value) {
+    let spec: Value = serde_yaml_ng::from_str(include_str!("../openapi.yaml")).unwrap();
+    let schema = json!({"$ref": format!("#/components/schemas/{name}"), "components": spec["components"]});
+    let v = jsonschema::validator_for(&schema).unwrap();
+    let errors: Vec<String> = v
+        .iter_errors(value)
+        .map(|e| format!("{e} at {}", e.instance_path()))
+        .collect();
+    assert!(errors.is_empty(), "{name}: {errors:?}");
+}
+
+fn load_unload(f: f64) -> Value {
+    json!([{"type": "load", "speed_m_per_s": 2e-5, "until": {"force_n": f}}, {"type": "unload", "speed_m_per_s": 2e-5, "until": {"force_n": 0}}])
+}
+
+#[tokio::test]
+async fn hertz_compression_through_the_api() {
+    let body = json!({"diameter_m": 1.8e-3, "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "plates": "rigid", "program": {"steps": load_unload(5.0)}});
+    let (s, v) = json_of(body.clone()).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_schema("CompressionResponse", &v);
+    assert_eq!(v["end_reason"], "program_complete");
+    let e_star = 2.0 * 14.5e9 / 0.9375;
+    let f = v["curve"]["force_n"].as_array().unwrap();
+    let x = v["curve"]["displacement_m"].as_array().unwrap();
+    for i in 1..f.len() / 2 {
+        let (fi, xi) = (f[i].as_f64().unwrap(), x[i].as_f64().unwrap());
+        let s = (6.0 * fi / (e_star * 1.8e-3f64.sqrt())).powf(2.0 / 3.0);
+        assert!((xi - s).abs() < 1e-12, "sample {i}");
+    }
+    assert!((v["cycles"][0]["equivalent_restitution"].as_f64().unwrap() - 1.0).abs() < 1e-5);
+    let inertia = v["model_report"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|l| l["effect"] == "inertia")
+        .unwrap();
+    assert_eq!(inertia["included"], false);
+    assert!(inertia["estimate"].as_f64().unwrap() < 1e-9);
+    // CSV with a units row, SVG naming the scene
+    let (s, ct, b) = post(&body, "text/csv").await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(ct.starts_with("text/csv"));
+    let text = String::from_utf8(b).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("time_s,displacement_m,force_n"));
+    assert_eq!(lines.next(), Some("s,m,N"));
+    assert_eq!(lines.count(), f.len());
+    let (s, ct, b) = post(&body, "image/svg+xml").await;
+    assert_eq!((s, ct.as_str()), (StatusCode::OK, "image/svg+xml"));
+    assert!(
+        String::from_utf8(b)
+            .unwrap()
+            .contains("Force against displacement: hertz at 1000 Hz")
+    );
+}
+
+#[tokio::test]
+async fn twenty_cycles_and_a_test_to_breakage_with_presets() {
+    let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "program": {"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]}, "breakage": {"enabled": false}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_schema("CompressionResponse", &v);
+    let cycles = v["cycles"].as_array().unwrap();
+    assert_eq!(cycles.len(), 20);
+    for c in cycles {
+        let (wl, we) = (
+            c["loading_work_j"].as_f64().unwrap(),
+            c["elastic_work_j"].as_f64().unwrap(),
+        );
+        assert!((c["equivalent_restitution"].as_f64().unwrap() - (we / wl).sqrt()).abs() < 1e-12);
+        assert!((c["max_force_n"].as_f64().unwrap() - 7.0).abs() < 1e-9);
+    }
+    // γ-Al2O3 to breakage: F_B drawn from Table 3's 39 ± 7 N (seeded), detected as a drop
+    let body = json!({"material": "gamma-alumina", "program": {"steps": [{"type": "load", "until": {"break": true}}]}, "breakage": {"seed": 7}});
+    let (s, v) = json_of(body.clone()).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["end_reason"], "break_detected");
+    let fb = v["summary"]["breakage_force_n"].as_f64().unwrap();
+    assert!(fb > 10.0 && fb < 70.0, "{fb}");
+    assert_eq!(v["model"]["breakage_force_n"].as_f64().unwrap(), fb);
+    assert!(
+        v["events"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|e| e["type"] == "break_detected")
+    );
+    // the same request gives the same bytes
+    let (_, w) = json_of(body).await;
+    let strip = |mut x: Value| {
+        x["solver"]["wall_time_s"] = json!(0);
+        x
+    };
+    assert_eq!(strip(v), strip(w));
+    // a pretest to a trigger force: recording starts there, at t = 0
+    let body = json!({"material": "gamma-alumina", "program": {"pretest": {"speed_m_per_s": 1e-5, "trigger_force_n": 0.5}, "steps": load_unload(3.0)}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["curve"]["time_s"][0], 0.0);
+    assert!((v["curve"]["force_n"][0].as_f64().unwrap() - 0.5).abs() < 1e-9);
+}
+
+#[tokio::test]
+async fn bad_programs_are_refused_with_their_pointers() {
+    let cases = [
+        (json!({"steps": []}), "/program/steps"),
+        (
+            json!({"steps": [{"type": "load", "speed_m_per_s": -1, "until": {"force_n": 1}}]}),
+            "/program/steps/0/speed_m_per_s",
+        ),
+        (
+            json!({"steps": [{"type": "load", "speed_m_per_s": 0, "until": {"force_n": 1}}]}),
+            "/program/steps/0/speed_m_per_s",
+        ),
+        (
+            json!({"steps": [{"type": "cycle", "count": 1_000_000_000, "steps": load_unload(1.0)}]}),
+            "/program/steps/0/count",
+        ),
+        (
+            json!({"steps": [{"type": "hold", "duration_s": 1e7}]}),
+            "/program/steps/0/duration_s",
+        ),
+        (json!({"steps": [{"type": "load"}]}), "/program/steps/0/until"),
+        (json!({"steps": [{"type": "jump"}]}), "/program/steps/0/type"),
+        (
+            json!({"steps": [{"type": "load", "until": {"force_n": 1}, "colour": 2}]}),
+            "/program/steps/0/colour",
+        ),
+        (
+            json!({"steps": [{"type": "cycle", "count": 2, "steps": [{"type": "cycle", "count": 2, "steps": [{"type": "cycle", "count": 2, "steps": [{"type": "cycle", "count": 2, "steps": load_unload(1.0)}]}]}]}]}),
+            "/program/steps/0/steps/0/steps/0/steps/0/steps",
+        ),
+        (
+            json!({"steps": [{"type": "load", "until": {"force_n": 1e3}}]}),
+            "/program/steps/0/until/force_n",
+        ),
+    ];
+    for (program, pointer) in cases {
+        let body = json!({"material": "gamma-alumina", "breakage": {"enabled": false}, "program": program});
+        let (s, v) = json_of(body).await;
+        assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{program}: {v}");
+        let fields: Vec<&str> = v["errors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e["field"].as_str().unwrap())
+            .collect();
+        assert!(fields.contains(&pointer), "{pointer} in {fields:?} for {program}");
+    }
+    // too many samples: refused before computing, with the estimate
+    let body = json!({"material": "gamma-alumina", "machine": {"sampling_hz": 100000}, "program": {"steps": [{"type": "cycle", "count": 100, "steps": load_unload(30.0)}]}, "breakage": {"enabled": false}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(v["errors"][0]["field"], "/program");
+    assert!(v["detail"].as_str().unwrap().contains("samples"), "{v}");
+    // an unreachable criterion ends at the rig's position limit, never a runaway
+    let body = json!({"material": "sodium-benzoate-coarse", "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "speed_m_per_s": 1e-3, "until": {"displacement_m": 0.01}}]}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["end_reason"], "position_limit");
+    assert!(v["end_detail"].as_str().unwrap().contains("half the granule diameter"));
+}
