@@ -39,4 +39,6 @@ for _ in $(seq 50); do curl -sf "http://127.0.0.1:$PORT/healthz" >/dev/null && b
 timeout 600 "$VENV/bin/schemathesis" run "http://127.0.0.1:$PORT/openapi.yaml" \
   --checks not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance \
   --max-examples 100 --seed 1 --request-timeout 15 --no-color
+echo "== examples/compression_cycles.sh against the same server"
+bash examples/compression_cycles.sh "http://127.0.0.1:$PORT"
 kill $SERVER 2>/dev/null || true
