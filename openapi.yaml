@@ -205,6 +205,29 @@ paths:
         "415": { $ref: "#/components/responses/Problem" }
         "422": { $ref: "#/components/responses/Problem" }
         "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/compression/series:
+    post:
+      summary: A series of granules on the compression rig (mean ± std of every summary value, like Table 3)
+      description: |
+        Each granule is drawn from the preset's variability (diameter uniform in its range;
+        yield force and displacement, or plastic stiffness, and breakage force normal with
+        Table 3's means and standard deviations; seeded) and tested with the same program.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/CompressionSeriesRequest" }
+      responses:
+        "200":
+          description: The statistics of the series.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/CompressionSeriesResponse" }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
 components:
   responses:
     Problem:
@@ -847,6 +870,48 @@ components:
             samples: { type: integer }
             method: { type: string }
         svg: { type: object }
+    CompressionSeriesRequest:
+      type: object
+      additionalProperties: false
+      required: [material, program]
+      properties:
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse] }
+        repeats: { type: integer, minimum: 1, maximum: 1000, default: 100 }
+        seed: { type: integer, minimum: 0, default: 1 }
+        machine: { $ref: "#/components/schemas/CompressionRequest/properties/machine" }
+        breakage:
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: { type: boolean, default: true }
+        break_detection: { $ref: "#/components/schemas/CompressionRequest/properties/break_detection" }
+        program:
+          type: object
+          additionalProperties: false
+          required: [steps]
+          properties:
+            steps: { type: array, minItems: 1, items: { $ref: "#/components/schemas/CompressionStep" } }
+        include_granules: { type: boolean, default: false }
+    Statistic:
+      type: object
+      required: [mean, std, n]
+      properties:
+        mean: { type: number }
+        std: { type: number }
+        n: { type: integer }
+    CompressionSeriesResponse:
+      type: object
+      required: [material, repeats, seed, statistics, variability, solver]
+      properties:
+        material: { type: string }
+        repeats: { type: integer }
+        seed: { type: integer }
+        statistics:
+          type: object
+          additionalProperties: { $ref: "#/components/schemas/Statistic" }
+        variability: { type: string }
+        solver: { type: object }
+        granules: { type: array, items: { type: object } }
     Curves:
       type: object
       required: [time_s, overlap_m, force_n]

@@ -128,6 +128,8 @@ async fn every_documented_route_answers() {
         } else {
             let body = if path.ends_with("impact") {
                 json!({"material": "gamma-alumina"})
+            } else if path.ends_with("series") {
+                json!({"material": "gamma-alumina", "repeats": 3, "program": {"steps": [{"type": "load", "until": {"force_n": 5}}]}})
             } else if path.ends_with("compression") {
                 json!({"material": "gamma-alumina", "program": {"steps": [{"type": "load", "until": {"force_n": 5}}]}})
             } else {

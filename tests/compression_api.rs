@@ -196,3 +196,38 @@ async fn bad_programs_are_refused_with_their_pointers() {
     assert_eq!(v["end_reason"], "position_limit");
     assert!(v["end_detail"].as_str().unwrap().contains("half the granule diameter"));
 }
+
+#[tokio::test]
+async fn a_series_of_a_hundred_granules_like_table_3() {
+    let resp = app()
+        .oneshot(
+            Request::post("/api/v1/compression/series")
+                .header(header::CONTENT_TYPE, "application/json")
+                .body(Body::from(
+                    json!({"material": "gamma-alumina", "repeats": 100, "seed": 3, "include_granules": true,
+                           "program": {"steps": [{"type": "load", "speed_m_per_s": 1e-4, "until": {"break": true}}]}})
+                    .to_string(),
+                ))
+                .unwrap(),
+        )
+        .await
+        .unwrap();
+    assert_eq!(resp.status(), StatusCode::OK);
+    let v: Value = serde_json::from_slice(&resp.into_body().collect().await.unwrap().to_bytes()).unwrap();
+    assert_schema("CompressionSeriesResponse", &v);
+    let m = granulab::materials::library().get("gamma-alumina").unwrap();
+    let (mean, std) = (m.breakage_force.value, m.breakage_force.std.unwrap());
+    let fb = &v["statistics"]["breakage_force_n"];
+    assert_eq!(fb["n"], 100);
+    // the drawn breakage forces reproduce Table 3's mean and std within their sampling error
+    assert!((fb["mean"].as_f64().unwrap() - mean).abs() < 3.0 * std / 10.0, "{fb}");
+    assert!((fb["std"].as_f64().unwrap() / std - 1.0).abs() < 0.3, "{fb}");
+    let [lo, hi] = m.diameter_range_m;
+    for g in v["granules"].as_array().unwrap() {
+        let d = g["diameter_m"].as_f64().unwrap();
+        assert!(d >= lo && d <= hi);
+        assert_eq!(g["end_reason"], "break_detected");
+    }
+    // the max force read is the breakage force of each granule
+    assert!((v["statistics"]["max_force_n"]["mean"].as_f64().unwrap() - fb["mean"].as_f64().unwrap()).abs() < 1e-9);
+}

@@ -825,3 +825,161 @@ pub async fn post(
         }
     }
 }
+
+/// The request of a series.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeriesRequest {
+    /// Preset id (its variability: diameter range, yield point, stiffness and breakage
+    /// force with their standard deviations).
+    pub material: String,
+    /// Granules to test (1–1000).
+    pub repeats: Option<usize>,
+    /// Seed of the draws.
+    pub seed: Option<u64>,
+    /// The machine.
+    pub machine: Option<MachineSpec>,
+    /// Breakage on or off (default on).
+    pub breakage: Option<SeriesBreakage>,
+    /// Break detection.
+    pub break_detection: Option<DetectionSpec>,
+    /// The program (as for one test).
+    pub program: Value,
+    /// Return every granule's results too.
+    pub include_granules: Option<bool>,
+}
+
+/// Breakage of a series.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeriesBreakage {
+    /// Whether the granules can break (default true).
+    pub enabled: Option<bool>,
+}
+
+/// `POST /api/v1/compression/series`.
+pub async fn post_series(
+    State(state): State<AppState>,
+    ApiJson(req): ApiJson<SeriesRequest>,
+) -> Result<Response, ApiError> {
+    let material = library().get(&req.material).ok_or_else(|| {
+        let known: Vec<_> = library().materials.iter().map(|m| m.id.as_str()).collect();
+        ApiError::field(
+            "/material",
+            format!("unknown preset {:?}; known: {}", req.material, known.join(", ")),
+        )
+    })?;
+    let mut c = Checker::default();
+    let repeats = req.repeats.unwrap_or(100);
+    if !(1..=1000).contains(&repeats) {
+        c.push("/repeats", format!("{repeats} is out of range: allowed [1, 1000]"));
+    }
+    let machine = machine(&req.machine.unwrap_or_default(), &mut c);
+    let det = req.break_detection.unwrap_or_default();
+    let drop = c.range(
+        "/break_detection/drop_percent_of_peak",
+        det.drop_percent_of_peak.unwrap_or(80.0),
+        0.0,
+        100.0,
+        true,
+    );
+    let activation = c.range(
+        "/break_detection/activation_force_n",
+        det.activation_force_n.unwrap_or(0.1),
+        0.0,
+        1e4,
+        false,
+    );
+    let mut errors = Vec::new();
+    if let Value::Object(o) = &req.program {
+        for k in o.keys().filter(|k| *k != "steps") {
+            errors.push(FieldError {
+                field: format!("/program/{k}"),
+                message: "is not a field of a series program; its fields: steps".into(),
+            });
+        }
+    }
+    let list = match req.program.get("steps") {
+        Some(v) => steps(v, "/program/steps", 0, &mut errors),
+        None => {
+            errors.push(FieldError {
+                field: "/program/steps".into(),
+                message: "is required: the ordered steps of each test".into(),
+            });
+            Vec::new()
+        }
+    };
+    c.errors.extend(errors);
+    let program = Program {
+        pretest: None,
+        steps: list,
+    };
+    let expanded = match program.expand() {
+        Ok(s) => Some(s),
+        Err(es) => {
+            c.errors.extend(es.iter().map(|e| FieldError {
+                field: program_pointer(e),
+                message: e.message.clone(),
+            }));
+            None
+        }
+    };
+    c.finish().map_err(ApiError::invalid)?;
+    let steps = expanded.unwrap_or_default();
+    // refused before computing beyond the samples of one request
+    let (spec0, _) = crate::rigs::compression::series::draw(material, req.seed.unwrap_or(1), 0, false);
+    let samples = estimate_samples(&spec0, &steps, &machine) * repeats as f64;
+    if samples > 2.0 * crate::rigs::compression::run::MAX_SAMPLES {
+        return Err(ApiError::field(
+            "/repeats",
+            format!(
+                "{repeats} granules of this program would record about {} samples; one series may record at most {} (fewer granules or cycles, or a lower sampling rate)",
+                readable(samples),
+                readable(2.0 * crate::rigs::compression::run::MAX_SAMPLES)
+            ),
+        ));
+    }
+    let breakage = req.breakage.and_then(|b| b.enabled).unwrap_or(true);
+    let detection = Breakage {
+        force: None,
+        drop_percent_of_peak: drop,
+        activation_force: activation,
+    };
+    let seed = req.seed.unwrap_or(1);
+    let clock = std::time::Instant::now();
+    let result = state
+        .pool
+        .run(move |deadline| {
+            crate::rigs::compression::series::series(
+                material,
+                repeats,
+                seed,
+                &steps,
+                &machine,
+                &detection,
+                breakage,
+                Some(deadline),
+            )
+        })
+        .await?;
+    if result.repeats < repeats {
+        return Err(super::compute::over_budget(state.pool.budget));
+    }
+    let statistics: serde_json::Map<String, Value> = result
+        .statistics
+        .iter()
+        .map(|(k, s)| ((*k).to_string(), json!({"mean": s.mean, "std": s.std, "n": s.n})))
+        .collect();
+    let mut body = json!({
+        "material": req.material,
+        "repeats": result.repeats,
+        "seed": seed,
+        "statistics": statistics,
+        "variability": "each granule: diameter uniform in the material's range; yield force and displacement (or plastic stiffness) and breakage force normal with Table 3's means and standard deviations; route B per granule",
+        "solver": {"wall_time_s": clock.elapsed().as_secs_f64()},
+    });
+    if req.include_granules.unwrap_or(false) {
+        body["granules"] = serde_json::to_value(&result.granules).unwrap_or(Value::Null);
+    }
+    Ok(axum::Json(body).into_response())
+}

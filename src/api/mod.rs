@@ -49,6 +49,7 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("post", "/api/v1/impact", post(impact::post_impact)),
         ("post", "/api/v1/work-precision", post(work_precision::post)),
         ("post", "/api/v1/compression", post(compression::post)),
+        ("post", "/api/v1/compression/series", post(compression::post_series)),
     ]
 }
 

@@ -14,6 +14,7 @@ pub mod machine;
 pub mod program;
 pub mod result;
 pub mod run;
+pub mod series;
 
 pub use machine::{Breakage, Machine};
 pub use program::{Control, Pretest, Program, Step, Until};

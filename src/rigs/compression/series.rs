@@ -1,0 +1,193 @@
+//! A series of granules (the paper tested 100): each granule drawn from the material's
+//! variability (diameter within the stated range, yield point, stiffness and breakage
+//! force with their standard deviations, seeded), tested with the same program, and the
+//! statistics of every summary value (mean ± std, like Table 3).
+
+use super::machine::{Breakage, Machine, standard_normal};
+use super::program::ExecutedStep;
+use super::result::{CompressionResult, EndReason};
+use super::run::{Specimen, run};
+use crate::contact::AnyLaw;
+use crate::contact::elastic_plastic::ElasticPlastic;
+use crate::contact::geometry::sphere_mass;
+use crate::contact::plastic::Plastic;
+use crate::contact::yield_point::YieldPoint;
+use crate::materials::Material;
+use crate::math::{PI, Real};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+/// Mean, standard deviation and count of one quantity over the series.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Statistic {
+    /// Mean.
+    pub mean: Real,
+    /// Sample standard deviation (n − 1).
+    pub std: Real,
+    /// Granules that have the value.
+    pub n: usize,
+}
+
+impl Statistic {
+    /// Of a list of values.
+    pub fn of(values: &[Real]) -> Self {
+        let n = values.len();
+        if n == 0 {
+            return Statistic::default();
+        }
+        let mean = values.iter().sum::<Real>() / n as Real;
+        let var = if n > 1 {
+            values.iter().map(|v| (v - mean).powi(2)).sum::<Real>() / (n - 1) as Real
+        } else {
+            0.0
+        };
+        Statistic {
+            mean,
+            std: var.sqrt(),
+            n,
+        }
+    }
+}
+
+/// One granule of the series.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GranuleResult {
+    /// 1-based.
+    pub index: usize,
+    /// Its diameter, m.
+    pub diameter_m: Real,
+    /// Its breakage force, N (None: breakage off).
+    pub breakage_force_n: Option<Real>,
+    /// Why its test ended.
+    pub end_reason: EndReason,
+    /// Its largest force, N.
+    pub max_force_n: Real,
+    /// e_eq of its first cycle (Eq. 61).
+    pub first_cycle_equivalent_restitution: Option<Real>,
+    /// Plastic displacement of its first cycle, m.
+    pub first_cycle_plastic_displacement_m: Option<Real>,
+    /// Its work to breakage, J.
+    pub work_to_breakage_j: Option<Real>,
+}
+
+/// A drawn value, normal with mean and std, at least 5 % of the mean.
+fn normal(rng: &mut ChaCha8Rng, mean: Real, std: Option<Real>) -> Real {
+    (mean + std.unwrap_or(0.0) * standard_normal(rng)).max(0.05 * mean)
+}
+
+/// The i-th granule of a material: (specimen, breakage force).
+pub fn draw(material: &Material, seed: u64, i: usize, breakage: bool) -> (Specimen, Option<Real>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(i as u64));
+    let [lo, hi] = material.diameter_range_m;
+    let d = rng.random_range(lo..=hi);
+    let law = match material.compression_law {
+        AnyLaw::ElasticPlastic(l) => {
+            let ff = material
+                .yield_force
+                .as_ref()
+                .map_or(8.5, |p| normal(&mut rng, p.value, p.std));
+            let sf = material
+                .yield_displacement
+                .as_ref()
+                .map_or(1e-5, |p| normal(&mut rng, p.value, p.std));
+            YieldPoint::from_compression_yield(ff, sf, d)
+                .and_then(|y| ElasticPlastic::new(y, l.unloading))
+                .map_or(material.compression_law, AnyLaw::ElasticPlastic)
+        }
+        AnyLaw::Plastic(p) => {
+            let k = material
+                .stiffness_plastic
+                .as_ref()
+                .map_or(2.0 * PI * p.radius * p.yield_pressure, |k| {
+                    normal(&mut rng, k.value, k.std)
+                });
+            Plastic::new(0.5 * d, k / (PI * d), p.unloading).map_or(material.compression_law, AnyLaw::Plastic)
+        }
+        other => other,
+    };
+    let fb = breakage.then(|| normal(&mut rng, material.breakage_force.value, material.breakage_force.std));
+    (
+        Specimen {
+            law,
+            diameter: d,
+            mass: sphere_mass(d, material.density.value),
+        },
+        fb,
+    )
+}
+
+/// The series and its statistics.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SeriesResult {
+    /// Granules tested.
+    pub repeats: usize,
+    /// Statistics by quantity.
+    pub statistics: Vec<(&'static str, Statistic)>,
+    /// The single granules.
+    pub granules: Vec<GranuleResult>,
+}
+
+/// Test `repeats` granules of `material` with the same program.
+#[allow(clippy::too_many_arguments)]
+pub fn series(
+    material: &Material,
+    repeats: usize,
+    seed: u64,
+    steps: &[ExecutedStep],
+    machine: &Machine,
+    detection: &Breakage,
+    breakage: bool,
+    deadline: Option<std::time::Instant>,
+) -> SeriesResult {
+    let mut granules = Vec::with_capacity(repeats);
+    for i in 0..repeats {
+        if deadline.is_some_and(|d| std::time::Instant::now() >= d) || crate::numerics::budget::cancelled() {
+            break;
+        }
+        let (spec, fb) = draw(material, seed, i, breakage);
+        let b = Breakage {
+            force: fb,
+            ..*detection
+        };
+        let m = Machine {
+            seed: machine.seed.wrapping_add(i as u64),
+            ..*machine
+        };
+        let r: CompressionResult = run(&spec, None, steps, &m, &b, deadline);
+        granules.push(GranuleResult {
+            index: i + 1,
+            diameter_m: spec.diameter,
+            breakage_force_n: fb,
+            end_reason: r.end_reason,
+            max_force_n: r.summary.max_force_n,
+            first_cycle_equivalent_restitution: r.cycles.first().map(|c| c.equivalent_restitution),
+            first_cycle_plastic_displacement_m: r.cycles.first().map(|c| c.plastic_displacement_m),
+            work_to_breakage_j: r.summary.work_to_breakage_j,
+        });
+    }
+    let pick =
+        |f: &dyn Fn(&GranuleResult) -> Option<Real>| Statistic::of(&granules.iter().filter_map(f).collect::<Vec<_>>());
+    let statistics = vec![
+        ("diameter_m", pick(&|g| Some(g.diameter_m))),
+        ("max_force_n", pick(&|g| Some(g.max_force_n))),
+        (
+            "breakage_force_n",
+            pick(&|g| g.breakage_force_n.filter(|_| g.end_reason == EndReason::BreakDetected)),
+        ),
+        ("work_to_breakage_j", pick(&|g| g.work_to_breakage_j)),
+        (
+            "first_cycle_equivalent_restitution",
+            pick(&|g| g.first_cycle_equivalent_restitution),
+        ),
+        (
+            "first_cycle_plastic_displacement_m",
+            pick(&|g| g.first_cycle_plastic_displacement_m),
+        ),
+    ];
+    SeriesResult {
+        repeats: granules.len(),
+        statistics,
+        granules,
+    }
+}
