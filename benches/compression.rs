@@ -73,12 +73,34 @@ fn bench(c: &mut Criterion) {
         let r = run(&x13, None, &p, &Machine::default(), &Breakage::default(), None);
         eprintln!("{n} cycles: {} samples", r.samples);
         g.bench_function(format!("cycles_{n}"), |bb| {
-            bb.iter(|| run(black_box(&x13), None, &p, &Machine::default(), &Breakage::default(), None).samples)
+            bb.iter(|| {
+                run(
+                    black_box(&x13),
+                    None,
+                    &p,
+                    &Machine::default(),
+                    &Breakage::default(),
+                    None,
+                )
+                .samples
+            })
         });
     }
     let m = library().get("gamma-alumina").unwrap();
     g.bench_function("series_100_to_breakage", |bb| {
-        bb.iter(|| series(black_box(m), 100, 3, &to_break, &Machine::default(), &Breakage::default(), true, None).repeats)
+        bb.iter(|| {
+            series(
+                black_box(m),
+                100,
+                3,
+                &to_break,
+                &Machine::default(),
+                &Breakage::default(),
+                true,
+                None,
+            )
+            .repeats
+        })
     });
     g.finish();
 }

@@ -10,6 +10,7 @@ let laws = [];
 function showTab(name) {
   for (const t of document.querySelectorAll(".tab")) t.classList.toggle("active", t.dataset.tab === name);
   $("panel-impact").hidden = name !== "impact";
+  $("panel-compression").hidden = name !== "compression";
   $("panel-wp").hidden = name !== "wp";
 }
 
@@ -224,12 +225,65 @@ async function runWorkPrecision(ev) {
   }
 }
 
+// The compression tab: one request per run, the server's charts, the cycle table.
+const DEFAULT_PROGRAM = {
+  steps: [{ type: "cycle", count: 5, steps: [
+    { type: "load", speed_m_per_s: 2e-5, until: { force_n: 7 } },
+    { type: "unload", speed_m_per_s: 2e-5, until: { force_n: 0 } },
+  ] }],
+};
+
+async function runCompression(ev) {
+  ev.preventDefault();
+  for (const e of $("panel-compression").querySelectorAll(".err")) e.textContent = "";
+  let program;
+  try {
+    program = JSON.parse($("c-program").value);
+  } catch (e) {
+    $("c-error").textContent = `the program is not valid JSON: ${e.message}`;
+    return;
+  }
+  const body = { material: $("c-material").value, plates: $("c-plates").value, program, svg: true,
+    machine: { sampling_hz: Number($("c-sampling_hz").value), force_noise_n: Number($("c-force_noise_n").value) },
+    breakage: { enabled: $("c-breakage").value === "on" } };
+  if ($("c-diameter_m").value.trim() !== "") body.diameter_m = Number($("c-diameter_m").value);
+  $("c-run").disabled = true;
+  try {
+    const resp = await post("/api/v1/compression", body, "application/json");
+    const data = await resp.json();
+    if (!resp.ok) {
+      const placed = (data.errors || []).map((fe) => {
+        const t = $("panel-compression").querySelector(`.err[data-for="${fe.field}"]`)
+          || (fe.field.startsWith("/program") ? $("panel-compression").querySelector('.err[data-for="/program"]') : null);
+        if (t) t.textContent = `${fe.field}: ${fe.message}`;
+        return !!t;
+      });
+      if (!placed.some((x) => x)) $("c-error").textContent = data.detail;
+      return;
+    }
+    $("c-end").textContent = data.end_reason;
+    $("c-end-detail").textContent = data.end_detail;
+    $("c-cycles").tBodies[0].innerHTML = data.cycles.map((c) => `<tr><td>${c.index}</td><td>${c.max_force_n.toFixed(3)}</td><td>${(c.max_displacement_m * 1e6).toFixed(2)}</td><td>${(c.loading_work_j * 1e6).toFixed(3)}</td><td>${(c.elastic_work_j * 1e6).toFixed(3)}</td><td>${c.equivalent_restitution.toFixed(4)}</td><td>${(c.plastic_displacement_m * 1e6).toFixed(3)}</td></tr>`).join("");
+    $("c-chart-fs").innerHTML = data.svg.force_displacement;
+    $("c-chart-ft").innerHTML = data.svg.force_time;
+    const rows = data.curve.time_s.map((t, i) => `${t},${data.curve.displacement_m[i]},${data.curve.force_n[i]}`);
+    $("c-csv-link").href = URL.createObjectURL(new Blob([["time_s,displacement_m,force_n", "s,m,N", ...rows].join("\n") + "\n"], { type: "text/csv" }));
+    $("c-results").hidden = false;
+  } catch (e) {
+    $("c-error").textContent = String(e);
+  } finally {
+    $("c-run").disabled = false;
+  }
+}
+
 async function init() {
   for (const t of document.querySelectorAll(".tab")) t.addEventListener("click", () => showTab(t.dataset.tab));
   $("law-type").addEventListener("change", buildLawFields);
   $("material").addEventListener("change", fillPreset);
   $("impact-form").addEventListener("submit", runImpact);
   $("wp-form").addEventListener("submit", runWorkPrecision);
+  $("c-form").addEventListener("submit", runCompression);
+  $("c-program").value = JSON.stringify(DEFAULT_PROGRAM, null, 2);
   const [lib, models] = await Promise.all([fetch("/api/v1/materials").then((r) => r.json()), fetch("/api/v1/models").then((r) => r.json())]);
   materials = lib.materials;
   laws = models.laws;
@@ -251,6 +305,13 @@ async function init() {
     o.textContent = `${m.id} — ${m.name}`;
     $("material").appendChild(o);
   }
+  for (const m of materials) {
+    const o = document.createElement("option");
+    o.value = m.id;
+    o.textContent = `${m.id} — ${m.name}`;
+    $("c-material").appendChild(o);
+  }
+  $("c-material").value = "zeolite-13x";
   $("material").value = "gamma-alumina";
   fillPreset();
   document.body.dataset.ready = "true";

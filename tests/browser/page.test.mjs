@@ -173,6 +173,28 @@ await check("a failed chart shows the server's message, not raw JSON", async (pa
   assert((await page.innerHTML("#wp-chart")) === "", "no raw JSON in the chart's place");
 });
 
+await check("the compression tab runs a cyclic program and shows the cycle table", async (page, errors) => {
+  await page.goto(base + "/");
+  await page.waitForSelector("body[data-ready=true]");
+  await page.click("#tab-compression");
+  const posts = [];
+  page.on("request", (r) => { if (r.method() === "POST") posts.push(r.url()); });
+  await page.click("#c-run");
+  await page.waitForSelector("#c-chart-fs svg", { timeout: 15000 });
+  assert(posts.length === 1, `one request, got ${posts.length}`);
+  assert((await page.textContent("#c-end")) === "program_complete", "end reason shown");
+  const rows = await page.locator("#c-cycles tbody tr").count();
+  assert(rows === 5, `5 cycles in the table, got ${rows}`);
+  const title = await page.textContent("#c-chart-fs svg");
+  assert(title.includes("zeolite-13x"), "chart names the material");
+  assert((await page.getAttribute("#c-csv-link", "href")).startsWith("blob:"), "CSV link");
+  assert(errors.length === 0, "console errors: " + errors.join("; "));
+  // a bad program: the server's message next to the program (the browser logs the 422)
+  await page.fill("#c-program", JSON.stringify({ steps: [{ type: "load", speed_m_per_s: -1, until: { force_n: 1 } }] }));
+  await page.click("#c-run");
+  await page.waitForFunction(() => document.querySelector('#panel-compression .err[data-for="/program"]').textContent.includes("speed_m_per_s"), null, { timeout: 15000 });
+});
+
 await browser.close();
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);
