@@ -177,8 +177,8 @@ paths:
         negligible, so every sample solves force equilibrium (stated in model_report).
         `Accept: text/csv` gives the curve (`time_s,displacement_m,force_n` and a units
         row); `Accept: image/svg+xml` a chart (`?chart=force-displacement`, the default,
-        or `force-time`). Still to come: cyclic hardening (Eqs. 54–60) and creep, listed
-        as not modelled in model_report.
+        or `force-time`). Still to come: creep at holds, listed as not modelled in
+        model_report.
       parameters:
         - name: chart
           in: query
@@ -802,6 +802,13 @@ components:
                 trigger_force_n: { type: number, exclusiveMinimum: 0, maximum: 100 }
             steps: { type: array, minItems: 1, items: { $ref: "#/components/schemas/CompressionStep" } }
         svg: { type: boolean, default: false }
+        cyclic_hardening:
+          type: object
+          additionalProperties: false
+          description: "Eqs. 54–60: each reload after a full unload adds s_pl,1/z^α and stiffens the elastic branch (default: on when the preset gives α)"
+          properties:
+            enabled: { type: boolean }
+            alpha: { type: number, minimum: 0.1, maximum: 10 }
     CompressionResponse:
       type: object
       required: [end_reason, end_detail, curve, events, cycles, summary, model_report, model, solver]

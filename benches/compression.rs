@@ -17,6 +17,7 @@ fn specimen(id: &str) -> Specimen {
         law: m.compression_law,
         diameter: m.diameter.value,
         mass: m.mass(),
+        hardening: None,
     }
 }
 

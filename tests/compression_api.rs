@@ -231,3 +231,83 @@ async fn a_series_of_a_hundred_granules_like_table_3() {
     // the max force read is the breakage force of each granule
     assert!((v["statistics"]["max_force_n"]["mean"].as_f64().unwrap() - fb["mean"].as_f64().unwrap()).abs() < 1e-9);
 }
+
+#[tokio::test]
+async fn cyclic_hardening_follows_eqs_54_to_60() {
+    // zeolite 13X, d = 1.68 mm, 20 cycles at 7 N (Figs. 27–28); the preset's α = 2
+    let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false},
+        "program": {"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let hardening = v["model_report"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|l| l["effect"] == "cyclic_hardening")
+        .unwrap();
+    assert_eq!(hardening["included"], true);
+    let cycles = v["cycles"].as_array().unwrap();
+    let get = |c: &Value, k: &str| c[k].as_f64().unwrap();
+    let s_pl1 = get(&cycles[0], "plastic_displacement_m");
+    // route B at d = 1.68 mm from Table 3 (F_F, s_F), written out: E* = π p_F √(d/s_F)
+    let m = granulab::materials::library().get("zeolite-13x").unwrap();
+    let (ff, sf, d) = (
+        m.yield_force.as_ref().unwrap().value,
+        m.yield_displacement.as_ref().unwrap().value,
+        1.68e-3,
+    );
+    let p_f = 6.0 * ff / (std::f64::consts::PI * d * sf);
+    let e_star = std::f64::consts::PI * p_f * (d / sf).sqrt();
+    let c = e_star * d.sqrt() / 6.0;
+    let mut prior = s_pl1;
+    let mut last_e = get(&cycles[0], "equivalent_restitution");
+    for (i, cy) in cycles.iter().enumerate().skip(1) {
+        let z = (i + 1) as f64;
+        // Eq. 57: s_pl,z = s_pl,1/z^α
+        let s_pl = s_pl1 / z.powi(2);
+        assert!(
+            (get(cy, "plastic_displacement_m") / s_pl - 1.0).abs() < 1e-9,
+            "cycle {z}"
+        );
+        // Eq. 54: the elastic work of the cycle on a contact flattened by P, and the
+        // loading work W_el + ½ F_amp s_pl,z of the plastic increment taken up with the force
+        let s_el = (7.0 / c + prior.powf(1.5)).powf(2.0 / 3.0) - prior;
+        let w_el = c * (0.4 * ((s_el + prior).powf(2.5) - prior.powf(2.5)) - prior.powf(1.5) * s_el);
+        let w_l = w_el + 0.5 * 7.0 * s_pl;
+        assert!(
+            (get(cy, "elastic_work_j") / w_el - 1.0).abs() < 1e-4,
+            "cycle {z}: {} vs {w_el}",
+            get(cy, "elastic_work_j")
+        );
+        assert!((get(cy, "loading_work_j") / w_l - 1.0).abs() < 1e-4, "cycle {z}");
+        // e_eq rises to saturation (Fig. 28)
+        let e = get(cy, "equivalent_restitution");
+        assert!(e > last_e, "cycle {z}: e_eq {e} after {last_e}");
+        last_e = e;
+        prior += s_pl;
+    }
+    assert!(last_e > 0.99);
+    // Eq. 60: the elastic stiffness at the amplitude rises from cycle to cycle: the
+    // elastic displacement at 7 N shrinks
+    let s_el = |p: f64| (7.0 / c + p.powf(1.5)).powf(2.0 / 3.0) - p;
+    assert!(s_el(prior) < s_el(s_pl1));
+    // with hardening off, reloading to the same amplitude is elastic (e_eq = 1)
+    let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": false},
+        "program": {"steps": [{"type": "cycle", "count": 3, "steps": load_unload(7.0)}]}});
+    let (_, v) = json_of(body).await;
+    assert!((v["cycles"][2]["equivalent_restitution"].as_f64().unwrap() - 1.0).abs() < 1e-4);
+    // increasing amplitude: above the previous maximum plastic flow resumes (Figs. 29–30)
+    let mut steps = Vec::new();
+    for f in [2.2, 5.2] {
+        steps.push(json!({"type": "cycle", "count": 3, "steps": load_unload(f)}));
+    }
+    let body = json!({"material": "zeolite-13x", "diameter_m": 1.62e-3, "breakage": {"enabled": false}, "program": {"steps": steps}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let cycles = v["cycles"].as_array().unwrap();
+    assert_eq!(cycles.len(), 6);
+    let pl: Vec<f64> = cycles.iter().map(|c| get(c, "plastic_displacement_m")).collect();
+    // the first cycle at 5.2 N flows plastically far more than the last at 2.2 N
+    assert!(pl[3] > 5.0 * pl[2], "{pl:?}");
+    assert!((pl[4] / (pl[3] / 4.0) - 1.0).abs() < 1e-9, "{pl:?}");
+}

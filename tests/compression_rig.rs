@@ -19,6 +19,7 @@ fn hertz() -> Specimen {
         law: AnyLaw::Hertz(Hertz::new(E_STAR, 0.5 * D).unwrap()),
         diameter: D,
         mass: std::f64::consts::PI / 6.0 * D.powi(3) * 1040.0,
+        hardening: None,
     }
 }
 
@@ -106,6 +107,7 @@ fn sodium_benzoate_loads_on_eq35_and_releases_f_squared_over_2k() {
         law: m.compression_law,
         diameter: d,
         mass: m.mass(),
+        hardening: None,
     };
     let AnyLaw::Plastic(p) = m.compression_law else {
         panic!("plastic preset")
@@ -143,6 +145,7 @@ fn breakage_is_detected_as_a_drop_from_the_peak() {
         law: m.compression_law,
         diameter: m.diameter.value,
         mass: m.mass(),
+        hardening: None,
     };
     let p = Program {
         pretest: None,
@@ -216,15 +219,16 @@ fn the_sensor_is_seeded() {
 }
 
 #[test]
-fn cycles_at_constant_amplitude_without_hardening_yet() {
-    // Until the cyclic hardening of Eqs. 54–60 is tied to the history (the compression
-    // issue), reloading to the same amplitude follows the unloading curve: plastic
-    // displacement in cycle 1 only, e_eq = 1 after it.
+fn cycles_at_constant_amplitude_without_hardening() {
+    // Without the cyclic hardening of Eqs. 54–60 (switched off here), reloading to the
+    // same amplitude follows the unloading curve: plastic displacement in cycle 1 only,
+    // e_eq = 1 after it.
     let m = library().get("zeolite-13x").unwrap();
     let spec = Specimen {
         law: m.compression_law,
         diameter: m.diameter.value,
         mass: m.mass(),
+        hardening: None,
     };
     let p = Program {
         pretest: None,

@@ -87,6 +87,18 @@ pub struct CompressionRequest {
     pub program: Value,
     /// Add both charts (SVG) to the JSON.
     pub svg: Option<bool>,
+    /// Cyclic hardening (Eqs. 54–60).
+    pub cyclic_hardening: Option<HardeningSpec>,
+}
+
+/// Cyclic hardening of a request.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HardeningSpec {
+    /// Whether the granule hardens (default: when the preset gives α).
+    pub enabled: Option<bool>,
+    /// Saturation exponent α of Eq. 57 (default: the preset's).
+    pub alpha: Option<f64>,
 }
 
 /// One line of the model report.
@@ -456,7 +468,8 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
     let plate = library().target.elastic_body();
     let mut preset_values = preset.map(|m| m.preset_values(plate)).unwrap_or_default();
     if let Some(m) = preset {
-        preset_values.default_law = Some(m.compression_law);
+        // the preset's compression law rebuilt at this diameter (route B)
+        preset_values.default_law = Some(m.compression_law_at_mean(d));
     }
     let contact = assemble(
         Granule {
@@ -496,10 +509,39 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
             "is required for breakage without a material preset",
         ));
     }
+    let hspec = req.cyclic_hardening.unwrap_or_default();
+    let alpha = hspec
+        .alpha
+        .or(preset.and_then(|m| m.cyclic_alpha.as_ref().map(|a| a.value)));
+    let hardening = match (hspec.enabled.unwrap_or(alpha.is_some()), alpha) {
+        (false, _) => None,
+        (true, Some(a)) if (0.1..=10.0).contains(&a) => {
+            crate::rigs::compression::hardening::Hardening::of(&contact.law, d, a)
+        }
+        (true, Some(a)) => {
+            return Err(ApiError::field(
+                "/cyclic_hardening/alpha",
+                format!("{} is out of range: allowed [0.1, 10]", readable(a)),
+            ));
+        }
+        (true, None) => {
+            return Err(ApiError::field(
+                "/cyclic_hardening/alpha",
+                "is required: this material has no saturation exponent α (Eq. 57, Fig. 26)",
+            ));
+        }
+    };
+    if hspec.enabled == Some(true) && hardening.is_none() {
+        return Err(ApiError::field(
+            "/cyclic_hardening/enabled",
+            "Eq. 54 needs a law with an elastic modulus E* (elastic-plastic, elastic-perfectly-plastic, thornton, hertz)",
+        ));
+    }
     let spec = Specimen {
         law: contact.law,
         diameter: d,
         mass: sphere_mass(d, rho),
+        hardening,
     };
     let steps = program
         .expand()
@@ -629,14 +671,19 @@ fn model_report(
             effect: "plate_compliance",
             estimate: if steel { 0.0646 } else { 0.0 },
             included: steel,
-            reason: format!("{plates}: the plates' compliance enters E* by Eq. 4 (it lowers E* by a few per cent for the paper's granules)"),
+            reason: format!(
+                "{plates}: the plates' compliance enters E* by Eq. 4 (it lowers E* by a few per cent for the paper's granules)"
+            ),
         },
         ModelLine {
             effect: "frame_compliance",
             estimate: m.frame_stiffness.map_or(0.0, |k| 1.0 / k),
             included: m.frame_stiffness.is_some(),
             reason: match m.frame_stiffness {
-                Some(k) => format!("a frame of {} N/m in series: the punch displacement includes F/k_frame", readable(k)),
+                Some(k) => format!(
+                    "a frame of {} N/m in series: the punch displacement includes F/k_frame",
+                    readable(k)
+                ),
                 None => "no frame stiffness given: a stiff frame (the recorded displacement is the granule's)".into(),
             },
         },
@@ -645,7 +692,10 @@ fn model_report(
             estimate: breakage.unwrap_or(0.0),
             included: breakage.is_some(),
             reason: match breakage {
-                Some(f) => format!("the granule breaks at F_B = {} N; detection by a drop from the peak", readable(f)),
+                Some(f) => format!(
+                    "the granule breaks at F_B = {} N; detection by a drop from the peak",
+                    readable(f)
+                ),
                 None => "breakage switched off".into(),
             },
         },
@@ -662,9 +712,17 @@ fn model_report(
         },
         ModelLine {
             effect: "cyclic_hardening",
-            estimate: 0.0,
-            included: false,
-            reason: "not modelled yet (Eqs. 54–60): reloading below the previous maximum follows the unloading curve elastically".into(),
+            estimate: spec.hardening.map_or(0.0, |h| h.alpha),
+            included: spec.hardening.is_some(),
+            reason: match spec.hardening {
+                Some(h) => format!(
+                    "Eqs. 54–60: each reload after a full unload adds s_pl,1/z^α (α = {}) and stiffens the elastic branch; the estimate is α",
+                    readable(h.alpha)
+                ),
+                None => {
+                    "off: reloading below the previous maximum follows the law's unloading curve elastically".into()
+                }
+            },
         },
         ModelLine {
             effect: "creep",

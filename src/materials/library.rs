@@ -126,6 +126,40 @@ impl Material {
         }
     }
 
+    /// The compression law for a granule of diameter `d` (m) with yield point (F_F, s_F)
+    /// or plastic stiffness k_pl,g: route B rebuilt at that diameter (the preset's own
+    /// law is built at d50), keeping the preset's unloading.
+    pub fn compression_law_at(
+        &self,
+        d: Real,
+        yield_force: Real,
+        yield_displacement: Real,
+        plastic_stiffness: Real,
+    ) -> AnyLaw {
+        match self.compression_law {
+            AnyLaw::ElasticPlastic(l) => YieldPoint::from_compression_yield(yield_force, yield_displacement, d)
+                .and_then(|y| ElasticPlastic::new(y, l.unloading))
+                .map_or(self.compression_law, AnyLaw::ElasticPlastic),
+            AnyLaw::Plastic(p) => Plastic::new(0.5 * d, plastic_stiffness / (PI * d), p.unloading)
+                .map_or(self.compression_law, AnyLaw::Plastic),
+            other => other,
+        }
+    }
+
+    /// [`Material::compression_law_at`] with Table 3's mean values.
+    pub fn compression_law_at_mean(&self, d: Real) -> AnyLaw {
+        let ff = self.yield_force.as_ref().map_or(0.0, |p| p.value);
+        let sf = self.yield_displacement.as_ref().map_or(0.0, |p| p.value);
+        let kp = match self.compression_law {
+            AnyLaw::Plastic(p) => self
+                .stiffness_plastic
+                .as_ref()
+                .map_or(2.0 * PI * p.radius * p.yield_pressure, |k| k.value),
+            _ => 0.0,
+        };
+        self.compression_law_at(d, ff, sf, kp)
+    }
+
     /// The compression preset in the wall–granule–wall geometry.
     pub fn compression_contact(&self) -> Compressed<AnyLaw> {
         Compressed(self.compression_law)

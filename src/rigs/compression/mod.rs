@@ -6,10 +6,11 @@
 //! two contacts in series with the machine frame, every law of the core through
 //! [`crate::contact::Compressed`], the seeded force sensor, breakage and its detection
 //! as a drop from the peak, events, one row per cycle (works, e_eq of Eq. 61, plastic
-//! displacement) and the summary. Still to come (the compression-rig issue): cyclic
-//! hardening tied to the history (Eqs. 54–60), creep at holds, the curve
-//! analysis, series of granules, and the HTTP route.
+//! displacement), cyclic hardening tied to the history (Eqs. 54–60, [`hardening`]), the
+//! summary and series of granules. Still to come (the compression-rig issue): creep at
+//! holds and the analysis of a curve.
 
+pub mod hardening;
 pub mod machine;
 pub mod program;
 pub mod result;

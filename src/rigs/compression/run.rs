@@ -3,6 +3,7 @@
 //! inertia is negligible, so each sample solves force equilibrium along the path
 //! (x = s + F(s)/k_frame) instead of an ODE.
 
+use super::hardening::{Cycle, Hardening};
 use super::machine::{Breakage, Machine, Sensor};
 use super::program::{Control, ExecutedStep, Pretest, Step, Until};
 use super::result::{CompressionResult, Curve, CycleRow, EndReason, Event, EventKind, Summary};
@@ -19,6 +20,8 @@ pub struct Specimen {
     pub diameter: Real,
     /// Mass m1, kg.
     pub mass: Real,
+    /// Cyclic hardening (Eqs. 54–60), if the granule hardens.
+    pub hardening: Option<Hardening>,
 }
 
 /// Why a test could not be run.
@@ -69,6 +72,19 @@ struct Rig<'a> {
     samples: u64,
     /// Whether samples are recorded (not during the pretest).
     recording: bool,
+    hardening: Option<Hardening>,
+    /// The hardening cycle under way (cycle ≥ 2 at an amplitude).
+    cycle: Option<Cycle>,
+    /// Shift of the law's curve by the plastic displacement of the hardening cycles, m.
+    shift: Real,
+    /// Largest force of the contact so far, N.
+    f_hist: Real,
+    /// First-cycle plastic displacement at the current amplitude, m.
+    s_pl1: Real,
+    /// Cycles completed at the current amplitude.
+    z: u32,
+    /// A full unload just ended: the next load starts a hardening cycle.
+    reload_pending: bool,
     deadline: Option<std::time::Instant>,
 }
 
@@ -113,6 +129,13 @@ pub fn run(
         step_index: Vec::new(),
         samples: 0,
         recording: true,
+        hardening: spec.hardening,
+        cycle: None,
+        shift: 0.0,
+        f_hist: 0.0,
+        s_pl1: 0.0,
+        z: 0,
+        reload_pending: false,
         deadline,
     };
     if pretest.is_none() {
@@ -168,9 +191,19 @@ impl Rig<'_> {
     /// Force of the granule at displacement s on the current history (true force).
     fn force_at(&self, s: Real, rate: Real) -> Real {
         if self.st.broken {
-            0.0
-        } else {
-            self.law.force(&Kinematics::moving(s, rate), &self.st.h)
+            return 0.0;
+        }
+        match (self.hardening, &self.cycle) {
+            (Some(h), Some(c)) => h.force(c, s),
+            _ => self.law.force(&Kinematics::moving(s - self.shift, rate), &self.st.h),
+        }
+    }
+
+    /// Permanent displacement of the contact now, m.
+    fn permanent(&self) -> Real {
+        match &self.cycle {
+            Some(c) => Hardening::permanent(c),
+            None => self.law.permanent_overlap(&self.st.h) + self.shift,
         }
     }
 
@@ -187,7 +220,7 @@ impl Rig<'_> {
 
     /// Granule displacement where the force equals `f` on the branch of `rate`.
     fn solve_force(&self, f: Real, rate: Real) -> Option<Real> {
-        let lo = self.law.permanent_overlap(&self.st.h).min(self.st.s);
+        let lo = self.permanent().min(self.st.s);
         let g = |s: Real| self.force_at(s, rate) - f;
         let mut hi = self.st.s.max(lo) + 1e-9;
         let mut n = 0;
@@ -205,8 +238,23 @@ impl Rig<'_> {
     fn move_to(&mut self, t: Real, x: Real, s: Real, rate: Real) {
         let f_before = self.st.f;
         let s_before = self.st.s;
-        let f = self.force_at(s, rate);
-        self.law.advance(&Kinematics::moving(s, rate), &mut self.st.h);
+        let mut f = self.force_at(s, rate);
+        if let (Some(h), Some(c)) = (self.hardening, self.cycle)
+            && c.top.is_none()
+            && f > self.f_hist
+        {
+            // beyond the contact's largest force: plastic flow resumes on the law's
+            // loading curve, shifted by the plastic displacement of the cycles
+            let s_star = h.loading_displacement(&c, self.f_hist);
+            self.shift = s_star - self.law.max_displacement(&self.st.h);
+            self.cycle = None;
+            f = self.force_at(s, rate);
+        }
+        if self.cycle.is_none() {
+            self.law
+                .advance(&Kinematics::moving(s - self.shift, rate), &mut self.st.h);
+        }
+        self.f_hist = self.f_hist.max(f);
         self.st.t = t;
         self.st.x = x;
         self.st.s = s;
@@ -309,12 +357,48 @@ impl Rig<'_> {
             } else {
                 0.0
             };
-            let permanent = self.law.permanent_overlap(&self.st.h);
+            let permanent = self.permanent();
             let before = self.cycles.last().map_or(0.0, |p| p.accumulated_plastic_displacement_m);
             c.accumulated_plastic_displacement_m = permanent;
             c.plastic_displacement_m = permanent - before;
             self.cycles.push(c);
         }
+    }
+
+    /// After a full unload: the cycle count at the amplitude, and a hardening reload next.
+    fn fully_unloaded(&mut self) {
+        if self.hardening.is_none() {
+            return;
+        }
+        match self.cycle {
+            None => {
+                // the law's cycle: a first cycle at a (new) amplitude
+                self.s_pl1 = self.cycles.last().map_or(0.0, |c| c.plastic_displacement_m);
+                self.z = 1;
+            }
+            // the cycle stays until the next load replaces it: its elastic branch and
+            // permanent displacement hold meanwhile
+            Some(c) => self.z = c.z,
+        }
+        self.reload_pending = self.s_pl1 > 0.0;
+    }
+
+    /// At a load after a full unload: the next hardening cycle z + 1.
+    fn start_hardening_cycle(&mut self) {
+        let Some(h) = self.hardening else { return };
+        if !self.reload_pending {
+            return;
+        }
+        self.reload_pending = false;
+        let z = self.z + 1;
+        let amplitude = self.cycles.last().map_or(self.f_hist, |c| c.max_force_n).max(1e-12);
+        self.cycle = Some(Cycle {
+            z,
+            prior: self.permanent(),
+            amplitude,
+            plastic: h.plastic_displacement(self.s_pl1, z),
+            top: None,
+        });
     }
 
     fn execute(&mut self, step: &Step) -> StepEnd {
@@ -329,6 +413,7 @@ impl Rig<'_> {
                     self.close_cycle();
                 }
                 self.open_cycle_if_none();
+                self.start_hardening_cycle();
                 match control {
                     Control::Position => self.load_position(speed, until),
                     Control::Force => self.load_force(force_rate, until),
@@ -336,6 +421,11 @@ impl Rig<'_> {
             }
             Step::Unload { speed, until } => {
                 self.event(EventKind::Reversal, self.st.t, self.st.s, self.st.f);
+                if let (Some(h), Some(c)) = (self.hardening, self.cycle.as_mut())
+                    && c.top.is_none()
+                {
+                    h.reverse(c, self.st.s, self.st.f);
+                }
                 self.unload(speed, until)
             }
             Step::Hold { duration, .. } => {
@@ -352,6 +442,11 @@ impl Rig<'_> {
             }
             Step::Rotate => {
                 self.close_cycle();
+                self.cycle = None;
+                self.shift = 0.0;
+                self.f_hist = 0.0;
+                self.z = 0;
+                self.reload_pending = false;
                 self.st.h = History::default();
                 self.st.x = 0.0;
                 self.st.s = 0.0;
@@ -518,13 +613,14 @@ impl Rig<'_> {
                 let sf = if f_end > 0.0 {
                     self.solve_force(f_end, -1.0).unwrap_or(s)
                 } else {
-                    self.law.permanent_overlap(&self.st.h).max(s)
+                    self.permanent().max(s)
                 };
                 let xf = sf + f_end * self.compliance();
                 self.move_to(t_of(xf), xf, sf, -1.0);
                 if f_end == 0.0 {
                     self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
                     self.close_cycle();
+                    self.fully_unloaded();
                 }
                 return StepEnd::Done;
             }
@@ -533,6 +629,7 @@ impl Rig<'_> {
                 if self.st.f == 0.0 {
                     self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
                     self.close_cycle();
+                    self.fully_unloaded();
                 }
                 return StepEnd::Done;
             }

@@ -8,10 +8,7 @@ use super::program::ExecutedStep;
 use super::result::{CompressionResult, EndReason};
 use super::run::{Specimen, run};
 use crate::contact::AnyLaw;
-use crate::contact::elastic_plastic::ElasticPlastic;
 use crate::contact::geometry::sphere_mass;
-use crate::contact::plastic::Plastic;
-use crate::contact::yield_point::YieldPoint;
 use crate::materials::Material;
 use crate::math::{PI, Real};
 use rand::{Rng, SeedableRng};
@@ -81,37 +78,30 @@ pub fn draw(material: &Material, seed: u64, i: usize, breakage: bool) -> (Specim
     let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(1_000_003).wrapping_add(i as u64));
     let [lo, hi] = material.diameter_range_m;
     let d = rng.random_range(lo..=hi);
-    let law = match material.compression_law {
-        AnyLaw::ElasticPlastic(l) => {
-            let ff = material
-                .yield_force
-                .as_ref()
-                .map_or(8.5, |p| normal(&mut rng, p.value, p.std));
-            let sf = material
-                .yield_displacement
-                .as_ref()
-                .map_or(1e-5, |p| normal(&mut rng, p.value, p.std));
-            YieldPoint::from_compression_yield(ff, sf, d)
-                .and_then(|y| ElasticPlastic::new(y, l.unloading))
-                .map_or(material.compression_law, AnyLaw::ElasticPlastic)
-        }
-        AnyLaw::Plastic(p) => {
-            let k = material
-                .stiffness_plastic
-                .as_ref()
-                .map_or(2.0 * PI * p.radius * p.yield_pressure, |k| {
-                    normal(&mut rng, k.value, k.std)
-                });
-            Plastic::new(0.5 * d, k / (PI * d), p.unloading).map_or(material.compression_law, AnyLaw::Plastic)
-        }
-        other => other,
+    let ff = material
+        .yield_force
+        .as_ref()
+        .map_or(0.0, |p| normal(&mut rng, p.value, p.std));
+    let sf = material
+        .yield_displacement
+        .as_ref()
+        .map_or(0.0, |p| normal(&mut rng, p.value, p.std));
+    let kp = match (material.compression_law, material.stiffness_plastic.as_ref()) {
+        (AnyLaw::Plastic(_), Some(k)) => normal(&mut rng, k.value, k.std),
+        (AnyLaw::Plastic(p), None) => 2.0 * PI * p.radius * p.yield_pressure,
+        _ => 0.0,
     };
+    let law = material.compression_law_at(d, ff, sf, kp);
     let fb = breakage.then(|| normal(&mut rng, material.breakage_force.value, material.breakage_force.std));
     (
         Specimen {
             law,
             diameter: d,
             mass: sphere_mass(d, material.density.value),
+            hardening: material
+                .cyclic_alpha
+                .as_ref()
+                .and_then(|a| super::hardening::Hardening::of(&law, d, a.value)),
         },
         fb,
     )
