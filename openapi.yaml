@@ -228,6 +228,31 @@ paths:
         "415": { $ref: "#/components/responses/Problem" }
         "422": { $ref: "#/components/responses/Problem" }
         "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/compression/analysis:
+    post:
+      summary: Analysis of a compression curve (a user's own or a simulated one)
+      description: |
+        E1 from the Hertz part (Eq. 10), the yield point where the curve leaves Hertz (the
+        criteria are stated in the answer), p_F by Eq. 26 and route B, the stiffnesses and
+        κ_A of Table 3, the works and e_eq of every cycle, α and s_pl,1 of a cyclic test
+        (Eq. 57) and breakage, each fitted value with its standard error. The body may be
+        up to 8 MiB (8388608 bytes) on this route.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/CompressionAnalysisRequest" }
+      responses:
+        "200":
+          description: The analysis.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/CompressionAnalysis" }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
 components:
   responses:
     Problem:
@@ -919,6 +944,60 @@ components:
         variability: { type: string }
         solver: { type: object }
         granules: { type: array, items: { type: object } }
+    CompressionAnalysisRequest:
+      type: object
+      additionalProperties: false
+      required: [diameter_m, poisson_ratio]
+      description: the curve once, as arrays (curve) or as CSV text (csv, with columns displacement_m and force_n and an optional units row)
+      properties:
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
+        plates: { type: string, enum: [steel, rigid], default: steel }
+        curve:
+          type: object
+          additionalProperties: false
+          required: [displacement_m, force_n]
+          properties:
+            time_s: { type: array, items: { type: number } }
+            displacement_m: { type: array, items: { type: number } }
+            force_n: { type: array, items: { type: number } }
+        csv: { type: string }
+    Fitted:
+      type: [object, "null"]
+      required: [value, uncertainty]
+      properties:
+        value: { type: [number, "null"] }
+        uncertainty: { type: [number, "null"] }
+    CompressionAnalysis:
+      type: object
+      required: [effective_modulus_paper_pa, youngs_modulus_pa, cycles, criteria]
+      properties:
+        effective_modulus_paper_pa: { $ref: "#/components/schemas/Fitted" }
+        youngs_modulus_pa: { $ref: "#/components/schemas/Fitted" }
+        yield_displacement_m: { type: [number, "null"] }
+        yield_force_n: { type: [number, "null"] }
+        yield_pressure_eq26_pa: { type: [number, "null"] }
+        yield_pressure_route_b_pa: { type: [number, "null"] }
+        stiffness_elastic_n_per_m: { type: [number, "null"] }
+        stiffness_elastic_plastic_n_per_m: { type: [number, "null"] }
+        area_coefficient: { type: [number, "null"] }
+        cycles:
+          type: array
+          items:
+            type: object
+            required: [index, max_force_n, loading_work_j, elastic_work_j, equivalent_restitution, plastic_displacement_m]
+            properties:
+              index: { type: integer }
+              max_force_n: { type: number }
+              loading_work_j: { type: number }
+              elastic_work_j: { type: number }
+              equivalent_restitution: { type: number }
+              plastic_displacement_m: { type: number }
+        first_plastic_displacement_m: { $ref: "#/components/schemas/Fitted" }
+        saturation_alpha: { $ref: "#/components/schemas/Fitted" }
+        breakage_force_n: { type: [number, "null"] }
+        breakage_displacement_m: { type: [number, "null"] }
+        criteria: { type: array, items: { type: string } }
     Curves:
       type: object
       required: [time_s, overlap_m, force_n]

@@ -128,6 +128,10 @@ async fn every_documented_route_answers() {
         } else {
             let body = if path.ends_with("impact") {
                 json!({"material": "gamma-alumina"})
+            } else if path.ends_with("analysis") {
+                let s: Vec<f64> = (0..50).map(|i| i as f64 * 1e-7).collect();
+                let f: Vec<f64> = s.iter().map(|x| 1e9 * x * x.sqrt()).collect();
+                json!({"diameter_m": 1.8e-3, "poisson_ratio": 0.25, "curve": {"displacement_m": s, "force_n": f}})
             } else if path.ends_with("series") {
                 json!({"material": "gamma-alumina", "repeats": 3, "program": {"steps": [{"type": "load", "until": {"force_n": 5}}]}})
             } else if path.ends_with("compression") {

@@ -311,3 +311,93 @@ async fn cyclic_hardening_follows_eqs_54_to_60() {
     assert!(pl[3] > 5.0 * pl[2], "{pl:?}");
     assert!((pl[4] / (pl[3] / 4.0) - 1.0).abs() < 1e-9, "{pl:?}");
 }
+
+async fn analyse(body: Value) -> (StatusCode, Value) {
+    let resp = app()
+        .oneshot(
+            Request::post("/api/v1/compression/analysis")
+                .header(header::CONTENT_TYPE, "application/json")
+                .body(Body::from(body.to_string()))
+                .unwrap(),
+        )
+        .await
+        .unwrap();
+    let s = resp.status();
+    (
+        s,
+        serde_json::from_slice(&resp.into_body().collect().await.unwrap().to_bytes()).unwrap(),
+    )
+}
+
+#[tokio::test]
+async fn analysis_round_trip_recovers_the_parameters() {
+    // simulate an elastic-plastic granule with known E1, ν1, p_F on rigid plates, 5 cycles
+    // to 12 N with hardening (α = 2), with and without sensor noise; analyse the curve
+    let (e1, nu, p_f, d) = (14.5e9, 0.25, 7.215e8, 1.8e-3);
+    for noise in [0.0, 0.002] {
+        let body = json!({"diameter_m": d, "density_kg_m3": 1040, "plates": "rigid", "breakage": {"enabled": false},
+            "law": {"type": "elastic-plastic", "youngs_modulus_pa": e1, "poisson_ratio": nu, "yield_pressure_pa": p_f, "unloading": "hertzian"},
+            "cyclic_hardening": {"enabled": true, "alpha": 2.0}, "machine": {"force_noise_n": noise, "seed": 5},
+            "program": {"steps": [{"type": "cycle", "count": 5, "steps": load_unload(12.0)}]}});
+        let (s, sim) = json_of(body).await;
+        assert_eq!(s, StatusCode::OK, "{sim}");
+        let (s, a) =
+            analyse(json!({"diameter_m": d, "poisson_ratio": nu, "plates": "rigid", "curve": sim["curve"]})).await;
+        assert_eq!(s, StatusCode::OK, "{a}");
+        let got = a["youngs_modulus_pa"]["value"].as_f64().unwrap();
+        let tol = if noise == 0.0 { 1e-6 } else { 0.02 };
+        assert!((got / e1 - 1.0).abs() < tol, "noise {noise}: E1 {got}");
+        // the yield criterion: where Eq. 25 falls 2 % below Hertz, x = s/s_F solving
+        // (3/2)(1 − x^{-1/3}/3)/√x = 0.98 (derived here), bisection
+        let ratio = |x: f64| 1.5 * (1.0 - x.powf(-1.0 / 3.0) / 3.0) / x.sqrt();
+        let (mut lo, mut hi) = (1.0, 2.0);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if ratio(mid) > 0.98 { lo = mid } else { hi = mid }
+        }
+        let e_star = 2.0 * e1 / (1.0 - nu * nu);
+        let s_f_total = 2.0 * std::f64::consts::PI.powi(2) * 0.5 * d * p_f * p_f / (e_star * e_star);
+        let s_y = a["yield_displacement_m"].as_f64().unwrap();
+        let tol = if noise == 0.0 { 2e-8 } else { 0.05 * s_f_total };
+        assert!(
+            (s_y - lo * s_f_total).abs() < tol + 2e-8,
+            "noise {noise}: {s_y} vs {}",
+            lo * s_f_total
+        );
+        // the cycles: works and e_eq as the simulation counted them; α and s_pl,1 recovered
+        let cycles = a["cycles"].as_array().unwrap();
+        assert_eq!(cycles.len(), 5);
+        for (c, r) in cycles.iter().zip(sim["cycles"].as_array().unwrap()) {
+            let de =
+                (c["equivalent_restitution"].as_f64().unwrap() - r["equivalent_restitution"].as_f64().unwrap()).abs();
+            assert!(de < if noise == 0.0 { 1e-9 } else { 0.01 }, "noise {noise}: e_eq {de}");
+        }
+        if noise == 0.0 {
+            assert!(
+                (a["saturation_alpha"]["value"].as_f64().unwrap() - 2.0).abs() < 1e-6,
+                "{}",
+                a["saturation_alpha"]
+            );
+            let spl1 = sim["cycles"][0]["plastic_displacement_m"].as_f64().unwrap();
+            assert!((a["first_plastic_displacement_m"]["value"].as_f64().unwrap() / spl1 - 1.0).abs() < 1e-6);
+        }
+    }
+    // a CSV with a units row, and breakage
+    let body = json!({"material": "gamma-alumina", "breakage": {"force_n": 30}, "program": {"steps": [{"type": "load", "until": {"break": true}}]}});
+    let (_, _, csv) = post(&body, "text/csv").await;
+    let (s, a) =
+        analyse(json!({"diameter_m": 1.8e-3, "poisson_ratio": 0.25, "csv": String::from_utf8(csv).unwrap()})).await;
+    assert_eq!(s, StatusCode::OK, "{a}");
+    assert!(
+        (a["breakage_force_n"].as_f64().unwrap() - 30.0).abs() < 1e-9,
+        "{}",
+        a["breakage_force_n"]
+    );
+    // a bad curve names its field
+    let (s, a) = analyse(
+        json!({"diameter_m": 1.8e-3, "poisson_ratio": 0.25, "curve": {"displacement_m": [0, 1e-6], "force_n": [0]}}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(a["errors"][0]["field"], "/curve");
+}

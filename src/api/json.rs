@@ -14,8 +14,11 @@ use serde_json::Value;
 /// Largest request body, bytes.
 pub const BODY_LIMIT: usize = 64 * 1024;
 
-/// `Json<T>` with the app's own rejection.
-pub struct ApiJson<T>(pub T);
+/// Largest request body of the routes that take measured curves, bytes (8 MiB).
+pub const CURVE_BODY_LIMIT: usize = 8 * 1024 * 1024;
+
+/// `Json<T>` with the app's own rejection, bodies up to `LIMIT` bytes.
+pub struct ApiJson<T, const LIMIT: usize = BODY_LIMIT>(pub T);
 
 /// JSON pointers of every explicit `null` in `v`.
 fn nulls(v: &Value, at: &str, out: &mut Vec<String>) {
@@ -76,7 +79,7 @@ pub fn plain(message: &str, value: Option<&Value>) -> String {
     message.replace('`', "\"")
 }
 
-impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for ApiJson<T> {
+impl<S: Send + Sync, T: DeserializeOwned, const LIMIT: usize> FromRequest<S> for ApiJson<T, LIMIT> {
     type Rejection = ApiError;
 
     async fn from_request(req: Request, _state: &S) -> Result<Self, ApiError> {
@@ -92,11 +95,11 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for ApiJson<T> {
                 format!("send the body as application/json (got {ct:?})"),
             ));
         }
-        let bytes = axum::body::to_bytes(req.into_body(), BODY_LIMIT).await.map_err(|_| {
+        let bytes = axum::body::to_bytes(req.into_body(), LIMIT).await.map_err(|_| {
             ApiError::new(
                 StatusCode::PAYLOAD_TOO_LARGE,
                 "Body too large",
-                format!("the request body exceeds {BODY_LIMIT} bytes (64 KiB)"),
+                format!("the request body exceeds {LIMIT} bytes ({} KiB)", LIMIT / 1024),
             )
         })?;
         // A number beyond the range of doubles (1e999): name its field.

@@ -50,6 +50,7 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("post", "/api/v1/work-precision", post(work_precision::post)),
         ("post", "/api/v1/compression", post(compression::post)),
         ("post", "/api/v1/compression/series", post(compression::post_series)),
+        ("post", "/api/v1/compression/analysis", post(compression::post_analysis)),
     ]
 }
 

@@ -7,9 +7,10 @@
 //! [`crate::contact::Compressed`], the seeded force sensor, breakage and its detection
 //! as a drop from the peak, events, one row per cycle (works, e_eq of Eq. 61, plastic
 //! displacement), cyclic hardening tied to the history (Eqs. 54–60, [`hardening`]), the
-//! summary and series of granules. Still to come (the compression-rig issue): creep at
-//! holds and the analysis of a curve.
+//! summary and series of granules. The analysis of a measured curve
+//! is [`analysis`]. Still to come (the compression-rig issue): creep at holds.
 
+pub mod analysis;
 pub mod hardening;
 pub mod machine;
 pub mod program;
