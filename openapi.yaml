@@ -177,8 +177,8 @@ paths:
         negligible, so every sample solves force equilibrium (stated in model_report).
         `Accept: text/csv` gives the curve (`time_s,displacement_m,force_n` and a units
         row); `Accept: image/svg+xml` a chart (`?chart=force-displacement`, the default,
-        or `force-time`). Still to come: creep at holds, listed as not modelled in
-        model_report.
+        or `force-time`). Holds include creep (5 % of the elastic displacement under
+        load, 5 % of the permanent deformation recovered unloaded, τ = 10 s / ln 20).
       parameters:
         - name: chart
           in: query

@@ -298,3 +298,105 @@ fn bad_programs_are_refused_with_the_step_and_field() {
     }]);
     assert!(e[0].message.contains("at most 20000"), "{:?}", e);
 }
+
+#[test]
+fn holds_creep_with_the_stated_fraction_and_time() {
+    use granulab::contact::{History, Kinematics};
+    use granulab::rigs::compression::creep::{CREEP_FRACTION, CREEP_TIME};
+    let m = library().get("gamma-alumina").unwrap();
+    let spec = Specimen {
+        law: m.compression_law,
+        diameter: m.diameter.value,
+        mass: m.mass(),
+        hardening: None,
+    };
+    let law = Compressed(m.compression_law);
+    let g = |t: f64| 1.0 - (-t / CREEP_TIME).exp();
+    let load = Step::Load {
+        control: Control::Position,
+        speed: V,
+        force_rate: 0.0,
+        until: Until::Force(20.0),
+    };
+    // the state of the law after loading to 20 N, computed here
+    let s0 = granulab::numerics::roots::brent(
+        |s| law.force(&Kinematics::at(s), &History::default()) - 20.0,
+        0.0,
+        1e-3,
+        1e-16,
+    )
+    .unwrap()
+    .x;
+    let mut h = History::default();
+    law.advance(&Kinematics::moving(s0, 1.0), &mut h);
+    let p0 = law.permanent_overlap(&h);
+    // a position hold: the force relaxes along the unloading curve by 5 % of the elastic part
+    let p = Program {
+        pretest: None,
+        steps: vec![
+            load.clone(),
+            Step::Hold {
+                duration: 30.0,
+                control: Control::Position,
+            },
+        ],
+    };
+    let r = test(&spec, &p, &Machine::default(), &Breakage::default());
+    let delta = CREEP_FRACTION * (s0 - p0) * g(30.0);
+    let f_end = law.force(&Kinematics::moving(s0 - delta, -1.0), &h);
+    assert!(
+        (r.curve.force_n.last().unwrap() - f_end).abs() < 1e-6 * f_end,
+        "{} vs {f_end}",
+        r.curve.force_n.last().unwrap()
+    );
+    assert!(*r.curve.force_n.last().unwrap() < 20.0 * 0.99);
+    // a force hold: the force stays and the punch advances by the creep
+    let p = Program {
+        pretest: None,
+        steps: vec![
+            load.clone(),
+            Step::Hold {
+                duration: 30.0,
+                control: Control::Force,
+            },
+        ],
+    };
+    let r = test(&spec, &p, &Machine::default(), &Breakage::default());
+    assert!((r.curve.force_n.last().unwrap() - 20.0).abs() < 1e-9);
+    assert!(
+        (r.curve.displacement_m.last().unwrap() - (s0 + delta)).abs() < 1e-12,
+        "{}",
+        r.curve.displacement_m.last().unwrap()
+    );
+    // unloaded: 5 % of the permanent deformation recovers; with the punch held at the old
+    // permanent displacement the recovered granule presses on it along its unloading line
+    let p = Program {
+        pretest: None,
+        steps: vec![
+            load,
+            Step::Unload {
+                speed: V,
+                until: Until::Force(0.0),
+            },
+            Step::Hold {
+                duration: 10.0,
+                control: Control::Position,
+            },
+        ],
+    };
+    let r = test(&spec, &p, &Machine::default(), &Breakage::default());
+    let k_u = match m.compression_law {
+        AnyLaw::ElasticPlastic(l) => match l.unloading {
+            granulab::contact::unloading::Unloading::Linear { stiffness } => stiffness,
+            _ => panic!("linear"),
+        },
+        _ => panic!("elastic-plastic"),
+    };
+    // two contacts in series: k_wgw = k_U/2
+    let f_rec = 0.5 * k_u * CREEP_FRACTION * p0 * g(10.0);
+    assert!(
+        (r.curve.force_n.last().unwrap() - f_rec).abs() < 1e-6 * f_rec,
+        "{} vs {f_rec}",
+        r.curve.force_n.last().unwrap()
+    );
+}

@@ -726,12 +726,21 @@ fn model_report(
         },
         ModelLine {
             effect: "creep",
-            estimate: 0.0,
-            included: false,
-            reason: if holds {
-                "not modelled yet: the force is held without relaxation".into()
+            estimate: if holds {
+                crate::rigs::compression::creep::CREEP_FRACTION
             } else {
-                "the program has no hold".into()
+                0.0
+            },
+            included: holds,
+            reason: if holds {
+                format!(
+                    "at holds: a retardation element in series, {} % of the elastic displacement creeps under load (the force relaxes at a held position, the punch advances at a held force) and {} % of the permanent deformation recovers unloaded, with τ = {} s (95 % within 10 s, the paper's recovery after unloading)",
+                    readable(100.0 * crate::rigs::compression::creep::CREEP_FRACTION),
+                    readable(100.0 * crate::rigs::compression::creep::CREEP_FRACTION),
+                    readable(crate::rigs::compression::creep::CREEP_TIME)
+                )
+            } else {
+                "the program has no hold: creep does not enter".into()
             },
         },
     ]

@@ -8,9 +8,10 @@
 //! as a drop from the peak, events, one row per cycle (works, e_eq of Eq. 61, plastic
 //! displacement), cyclic hardening tied to the history (Eqs. 54–60, [`hardening`]), the
 //! summary and series of granules. The analysis of a measured curve
-//! is [`analysis`]. Still to come (the compression-rig issue): creep at holds.
+//! is [`analysis`]; creep at holds is [`creep`].
 
 pub mod analysis;
+pub mod creep;
 pub mod hardening;
 pub mod machine;
 pub mod program;

@@ -85,6 +85,7 @@ struct Rig<'a> {
     z: u32,
     /// A full unload just ended: the next load starts a hardening cycle.
     reload_pending: bool,
+
     deadline: Option<std::time::Instant>,
 }
 
@@ -365,6 +366,55 @@ impl Rig<'_> {
         }
     }
 
+    /// A hold with creep (`creep.rs`): under load the elastic part of the displacement
+    /// creeps by up to CREEP_FRACTION (the force relaxes at a held position, the punch
+    /// advances at a held force); unloaded, the permanent deformation recovers by that
+    /// fraction. Both with the retardation time CREEP_TIME.
+    fn hold(&mut self, duration: Real, control: Control) {
+        let n = (duration * self.machine.sampling_hz).round().max(1.0) as u64;
+        let (t0, x0, f0) = (self.st.t, self.st.x, self.st.f);
+        let permanent0 = self.permanent();
+        let elastic = (self.st.s - permanent0).max(0.0);
+        let c = self.compliance();
+        // creep of the elastic displacement under load, recovery of the permanent one
+        // unloaded; applied as a shift of the contact's curves
+        let amount = if f0 > 0.0 { elastic } else { -permanent0 };
+        let mut applied = 0.0;
+        for i in 1..=n {
+            let t = t0 + duration * i as Real / n as Real;
+            let target = super::creep::CREEP_FRACTION * amount * super::creep::retardation(t - t0);
+            let step = target - applied;
+            applied = target;
+            self.shift_permanent(step);
+            match control {
+                Control::Force if f0 > 0.0 => {
+                    // the force stays, the punch advances by the creep
+                    let s = self.st.s + step;
+                    self.move_to(t, s + f0 * c, s, 0.0);
+                }
+                _ => {
+                    // the punch stays: the force relaxes (or rises as the granule recovers)
+                    let s = self.solve_position(x0, -1.0);
+                    self.move_to(t, x0, s, -1.0);
+                }
+            }
+        }
+    }
+
+    /// Move the permanent displacement (and the curves resting on it) by `delta`, m.
+    fn shift_permanent(&mut self, delta: Real) {
+        match self.cycle.as_mut() {
+            Some(c) => {
+                c.prior += delta;
+                if let Some(top) = c.top.as_mut() {
+                    top.0 += delta;
+                    top.2 += delta;
+                }
+            }
+            None => self.shift += delta,
+        }
+    }
+
     /// After a full unload: the cycle count at the amplitude, and a hardening reload next.
     fn fully_unloaded(&mut self) {
         if self.hardening.is_none() {
@@ -428,17 +478,14 @@ impl Rig<'_> {
                 }
                 self.unload(speed, until)
             }
-            Step::Hold { duration, .. } => {
+            Step::Hold { duration, control } => {
                 self.event(EventKind::HoldStart, self.st.t, self.st.s, self.st.f);
-                let n = (duration * self.machine.sampling_hz).round().max(1.0) as u64;
-                let t0 = self.st.t;
-                for i in 1..=n {
-                    let t = t0 + duration * i as Real / n as Real;
-                    let (x, s) = (self.st.x, self.st.s);
-                    self.move_to(t, x, s, 0.0);
-                }
+                self.hold(duration, control);
                 self.event(EventKind::HoldEnd, self.st.t, self.st.s, self.st.f);
-                StepEnd::Done
+                match self.over_budget() {
+                    Some(end) => StepEnd::Test(end),
+                    None => StepEnd::Done,
+                }
             }
             Step::Rotate => {
                 self.close_cycle();
