@@ -4,5 +4,6 @@
 pub mod budget;
 pub mod gauss_legendre;
 pub mod ode;
+pub mod optimize;
 pub mod quadrature;
 pub mod roots;
