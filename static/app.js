@@ -233,12 +233,87 @@ const DEFAULT_PROGRAM = {
   ] }],
 };
 
+// The program editor: one row per step; a cycle's steps are rows indented below it.
+let program = JSON.parse(JSON.stringify(DEFAULT_PROGRAM));
+
+function newStep(type) {
+  switch (type) {
+    case "load": return { type, speed_m_per_s: 2e-5, until: { force_n: 5 } };
+    case "unload": return { type, speed_m_per_s: 2e-5, until: { force_n: 0 } };
+    case "hold": return { type, duration_s: 5, control: "position" };
+    case "cycle": return { type, count: 3, steps: [newStep("load"), newStep("unload")] };
+    default: return { type };
+  }
+}
+
+function stepFields(step) {
+  const field = (name, value, title) => `<label class="inline">${title} <input data-field="${name}" type="number" step="any" value="${value}"></label>`;
+  switch (step.type) {
+    case "load": {
+      const kind = Object.keys(step.until)[0];
+      return field("speed_m_per_s", step.speed_m_per_s, "speed, m/s") +
+        `<label class="inline">until <select data-field="until-kind"><option value="force_n"${kind === "force_n" ? " selected" : ""}>force, N</option><option value="displacement_m"${kind === "displacement_m" ? " selected" : ""}>displacement, m</option><option value="break"${kind === "break" ? " selected" : ""}>break</option></select></label>` +
+        (kind === "break" ? "" : `<input data-field="until-value" type="number" step="any" value="${step.until[kind]}">`);
+    }
+    case "unload": return field("speed_m_per_s", step.speed_m_per_s, "speed, m/s") + field("until-force", step.until.force_n ?? 0, "until force, N");
+    case "hold": return field("duration_s", step.duration_s, "duration, s") +
+      `<label class="inline">control <select data-field="control"><option${step.control === "position" ? " selected" : ""}>position</option><option${step.control === "force" ? " selected" : ""}>force</option></select></label>`;
+    case "cycle": return field("count", step.count, "count");
+    default: return "";
+  }
+}
+
+function renderSteps() {
+  const rows = [];
+  const walk = (steps, path, depth) => steps.forEach((st, i) => {
+    const p = path.concat(i);
+    rows.push(`<tr data-path="${p.join(".")}"><td style="padding-left:${1.2 * depth}rem">${st.type}</td><td>${stepFields(st)}</td><td>` +
+      (st.type === "cycle" ? `<button type="button" data-act="add-inside">+ step inside</button> ` : "") +
+      `<button type="button" data-act="remove" title="remove this step">✕</button></td></tr>`);
+    if (st.type === "cycle") walk(st.steps, p, depth + 1);
+  });
+  walk(program.steps, [], 0);
+  $("c-steps").tBodies[0].innerHTML = rows.join("");
+  $("c-program").value = JSON.stringify(program, null, 2);
+}
+
+function stepAt(path) {
+  let list = program.steps;
+  for (let k = 0; k < path.length - 1; k++) list = list[path[k]].steps;
+  return [list, path[path.length - 1]];
+}
+
+function onStepsInput(ev) {
+  const tr = ev.target.closest("tr");
+  if (!tr) return;
+  const [list, i] = stepAt(tr.dataset.path.split(".").map(Number));
+  const st = list[i];
+  const f = ev.target.dataset.field;
+  const v = ev.target.value;
+  if (f === "until-kind") st.until = v === "break" ? { break: true } : { [v]: 1 };
+  else if (f === "until-value") st.until = { [Object.keys(st.until)[0]]: Number(v) };
+  else if (f === "until-force") st.until = { force_n: Number(v) };
+  else if (f === "control") st.control = v;
+  else st[f] = Number(v);
+  if (f === "until-kind") renderSteps();
+  else $("c-program").value = JSON.stringify(program, null, 2);
+}
+
+function onStepsClick(ev) {
+  const act = ev.target.dataset.act;
+  if (!act) return;
+  const [list, i] = stepAt(ev.target.closest("tr").dataset.path.split(".").map(Number));
+  if (act === "remove") list.splice(i, 1);
+  if (act === "add-inside") list[i].steps.push(newStep("load"));
+  renderSteps();
+}
+
 async function runCompression(ev) {
   ev.preventDefault();
   for (const e of $("panel-compression").querySelectorAll(".err")) e.textContent = "";
-  let program;
   try {
     program = JSON.parse($("c-program").value);
+    renderSteps();
   } catch (e) {
     $("c-error").textContent = `the program is not valid JSON: ${e.message}`;
     return;
@@ -283,7 +358,10 @@ async function init() {
   $("impact-form").addEventListener("submit", runImpact);
   $("wp-form").addEventListener("submit", runWorkPrecision);
   $("c-form").addEventListener("submit", runCompression);
-  $("c-program").value = JSON.stringify(DEFAULT_PROGRAM, null, 2);
+  renderSteps();
+  $("c-steps").addEventListener("change", onStepsInput);
+  $("c-steps").addEventListener("click", onStepsClick);
+  for (const b of document.querySelectorAll(".add-step")) b.addEventListener("click", () => { program.steps.push(newStep(b.dataset.type)); renderSteps(); });
   const [lib, models] = await Promise.all([fetch("/api/v1/materials").then((r) => r.json()), fetch("/api/v1/models").then((r) => r.json())]);
   materials = lib.materials;
   laws = models.laws;

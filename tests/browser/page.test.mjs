@@ -189,7 +189,21 @@ await check("the compression tab runs a cyclic program and shows the cycle table
   assert(title.includes("zeolite-13x"), "chart names the material");
   assert((await page.getAttribute("#c-csv-link", "href")).startsWith("blob:"), "CSV link");
   assert(errors.length === 0, "console errors: " + errors.join("; "));
+  // the editor: rows for the cycle and its two steps; a hold added as a row is sent
+  assert((await page.locator("#c-steps tbody tr").count()) === 3, "a cycle row and its two steps");
+  await page.click('.add-step[data-type="hold"]');
+  await page.fill('#c-steps tr[data-path="1"] input[data-field="duration_s"]', "2");
+  await page.locator('#c-steps tr[data-path="1"] input[data-field="duration_s"]').dispatchEvent("change");
+  await page.fill('#c-steps tr[data-path="0"] input[data-field="count"]', "2");
+  await page.locator('#c-steps tr[data-path="0"] input[data-field="count"]').dispatchEvent("change");
+  const sent = [];
+  page.on("request", (r) => { if (r.method() === "POST") sent.push(r.postDataJSON()); });
+  await page.click("#c-run");
+  await page.waitForFunction(() => document.querySelectorAll("#c-cycles tbody tr").length === 2, null, { timeout: 15000 });
+  const last = sent[sent.length - 1].program.steps;
+  assert(last.length === 2 && last[0].count === 2 && last[1].type === "hold" && last[1].duration_s === 2, JSON.stringify(last));
   // a bad program: the server's message next to the program (the browser logs the 422)
+  await page.click("details summary");
   await page.fill("#c-program", JSON.stringify({ steps: [{ type: "load", speed_m_per_s: -1, until: { force_n: 1 } }] }));
   await page.click("#c-run");
   await page.waitForFunction(() => document.querySelector('#panel-compression .err[data-for="/program"]').textContent.includes("speed_m_per_s"), null, { timeout: 15000 });
