@@ -401,3 +401,21 @@ async fn analysis_round_trip_recovers_the_parameters() {
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
     assert_eq!(a["errors"][0]["field"], "/curve");
 }
+
+/// Calibration round trip: the presets' compression k_U were calibrated so that e_eq
+/// equals Table 7 at Table 5's load; the rig (quasi-static run, trapezoid works) returns it.
+#[tokio::test]
+async fn table7_equivalent_restitution_on_the_rig_calibration_round_trip() {
+    for (id, force, e_eq) in [
+        ("gamma-alumina", 20.0, 0.57),
+        ("zeolite-4a", 20.0, 0.50),
+        ("zeolite-13x", 7.3, 0.52),
+        ("sodium-benzoate-coarse", 11.5, 0.11),
+    ] {
+        let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": load_unload(force)}});
+        let (s, v) = json_of(body).await;
+        assert_eq!(s, StatusCode::OK, "{id}: {v}");
+        let e = v["cycles"][0]["equivalent_restitution"].as_f64().unwrap();
+        assert!((e - e_eq).abs() < 0.02, "{id}: e_eq = {e}");
+    }
+}
