@@ -61,8 +61,8 @@ fn gauss8(f: impl Fn(Real) -> Real, delta: Real) -> Real {
 }
 
 /// Exponent n and coefficient c of F = c x^n from the force and stiffness at distance
-/// `x`, if the power law holds at x/2 to 1e-9.
-fn power_law(f: Real, k: Real, f_half: Real, x: Real) -> Option<(Real, Real)> {
+/// `x`, if the power law holds at x/2 to the relative tolerance `tol`.
+pub(crate) fn power_law(f: Real, k: Real, f_half: Real, x: Real, tol: Real) -> Option<(Real, Real)> {
     if !(f > 0.0 && k > 0.0 && x > 0.0) {
         return None;
     }
@@ -77,7 +77,7 @@ fn power_law(f: Real, k: Real, f_half: Real, x: Real) -> Option<(Real, Real)> {
     };
     let c = f / power(x, n);
     let predicted = c * power(0.5 * x, n);
-    ((predicted - f_half).abs() <= 1e-9 * f_half.abs().max(1e-300) && (0.5..=4.0).contains(&n)).then_some((n, c))
+    ((predicted - f_half).abs() <= tol * f_half.abs().max(1e-300) && (0.5..=4.0).contains(&n)).then_some((n, c))
 }
 
 /// Free flight over `gap` (m) from speed `v0` towards the target with `gravity`:
@@ -104,7 +104,7 @@ pub(crate) fn start<L: NormalLaw>(
 ) -> Option<(Real, Real)> {
     let f = law.force(&Kinematics::at(s0 + x), h);
     let k = law.stiffness(&Kinematics::moving(s0 + x, 1.0), h);
-    let (n, c) = power_law(f, k, law.force(&Kinematics::at(s0 + 0.5 * x), h), x)?;
+    let (n, c) = power_law(f, k, law.force(&Kinematics::at(s0 + 0.5 * x), h), x, 1e-9)?;
     let work = |y: Real| c * power(y, n + 1.0) / (n + 1.0);
     let speed = |y: Real| (v0 * v0 - 2.0 * work(y) / mass + 2.0 * gravity * y).sqrt();
     let v = speed(x);
@@ -127,7 +127,7 @@ pub(crate) fn finish<L: NormalLaw>(
     let at = |ss: Real| Kinematics::moving(ss, -1.0);
     let f = law.force(&at(s), h);
     let k = law.stiffness(&at(s), h);
-    let (n, c) = power_law(f, k, law.force(&at(s - 0.5 * x), h), x)?;
+    let (n, c) = power_law(f, k, law.force(&at(s - 0.5 * x), h), x, 1e-9)?;
     let work = |y: Real| c * power(y, n + 1.0) / (n + 1.0);
     let speed = |y: Real| (v * v + 2.0 * (work(x) - work(y)) / mass - 2.0 * gravity * (x - y)).sqrt();
     let v_sep = speed(0.0);

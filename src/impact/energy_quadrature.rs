@@ -229,11 +229,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         }
         Some((n, c)) => {
             let w_el = c * x_m.powf(n + 1.0) / (n + 1.0);
-            // ½m v² = W_R(x) − m g (x_m − x), W_R = c x_m^{n+1}(1 − sin^{2n+2}φ)/(n+1).
-            let kinetic = |_s: Real, gap: Real| {
-                let released = w_el * -((n + 1.0) * (-gap / x_m).ln_1p()).exp_m1();
-                released - m * g * gap
-            };
+            let kinetic = released_kinetic(w_el, n, x_m, m * g);
             let ke_sep = w_el - m * g * x_m;
             if ke_sep <= 0.0 {
                 warnings.push(
@@ -267,8 +263,14 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
             scene,
             &loading,
             &phis,
-            s_max,
-            (s_p, x_m, unloading, v_sep, t_unload),
+            &Unloaded {
+                history,
+                s_p,
+                x_m,
+                power: unloading,
+                v_sep,
+                time: t_unload,
+            },
             t_load,
             opts.curve_points,
         )
@@ -347,22 +349,30 @@ fn unloading_power_law(law: &impl NormalLaw, h: &History, s_max: Real, x_m: Real
         return None;
     }
     let at = |s: Real| Kinematics::moving(s, -1.0);
-    let f = law.force(&at(s_max), h);
-    let k = law.stiffness(&at(s_max), h);
-    if !(f > 0.0 && k > 0.0) {
-        return None;
-    }
-    let n = k * x_m / f;
-    let n = if (n - 1.5).abs() < 1e-9 {
-        1.5
-    } else if (n - 1.0).abs() < 1e-9 {
-        1.0
-    } else {
-        n
-    };
-    let c = f / x_m.powf(n);
     let half = law.force(&at(h.plastic_overlap + 0.5 * x_m), h);
-    ((c * (0.5 * x_m).powf(n) - half).abs() <= 1e-12 * half && (0.5..=4.0).contains(&n)).then_some((n, c))
+    super::analytic_ends::power_law(law.force(&at(s_max), h), law.stiffness(&at(s_max), h), half, x_m, 1e-12)
+}
+
+/// ½m v² on the unloading branch F = c x^n at distance `gap` below the maximum:
+/// W_R − m g gap with W_R = W_el(1 − (1 − gap/x_m)^{n+1}) (free of cancellation).
+fn released_kinetic(w_el: Real, n: Real, x_m: Real, weight: Real) -> impl Fn(Real, Real) -> Real {
+    move |_s: Real, gap: Real| w_el * -((n + 1.0) * (-gap / x_m).ln_1p()).exp_m1() - weight * gap
+}
+
+/// The unloading branch of a solved impact, for the curves.
+struct Unloaded {
+    /// History after the maximum.
+    history: History,
+    /// Permanent overlap, m.
+    s_p: Real,
+    /// Elastic recovery s_max − s_p, m.
+    x_m: Real,
+    /// The power law (n, c), if any (None: rigid).
+    power: Option<(Real, Real)>,
+    /// Separation speed, m/s.
+    v_sep: Real,
+    /// Time on the branch, s.
+    time: Real,
 }
 
 /// Intervals of φ per branch for the tabulated curves.
@@ -377,14 +387,19 @@ fn sample_curves(
     scene: &ImpactScene,
     loading: &Branch<'_>,
     breaks: &[Real],
-    s_max: Real,
-    unloading: (Real, Real, Option<(Real, Real)>, Real, Real),
+    unloaded: &Unloaded,
     t_load: Real,
     n: usize,
 ) -> Curves {
     let m = scene.mass;
     let g = scene.normal_gravity;
-    let (s_p, x_m, power, v_sep, t_unload) = unloading;
+    let (s_p, x_m, power, v_sep, t_unload) = (
+        unloaded.s_p,
+        unloaded.x_m,
+        unloaded.power,
+        unloaded.v_sep,
+        unloaded.time,
+    );
     // (t, s, ds/dt) nodes.
     let mut table: Vec<(Real, Real, Real)> = Vec::with_capacity(2 * CURVE_INTERVALS + 4);
     let speed = |ke: Real| (2.0 * ke.max(0.0) / m).sqrt();
@@ -406,7 +421,7 @@ fn sample_curves(
     let t_load = t_load.max(t);
     if let Some((nn, c)) = power {
         let w_el = c * x_m.powf(nn + 1.0) / (nn + 1.0);
-        let kinetic = |_s: Real, gap: Real| w_el * -((nn + 1.0) * (-gap / x_m).ln_1p()).exp_m1() - m * g * gap;
+        let kinetic = released_kinetic(w_el, nn, x_m, m * g);
         let branch = Branch {
             s0: s_p,
             extent: x_m,
@@ -434,8 +449,7 @@ fn sample_curves(
     }
     let tc = t_load + t_unload;
     let law = scene.law;
-    let mut unload_history = scene.initial_history;
-    law.advance(&Kinematics::moving(s_max, -0.0), &mut unload_history);
+    let unload_history = unloaded.history;
     let mut c = Curves::default();
     for i in 0..n {
         let t = if n > 1 { tc * i as Real / (n - 1) as Real } else { 0.0 };
