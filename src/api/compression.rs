@@ -2,7 +2,7 @@
 
 use super::AppState;
 use super::error::{ApiError, FieldError};
-use super::impact_request::law_pointer;
+use super::impact_request::{law_pointer, preset_by_id};
 use super::json::{ApiJson, ApiQuery};
 use super::law_echo::law_json;
 use super::law_parse::{describe, parse_law};
@@ -15,7 +15,7 @@ use crate::contact::law_table::LawParams;
 use crate::materials::library;
 use crate::math::{Real, readable};
 use crate::rigs::compression::machine::draw_breakage_force;
-use crate::rigs::compression::program::ProgramError;
+use crate::rigs::compression::program::{ExecutedStep, ProgramError};
 use crate::rigs::compression::{
     Breakage, CompressionResult, Control, Machine, Pretest, Program, Specimen, Step, Until, estimate_samples, run,
 };
@@ -325,6 +325,7 @@ fn program_pointer(e: &ProgramError) -> String {
 struct Job {
     spec: Specimen,
     program: Program,
+    steps: Vec<ExecutedStep>,
     machine: Machine,
     breakage: Breakage,
     model: Value,
@@ -355,17 +356,83 @@ fn machine(m: &MachineSpec, c: &mut Checker) -> Machine {
     }
 }
 
-fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
-    let preset = match &req.material {
-        Some(id) => Some(library().get(id).ok_or_else(|| {
-            let known: Vec<_> = library().materials.iter().map(|m| m.id.as_str()).collect();
-            ApiError::field(
-                "/material",
-                format!("unknown preset {id:?}; known: {}", known.join(", ")),
-            )
-        })?),
-        None => None,
+/// Break detection from a request: (drop % of peak, activation force N).
+fn detection(det: &DetectionSpec, c: &mut Checker) -> (f64, f64) {
+    (
+        c.range(
+            "/break_detection/drop_percent_of_peak",
+            det.drop_percent_of_peak.unwrap_or(80.0),
+            0.0,
+            100.0,
+            true,
+        ),
+        c.range(
+            "/break_detection/activation_force_n",
+            det.activation_force_n.unwrap_or(0.1),
+            0.0,
+            1e4,
+            false,
+        ),
+    )
+}
+
+/// The program of a request (with a pretest where `pretest_allowed`) and its expanded
+/// steps; every problem goes to `c` with its pointer.
+fn parse_program(v: &Value, pretest_allowed: bool, c: &mut Checker) -> (Program, Vec<ExecutedStep>) {
+    let mut errors = Vec::new();
+    let fields: &[&str] = if pretest_allowed {
+        &["steps", "pretest"]
+    } else {
+        &["steps"]
     };
+    if let Value::Object(o) = v {
+        for k in o.keys().filter(|k| !fields.contains(&k.as_str())) {
+            errors.push(FieldError {
+                field: format!("/program/{k}"),
+                message: format!("is not a field of this program; its fields: {}", fields.join(", ")),
+            });
+        }
+    }
+    let pretest = match v.get("pretest").filter(|_| pretest_allowed) {
+        None => None,
+        Some(p) => {
+            let get = |k: &str| p.get(k).and_then(Value::as_f64);
+            match (get("speed_m_per_s"), get("trigger_force_n")) {
+                (Some(speed), Some(trigger_force)) => Some(Pretest { speed, trigger_force }),
+                _ => {
+                    errors.push(FieldError {
+                        field: "/program/pretest".into(),
+                        message: "needs speed_m_per_s and trigger_force_n (numbers)".into(),
+                    });
+                    None
+                }
+            }
+        }
+    };
+    let list = match v.get("steps") {
+        Some(s) => steps(s, "/program/steps", 0, &mut errors),
+        None => {
+            errors.push(FieldError {
+                field: "/program/steps".into(),
+                message: "is required: the ordered steps of the test".into(),
+            });
+            Vec::new()
+        }
+    };
+    c.errors.extend(errors);
+    let program = Program { pretest, steps: list };
+    let expanded = program.expand().unwrap_or_else(|es| {
+        c.errors.extend(es.iter().map(|e| FieldError {
+            field: program_pointer(e),
+            message: e.message.clone(),
+        }));
+        Vec::new()
+    });
+    (program, expanded)
+}
+
+fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
+    let preset = req.material.as_deref().map(preset_by_id).transpose()?;
     let mut c = Checker::default();
     let d = match req.diameter_m.or(preset.map(|m| m.diameter.value)) {
         Some(d) => c.range("/diameter_m", d, 1e-6, 0.1, true),
@@ -391,21 +458,7 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
         }
     };
     let machine = machine(&req.machine.unwrap_or_default(), &mut c);
-    let det = req.break_detection.unwrap_or_default();
-    let drop = c.range(
-        "/break_detection/drop_percent_of_peak",
-        det.drop_percent_of_peak.unwrap_or(80.0),
-        0.0,
-        100.0,
-        true,
-    );
-    let activation = c.range(
-        "/break_detection/activation_force_n",
-        det.activation_force_n.unwrap_or(0.1),
-        0.0,
-        1e4,
-        false,
-    );
+    let (drop, activation) = detection(&req.break_detection.unwrap_or_default(), &mut c);
     let bspec = req.breakage.unwrap_or_default();
     if let Some(f) = bspec.force_n {
         c.range("/breakage/force_n", f, 0.0, 1e4, true);
@@ -418,50 +471,7 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
         }
         None => None,
     };
-    // the program
-    let mut errors = Vec::new();
-    let pretest = match req.program.get("pretest") {
-        None => None,
-        Some(p) => {
-            let get = |k: &str| p.get(k).and_then(Value::as_f64);
-            match (get("speed_m_per_s"), get("trigger_force_n")) {
-                (Some(speed), Some(trigger_force)) => Some(Pretest { speed, trigger_force }),
-                _ => {
-                    errors.push(FieldError {
-                        field: "/program/pretest".into(),
-                        message: "needs speed_m_per_s and trigger_force_n (numbers)".into(),
-                    });
-                    None
-                }
-            }
-        }
-    };
-    if let Value::Object(o) = &req.program {
-        for k in o.keys().filter(|k| *k != "steps" && *k != "pretest") {
-            errors.push(FieldError {
-                field: format!("/program/{k}"),
-                message: "is not a field of a program; its fields: pretest, steps".into(),
-            });
-        }
-    }
-    let list = match req.program.get("steps") {
-        Some(v) => steps(v, "/program/steps", 0, &mut errors),
-        None => {
-            errors.push(FieldError {
-                field: "/program/steps".into(),
-                message: "is required: the ordered steps of the test".into(),
-            });
-            Vec::new()
-        }
-    };
-    c.errors.extend(errors);
-    let program = Program { pretest, steps: list };
-    if let Err(es) = program.expand() {
-        c.errors.extend(es.iter().map(|e| FieldError {
-            field: program_pointer(e),
-            message: e.message.clone(),
-        }));
-    }
+    let (program, steps) = parse_program(&req.program, true, &mut c);
     c.finish().map_err(ApiError::invalid)?;
 
     // the contact: the preset's compression law by default, against the plates
@@ -543,9 +553,6 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
         mass: sphere_mass(d, rho),
         hardening,
     };
-    let steps = program
-        .expand()
-        .map_err(|_| ApiError::field("/program", "invalid program"))?;
     let samples = estimate_samples(&spec, &steps, &machine);
     if samples > crate::rigs::compression::run::MAX_SAMPLES {
         return Err(ApiError::field(
@@ -603,6 +610,7 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
     Ok(Job {
         spec,
         program,
+        steps,
         machine,
         breakage: Breakage {
             force: breakage_force,
@@ -830,6 +838,7 @@ pub async fn post(
     let Job {
         spec,
         program,
+        steps,
         machine,
         breakage,
         model,
@@ -837,10 +846,7 @@ pub async fn post(
     } = job;
     let result = state
         .pool
-        .run(move |deadline| {
-            let steps = program.expand().unwrap_or_default();
-            run(&spec, program.pretest, &steps, &machine, &breakage, Some(deadline))
-        })
+        .run(move |deadline| run(&spec, program.pretest, &steps, &machine, &breakage, Some(deadline)))
         .await?;
     match format {
         Format::Csv => {
@@ -929,70 +935,16 @@ pub async fn post_series(
     State(state): State<AppState>,
     ApiJson(req): ApiJson<SeriesRequest>,
 ) -> Result<Response, ApiError> {
-    let material = library().get(&req.material).ok_or_else(|| {
-        let known: Vec<_> = library().materials.iter().map(|m| m.id.as_str()).collect();
-        ApiError::field(
-            "/material",
-            format!("unknown preset {:?}; known: {}", req.material, known.join(", ")),
-        )
-    })?;
+    let material = preset_by_id(&req.material)?;
     let mut c = Checker::default();
     let repeats = req.repeats.unwrap_or(100);
     if !(1..=1000).contains(&repeats) {
         c.push("/repeats", format!("{repeats} is out of range: allowed [1, 1000]"));
     }
     let machine = machine(&req.machine.unwrap_or_default(), &mut c);
-    let det = req.break_detection.unwrap_or_default();
-    let drop = c.range(
-        "/break_detection/drop_percent_of_peak",
-        det.drop_percent_of_peak.unwrap_or(80.0),
-        0.0,
-        100.0,
-        true,
-    );
-    let activation = c.range(
-        "/break_detection/activation_force_n",
-        det.activation_force_n.unwrap_or(0.1),
-        0.0,
-        1e4,
-        false,
-    );
-    let mut errors = Vec::new();
-    if let Value::Object(o) = &req.program {
-        for k in o.keys().filter(|k| *k != "steps") {
-            errors.push(FieldError {
-                field: format!("/program/{k}"),
-                message: "is not a field of a series program; its fields: steps".into(),
-            });
-        }
-    }
-    let list = match req.program.get("steps") {
-        Some(v) => steps(v, "/program/steps", 0, &mut errors),
-        None => {
-            errors.push(FieldError {
-                field: "/program/steps".into(),
-                message: "is required: the ordered steps of each test".into(),
-            });
-            Vec::new()
-        }
-    };
-    c.errors.extend(errors);
-    let program = Program {
-        pretest: None,
-        steps: list,
-    };
-    let expanded = match program.expand() {
-        Ok(s) => Some(s),
-        Err(es) => {
-            c.errors.extend(es.iter().map(|e| FieldError {
-                field: program_pointer(e),
-                message: e.message.clone(),
-            }));
-            None
-        }
-    };
+    let (drop, activation) = detection(&req.break_detection.unwrap_or_default(), &mut c);
+    let (_, steps) = parse_program(&req.program, false, &mut c);
     c.finish().map_err(ApiError::invalid)?;
-    let steps = expanded.unwrap_or_default();
     // refused before computing beyond the samples of one request
     let (spec0, _) = crate::rigs::compression::series::draw(material, req.seed.unwrap_or(1), 0, false);
     let samples = estimate_samples(&spec0, &steps, &machine) * repeats as f64;

@@ -133,17 +133,15 @@ pub struct ImpactJob {
     pub notes: Vec<String>,
 }
 
-fn preset(req: &ImpactRequest) -> Result<Option<&'static Material>, ApiError> {
-    match &req.material {
-        Some(id) => library().get(id).map(Some).ok_or_else(|| {
-            let known: Vec<_> = library().materials.iter().map(|m| m.id.as_str()).collect();
-            ApiError::field(
-                "/material",
-                format!("unknown preset {id:?}; known: {}", known.join(", ")),
-            )
-        }),
-        None => Ok(None),
-    }
+/// The preset of this id, or a 422 at /material listing the known ones.
+pub fn preset_by_id(id: &str) -> Result<&'static Material, ApiError> {
+    library().get(id).ok_or_else(|| {
+        let known: Vec<_> = library().materials.iter().map(|m| m.id.as_str()).collect();
+        ApiError::field(
+            "/material",
+            format!("unknown preset {id:?}; known: {}", known.join(", ")),
+        )
+    })
 }
 
 /// The target: `"steel"` (default, the rig's plate), `"rigid"`, an elastic wall or a
@@ -306,7 +304,7 @@ pub fn law_pointer(parameter: &'static str) -> String {
 
 /// Validate a request and build the scene, without computing.
 pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
-    let preset = preset(req)?;
+    let preset = req.material.as_deref().map(preset_by_id).transpose()?;
     let mut c = Checker::default();
     let d = req.diameter_m.or(preset.map(|m| m.diameter.value));
     let rho = req.density_kg_m3.or(preset.map(|m| m.density.value));
