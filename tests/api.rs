@@ -10,52 +10,16 @@ use serde_json::{Value, json};
 use std::collections::BTreeSet;
 use tower::ServiceExt;
 
-fn spec() -> Value {
-    serde_yaml_ng::from_str(include_str!("../openapi.yaml")).expect("openapi.yaml parses")
-}
-
-async fn send(req: Request<Body>) -> (StatusCode, String, Vec<u8>) {
-    let resp = app().oneshot(req).await.unwrap();
-    let status = resp.status();
-    let ct = resp
-        .headers()
-        .get(header::CONTENT_TYPE)
-        .map(|v| v.to_str().unwrap().to_string())
-        .unwrap_or_default();
-    let body = resp.into_body().collect().await.unwrap().to_bytes().to_vec();
-    (status, ct, body)
-}
+mod common;
+use common::http::{assert_schema, post_json, send, spec};
 
 async fn get(path: &str) -> (StatusCode, String, Vec<u8>) {
     send(Request::get(path).body(Body::empty()).unwrap()).await
 }
 
-async fn post_json(path: &str, body: &str, accept: &str) -> (StatusCode, String, Vec<u8>) {
-    send(
-        Request::post(path)
-            .header(header::CONTENT_TYPE, "application/json")
-            .header(header::ACCEPT, accept)
-            .body(Body::from(body.to_string()))
-            .unwrap(),
-    )
-    .await
-}
-
 async fn impact(body: Value) -> (StatusCode, Value) {
     let (s, _, b) = post_json("/api/v1/impact", &body.to_string(), "application/json").await;
     (s, serde_json::from_slice(&b).unwrap_or(Value::Null))
-}
-
-/// Validate `value` against `#/components/schemas/{name}` of the spec.
-fn assert_schema(name: &str, value: &Value) {
-    let spec = spec();
-    let schema = json!({"$ref": format!("#/components/schemas/{name}"), "components": spec["components"]});
-    let validator = jsonschema::validator_for(&schema).expect("schema compiles");
-    let errors: Vec<String> = validator
-        .iter_errors(value)
-        .map(|e| format!("{} at {}", e, e.instance_path()))
-        .collect();
-    assert!(errors.is_empty(), "{name}: {errors:#?}");
 }
 
 /// A 4xx problem naming `field`.

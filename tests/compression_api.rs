@@ -8,40 +8,16 @@ use http_body_util::BodyExt;
 use serde_json::{Value, json};
 use tower::ServiceExt;
 
+mod common;
+use common::http::{assert_schema, post_json};
+
 async fn post(body: &Value, accept: &str) -> (StatusCode, String, Vec<u8>) {
-    let resp = app()
-        .oneshot(
-            Request::post("/api/v1/compression")
-                .header(header::CONTENT_TYPE, "application/json")
-                .header(header::ACCEPT, accept)
-                .body(Body::from(body.to_string()))
-                .unwrap(),
-        )
-        .await
-        .unwrap();
-    let s = resp.status();
-    let ct = resp
-        .headers()
-        .get(header::CONTENT_TYPE)
-        .map(|v| v.to_str().unwrap().to_string())
-        .unwrap_or_default();
-    (s, ct, resp.into_body().collect().await.unwrap().to_bytes().to_vec())
+    post_json("/api/v1/compression", &body.to_string(), accept).await
 }
 
 async fn json_of(body: Value) -> (StatusCode, Value) {
     let (s, _, b) = post(&body, "application/json").await;
     (s, serde_json::from_slice(&b).unwrap())
-}
-
-fn assert_schema(name: &str, value: &Value) {
-    let spec: Value = serde_yaml_ng::from_str(include_str!("../openapi.yaml")).unwrap();
-    let schema = json!({"$ref": format!("#/components/schemas/{name}"), "components": spec["components"]});
-    let v = jsonschema::validator_for(&schema).unwrap();
-    let errors: Vec<String> = v
-        .iter_errors(value)
-        .map(|e| format!("{e} at {}", e.instance_path()))
-        .collect();
-    assert!(errors.is_empty(), "{name}: {errors:?}");
 }
 
 fn load_unload(f: f64) -> Value {

@@ -5,29 +5,15 @@
 use axum::body::Body;
 use axum::http::{Request, StatusCode, header};
 use granulab::api::app;
-use http_body_util::BodyExt;
 use serde_json::{Value, json};
 use tower::ServiceExt;
 
+mod common;
+use common::http::post_json;
+
 async fn send(path: &str, body: &str, accept: &str) -> (StatusCode, String, String) {
-    let resp = app()
-        .oneshot(
-            Request::post(path)
-                .header(header::CONTENT_TYPE, "application/json")
-                .header(header::ACCEPT, accept)
-                .body(Body::from(body.to_string()))
-                .unwrap(),
-        )
-        .await
-        .unwrap();
-    let status = resp.status();
-    let ct = resp
-        .headers()
-        .get(header::CONTENT_TYPE)
-        .map(|v| v.to_str().unwrap().to_string())
-        .unwrap_or_default();
-    let body = String::from_utf8(resp.into_body().collect().await.unwrap().to_bytes().to_vec()).unwrap();
-    (status, ct, body)
+    let (status, ct, bytes) = post_json(path, body, accept).await;
+    (status, ct, String::from_utf8(bytes).unwrap())
 }
 
 /// A refused request: its status, its fields and its messages, checked for Rust words.
