@@ -23,6 +23,17 @@ fn hertz() -> Specimen {
     }
 }
 
+/// A library preset as the rig's specimen, cyclic hardening switched off.
+fn preset_specimen(id: &str) -> Specimen {
+    let m = library().get(id).unwrap();
+    Specimen {
+        law: m.compression_law,
+        diameter: m.diameter.value,
+        mass: m.mass(),
+        hardening: None,
+    }
+}
+
 fn load_unload(f: f64) -> Program {
     Program {
         pretest: None,
@@ -103,12 +114,7 @@ fn a_frame_in_series_adds_its_compliance() {
 fn sodium_benzoate_loads_on_eq35_and_releases_f_squared_over_2k() {
     let m = library().get("sodium-benzoate-coarse").unwrap();
     let d = m.diameter.value;
-    let spec = Specimen {
-        law: m.compression_law,
-        diameter: d,
-        mass: m.mass(),
-        hardening: None,
-    };
+    let spec = preset_specimen("sodium-benzoate-coarse");
     let AnyLaw::Plastic(p) = m.compression_law else {
         panic!("plastic preset")
     };
@@ -141,12 +147,7 @@ fn sodium_benzoate_loads_on_eq35_and_releases_f_squared_over_2k() {
 #[test]
 fn breakage_is_detected_as_a_drop_from_the_peak() {
     let m = library().get("gamma-alumina").unwrap();
-    let spec = Specimen {
-        law: m.compression_law,
-        diameter: m.diameter.value,
-        mass: m.mass(),
-        hardening: None,
-    };
+    let spec = preset_specimen("gamma-alumina");
     let p = Program {
         pretest: None,
         steps: vec![Step::Load {
@@ -223,13 +224,7 @@ fn cycles_at_constant_amplitude_without_hardening() {
     // Without the cyclic hardening of Eqs. 54–60 (switched off here), reloading to the
     // same amplitude follows the unloading curve: plastic displacement in cycle 1 only,
     // e_eq = 1 after it.
-    let m = library().get("zeolite-13x").unwrap();
-    let spec = Specimen {
-        law: m.compression_law,
-        diameter: m.diameter.value,
-        mass: m.mass(),
-        hardening: None,
-    };
+    let spec = preset_specimen("zeolite-13x");
     let p = Program {
         pretest: None,
         steps: vec![Step::Cycle {
@@ -304,12 +299,7 @@ fn holds_creep_with_the_stated_fraction_and_time() {
     use granulab::contact::{History, Kinematics};
     use granulab::rigs::compression::creep::{CREEP_FRACTION, CREEP_TIME};
     let m = library().get("gamma-alumina").unwrap();
-    let spec = Specimen {
-        law: m.compression_law,
-        diameter: m.diameter.value,
-        mass: m.mass(),
-        hardening: None,
-    };
+    let spec = preset_specimen("gamma-alumina");
     let law = Compressed(m.compression_law);
     let g = |t: f64| 1.0 - (-t / CREEP_TIME).exp();
     let load = Step::Load {
