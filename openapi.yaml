@@ -466,7 +466,7 @@ components:
           maximum: 1000000000000.0
           type: number
         yield_pressure_pa:
-          description: 'micro-yield pressure p_F (Eqs. 24–28), Pa; default: the preset''s p_F (route B, 6F_F/(π d50 s_F)); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)'
+          description: 'micro-yield pressure p_F (Eqs. 24–28), Pa; default: the preset''s p_F (route B, 6F_F/(π d s_F) at the granule''s diameter d); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)'
           exclusiveMinimum: 0.0
           maximum: 100000000000.0
           type: number
@@ -503,7 +503,7 @@ components:
           maximum: 1000000000000.0
           type: number
         yield_pressure_pa:
-          description: 'micro-yield pressure p_F (Eqs. 24–28), Pa; default: the preset''s p_F (route B, 6F_F/(π d50 s_F)); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)'
+          description: 'micro-yield pressure p_F (Eqs. 24–28), Pa; default: the preset''s p_F (route B, 6F_F/(π d s_F) at the granule''s diameter d); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)'
           exclusiveMinimum: 0.0
           maximum: 100000000000.0
           type: number
@@ -867,6 +867,7 @@ components:
               index: { type: integer }
               max_force_n: { type: number }
               max_displacement_m: { type: number }
+              max_contact_diameter_m: { type: [number, "null"], description: "diameter of each contact at the cycle's largest displacement, on the law's loading geometry (Eq. 34 for the plastic law); null for spring laws" }
               loading_work_j: { type: number }
               elastic_work_j: { type: number }
               dissipated_work_j: { type: number }
@@ -882,6 +883,8 @@ components:
             yield_displacement_m: { type: [number, "null"] }
             breakage_force_n: { type: [number, "null"] }
             breakage_displacement_m: { type: [number, "null"] }
+            breakage_contact_diameter_m: { type: [number, "null"], description: "diameter of each contact at breakage (Table 4's 2 r_k,pl)" }
+            max_contact_diameter_m: { type: [number, "null"], description: "diameter of each contact at the test's largest displacement" }
             work_to_breakage_j: { type: [number, "null"] }
         model_report:
           type: array

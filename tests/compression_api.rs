@@ -67,6 +67,106 @@ async fn hertz_compression_through_the_api() {
 }
 
 #[tokio::test]
+async fn table4_contact_diameters_through_the_rig() {
+    // Table 4: d_k,pl at s = 40 µm and r_k,pl at breakage (s_B = 43 / 66 µm) by Eq. 34,
+    // r² ≈ R1 s in total displacement, d50 of each fraction (0.87 / 1.39 mm). The rig
+    // reports the exact truncation geometry of Eq. 33 at each contact's s/2,
+    // r² = 2R1(s/2) − (s/2)², which Eq. 34 approximates by dropping the square (1.2 % in
+    // the diameter of the fine fraction at 40 µm).
+    for (id, d1, d_40, r_b, s_b) in [
+        ("sodium-benzoate-fine", 0.87e-3f64, 264e-6, 136e-6, 43e-6f64),
+        ("sodium-benzoate-coarse", 1.39e-3, 333e-6, 215e-6, 66e-6),
+    ] {
+        for (s_to, expect, tol) in [(40e-6, d_40, 1e-6), (s_b, 2.0 * r_b, 3e-6)] {
+            let body = json!({"material": id, "diameter_m": d1, "plates": "rigid", "breakage": {"enabled": false},
+                "program": {"steps": [{"type": "load", "until": {"displacement_m": s_to}}]}});
+            let (s, v) = json_of(body).await;
+            assert_eq!(s, StatusCode::OK, "{v}");
+            let d_k = v["summary"]["max_contact_diameter_m"].as_f64().unwrap();
+            let s_c = 0.5 * s_to;
+            assert!(
+                (d_k - 2.0 * (d1 * s_c - s_c * s_c).sqrt()).abs() < 1e-12,
+                "{id}: Eq. 33 {d_k}"
+            );
+            // Eq. 34 at the rig's displacement against Table 4
+            let eq34 = 2.0 * (0.5 * d1 * s_to).sqrt();
+            assert!(
+                (eq34 - expect).abs() < tol,
+                "{id} at {s_to}: {eq34} against Table 4's {expect}"
+            );
+            assert!(
+                (eq34 / d_k - 1.0 / (1.0 - s_c / d1).sqrt()).abs() < 1e-12,
+                "{id}: {d_k} {eq34}"
+            );
+            assert_eq!(
+                v["cycles"][0]["max_contact_diameter_m"],
+                v["summary"]["max_contact_diameter_m"]
+            );
+        }
+        // at breakage: the contact diameter at the breakage displacement read (Eq. 34)
+        let body = json!({"material": id, "diameter_m": d1, "breakage": {"seed": 3},
+            "program": {"steps": [{"type": "load", "until": {"break": true}}]}});
+        let (s, v) = json_of(body).await;
+        assert_eq!(s, StatusCode::OK, "{v}");
+        let sb = v["summary"]["breakage_displacement_m"].as_f64().unwrap();
+        let d_b = v["summary"]["breakage_contact_diameter_m"].as_f64().unwrap();
+        assert!(
+            (d_b - 2.0 * (0.5 * d1 * sb - 0.25 * sb * sb).sqrt()).abs() < 1e-12,
+            "{id}: {d_b}"
+        );
+    }
+    // spring laws have no contact geometry
+    let body = json!({"diameter_m": 1.8e-3, "law": {"type": "kelvin-voigt", "stiffness_n_per_m": 1e6, "damping_n_s_per_m": 0.1},
+        "program": {"steps": load_unload(1.0)}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert!(v["summary"]["max_contact_diameter_m"].is_null());
+}
+
+#[tokio::test]
+async fn fig27_granule_sheds_s_pl1_over_z_squared() {
+    // Fig. 21/27: zeolite 13X, d = 1.68 mm, 20 cycles at 7 N, s_pl,1 = 22 µm, α = 2.
+    // Table 3's means (route B at 1.68 mm, the preset's k_U = 950.5 kN/m) leave 42.6 µm
+    // after the first cycle: Fig. 21's granule recovers more. Its linear unloading stiffness is
+    // calibrated here to s_pl,1 = 22 µm (a calibration round trip for cycle 1: per
+    // contact s_c,p = s_c,max − F/k_U, so k_U = 2F/(s_max − s_pl,1)); cycles 2–20 are
+    // then Eq. 57's prediction, not calibrated.
+    let program = json!({"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]});
+    let body =
+        json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "program": program});
+    let (_, v) = json_of(body).await;
+    let s_pl1_means = v["cycles"][0]["plastic_displacement_m"].as_f64().unwrap();
+    assert!((s_pl1_means - 42.6e-6).abs() < 0.1e-6, "{s_pl1_means}");
+    let s_max = v["cycles"][0]["max_displacement_m"].as_f64().unwrap();
+    let k_u = 2.0 * 7.0 / (s_max - 22e-6);
+    let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false},
+        "law": {"type": "elastic-plastic", "unloading_stiffness_n_per_m": k_u}, "program": program});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let cycles = v["cycles"].as_array().unwrap();
+    let pl = |i: usize| cycles[i]["plastic_displacement_m"].as_f64().unwrap();
+    assert!((pl(0) - 22e-6).abs() < 1e-9, "round trip: {}", pl(0));
+    for z in 2..=20 {
+        assert!(
+            (pl(z - 1) / (22e-6 / (z * z) as f64) - 1.0).abs() < 1e-6,
+            "cycle {z}: {}",
+            pl(z - 1)
+        );
+    }
+    // the accumulated plastic displacement approaches s_pl,1 ζ(2) (Fig. 26): after 20
+    // cycles Σ 1/z² = 1.596163
+    let total = cycles[19]["accumulated_plastic_displacement_m"].as_f64().unwrap();
+    let sum: f64 = (1..=20).map(|z| 1.0 / (z * z) as f64).sum();
+    assert!((total / (22e-6 * sum) - 1.0).abs() < 1e-6 && (sum - 1.596163).abs() < 1e-6);
+    // e_eq rises from cycle to cycle and saturates (Fig. 28)
+    let e: Vec<f64> = cycles
+        .iter()
+        .map(|c| c["equivalent_restitution"].as_f64().unwrap())
+        .collect();
+    assert!(e.windows(2).all(|w| w[1] > w[0]) && e[19] > 0.99, "{e:?}");
+}
+
+#[tokio::test]
 async fn twenty_cycles_and_a_test_to_breakage_with_presets() {
     let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "program": {"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]}, "breakage": {"enabled": false}});
     let (s, v) = json_of(body).await;

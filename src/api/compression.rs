@@ -476,7 +476,7 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
 
     // the contact: the preset's compression law by default, against the plates
     let plate = library().target.elastic_body();
-    let mut preset_values = preset.map(|m| m.preset_values(plate)).unwrap_or_default();
+    let mut preset_values = preset.map(|m| m.preset_values(plate, d)).unwrap_or_default();
     if let Some(m) = preset {
         // the preset's compression law rebuilt at this diameter (route B)
         preset_values.default_law = Some(m.compression_law_at_mean(d));

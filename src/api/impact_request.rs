@@ -386,7 +386,7 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
     c.finish().map_err(ApiError::invalid)?;
 
     let plate = library().target.elastic_body();
-    let preset_values = preset.map(|m| m.preset_values(plate)).unwrap_or_default();
+    let preset_values = preset.map(|m| m.preset_values(plate, d)).unwrap_or_default();
     let contact = assemble(
         Granule {
             diameter: d,

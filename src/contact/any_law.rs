@@ -37,6 +37,23 @@ pub enum AnyLaw {
 }
 
 impl AnyLaw {
+    /// Contact radius on the loading branch at per-contact overlap `s` (m), m: Eq. 3
+    /// (r² = R s) for Hertz-geometry laws, Eq. 33 (r² = 2R s − s²) for the plastic law,
+    /// the truncation or Hertz geometry of the elastic-perfectly plastic law. `None` for
+    /// the spring and dashpot laws, which have no contact geometry.
+    pub fn contact_radius(&self, s: Real) -> Option<Real> {
+        let r_sq = match self {
+            AnyLaw::Hertz(l) => return Some(l.contact_radius(s)),
+            AnyLaw::HertzDamped(l) => l.radius * s.max(0.0),
+            AnyLaw::ElasticPlastic(l) => l.contact_radius_sq(s),
+            AnyLaw::Plastic(l) => l.contact_radius_sq(s),
+            AnyLaw::ElasticPerfectlyPlastic(l) => l.contact_radius_sq(s),
+            AnyLaw::Thornton(l) => l.as_elastic_perfectly_plastic().contact_radius_sq(s),
+            AnyLaw::WaltonBraun(_) | AnyLaw::KelvinVoigt(_) | AnyLaw::Maxwell(_) => return None,
+        };
+        Some(r_sq.max(0.0).sqrt())
+    }
+
     /// The law's API name (`type` in JSON).
     pub fn name(&self) -> &'static str {
         match self {

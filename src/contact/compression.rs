@@ -25,6 +25,14 @@ impl<L> Compressed<L> {
     }
 }
 
+impl Compressed<super::AnyLaw> {
+    /// Contact diameter of each contact at total displacement `s` (m), on the loading
+    /// geometry of the point law at s/2 (for the plastic law Eq. 34, d_k² = 4R1 s), m.
+    pub fn contact_diameter(&self, s: Real) -> Option<Real> {
+        self.0.contact_radius(0.5 * s).map(|r| 2.0 * r)
+    }
+}
+
 impl<L: NormalLaw> NormalLaw for Compressed<L> {
     fn raw_force(&self, k: &Kinematics, h: &History) -> Real {
         self.0.raw_force(&Self::contact(k), h)

@@ -124,7 +124,7 @@ const P_F: ParamSpec = number(
     0.0,
     1e11,
     true,
-    "the preset's p_F (route B, 6F_F/(π d50 s_F)); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)",
+    "the preset's p_F (route B, 6F_F/(π d s_F) at the granule's diameter d); with E1 or ν1 given, route C (Eq. 28 from the measured F_F)",
     "micro-yield pressure p_F (Eqs. 24–28)",
 );
 const UNLOADING: ParamSpec = choice(

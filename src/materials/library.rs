@@ -97,26 +97,35 @@ impl Material {
             poisson_ratio: self.poisson_ratio.value,
         })
     }
-    /// Route B as one consistent parameter set for impacts (PHYSICS.md §2.1): the yield
-    /// pressure p_F = 6F_F/(π d50 s_F) and the granule's reduced modulus E1/(1−ν1²) that,
-    /// against the rig's plate `plate`, gives the E* = π p_F √(d50/s_F) passing through the
-    /// measured yield point. (p_F Pa, E1/(1−ν1²) Pa); None for laws without a yield point.
-    pub fn route_b_set(&self, plate: ElasticBody) -> Option<(Real, Real)> {
-        let AnyLaw::ElasticPlastic(l) = self.compression_law else {
+    /// Route B as one consistent parameter set (PHYSICS.md §2.1) for a granule of diameter
+    /// `d` (m): the yield pressure p_F = 6F_F/(π d s_F) and the granule's reduced modulus
+    /// E1/(1−ν1²) that, against the rig's plate `plate`, gives the E* = π p_F √(d/s_F)
+    /// passing through the measured yield point. (p_F Pa, E1/(1−ν1²) Pa); None for laws
+    /// without a yield point.
+    pub fn route_b_set(&self, plate: ElasticBody, d: Real) -> Option<(Real, Real)> {
+        let AnyLaw::ElasticPlastic(l) = self.compression_law_at_mean(d) else {
             return None;
         };
         let reduced = 1.0 / (2.0 / l.yield_point.e_star - plate.compliance());
         (reduced > 0.0 && reduced.is_finite()).then_some((l.yield_point.yield_pressure, reduced))
     }
 
-    /// What the preset supplies to an impact contact ([`crate::contact::assembly`]);
-    /// `plate` is the rig's plate against which the compression data were measured.
-    pub fn preset_values(&self, plate: ElasticBody) -> PresetValues {
+    /// What the preset supplies to a contact of a granule of diameter `d` (m)
+    /// ([`crate::contact::assembly`]): route B and p_F rebuilt at that diameter from
+    /// Table 3's means, so that a law given in part (say only its k_U) keeps the yield
+    /// point of the preset's own law at that diameter; `plate` is the rig's plate against
+    /// which the compression data were measured.
+    pub fn preset_values(&self, plate: ElasticBody, d: Real) -> PresetValues {
+        let yield_pressure = match self.compression_law_at_mean(d) {
+            AnyLaw::ElasticPlastic(l) => l.yield_point.yield_pressure,
+            AnyLaw::Plastic(p) => p.yield_pressure,
+            _ => self.yield_pressure.value,
+        };
         PresetValues {
             youngs_modulus: self.youngs_modulus.as_ref().map(|e| e.value),
             poisson_ratio: Some(self.poisson_ratio.value),
-            yield_pressure: Some(self.yield_pressure.value),
-            route_b: self.route_b_set(plate),
+            yield_pressure: Some(yield_pressure),
+            route_b: self.route_b_set(plate, d),
             yield_force: self.yield_force.as_ref().map(|f| (f.value, self.diameter.value)),
             walton_braun: match self.drop_law {
                 AnyLaw::WaltonBraun(w) => Some((w.loading_stiffness, w.unloading_stiffness(0.0))),

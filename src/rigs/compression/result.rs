@@ -76,6 +76,9 @@ pub struct CycleRow {
     pub max_force_n: Real,
     /// Largest granule displacement, m.
     pub max_displacement_m: Real,
+    /// Diameter of each contact at the largest displacement (the law's loading geometry,
+    /// Eq. 34 for the plastic law); `None` for laws without a contact geometry, m.
+    pub max_contact_diameter_m: Option<Real>,
     /// Work done on the granule while loading, J.
     pub loading_work_j: Real,
     /// Work returned while unloading, J.
@@ -103,6 +106,10 @@ pub struct Summary {
     pub breakage_force_n: Option<Real>,
     /// Granule displacement at breakage, m.
     pub breakage_displacement_m: Option<Real>,
+    /// Diameter of each contact at breakage (Table 4's 2r_k,pl), m.
+    pub breakage_contact_diameter_m: Option<Real>,
+    /// Diameter of each contact at the largest displacement of the test, m.
+    pub max_contact_diameter_m: Option<Real>,
     /// Work to breakage, J.
     pub work_to_breakage_j: Option<Real>,
 }

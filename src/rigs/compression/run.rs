@@ -67,6 +67,8 @@ struct Rig<'a> {
     armed: bool,
     yielded: bool,
     x_max: Real,
+    /// Largest granule displacement reached, m.
+    s_max: Real,
     summary: Summary,
     step_index: Vec<usize>,
     samples: u64,
@@ -126,6 +128,7 @@ pub fn run(
         armed: false,
         yielded: false,
         x_max: 0.5 * spec.diameter,
+        s_max: 0.0,
         summary: Summary::default(),
         step_index: Vec::new(),
         samples: 0,
@@ -168,6 +171,7 @@ pub fn run(
     }
     rig.close_cycle();
     rig.summary.max_force_n = rig.curve.force_n.iter().copied().fold(0.0, Real::max);
+    rig.summary.max_contact_diameter_m = rig.law.contact_diameter(rig.s_max);
     CompressionResult {
         end_reason: end.0,
         end_detail: end.1,
@@ -276,6 +280,9 @@ impl Rig<'_> {
             c.max_force_n = c.max_force_n.max(f);
             c.max_displacement_m = c.max_displacement_m.max(s);
         }
+        if s > self.s_max && !self.st.broken {
+            self.s_max = s;
+        }
         if !self.yielded
             && let Some(k) = self.law.kink_overlap()
             && s >= k
@@ -353,6 +360,7 @@ impl Rig<'_> {
     fn close_cycle(&mut self) {
         if let Some(mut c) = self.open_cycle.take() {
             c.dissipated_work_j = c.loading_work_j - c.elastic_work_j;
+            c.max_contact_diameter_m = self.law.contact_diameter(c.max_displacement_m);
             c.equivalent_restitution = if c.loading_work_j > 0.0 {
                 (c.elastic_work_j / c.loading_work_j).max(0.0).sqrt()
             } else {
@@ -520,6 +528,7 @@ impl Rig<'_> {
         self.move_to(tb, xb.min(x), sb, 1.0);
         self.summary.breakage_force_n = Some(fb);
         self.summary.breakage_displacement_m = Some(sb);
+        self.summary.breakage_contact_diameter_m = self.law.contact_diameter(sb);
         self.summary.work_to_breakage_j = Some(
             self.cycles.iter().map(|c| c.loading_work_j).sum::<Real>()
                 + self.open_cycle.as_ref().map_or(0.0, |c| c.loading_work_j),
