@@ -3,6 +3,7 @@
 
 pub mod budget;
 pub mod gauss_legendre;
+pub mod least_squares;
 pub mod ode;
 pub mod optimize;
 pub mod quadrature;

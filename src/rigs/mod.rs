@@ -3,7 +3,7 @@
 //!
 //! Dependency rule: the rigs use [`crate::impact`], [`crate::contact`],
 //! [`crate::numerics`], [`crate::materials`] and [`crate::closed_form`]; the API uses
-//! the rigs; nothing here knows JSON or HTTP. (The rigs are the next issues: this
-//! module is still empty.)
+//! the rigs; nothing here knows JSON or HTTP.
 
 pub mod compression;
+pub mod drop;

@@ -1,0 +1,291 @@
+//! The rig's high-speed camera (4000 fps, 512 × 256 px, a granule bright on black):
+//! frames rendered as 8-bit grayscale images with anti-aliased edges, motion blur over
+//! the exposure, a marker on the granule for its rotation (Fig. 35) and seeded sensor
+//! noise. Only the pixels around the granule are rendered for tracking (the rest of a
+//! frame is black with noise, which the tracker's threshold rejects); whole frames are
+//! rendered for images.
+
+use crate::math::Real;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// Grey level of the granule (of 255).
+pub const GRANULE_LEVEL: Real = 220.0;
+/// The marker's grey level relative to the granule: darker, yet above the tracker's
+/// saturation level so that it does not bias the centroid.
+pub const MARKER_RELATIVE_LEVEL: Real = 0.65;
+/// Marker radius and the distance of its centre from the granule's, in granule radii.
+pub const MARKER_RADIUS: Real = 0.22;
+/// See [`MARKER_RADIUS`].
+pub const MARKER_OFFSET: Real = 0.55;
+
+/// The camera's settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    /// Frames per second.
+    pub fps: Real,
+    /// Frame width, px.
+    pub width_px: u32,
+    /// Frame height, px.
+    pub height_px: u32,
+    /// Size of a pixel in the object plane, m.
+    pub pixel_size_m: Real,
+    /// Image position (column, row) of the lab origin, the impact point on the plate,
+    /// px; rows grow downwards.
+    pub origin_px: [Real; 2],
+    /// Exposure time, s (motion blur v·t_exp).
+    pub exposure_s: Real,
+    /// Standard deviation of the sensor noise, grey levels.
+    pub noise: Real,
+    /// Seed of the noise and of the trigger phase.
+    pub seed: u64,
+    /// Whether the granule carries a marker.
+    pub marker: bool,
+}
+
+impl Default for Camera {
+    /// The paper's camera: 4000 fps, 512 × 256 px; 60 µm per pixel (a field of view of
+    /// 30.7 × 15.4 mm), the plate in the lower part of the frame, 10 µs exposure, sensor
+    /// noise of 2 grey levels.
+    fn default() -> Self {
+        Camera {
+            fps: 4000.0,
+            width_px: 512,
+            height_px: 256,
+            pixel_size_m: 60e-6,
+            origin_px: [256.0, 0.85 * 256.0],
+            exposure_s: 1e-5,
+            noise: 2.0,
+            seed: 1,
+            marker: true,
+        }
+    }
+}
+
+impl Camera {
+    /// Image coordinates (column, row) of a lab point (x, z), px.
+    pub fn to_image(&self, p: [Real; 2]) -> [Real; 2] {
+        [
+            self.origin_px[0] + p[0] / self.pixel_size_m,
+            self.origin_px[1] - p[1] / self.pixel_size_m,
+        ]
+    }
+
+    /// Lab point (x, z) of image coordinates, m.
+    pub fn to_lab(&self, c: [Real; 2]) -> [Real; 2] {
+        [
+            (c[0] - self.origin_px[0]) * self.pixel_size_m,
+            (self.origin_px[1] - c[1]) * self.pixel_size_m,
+        ]
+    }
+
+    /// Whether a disc of radius `r` px at image point `c` lies wholly inside the frame.
+    pub fn sees_whole(&self, c: [Real; 2], r: Real) -> bool {
+        c[0] - r >= 0.0 && c[1] - r >= 0.0 && c[0] + r <= self.width_px as Real && c[1] + r <= self.height_px as Real
+    }
+
+    /// Whether any of it is in the frame.
+    pub fn sees_part(&self, c: [Real; 2], r: Real) -> bool {
+        c[0] + r > 0.0 && c[1] + r > 0.0 && c[0] - r < self.width_px as Real && c[1] - r < self.height_px as Real
+    }
+}
+
+/// A grayscale image or a region of one: `pixels` row by row, the region's top-left
+/// pixel at (`x0`, `y0`) of the frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GrayImage {
+    /// Column of the region's first pixel in the frame.
+    pub x0: u32,
+    /// Row of the region's first pixel in the frame.
+    pub y0: u32,
+    /// Width of the region, px.
+    pub width: u32,
+    /// Height of the region, px.
+    pub height: u32,
+    /// Width of the whole frame, px.
+    pub frame_width: u32,
+    /// Height of the whole frame, px.
+    pub frame_height: u32,
+    /// Grey levels.
+    pub pixels: Vec<u8>,
+}
+
+impl GrayImage {
+    /// Grey level at region pixel (i, j).
+    pub fn at(&self, i: u32, j: u32) -> u8 {
+        self.pixels[(j * self.width + i) as usize]
+    }
+}
+
+/// Where the granule is during an exposure: image centre (px) and marker angle (rad,
+/// counter-clockwise in the lab) at each sub-instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Exposure {
+    /// (column, row, angle) at equally spaced instants over the exposure.
+    pub instants: Vec<(Real, Real, Real)>,
+    /// Granule radius, px.
+    pub radius_px: Real,
+}
+
+/// Render one frame: the whole frame (`roi` false) or the region around the granule.
+pub fn render(camera: &Camera, exposure: &Exposure, frame_index: u64, marker: bool, roi: bool) -> GrayImage {
+    let r = exposure.radius_px;
+    let (mut x_lo, mut x_hi, mut y_lo, mut y_hi) =
+        (Real::INFINITY, Real::NEG_INFINITY, Real::INFINITY, Real::NEG_INFINITY);
+    for (c, row, _) in &exposure.instants {
+        x_lo = x_lo.min(*c);
+        x_hi = x_hi.max(*c);
+        y_lo = y_lo.min(*row);
+        y_hi = y_hi.max(*row);
+    }
+    let (fw, fh) = (camera.width_px, camera.height_px);
+    let (x0, x1, y0, y1) = if roi {
+        let m = r + 3.0;
+        (
+            (x_lo - m).floor().clamp(0.0, fw as Real) as u32,
+            (x_hi + m).ceil().clamp(0.0, fw as Real) as u32,
+            (y_lo - m).floor().clamp(0.0, fh as Real) as u32,
+            (y_hi + m).ceil().clamp(0.0, fh as Real) as u32,
+        )
+    } else {
+        (0, fw, 0, fh)
+    };
+    let (w, h) = (x1.saturating_sub(x0), y1.saturating_sub(y0));
+    let mut pixels = vec![0u8; (w * h) as usize];
+    // noise: one stream per frame, so that a region and the whole frame agree
+    let mut rng = ChaCha8Rng::seed_from_u64(camera.seed ^ frame_index.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    let k = exposure.instants.len().max(1) as Real;
+    for j in 0..h {
+        for i in 0..w {
+            let (px, py) = ((x0 + i) as Real + 0.5, (y0 + j) as Real + 0.5);
+            let mut level = 0.0;
+            for &(c, row, angle) in &exposure.instants {
+                level += pixel_level(px, py, c, row, angle, r, marker);
+            }
+            let noise = if camera.noise > 0.0 {
+                camera.noise * normal(&mut rng)
+            } else {
+                0.0
+            };
+            pixels[(j * w + i) as usize] = (level / k + noise).round().clamp(0.0, 255.0) as u8;
+        }
+    }
+    GrayImage {
+        x0,
+        y0,
+        width: w,
+        height: h,
+        frame_width: fw,
+        frame_height: fh,
+        pixels,
+    }
+}
+
+/// Grey level of the pixel centred at (px, py) for the granule at (c, row): coverage of
+/// the disc by 8 × 8 supersampling near its edges, the marker darker.
+fn pixel_level(px: Real, py: Real, c: Real, row: Real, angle: Real, r: Real, marker: bool) -> Real {
+    let d = (px - c).hypot(py - row);
+    if d > r + 0.75 {
+        return 0.0;
+    }
+    let (mx, my) = (
+        c + MARKER_OFFSET * r * angle.cos(),
+        row - MARKER_OFFSET * r * angle.sin(),
+    );
+    let mr = MARKER_RADIUS * r;
+    let near_marker = marker && (px - mx).hypot(py - my) < mr + 0.75;
+    if d < r - 0.75 && !near_marker {
+        return GRANULE_LEVEL;
+    }
+    let mut sum = 0.0;
+    for a in 0..8 {
+        for b in 0..8 {
+            let (sx, sy) = (px - 0.4375 + 0.125 * a as Real, py - 0.4375 + 0.125 * b as Real);
+            if (sx - c).hypot(sy - row) <= r {
+                sum += if marker && (sx - mx).hypot(sy - my) <= mr {
+                    GRANULE_LEVEL * MARKER_RELATIVE_LEVEL
+                } else {
+                    GRANULE_LEVEL
+                };
+            }
+        }
+    }
+    sum / 64.0
+}
+
+/// A standard normal deviate (Box–Muller).
+fn normal(rng: &mut ChaCha8Rng) -> Real {
+    let u1: Real = rng.random::<Real>().max(1e-300);
+    let u2: Real = rng.random::<Real>();
+    (-2.0 * u1.ln()).sqrt() * (2.0 * crate::math::PI * u2).cos()
+}
+
+/// PNG bytes of an image (8-bit grayscale).
+pub fn encode_png(img: &GrayImage) -> Vec<u8> {
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, img.width.max(1), img.height.max(1));
+        enc.set_color(png::ColorType::Grayscale);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header().expect("PNG header to memory");
+        let data = if img.pixels.is_empty() {
+            vec![0u8]
+        } else {
+            img.pixels.clone()
+        };
+        writer.write_image_data(&data).expect("PNG data to memory");
+    }
+    out
+}
+
+/// Why a PNG could not be read.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PngError {
+    /// Not a PNG, or a damaged one.
+    #[error("not a readable PNG image: {0}")]
+    Unreadable(String),
+    /// Larger than allowed.
+    #[error("{0} × {1} px is larger than the {2} pixels allowed per frame")]
+    TooLarge(u32, u32, u64),
+}
+
+/// Read a PNG as 8-bit grayscale (colour is converted by its luma, 16 bits are scaled).
+pub fn decode_png(bytes: &[u8], max_pixels: u64) -> Result<GrayImage, PngError> {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+    let header = decoder
+        .read_header_info()
+        .map_err(|e| PngError::Unreadable(e.to_string()))?;
+    let (w, h) = (header.width, header.height);
+    if w as u64 * h as u64 > max_pixels {
+        return Err(PngError::TooLarge(w, h, max_pixels));
+    }
+    let mut reader = decoder.read_info().map_err(|e| PngError::Unreadable(e.to_string()))?;
+    let mut buf = vec![
+        0;
+        reader
+            .output_buffer_size()
+            .ok_or_else(|| PngError::Unreadable("size".into()))?
+    ];
+    let info = reader
+        .next_frame(&mut buf)
+        .map_err(|e| PngError::Unreadable(e.to_string()))?;
+    let channels = info.color_type.samples();
+    let data = &buf[..info.buffer_size()];
+    let pixels: Vec<u8> = data
+        .chunks(channels)
+        .map(|px| match channels {
+            1 | 2 => px[0],
+            _ => (0.299 * px[0] as Real + 0.587 * px[1] as Real + 0.114 * px[2] as Real).round() as u8,
+        })
+        .collect();
+    Ok(GrayImage {
+        x0: 0,
+        y0: 0,
+        width: info.width,
+        height: info.height,
+        frame_width: info.width,
+        frame_height: info.height,
+        pixels,
+    })
+}

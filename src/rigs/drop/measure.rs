@@ -1,0 +1,249 @@
+//! Restitution from a film: the tracked centre of the granule in each frame, quadratic
+//! fits (gravity) of x(t) and z(t) over N frames before and after the impact, evaluated
+//! where the fits meet the plate (or, when the plate's position is not known, where the
+//! two fits meet each other), the normal restitution with its standard error from the
+//! fits' covariances, the rebound angle, and the angular velocity from the marker.
+
+use super::plate::Plate;
+use crate::math::Real;
+use crate::numerics::least_squares::{PolynomialFit, fit_polynomial};
+
+/// The granule in one frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrackedFrame {
+    /// Frame number.
+    pub frame: u64,
+    /// Time of the frame (the middle of its exposure), s.
+    pub time_s: Real,
+    /// Centre column, px.
+    pub x_px: Real,
+    /// Centre row, px (rows grow downwards).
+    pub y_px: Real,
+    /// Centre in the lab, m.
+    pub x_m: Real,
+    /// Height of the centre in the lab, m.
+    pub z_m: Real,
+    /// Marker angle, rad (lab sense, counter-clockwise).
+    pub marker_angle_rad: Option<Real>,
+    /// Whether the granule touches the frame's edge (not used in the fits).
+    pub touches_edge: bool,
+}
+
+/// Where the target is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TargetLine {
+    /// The plate and the granule's radius (m): the fits are evaluated where the
+    /// granule touches the plate.
+    Known(Plate, Real),
+    /// Only the plate's inclination (rad): the fits are evaluated where they meet.
+    Unknown(Real),
+}
+
+/// What a film measures.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FilmMeasurement {
+    /// Normal restitution −v_n,after/v_n,before.
+    pub restitution: Real,
+    /// Its standard error from the fits.
+    pub restitution_uncertainty: Real,
+    /// Tangential restitution v_t,after/v_t,before (oblique impacts).
+    pub tangential_restitution: Option<Real>,
+    /// Velocity before the impact (lab), m/s.
+    pub impact_velocity: [Real; 2],
+    /// Velocity after it (lab), m/s.
+    pub rebound_velocity: [Real; 2],
+    /// Times at which the fits were evaluated (before, after), s.
+    pub evaluated_at_s: (Real, Real),
+    /// Rebound angle from the plate normal, degrees (positive down-slope).
+    pub rebound_angle_deg: Real,
+    /// Its standard error, degrees.
+    pub rebound_angle_uncertainty_deg: Real,
+    /// Angular velocity after the impact (positive rolling down-slope) and its standard
+    /// error, rad/s, when the marker was seen in enough frames.
+    pub angular_velocity_rad_per_s: Option<(Real, Real)>,
+    /// Frames fitted before and after.
+    pub frames_fitted: (usize, usize),
+    /// RMS residual of the fits, m.
+    pub rms_residual_m: Real,
+}
+
+/// Why a film could not be measured.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MeasureError {
+    /// Too few usable frames on one side of the impact.
+    #[error(
+        "the granule was tracked in {before} frames before the impact and {after} after it; each fit needs at least {needed} (raise fps, widen the field of view or lower the frames' noise)"
+    )]
+    TooFewFrames {
+        /// Usable frames before.
+        before: usize,
+        /// After.
+        after: usize,
+        /// Needed on each side.
+        needed: usize,
+    },
+    /// The fits do not meet: no impact between the two sets of frames.
+    #[error("the fitted trajectories before and after do not meet: no impact between frames {0} and {1}")]
+    NoImpact(u64, u64),
+}
+
+/// Fewest frames per fit (a quadratic and a residual to estimate its uncertainty).
+pub const MIN_FIT_FRAMES: usize = 4;
+
+struct Side {
+    x: PolynomialFit,
+    z: PolynomialFit,
+}
+
+impl Side {
+    fn fit(frames: &[&TrackedFrame], t0: Real) -> Option<Side> {
+        let t: Vec<Real> = frames.iter().map(|f| f.time_s).collect();
+        let x: Vec<Real> = frames.iter().map(|f| f.x_m).collect();
+        let z: Vec<Real> = frames.iter().map(|f| f.z_m).collect();
+        Some(Side {
+            x: fit_polynomial(&t, &x, 2, t0)?,
+            z: fit_polynomial(&t, &z, 2, t0)?,
+        })
+    }
+    /// Coefficients of n·p(t) about t0.
+    fn normal_coefficients(&self, n: [Real; 2]) -> [Real; 3] {
+        let (cx, cz) = (&self.x.coefficients, &self.z.coefficients);
+        [0, 1, 2].map(|k| n[0] * cx[k] + n[1] * cz[k])
+    }
+    fn velocity(&self, t: Real) -> [Real; 2] {
+        [self.x.slope(t), self.z.slope(t)]
+    }
+    /// Standard error of a component u·v of the velocity at t.
+    fn velocity_std(&self, t: Real, u: [Real; 2]) -> Real {
+        (u[0].powi(2) * self.x.slope_std(t).powi(2) + u[1].powi(2) * self.z.slope_std(t).powi(2)).sqrt()
+    }
+}
+
+/// Root of c0 + c1 x + c2 x² (x = t − t0) in [lo, hi] nearest `near`.
+fn root_in(c: [Real; 3], t0: Real, lo: Real, hi: Real, near: Real) -> Option<Real> {
+    let roots: Vec<Real> = if c[2].abs() < 1e-300 {
+        if c[1] == 0.0 { vec![] } else { vec![-c[0] / c[1]] }
+    } else {
+        let disc = c[1] * c[1] - 4.0 * c[2] * c[0];
+        if disc < 0.0 {
+            vec![]
+        } else {
+            let q = -0.5 * (c[1] + if c[1] >= 0.0 { disc.sqrt() } else { -disc.sqrt() });
+            let mut r = vec![q / c[2]];
+            if q != 0.0 {
+                r.push(c[0] / q);
+            }
+            r
+        }
+    };
+    let margin = 1e-9 * (hi - lo).abs().max(1e-12);
+    roots
+        .into_iter()
+        .map(|x| x + t0)
+        .filter(|t| *t >= lo - margin && *t <= hi + margin)
+        .min_by(|a, b| (a - near).abs().total_cmp(&(b - near).abs()))
+}
+
+/// Measure the impact in a film with up to `fit_frames` frames on each side.
+pub fn measure(
+    frames: &[TrackedFrame],
+    target: TargetLine,
+    fit_frames: usize,
+) -> Result<FilmMeasurement, MeasureError> {
+    let (n, t_dir) = match target {
+        TargetLine::Known(p, _) => (p.normal(), p.tangent()),
+        TargetLine::Unknown(inc) => ([inc.sin(), inc.cos()], [inc.cos(), -inc.sin()]),
+    };
+    let usable: Vec<&TrackedFrame> = frames.iter().filter(|f| !f.touches_edge).collect();
+    let q = |f: &TrackedFrame| n[0] * f.x_m + n[1] * f.z_m;
+    let k_min = (0..usable.len()).min_by(|a, b| q(usable[*a]).total_cmp(&q(usable[*b])));
+    let needed = MIN_FIT_FRAMES;
+    let Some(k_min) = k_min else {
+        return Err(MeasureError::TooFewFrames {
+            before: 0,
+            after: 0,
+            needed,
+        });
+    };
+    // the frame nearest the plate may show the granule in contact: fitted on neither side
+    let before: Vec<&TrackedFrame> = usable[..k_min].iter().rev().take(fit_frames).rev().copied().collect();
+    let after: Vec<&TrackedFrame> = usable[k_min + 1..].iter().take(fit_frames).copied().collect();
+    if before.len() < needed || after.len() < needed {
+        return Err(MeasureError::TooFewFrames {
+            before: before.len(),
+            after: after.len(),
+            needed,
+        });
+    }
+    let t0 = usable[k_min].time_s;
+    let (lo, hi) = (before[before.len() - 1].time_s, after[0].time_s);
+    let fail = || MeasureError::NoImpact(before[before.len() - 1].frame, after[0].frame);
+    let pre = Side::fit(&before, t0).ok_or_else(fail)?;
+    let post = Side::fit(&after, t0).ok_or_else(fail)?;
+    let (cp, cq) = (pre.normal_coefficients(n), post.normal_coefficients(n));
+    let meet = || {
+        let d = [cp[0] - cq[0], cp[1] - cq[1], cp[2] - cq[2]];
+        root_in(d, t0, lo, hi, t0)
+    };
+    let (t_in, t_out) = match target {
+        TargetLine::Known(_, radius) => {
+            let touch = |c: [Real; 3], near| root_in([c[0] - radius, c[1], c[2]], t0, lo, hi, near);
+            match (touch(cp, lo), touch(cq, hi)) {
+                (Some(a), Some(b)) if a <= b => (a, b),
+                _ => meet().map(|t| (t, t)).ok_or_else(fail)?,
+            }
+        }
+        TargetLine::Unknown(_) => meet().map(|t| (t, t)).ok_or_else(fail)?,
+    };
+    let (v_in, v_out) = (pre.velocity(t_in), post.velocity(t_out));
+    let comp = |v: [Real; 2], u: [Real; 2]| u[0] * v[0] + u[1] * v[1];
+    let (vn_in, vn_out) = (comp(v_in, n), comp(v_out, n));
+    let (vt_in, vt_out) = (comp(v_in, t_dir), comp(v_out, t_dir));
+    let e = -vn_out / vn_in;
+    let (s_in, s_out) = (pre.velocity_std(t_in, n), post.velocity_std(t_out, n));
+    let e_std = e.abs() * ((s_in / vn_in).powi(2) + (s_out / vn_out).powi(2)).sqrt();
+    let angle = vt_out.atan2(vn_out);
+    let speed2 = vn_out * vn_out + vt_out * vt_out;
+    let s_t = post.velocity_std(t_out, t_dir);
+    let angle_std = ((vn_out * s_t).powi(2) + (vt_out * s_out).powi(2)).sqrt() / speed2;
+    let rms = [&pre.x, &pre.z, &post.x, &post.z]
+        .iter()
+        .map(|f| f.rms_residual.powi(2))
+        .sum::<Real>()
+        .sqrt()
+        / 2.0;
+    Ok(FilmMeasurement {
+        restitution: e,
+        restitution_uncertainty: e_std,
+        tangential_restitution: (vt_in.abs() > 1e-3 * vn_in.abs()).then(|| vt_out / vt_in),
+        impact_velocity: v_in,
+        rebound_velocity: v_out,
+        evaluated_at_s: (t_in, t_out),
+        rebound_angle_deg: angle.to_degrees(),
+        rebound_angle_uncertainty_deg: angle_std.to_degrees(),
+        angular_velocity_rad_per_s: spin(&after),
+        frames_fitted: (before.len(), after.len()),
+        rms_residual_m: rms,
+    })
+}
+
+/// Angular velocity from the marker angles of the frames after the impact (unwrapped,
+/// a straight line), positive rolling down-slope (clockwise in the camera's view).
+fn spin(after: &[&TrackedFrame]) -> Option<(Real, Real)> {
+    let seen: Vec<(Real, Real)> = after
+        .iter()
+        .filter_map(|f| f.marker_angle_rad.map(|a| (f.time_s, a)))
+        .collect();
+    if seen.len() < MIN_FIT_FRAMES {
+        return None;
+    }
+    let mut unwrapped = vec![seen[0].1];
+    for w in seen.windows(2) {
+        let mut d = w[1].1 - w[0].1;
+        d -= (d / std::f64::consts::TAU).round() * std::f64::consts::TAU;
+        unwrapped.push(unwrapped.last().copied().unwrap_or(0.0) + d);
+    }
+    let t: Vec<Real> = seen.iter().map(|s| s.0).collect();
+    let fit = fit_polynomial(&t, &unwrapped, 1, t[0])?;
+    Some((-fit.coefficients[1], fit.slope_std(t[0])))
+}
