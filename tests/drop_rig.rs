@@ -167,6 +167,7 @@ fn the_camera_measures_the_true_e_within_its_uncertainty() {
             },
             fit_frames: 10,
             max_frames: 2000,
+            window: None,
         });
         let r = run(&d, None).unwrap();
         let film = r.film.as_ref().unwrap();
@@ -214,5 +215,52 @@ fn oblique_sliding_follows_the_closed_form_and_never_gains_energy() {
             + 0.5 * inertia * r.angular_velocity.powi(2);
         assert!(ke_out <= ke_in * (1.0 + 1e-9));
         let _ = AnyLaw::name(&d.law);
+    }
+}
+
+#[test]
+fn preset_calibrations_put_the_et_minimum_and_the_valid_fraction_where_the_paper_has_them() {
+    use granulab::rigs::drop::calibration::angle_of_minimum;
+    use granulab::rigs::drop::presets::{calibration, steel_plate};
+    use granulab::rigs::drop::series::{Series, Variability, run_series};
+    for (id, angle, fraction) in [
+        ("gamma-alumina", 30.0, 0.8f64),
+        ("zeolite-4a", 30.0, 0.3),
+        ("sodium-benzoate-coarse", 20.0, 0.2),
+    ] {
+        let m = library().get(id).unwrap();
+        let t0 = std::time::Instant::now();
+        let c = calibration(m);
+        println!("{id}: {c:?} in {:?}", t0.elapsed());
+        let ratio = CundallStrack::mindlin_ratio(0.25).unwrap();
+        let mut d = preset_drop(id, Release::Velocity(2.3), FlightModel::vacuum(9.81));
+        d.tangential = Some(CundallStrack::new(c.friction, ratio).unwrap());
+        let a = angle_of_minimum(&d, steel_plate(), c.friction, ratio)
+            .unwrap()
+            .to_degrees();
+        assert!((a - angle).abs() < 0.5, "{id}: minimum at {a}°");
+        // a series of 400 drops: the valid fraction within 3 standard errors of the paper's
+        let law = m.drop_law;
+        let s = Series {
+            drop: Drop {
+                release: Release::Height(0.3),
+                ..d
+            },
+            law_for_diameter: &|_| Some(law),
+            variability: Variability {
+                diameter_range: m.diameter_range_m,
+                stiffness_std: 0.1,
+                tilt_std: c.tilt_std,
+            },
+            valid_drops: 400,
+            max_drops: 400,
+            max_rebound_angle_deg: 8.0,
+            seed: 7,
+        };
+        let r = run_series(&s, None).unwrap();
+        let f = r.valid().count() as f64 / r.drops.len() as f64;
+        let se = (fraction * (1.0 - fraction) / 400.0).sqrt();
+        println!("{id}: valid {f} e {:?}", r.restitution());
+        assert!((f - fraction).abs() < 3.0 * se, "{id}: {f}");
     }
 }

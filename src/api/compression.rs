@@ -873,7 +873,7 @@ pub async fn post(
                 .insert(header::CONTENT_TYPE, HeaderValue::from_static("image/svg+xml"));
             Ok(r)
         }
-        Format::Json => {
+        Format::Json | Format::Png => {
             let svg = req.svg.unwrap_or(false).then(|| {
                 json!({"force_displacement": chart(&result, &model, "force-displacement"), "force_time": chart(&result, &model, "force-time")})
             });

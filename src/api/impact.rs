@@ -165,7 +165,7 @@ pub async fn post_impact(
                 .insert(header::CONTENT_TYPE, HeaderValue::from_static("image/svg+xml"));
             Ok(resp)
         }
-        Format::Json => {
+        Format::Json | Format::Png => {
             // `svg: true` adds both charts, so that a page needs one request per run
             let svg = req.svg.unwrap_or(false).then(|| Charts {
                 force_overlap: chart_svg(&result, &model, "force-overlap"),

@@ -170,32 +170,50 @@ impl<S: Send + Sync, T: DeserializeOwned, const LIMIT: usize> FromRequest<S> for
                     .collect(),
             ));
         }
-        match serde_path_to_error::deserialize::<_, T>(&value) {
-            Ok(v) => Ok(ApiJson(v)),
-            Err(e) => {
-                let path = e.path().to_string();
-                let inner = e.into_inner().to_string();
-                // serde reports an unknown or missing field at its parent: point at the field.
-                let named = inner
-                    .strip_prefix("unknown field `")
-                    .or_else(|| inner.strip_prefix("missing field `"))
-                    .and_then(|r| r.split_once('`'))
-                    .map(|(name, _)| name.to_string());
-                let field = match &named {
-                    Some(name) if path.ends_with(name.as_str()) => pointer(&path),
-                    Some(name) => format!("{}/{name}", pointer(&path)),
-                    None => pointer(&path),
-                };
-                let shown = at(&value, &field);
-                let message = if inner.starts_with("missing field") {
-                    "is required".to_string()
-                } else {
-                    plain(&inner, shown)
-                };
-                Err(ApiError::field(field, message))
-            }
+        typed(&value).map(ApiJson)
+    }
+}
+
+/// Deserialize a checked JSON object into `T`, the first problem as a field error.
+pub fn typed<T: DeserializeOwned>(value: &Value) -> Result<T, ApiError> {
+    match serde_path_to_error::deserialize::<_, T>(value) {
+        Ok(v) => Ok(v),
+        Err(e) => {
+            let path = e.path().to_string();
+            let inner = e.into_inner().to_string();
+            // serde reports an unknown or missing field at its parent: point at the field.
+            let named = inner
+                .strip_prefix("unknown field `")
+                .or_else(|| inner.strip_prefix("missing field `"))
+                .and_then(|r| r.split_once('`'))
+                .map(|(name, _)| name.to_string());
+            let field = match &named {
+                Some(name) if path.ends_with(name.as_str()) => pointer(&path),
+                Some(name) => format!("{}/{name}", pointer(&path)),
+                None => pointer(&path),
+            };
+            let shown = at(value, &field);
+            let message = if inner.starts_with("missing field") {
+                "is required".to_string()
+            } else {
+                plain(&inner, shown)
+            };
+            Err(ApiError::field(field, message))
         }
     }
+}
+
+/// A body that extends another route's request: the keys `own` go to `A`, the rest to
+/// `B` (each with unknown fields refused; serde's flatten cannot refuse them).
+pub fn split_body<A: DeserializeOwned, B: DeserializeOwned>(value: &Value, own: &[&str]) -> Result<(A, B), ApiError> {
+    let mut rest = value.as_object().cloned().unwrap_or_default();
+    let mut mine = serde_json::Map::new();
+    for k in own {
+        if let Some(v) = rest.remove(*k) {
+            mine.insert((*k).to_string(), v);
+        }
+    }
+    Ok((typed(&Value::Object(mine))?, typed(&Value::Object(rest))?))
 }
 
 /// Query parameters with the app's own rejection (problem+json, the parameter named).

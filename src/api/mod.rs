@@ -3,6 +3,9 @@
 
 pub mod compression;
 pub mod compute;
+pub mod drop;
+pub mod drop_request;
+pub mod drop_series;
 pub mod error;
 pub mod impact;
 pub mod impact_request;
@@ -51,6 +54,10 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("post", "/api/v1/compression", post(compression::post)),
         ("post", "/api/v1/compression/series", post(compression::post_series)),
         ("post", "/api/v1/compression/analysis", post(compression::post_analysis)),
+        ("post", "/api/v1/drop", post(drop::post)),
+        ("post", "/api/v1/drop/series", post(drop_series::post_series)),
+        ("post", "/api/v1/drop/sweep", post(drop_series::post_sweep)),
+        ("post", "/api/v1/drop/frames", post(drop_series::post_frames)),
     ]
 }
 

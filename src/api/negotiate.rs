@@ -12,6 +12,8 @@ pub enum Format {
     Csv,
     /// image/svg+xml
     Svg,
+    /// image/png
+    Png,
 }
 
 impl Format {
@@ -20,6 +22,7 @@ impl Format {
             Format::Json => "application/json",
             Format::Csv => "text/csv",
             Format::Svg => "image/svg+xml",
+            Format::Png => "image/png",
         }
     }
 }

@@ -37,6 +37,48 @@ pub enum AnyLaw {
 }
 
 impl AnyLaw {
+    /// The same law with its elastic stiffness scaled by `factor` (a granule of a
+    /// population stiffer or softer than the mean): E* for the Hertz-type laws (the yield
+    /// pressure kept), k_L and k_U for Walton–Braun, k for the spring laws; the plastic
+    /// law, which has no elastic stiffness, is returned unchanged.
+    pub fn with_stiffness_factor(&self, factor: Real) -> Result<AnyLaw, super::error::LawError> {
+        use super::walton_braun::WaltonBraunUnloading as Wbu;
+        let f = super::error::positive("stiffness_factor", factor)?;
+        let yp = |y: &super::yield_point::YieldPoint| {
+            super::yield_point::YieldPoint::new(f * y.e_star, y.radius, y.yield_pressure)
+        };
+        let linear = |u: super::unloading::Unloading| match u {
+            super::unloading::Unloading::Linear { stiffness } => super::unloading::Unloading::Linear {
+                stiffness: f * stiffness,
+            },
+            other => other,
+        };
+        Ok(match *self {
+            AnyLaw::Hertz(l) => AnyLaw::Hertz(Hertz::new(f * l.e_star, l.radius)?),
+            AnyLaw::HertzDamped(l) => {
+                AnyLaw::HertzDamped(HertzDamped::new(f * l.e_star, l.radius, l.dissipation_time, l.end)?)
+            }
+            AnyLaw::ElasticPlastic(l) => {
+                AnyLaw::ElasticPlastic(ElasticPlastic::new(yp(&l.yield_point)?, linear(l.unloading))?)
+            }
+            AnyLaw::ElasticPerfectlyPlastic(l) => AnyLaw::ElasticPerfectlyPlastic(
+                ElasticPerfectlyPlastic::with_geometry(yp(&l.yield_point)?, l.geometry, linear(l.unloading))?,
+            ),
+            AnyLaw::Thornton(l) => AnyLaw::Thornton(Thornton::new(
+                f * l.e_usual,
+                l.as_elastic_perfectly_plastic().yield_point.radius,
+                l.yield_pressure,
+            )?),
+            AnyLaw::WaltonBraun(l) => AnyLaw::WaltonBraun(match l.unloading {
+                Wbu::Constant(k_u) => WaltonBraun::new(f * l.loading_stiffness, f * k_u)?,
+                Wbu::ForceDependent(slope) => WaltonBraun::force_dependent(f * l.loading_stiffness, slope)?,
+            }),
+            AnyLaw::KelvinVoigt(l) => AnyLaw::KelvinVoigt(KelvinVoigt::new(f * l.stiffness, l.damping, l.end)?),
+            AnyLaw::Maxwell(l) => AnyLaw::Maxwell(Maxwell::new(f * l.stiffness, l.damping)?),
+            AnyLaw::Plastic(l) => AnyLaw::Plastic(l),
+        })
+    }
+
     /// Contact radius on the loading branch at per-contact overlap `s` (m), m: Eq. 3
     /// (r² = R s) for Hertz-geometry laws, Eq. 33 (r² = 2R s − s²) for the plastic law,
     /// the truncation or Hertz geometry of the elastic-perfectly plastic law. `None` for

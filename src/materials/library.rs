@@ -75,6 +75,10 @@ pub struct Material {
     pub cyclic_alpha: Option<Parameter>,
     /// Cyclic hardening: first-cycle plastic displacement s_pl,1, m.
     pub cyclic_first_plastic_displacement: Option<Parameter>,
+    /// Fraction of the drops whose rebound was valid (§3.2: 80 / 30 / 30 / 20 %).
+    pub valid_drop_fraction: Option<Real>,
+    /// Impact angle of the minimum of e_t in Fig. 36, degrees.
+    pub tangential_restitution_minimum_deg: Option<Real>,
     /// Default law of the drop rig (point contact on the target).
     #[serde(skip)]
     pub drop_law: AnyLaw,
@@ -504,6 +508,8 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
         table5,
         cyclic_alpha,
         cyclic_first_plastic_displacement: cyclic_spl,
+        valid_drop_fraction: num(imp, &["valid_drop_fraction"]),
+        tangential_restitution_minimum_deg: num(imp, &["tangential_restitution_minimum_deg"]),
         drop_law,
         compression_law,
         calibrations,

@@ -8,3 +8,4 @@ pub mod ode;
 pub mod optimize;
 pub mod quadrature;
 pub mod roots;
+pub mod special;

@@ -155,19 +155,32 @@ pub fn render(camera: &Camera, exposure: &Exposure, frame_index: u64, marker: bo
     // noise: one stream per frame, so that a region and the whole frame agree
     let mut rng = ChaCha8Rng::seed_from_u64(camera.seed ^ frame_index.wrapping_mul(0x9E37_79B9_7F4A_7C15));
     let k = exposure.instants.len().max(1) as Real;
+    let discs: Vec<Disc> = exposure
+        .instants
+        .iter()
+        .map(|&(c, row, angle)| Disc {
+            centre: [c, row],
+            marker: marker.then(|| {
+                [
+                    c + MARKER_OFFSET * r * angle.cos(),
+                    row - MARKER_OFFSET * r * angle.sin(),
+                ]
+            }),
+        })
+        .collect();
     for j in 0..h {
         for i in 0..w {
             let (px, py) = ((x0 + i) as Real + 0.5, (y0 + j) as Real + 0.5);
             let mut level = 0.0;
-            for &(c, row, angle) in &exposure.instants {
-                level += pixel_level(px, py, c, row, angle, r, marker);
+            for disc in &discs {
+                level += pixel_level(px, py, disc, r);
             }
             let noise = if camera.noise > 0.0 {
                 camera.noise * normal(&mut rng)
             } else {
                 0.0
             };
-            pixels[(j * w + i) as usize] = (level / k + noise).round().clamp(0.0, 255.0) as u8;
+            pixels[(j * w + i) as usize] = (level / k + noise + 0.5).clamp(0.0, 255.0) as u8;
         }
     }
     GrayImage {
@@ -181,43 +194,71 @@ pub fn render(camera: &Camera, exposure: &Exposure, frame_index: u64, marker: bo
     }
 }
 
-/// Grey level of the pixel centred at (px, py) for the granule at (c, row): coverage of
-/// the disc by 8 × 8 supersampling near its edges, the marker darker.
-fn pixel_level(px: Real, py: Real, c: Real, row: Real, angle: Real, r: Real, marker: bool) -> Real {
-    let d = (px - c).hypot(py - row);
-    if d > r + 0.75 {
+/// Grey level of the pixel centred at (px, py) for the granule at (c, row): the fraction
+/// of the pixel the disc covers (the exact coverage of a unit square by the tangent
+/// half-plane at the nearest edge point: exact for a straight edge, the disc's
+/// curvature adds O(1/r²)), the marker likewise darker.
+fn pixel_level(px: Real, py: Real, disc: &Disc, r: Real) -> Real {
+    let (dx, dy) = (px - disc.centre[0], py - disc.centre[1]);
+    let d2 = dx * dx + dy * dy;
+    if d2 > (r + 0.75) * (r + 0.75) {
         return 0.0;
     }
-    let (mx, my) = (
-        c + MARKER_OFFSET * r * angle.cos(),
-        row - MARKER_OFFSET * r * angle.sin(),
-    );
+    let cover = if r > 0.75 && d2 < (r - 0.75) * (r - 0.75) {
+        1.0
+    } else {
+        let d = d2.sqrt();
+        square_coverage(r - d, dx, dy, d)
+    };
+    let Some([mx, my]) = disc.marker else {
+        return GRANULE_LEVEL * cover;
+    };
     let mr = MARKER_RADIUS * r;
-    let near_marker = marker && (px - mx).hypot(py - my) < mr + 0.75;
-    if d < r - 0.75 && !near_marker {
-        return GRANULE_LEVEL;
-    }
-    let mut sum = 0.0;
-    for a in 0..8 {
-        for b in 0..8 {
-            let (sx, sy) = (px - 0.4375 + 0.125 * a as Real, py - 0.4375 + 0.125 * b as Real);
-            if (sx - c).hypot(sy - row) <= r {
-                sum += if marker && (sx - mx).hypot(sy - my) <= mr {
-                    GRANULE_LEVEL * MARKER_RELATIVE_LEVEL
-                } else {
-                    GRANULE_LEVEL
-                };
-            }
-        }
-    }
-    sum / 64.0
+    let (ex, ey) = (px - mx, py - my);
+    let dm2 = ex * ex + ey * ey;
+    let spot = if dm2 > (mr + 0.75) * (mr + 0.75) {
+        0.0
+    } else if mr > 0.75 && dm2 < (mr - 0.75) * (mr - 0.75) {
+        1.0
+    } else {
+        let dm = dm2.sqrt();
+        square_coverage(mr - dm, ex, ey, dm)
+    };
+    GRANULE_LEVEL * (cover - (1.0 - MARKER_RELATIVE_LEVEL) * spot.min(cover))
 }
 
-/// A standard normal deviate (Box–Muller).
+/// The granule at one instant: its centre and its marker's, px.
+struct Disc {
+    centre: [Real; 2],
+    marker: Option<[Real; 2]>,
+}
+
+/// Area of the unit pixel on the inner side of a straight edge at signed distance
+/// `delta` from its centre, the edge's normal along (nx, ny)/|n|.
+fn square_coverage(delta: Real, nx: Real, ny: Real, norm: Real) -> Real {
+    if norm <= 0.0 {
+        return (0.5 + delta).clamp(0.0, 1.0);
+    }
+    let (u, v) = ((nx / norm).abs(), (ny / norm).abs());
+    let (a, b) = if u >= v { (u, v) } else { (v, u) };
+    let w = 0.5 * (a + b);
+    let x = delta.abs();
+    let small = if x >= w {
+        0.0
+    } else if x <= 0.5 * (a - b) {
+        0.5 - x / a
+    } else {
+        (w - x).powi(2) / (2.0 * a * b)
+    };
+    if delta >= 0.0 { 1.0 - small } else { small }
+}
+
+/// A deviate of zero mean and unit variance, nearly normal: the sum of four uniform
+/// 16-bit draws (Irwin–Hall), cheap enough for every pixel.
 fn normal(rng: &mut ChaCha8Rng) -> Real {
-    let u1: Real = rng.random::<Real>().max(1e-300);
-    let u2: Real = rng.random::<Real>();
-    (-2.0 * u1.ln()).sqrt() * (2.0 * crate::math::PI * u2).cos()
+    let bits: u64 = rng.random();
+    let sum: Real = (0..4).map(|k| ((bits >> (16 * k)) & 0xFFFF) as Real / 65_536.0).sum();
+    (sum - 2.0) * 3f64.sqrt()
 }
 
 /// PNG bytes of an image (8-bit grayscale).

@@ -31,6 +31,9 @@ pub struct Filming {
     pub fit_frames: usize,
     /// Most frames one film may have.
     pub max_frames: usize,
+    /// Film only this many frames on each side of the contact (`None`: every frame in
+    /// the field of view).
+    pub window: Option<usize>,
 }
 
 /// One drop.
@@ -225,6 +228,29 @@ pub fn run(d: &Drop, deadline: Option<std::time::Instant>) -> Result<DropResult,
     })
 }
 
+impl DropResult {
+    /// Time of separation, s.
+    pub fn separation_s(&self) -> Real {
+        self.contact_start_s + self.impact.contact_time_s
+    }
+    /// The granule's state at time t (at the contact point while in contact).
+    pub fn state(&self, t: Real) -> State {
+        state_at(
+            &self.approach,
+            &self.rebound,
+            self.contact_start_s,
+            self.separation_s(),
+            self.angular_velocity,
+            t,
+        )
+        .0
+    }
+    /// First and last time of the drop, s.
+    pub fn span(&self) -> (Real, Real) {
+        (self.approach.path.span.0, self.rebound.end_time)
+    }
+}
+
 fn flight_error(l: crate::numerics::ode::Limit) -> DropError {
     use crate::numerics::ode::Limit;
     DropError::Flight(match l {
@@ -273,7 +299,14 @@ fn film(d: &Drop, f: &Filming, approach: &Flight, rebound: &Flight, t_contact: R
     let mut lost = 0;
     let mut prediction: Option<[Real; 2]> = None;
     let mut history: Vec<[Real; 2]> = Vec::new();
-    for k in 0..n_total {
+    let (k_lo, k_hi) = match f.window {
+        Some(n) => {
+            let k_c = ((t_contact - first) / dt).floor().max(0.0) as usize;
+            (k_c.saturating_sub(n + 1), (k_c + n + 3).min(n_total))
+        }
+        None => (0, n_total),
+    };
+    for k in k_lo..k_hi {
         let time = first + k as Real * dt;
         let (s, _) = state_at(approach, rebound, t_contact, t_sep, omega, time);
         let c = cam.to_image(s.position);
@@ -303,8 +336,8 @@ fn film(d: &Drop, f: &Filming, approach: &Flight, rebound: &Flight, t_contact: R
     }
 }
 
-/// The granule's positions over one exposure centred on `time`: enough instants that
-/// successive ones are less than a quarter pixel apart (at most 32).
+/// The granule's positions over one exposure centred on `time`: one instant for a blur
+/// below a quarter pixel, else instants at most half a pixel apart (at most 64).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn exposure_of(
     cam: &Camera,
@@ -318,7 +351,12 @@ pub(super) fn exposure_of(
 ) -> Exposure {
     let (s, _) = state_at(approach, rebound, t_contact, t_sep, omega, time);
     let blur_px = s.velocity[0].hypot(s.velocity[1]) * cam.exposure_s / cam.pixel_size_m;
-    let k = ((4.0 * blur_px).ceil() as usize + 1).clamp(1, 32);
+    // a blur below a quarter pixel is one instant; above, instants half a pixel apart
+    let k = if blur_px < 0.25 {
+        1
+    } else {
+        ((2.0 * blur_px).ceil() as usize + 1).clamp(2, 64)
+    };
     let instants = (0..k)
         .map(|i| {
             let ti = if k == 1 {
@@ -335,6 +373,20 @@ pub(super) fn exposure_of(
         instants,
         radius_px: r_px,
     }
+}
+
+/// The exposure of a frame at `time` of a drop already run.
+pub fn exposure_at(r: &DropResult, cam: &Camera, time: Real, r_px: Real) -> Exposure {
+    exposure_of(
+        cam,
+        &r.approach,
+        &r.rebound,
+        r.contact_start_s,
+        r.separation_s(),
+        r.angular_velocity,
+        time,
+        r_px,
+    )
 }
 
 /// Track the granule in one rendered frame.

@@ -43,40 +43,32 @@ pub fn locate(img: &GrayImage, prediction: Option<[Real; 2]>, min_area: Real) ->
     if peak < 16.0 {
         return None;
     }
-    let threshold = THRESHOLD * peak;
+    // the threshold as a grey level: a pixel is bright when its level reaches it
+    let threshold = (THRESHOLD * peak).ceil().min(255.0) as u8;
     let (w, h) = (img.width as usize, img.height as usize);
     let mut label = vec![0u32; w * h];
     let mut regions: Vec<Region> = Vec::new();
-    let mut stack = Vec::new();
+    let mut stack: Vec<(usize, usize)> = Vec::new();
     for start in 0..w * h {
-        if label[start] != 0 || (img.pixels[start] as Real) < threshold {
+        if label[start] != 0 || img.pixels[start] < threshold {
             continue;
         }
         let id = regions.len() as u32 + 1;
         let mut reg = Region::default();
         label[start] = id;
-        stack.push(start);
-        while let Some(k) = stack.pop() {
-            let (i, j) = (k % w, k / w);
+        stack.push((start % w, start / w));
+        while let Some((i, j)) = stack.pop() {
             reg.add(img, i, j, peak);
-            for (di, dj) in [
-                (-1i64, -1i64),
-                (0, -1),
-                (1, -1),
-                (-1, 0),
-                (1, 0),
-                (-1, 1),
-                (0, 1),
-                (1, 1),
-            ] {
-                let (ni, nj) = (i as i64 + di, j as i64 + dj);
-                if ni < 0 || nj < 0 || ni >= w as i64 || nj >= h as i64 {
-                    continue;
-                }
-                let nk = nj as usize * w + ni as usize;
-                if label[nk] == 0 && img.pixels[nk] as Real >= threshold {
-                    label[nk] = id;
-                    stack.push(nk);
+            let (i0, i1) = (i.saturating_sub(1), (i + 1).min(w - 1));
+            let (j0, j1) = (j.saturating_sub(1), (j + 1).min(h - 1));
+            for nj in j0..=j1 {
+                let row = nj * w;
+                for ni in i0..=i1 {
+                    let nk = row + ni;
+                    if label[nk] == 0 && img.pixels[nk] >= threshold {
+                        label[nk] = id;
+                        stack.push((ni, nj));
+                    }
                 }
             }
         }
@@ -154,24 +146,44 @@ fn refine(img: &GrayImage, label: &[u32], id: u32, first: [Real; 2], area: Real,
     let r = (area / crate::math::PI).sqrt();
     let w = img.width as usize;
     let h = img.height as usize;
-    let pos = |k: usize| {
-        (
-            img.x0 as Real + (k % w) as Real + 0.5,
-            img.y0 as Real + (k / w) as Real + 0.5,
-        )
-    };
-    let mut interior: Vec<u8> = Vec::new();
-    for (k, &l) in label.iter().enumerate() {
-        let (x, y) = pos(k);
-        if l == id && (x - first[0]).hypot(y - first[1]) < 0.5 * r && img.pixels[k] as Real >= MARKER_LEVEL * peak {
-            interior.push(img.pixels[k]);
+    let pos = |i: usize, j: usize| (img.x0 as Real + i as Real + 0.5, img.y0 as Real + j as Real + 0.5);
+    // the granule's level: the median of the pixels within half its radius (a histogram)
+    let mut histogram = [0u32; 256];
+    let mut count = 0u32;
+    let half = 0.5 * r;
+    let (ci, cj) = (first[0] - img.x0 as Real, first[1] - img.y0 as Real);
+    let (hi0, hi1) = (
+        (ci - half).floor().max(0.0) as usize,
+        ((ci + half).ceil().max(0.0) as usize).min(w),
+    );
+    let (hj0, hj1) = (
+        (cj - half).floor().max(0.0) as usize,
+        ((cj + half).ceil().max(0.0) as usize).min(h),
+    );
+    for j in hj0..hj1 {
+        for i in hi0..hi1 {
+            let k = j * w + i;
+            let (x, y) = pos(i, j);
+            if label[k] == id
+                && (x - first[0]).powi(2) + (y - first[1]).powi(2) < half * half
+                && img.pixels[k] as Real >= MARKER_LEVEL * peak
+            {
+                histogram[img.pixels[k] as usize] += 1;
+                count += 1;
+            }
         }
     }
-    if interior.is_empty() || r < 3.0 {
+    if count == 0 || r < 3.0 {
         return first;
     }
-    interior.sort_unstable();
-    let level = interior[interior.len() / 2] as Real;
+    let mut seen = 0;
+    let level = histogram
+        .iter()
+        .position(|n| {
+            seen += n;
+            2 * seen > count
+        })
+        .unwrap_or(255) as Real;
     // the edge zone reaches past the thresholded region: scan the box around it
     let reach = r + 2.0;
     let (i0, i1) = (
@@ -189,11 +201,11 @@ fn refine(img: &GrayImage, label: &[u32], id: u32, first: [Real; 2], area: Real,
             if label[k] != id && label[k] != 0 {
                 continue;
             }
-            let (x, y) = pos(k);
-            let d = (x - first[0]).hypot(y - first[1]);
-            let wt = if d < r - 1.5 {
+            let (x, y) = pos(i, j);
+            let d2 = (x - first[0]).powi(2) + (y - first[1]).powi(2);
+            let wt = if r > 1.5 && d2 < (r - 1.5) * (r - 1.5) {
                 1.0
-            } else if d < r + 1.5 {
+            } else if d2 < (r + 1.5) * (r + 1.5) {
                 let v = img.pixels[k] as Real;
                 if v < 0.5 * THRESHOLD * peak {
                     0.0
@@ -217,21 +229,26 @@ fn marker_angle(img: &GrayImage, label: &[u32], id: u32, centre: [Real; 2], area
     let r = (area / crate::math::PI).sqrt();
     let w = img.width as usize;
     let (mut count, mut n, mut si, mut sj) = (0usize, 0.0, 0.0, 0.0);
-    for (k, &l) in label.iter().enumerate() {
-        if l != id {
+    let h = img.height as usize;
+    for j in 0..h {
+        let y = img.y0 as Real + j as Real + 0.5;
+        if (y - centre[1]).abs() >= 0.8 * r {
             continue;
         }
-        let v = img.pixels[k] as Real;
-        let (x, y) = (
-            img.x0 as Real + (k % w) as Real + 0.5,
-            img.y0 as Real + (k / w) as Real + 0.5,
-        );
-        if v < MARKER_LEVEL * peak && (x - centre[0]).hypot(y - centre[1]) < 0.8 * r {
-            let wt = MARKER_LEVEL * peak - v;
-            count += 1;
-            n += wt;
-            si += wt * x;
-            sj += wt * y;
+        for i in 0..w {
+            let k = j * w + i;
+            if label[k] != id {
+                continue;
+            }
+            let v = img.pixels[k] as Real;
+            let x = img.x0 as Real + i as Real + 0.5;
+            if v < MARKER_LEVEL * peak && (x - centre[0]).powi(2) + (y - centre[1]).powi(2) < 0.64 * r * r {
+                let wt = MARKER_LEVEL * peak - v;
+                count += 1;
+                n += wt;
+                si += wt * x;
+                sj += wt * y;
+            }
         }
     }
     if count < 3 || n <= 0.0 {

@@ -1,0 +1,780 @@
+//! The request of `POST /api/v1/drop` (and of its series, sweep and frames): parsed,
+//! checked (every problem at once, each with its JSON pointer), the model sized to the
+//! scene by the rig's effect estimates, and turned into a drop.
+
+use super::error::{ApiError, FieldError};
+use super::impact_request::{law_pointer, preset_by_id};
+use super::law_echo::law_json;
+use super::law_parse::{describe, parse_law};
+use super::validate::Checker;
+use crate::contact::assembly::{Contact, Granule, Partner, PresetValues, assemble};
+use crate::contact::geometry::ElasticBody;
+use crate::contact::law_table::LawParams;
+use crate::contact::tangential::CundallStrack;
+use crate::contact::{AnyLaw, History, Kinematics, NormalLaw};
+use crate::impact::{ImpactScene, SolverOptions};
+use crate::materials::{Material, library};
+use crate::math::{GRAVITY, Real, readable};
+use crate::rigs::drop::camera::Camera;
+use crate::rigs::drop::effects::{Decision, Effect, Scene, decide};
+use crate::rigs::drop::flight::{Body, Fluid};
+use crate::rigs::drop::plate::{Plate, PlateMaterial};
+use crate::rigs::drop::presets::calibration;
+use crate::rigs::drop::{Drop, Filming, Release};
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+
+/// Largest frame of the camera, pixels.
+pub const MAX_CAMERA_PIXELS: u64 = 4_194_304;
+/// Most frames in one film.
+pub const MAX_FRAMES: usize = 5000;
+/// Most trajectory points.
+pub const MAX_TRAJECTORY_POINTS: usize = 10_000;
+
+/// The camera of a request.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraSpec {
+    /// Frames per second (default 4000).
+    pub fps: Option<f64>,
+    /// Width, px (default 512).
+    pub width_px: Option<u64>,
+    /// Height, px (default 256).
+    pub height_px: Option<u64>,
+    /// Pixel size in the object plane, m (default 60 µm).
+    pub pixel_size_m: Option<f64>,
+    /// Where the impact point is in the frame.
+    pub field_of_view: Option<FieldOfView>,
+    /// Exposure, s (default 10 µs).
+    pub exposure_s: Option<f64>,
+    /// Sensor noise, grey levels (default 2).
+    pub noise: Option<f64>,
+    /// Seed of the noise and the trigger phase (default 1).
+    pub seed: Option<u64>,
+    /// A marker on the granule (default true).
+    pub marker: Option<bool>,
+    /// Frames per fit on each side of the impact (default 10).
+    pub fit_frames: Option<usize>,
+    /// Film only this many frames on each side of the impact (default: every frame in
+    /// the field of view).
+    pub frames_around_impact: Option<usize>,
+}
+
+/// The image position of the impact point.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FieldOfView {
+    /// Column, px (default: the middle).
+    pub target_column_px: Option<f64>,
+    /// Row, px (default: 85 % of the height, the plate in the lower part).
+    pub target_row_px: Option<f64>,
+}
+
+/// Tangential law.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TangentialSpec {
+    /// μ.
+    pub friction_coefficient: f64,
+    /// k_t/k_n (default Mindlin's, from ν1).
+    pub stiffness_ratio: Option<f64>,
+}
+
+/// Solver of the impact.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DropSolverSpec {
+    /// `auto` (default) or an integrator.
+    pub method: Option<String>,
+    /// Relative tolerance of the adaptive methods.
+    pub rtol: Option<f64>,
+}
+
+/// The request of one drop.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DropRequest {
+    /// Preset id.
+    pub material: Option<String>,
+    /// Diameter, m.
+    pub diameter_m: Option<f64>,
+    /// Density, kg/m³.
+    pub density_kg_m3: Option<f64>,
+    /// Contact law (default: the preset's drop-rig law).
+    pub law: Option<Value>,
+    /// Release height of the granule's lowest point above the plate, m.
+    pub height_m: Option<f64>,
+    /// Impact speed, m/s (instead of a height: no fall is simulated).
+    pub impact_velocity_m_per_s: Option<f64>,
+    /// `"air"` (default, the library's), `"vacuum"` or {density_kg_m3, viscosity_pa_s}.
+    pub air: Option<Value>,
+    /// g, m/s² (default 9.81).
+    pub gravity_m_per_s2: Option<f64>,
+    /// The target plate.
+    pub target: Option<Value>,
+    /// Tangential law (default: the preset's fitted μ; frictionless without a preset).
+    pub tangential: Option<TangentialSpec>,
+    /// The camera, or `false`.
+    pub camera: Option<Value>,
+    /// Relative tolerance of the model's reduction (default 1e-3).
+    pub tolerance: Option<f64>,
+    /// `reduced` (default) or `full`.
+    pub model: Option<String>,
+    /// Solver of the impact.
+    pub solver: Option<DropSolverSpec>,
+    /// Trajectory points (default 200).
+    pub trajectory_points: Option<usize>,
+    /// Include the frame table (default true).
+    pub frames: Option<bool>,
+}
+
+/// What was simulated, echoed.
+#[derive(Clone, Debug, Serialize)]
+pub struct DropEcho {
+    /// Preset.
+    pub material: Option<String>,
+    /// Diameter, m.
+    pub diameter_m: f64,
+    /// Density, kg/m³.
+    pub density_kg_m3: f64,
+    /// The law with its effective constants.
+    pub law: Value,
+    /// Where its parameters came from.
+    pub parameter_route: &'static str,
+    /// Release.
+    pub release: Value,
+    /// Air.
+    pub air: Value,
+    /// g, m/s².
+    pub gravity_m_per_s2: f64,
+    /// The target.
+    pub target: Value,
+    /// Tangential law.
+    pub tangential: Value,
+    /// The camera as used, or null.
+    pub camera: Value,
+    /// Tolerance.
+    pub tolerance: f64,
+    /// `reduced` or `full`.
+    pub model: &'static str,
+    /// Calibrated values used, and how they were obtained.
+    pub calibrations: Vec<String>,
+}
+
+/// A validated drop.
+pub struct DropJob {
+    /// The drop.
+    pub drop: Drop,
+    /// The report.
+    pub report: Vec<Effect>,
+    /// Warnings.
+    pub warnings: Vec<String>,
+    /// Echo.
+    pub model: DropEcho,
+    /// Trajectory points.
+    pub trajectory_points: usize,
+    /// Include the frame table.
+    pub frames: bool,
+    /// The preset, if any.
+    pub preset: Option<&'static Material>,
+    /// The granule's law at another diameter (for series).
+    pub law_source: LawSource,
+}
+
+/// What the law of a granule of another diameter is built from (series).
+#[derive(Clone)]
+pub struct LawSource {
+    params: Option<LawParams>,
+    preset_values: PresetValues,
+    partner: Partner,
+    density: Real,
+}
+
+impl LawSource {
+    /// The law for diameter `d` (m).
+    pub fn law_for(&self, d: Real) -> Option<AnyLaw> {
+        let plate = library().target.elastic_body();
+        assemble(
+            Granule {
+                diameter: d,
+                density: self.density,
+            },
+            self.partner,
+            self.params.as_ref(),
+            &self.preset_values,
+            plate,
+        )
+        .ok()
+        .map(|c| c.law)
+    }
+}
+
+fn air(v: Option<&Value>, c: &mut Checker) -> (Option<Fluid>, Value) {
+    let lib = &library().air;
+    let default = Fluid {
+        density: lib.density.value,
+        viscosity: lib.viscosity.value,
+    };
+    let echo = |f: &Fluid, name: &str| json!({"name": name, "density_kg_m3": f.density, "viscosity_pa_s": f.viscosity});
+    match v {
+        None => (Some(default), echo(&default, "air at 25 °C (the library's, default)")),
+        Some(Value::String(s)) if s == "air" => (Some(default), echo(&default, "air at 25 °C (the library's)")),
+        Some(Value::String(s)) if s == "vacuum" => (None, json!({"name": "vacuum"})),
+        Some(Value::Object(map)) => {
+            for k in map
+                .keys()
+                .filter(|k| !["density_kg_m3", "viscosity_pa_s"].contains(&k.as_str()))
+            {
+                c.push(
+                    &format!("/air/{k}"),
+                    "is not a field of the air; its fields: density_kg_m3, viscosity_pa_s",
+                );
+            }
+            let mut num = |k: &str, lo: f64, hi: f64| match map.get(k) {
+                Some(Value::Number(n)) => c.range(&format!("/air/{k}"), n.as_f64().unwrap_or(f64::NAN), lo, hi, true),
+                Some(other) => {
+                    c.push(
+                        &format!("/air/{k}"),
+                        format!("must be a number, got {}", describe(other)),
+                    );
+                    1.0
+                }
+                None => {
+                    c.push(&format!("/air/{k}"), "is required for a fluid of your own");
+                    1.0
+                }
+            };
+            let f = Fluid {
+                density: num("density_kg_m3", 0.0, 2000.0),
+                viscosity: num("viscosity_pa_s", 0.0, 10.0),
+            };
+            (Some(f), echo(&f, "as given"))
+        }
+        Some(other) => {
+            c.push(
+                "/air",
+                format!(
+                    "must be \"air\", \"vacuum\" or an object with density_kg_m3 and viscosity_pa_s, got {}",
+                    describe(other)
+                ),
+            );
+            (None, Value::Null)
+        }
+    }
+}
+
+/// The target: `{type, inclination_deg, thickness_m, width_m}` with `type` `steel`
+/// (default), `rigid` or an elastic body `{youngs_modulus_pa, poisson_ratio,
+/// density_kg_m3}`; a bare string is the type.
+fn target(v: Option<&Value>, c: &mut Checker) -> (Plate, Partner, Value) {
+    let lib = &library().target;
+    let steel = lib.elastic_body();
+    let mut plate = Plate {
+        material: PlateMaterial::Elastic {
+            body: steel,
+            density: lib.density.value,
+        },
+        inclination: 0.0,
+        thickness: lib.thickness.value,
+        width: lib.width.value,
+    };
+    let mut partner = Partner::Wall(steel);
+    let mut name = "the rig's hardened steel plate (E = 210 GPa, ν = 0.25, ρ = 7850 kg/m³)".to_string();
+    let map = match v {
+        None => serde_json::Map::new(),
+        Some(Value::String(s)) => {
+            let mut m = serde_json::Map::new();
+            m.insert("type".into(), Value::String(s.clone()));
+            m
+        }
+        Some(Value::Object(m)) => m.clone(),
+        Some(other) => {
+            c.push(
+                "/target",
+                format!("must be an object or \"steel\"/\"rigid\", got {}", describe(other)),
+            );
+            serde_json::Map::new()
+        }
+    };
+    const KNOWN: [&str; 4] = ["type", "inclination_deg", "thickness_m", "width_m"];
+    for k in map.keys().filter(|k| !KNOWN.contains(&k.as_str())) {
+        c.push(
+            &format!("/target/{k}"),
+            "is not a field of the target; its fields: type, inclination_deg, thickness_m, width_m",
+        );
+    }
+    match map.get("type") {
+        None => {}
+        Some(Value::String(s)) if s == "steel" => {}
+        Some(Value::String(s)) if s == "rigid" => {
+            plate.material = PlateMaterial::Rigid;
+            partner = Partner::Rigid;
+            name = "a rigid plate".into();
+        }
+        Some(Value::Object(body)) => {
+            for k in body
+                .keys()
+                .filter(|k| !["youngs_modulus_pa", "poisson_ratio", "density_kg_m3"].contains(&k.as_str()))
+            {
+                c.push(
+                    &format!("/target/type/{k}"),
+                    "is not a field of an elastic plate; its fields: youngs_modulus_pa, poisson_ratio, density_kg_m3",
+                );
+            }
+            let mut num = |k: &str, lo: f64, hi: f64, open: bool| match body.get(k) {
+                Some(Value::Number(n)) => c.range(
+                    &format!("/target/type/{k}"),
+                    n.as_f64().unwrap_or(f64::NAN),
+                    lo,
+                    hi,
+                    open,
+                ),
+                _ => {
+                    c.push(
+                        &format!("/target/type/{k}"),
+                        "is required for an elastic plate (a number)",
+                    );
+                    1.0
+                }
+            };
+            let b = ElasticBody {
+                youngs_modulus: num("youngs_modulus_pa", 0.0, 1e13, true),
+                poisson_ratio: num("poisson_ratio", 0.0, 0.4999, false),
+            };
+            let density = num("density_kg_m3", 1.0, 30_000.0, true);
+            plate.material = PlateMaterial::Elastic { body: b, density };
+            partner = Partner::Wall(b);
+            name = format!(
+                "an elastic plate (E = {} Pa, ν = {})",
+                readable(b.youngs_modulus),
+                readable(b.poisson_ratio)
+            );
+        }
+        Some(other) => c.push(
+            "/target/type",
+            format!(
+                "must be \"steel\", \"rigid\" or an elastic body object, got {}",
+                describe(other)
+            ),
+        ),
+    }
+    let mut num = |k: &str, default: f64, lo: f64, hi: f64, open: bool| match map.get(k) {
+        None => default,
+        Some(Value::Number(n)) => c.range(&format!("/target/{k}"), n.as_f64().unwrap_or(f64::NAN), lo, hi, open),
+        Some(other) => {
+            c.push(
+                &format!("/target/{k}"),
+                format!("must be a number, got {}", describe(other)),
+            );
+            default
+        }
+    };
+    let inclination = num("inclination_deg", 0.0, 0.0, 80.0, false);
+    plate.inclination = inclination.to_radians();
+    plate.thickness = num("thickness_m", plate.thickness, 0.0, 10.0, true);
+    plate.width = num("width_m", plate.width, 0.0, 100.0, true);
+    let echo = json!({
+        "type": name,
+        "inclination_deg": inclination,
+        "thickness_m": plate.thickness,
+        "width_m": plate.width,
+    });
+    (plate, partner, echo)
+}
+
+fn camera(v: Option<&Value>, c: &mut Checker) -> Option<(Filming, Value)> {
+    let spec: CameraSpec = match v {
+        None | Some(Value::Bool(true)) => CameraSpec::default(),
+        Some(Value::Bool(false)) => return None,
+        Some(obj @ Value::Object(_)) => match serde_path_to_error::deserialize::<_, CameraSpec>(obj.clone()) {
+            Ok(s) => s,
+            Err(e) => {
+                let path = super::error::pointer(&e.path().to_string());
+                let at = obj.pointer(&path);
+                c.push(
+                    &format!("/camera{path}"),
+                    super::json::plain(&e.inner().to_string(), at),
+                );
+                return None;
+            }
+        },
+        Some(other) => {
+            c.push(
+                "/camera",
+                format!("must be an object, true or false, got {}", describe(other)),
+            );
+            return None;
+        }
+    };
+    let d = Camera::default();
+    let fps = c.range("/camera/fps", spec.fps.unwrap_or(d.fps), 0.0, 1e6, true);
+    let w = spec.width_px.unwrap_or(d.width_px as u64);
+    let h = spec.height_px.unwrap_or(d.height_px as u64);
+    for (k, v) in [("width_px", w), ("height_px", h)] {
+        if !(16..=65_536).contains(&v) {
+            c.push(
+                &format!("/camera/{k}"),
+                format!("{v} is out of range: allowed [16, 65536]"),
+            );
+        }
+    }
+    if w.saturating_mul(h) > MAX_CAMERA_PIXELS {
+        c.push(
+            "/camera",
+            format!(
+                "a frame of {w} × {h} = {} px is larger than the {} px allowed (2048 × 2048)",
+                w.saturating_mul(h),
+                MAX_CAMERA_PIXELS
+            ),
+        );
+    }
+    let pixel = c.range(
+        "/camera/pixel_size_m",
+        spec.pixel_size_m.unwrap_or(d.pixel_size_m),
+        1e-7,
+        1e-2,
+        false,
+    );
+    let exposure = c.range(
+        "/camera/exposure_s",
+        spec.exposure_s.unwrap_or(d.exposure_s),
+        0.0,
+        1.0 / fps.max(1e-300),
+        false,
+    );
+    let noise = c.range("/camera/noise", spec.noise.unwrap_or(d.noise), 0.0, 50.0, false);
+    let fit = spec.fit_frames.unwrap_or(10);
+    if !(4..=200).contains(&fit) {
+        c.push("/camera/fit_frames", format!("{fit} is out of range: allowed [4, 200]"));
+    }
+    if let Some(n) = spec.frames_around_impact
+        && !(fit..=MAX_FRAMES / 2).contains(&n)
+    {
+        c.push(
+            "/camera/frames_around_impact",
+            format!("{n} is out of range: allowed [fit_frames = {fit}, {}]", MAX_FRAMES / 2),
+        );
+    }
+    let fov = spec.field_of_view.unwrap_or_default();
+    let col = fov.target_column_px.unwrap_or(0.5 * w as f64);
+    let row = fov.target_row_px.unwrap_or(0.85 * h as f64);
+    c.range("/camera/field_of_view/target_column_px", col, 0.0, w as f64, false);
+    c.range("/camera/field_of_view/target_row_px", row, 0.0, h as f64, false);
+    let camera = Camera {
+        fps,
+        width_px: w.min(65_536) as u32,
+        height_px: h.min(65_536) as u32,
+        pixel_size_m: pixel,
+        origin_px: [col, row],
+        exposure_s: exposure,
+        noise,
+        seed: spec.seed.unwrap_or(1),
+        marker: spec.marker.unwrap_or(true),
+    };
+    let echo = json!({
+        "fps": fps, "width_px": w, "height_px": h, "pixel_size_m": pixel,
+        "field_of_view": {"target_column_px": col, "target_row_px": row},
+        "exposure_s": exposure, "noise": noise, "seed": camera.seed, "marker": camera.marker, "fit_frames": fit,
+        "frames_around_impact": spec.frames_around_impact,
+    });
+    Some((
+        Filming {
+            camera,
+            fit_frames: fit,
+            max_frames: MAX_FRAMES,
+            window: spec.frames_around_impact,
+        },
+        echo,
+    ))
+}
+
+/// Estimated peak force and contact time of an impact at `speed`, and the relative
+/// change of the peak force that the plate's compliance makes.
+fn estimates(contact: &Contact, rigid: Option<&Contact>, mass: Real, radius: Real, speed: Real) -> (Real, Real, Real) {
+    let Ok(scene) = ImpactScene::normal(contact.law, mass, radius, speed.max(1e-6)) else {
+        return (1.0, 1e-5, 0.0);
+    };
+    let s = scene.max_overlap_estimate();
+    let f = contact.law.force(&Kinematics::at(s), &History::default());
+    let change = rigid.map_or(0.0, |r| {
+        let fr = r.law.force(&Kinematics::at(s), &History::default());
+        if fr > 0.0 {
+            ((f / fr).powf(0.4) - 1.0).abs()
+        } else {
+            0.0
+        }
+    });
+    (f.max(1e-12), scene.contact_time_estimate(), change)
+}
+
+/// Validate a request and size the model, without computing.
+pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
+    let preset = req.material.as_deref().map(preset_by_id).transpose()?;
+    let mut c = Checker::default();
+    let d = req.diameter_m.or(preset.map(|m| m.diameter.value));
+    let rho = req.density_kg_m3.or(preset.map(|m| m.density.value));
+    if d.is_none() {
+        c.push("/diameter_m", "is required without a material preset");
+    }
+    if rho.is_none() {
+        c.push("/density_kg_m3", "is required without a material preset");
+    }
+    let d = d.map(|d| c.range("/diameter_m", d, 1e-6, 0.1, true)).unwrap_or(1e-3);
+    let rho = rho
+        .map(|r| c.range("/density_kg_m3", r, 1.0, 30_000.0, true))
+        .unwrap_or(1000.0);
+    let g = c.range(
+        "/gravity_m_per_s2",
+        req.gravity_m_per_s2.unwrap_or(GRAVITY),
+        0.0,
+        1e3,
+        true,
+    );
+    let release = match (req.height_m, req.impact_velocity_m_per_s) {
+        (Some(h), None) => Release::Height(c.range("/height_m", h, 0.0, 100.0, true)),
+        (None, Some(v)) => Release::Velocity(c.range("/impact_velocity_m_per_s", v, 0.0, 100.0, true)),
+        (None, None) => Release::Height(0.1),
+        (Some(_), Some(_)) => {
+            c.push(
+                "/impact_velocity_m_per_s",
+                "give height_m or impact_velocity_m_per_s, not both",
+            );
+            Release::Height(0.1)
+        }
+    };
+    let (fluid, air_echo) = air(req.air.as_ref(), &mut c);
+    let (plate, partner, target_echo) = target(req.target.as_ref(), &mut c);
+    let filming = camera(req.camera.as_ref(), &mut c);
+    let tolerance = c.range("/tolerance", req.tolerance.unwrap_or(1e-3), 0.0, 1.0, true);
+    let full = match req.model.as_deref() {
+        None | Some("reduced") => false,
+        Some("full") => true,
+        Some(other) => {
+            c.push("/model", format!("{other:?} is not a model: \"reduced\" or \"full\""));
+            false
+        }
+    };
+    let points = req.trajectory_points.unwrap_or(200);
+    if points > MAX_TRAJECTORY_POINTS {
+        c.push(
+            "/trajectory_points",
+            format!("{points} is out of range: allowed [0, {MAX_TRAJECTORY_POINTS}]"),
+        );
+    }
+    if let Some(t) = &req.tangential {
+        c.range(
+            "/tangential/friction_coefficient",
+            t.friction_coefficient,
+            0.0,
+            2.0,
+            false,
+        );
+        if let Some(k) = t.stiffness_ratio {
+            c.range("/tangential/stiffness_ratio", k, 0.0, 10.0, true);
+        }
+    }
+    let solver = req.solver.clone().unwrap_or_default();
+    let method = match solver.method.as_deref() {
+        None => crate::impact::MethodChoice::Auto,
+        Some(name) => crate::impact::MethodChoice::from_name(name).unwrap_or_else(|| {
+            c.push(
+                "/solver/method",
+                format!(
+                    "unknown method {name:?}; known: {}",
+                    crate::impact::MethodChoice::names().join(", ")
+                ),
+            );
+            crate::impact::MethodChoice::Auto
+        }),
+    };
+    if method.takes_fixed_step() {
+        c.push("/solver/method", "the drop rig integrates with adaptive methods or energy-quadrature only: \"auto\", \"dopri5\" or \"dop853\"");
+    }
+    let rtol = c.range("/solver/rtol", solver.rtol.unwrap_or(1e-8), 1e-14, 0.1, false);
+    let law_params: Option<LawParams> = match &req.law {
+        Some(v) => parse_law(v, "/law").map_err(|e| c.errors.extend(e)).ok(),
+        None if preset.is_none() => {
+            c.push("/law", "is required without a material preset");
+            None
+        }
+        None => None,
+    };
+    c.finish().map_err(ApiError::invalid)?;
+
+    let steel = library().target.elastic_body();
+    let preset_values = preset.map(|m| m.preset_values(steel, d)).unwrap_or_default();
+    let granule = Granule {
+        diameter: d,
+        density: rho,
+    };
+    let problems = |ps: Vec<crate::contact::assembly::ParameterProblem>| {
+        ApiError::invalid(
+            ps.into_iter()
+                .map(|p| FieldError {
+                    field: law_pointer(p.parameter),
+                    message: p.message,
+                })
+                .collect(),
+        )
+    };
+    let contact = assemble(granule, partner, law_params.as_ref(), &preset_values, steel).map_err(problems)?;
+    let rigid = match partner {
+        Partner::Rigid => None,
+        _ => assemble(granule, Partner::Rigid, law_params.as_ref(), &preset_values, steel).ok(),
+    };
+    let body = Body {
+        diameter: d,
+        density: rho,
+    };
+    let speed = match release {
+        Release::Height(h) => (2.0 * g * h).sqrt(),
+        Release::Velocity(v) => v,
+    };
+    let (max_force, contact_time, compliance_change) = estimates(&contact, rigid.as_ref(), body.mass(), 0.5 * d, speed);
+    let law_yields = match contact.law {
+        AnyLaw::Hertz(_) => None,
+        AnyLaw::KelvinVoigt(_) | AnyLaw::Maxwell(_) | AnyLaw::HertzDamped(_) => Some(false),
+        _ => Some(true),
+    };
+    let yield_velocity = match (&contact.law, preset) {
+        (AnyLaw::Hertz(h), Some(m)) => Some(crate::closed_form::elastic_plastic_impact::yield_velocity(
+            m.yield_pressure.value,
+            h.e_star,
+            rho,
+        )),
+        (AnyLaw::ElasticPlastic(l), _) => Some(crate::closed_form::elastic_plastic_impact::yield_velocity(
+            l.yield_point.yield_pressure,
+            l.yield_point.e_star,
+            rho,
+        )),
+        _ => None,
+    };
+    // friction: as given, else the preset's fitted μ, else none
+    let nu = contact
+        .poisson_ratio
+        .or(preset.map(|m| m.poisson_ratio.value))
+        .unwrap_or(0.25);
+    let mindlin = CundallStrack::mindlin_ratio(nu).unwrap_or(0.857);
+    let mut calibrations = Vec::new();
+    let tangential = match (&req.tangential, preset) {
+        (Some(t), _) => Some((t.friction_coefficient, t.stiffness_ratio.unwrap_or(mindlin), "as given")),
+        (None, Some(m)) => {
+            let cal = calibration(m);
+            calibrations.push(format!(
+                "friction coefficient μ = {}: {}",
+                readable(cal.friction),
+                cal.friction_note
+            ));
+            Some((cal.friction, mindlin, "the preset's fitted μ (Fig. 36)"))
+        }
+        (None, None) => None,
+    };
+    let tangential_law = match tangential {
+        Some((mu, k, _)) => Some(CundallStrack::new(mu, k).map_err(|e| ApiError::field("/tangential", e.to_string()))?),
+        None => None,
+    };
+    let oblique = tangential_law.is_some_and(|t| t.friction > 0.0) && plate.inclination > 0.0;
+    let scene = Scene {
+        body,
+        fluid,
+        gravity: g,
+        height: match release {
+            Release::Height(h) => Some(h),
+            Release::Velocity(_) => None,
+        },
+        impact_speed: speed,
+        plate,
+        max_force,
+        contact_time,
+        compliance_change,
+        law_yields,
+        yield_velocity,
+        oblique,
+    };
+    let Decision {
+        flight,
+        gravity_during_contact,
+        target_compliance,
+        mut report,
+        mut warnings,
+    } = decide(&scene, tolerance, full);
+    let law = if target_compliance || rigid.is_none() {
+        contact.law
+    } else {
+        rigid.as_ref().map_or(contact.law, |r| r.law)
+    };
+    if let Release::Velocity(_) = release {
+        report.push(Effect {
+            effect: "fall",
+            estimate: 0.0,
+            included: false,
+            reason: "the impact speed is given: no fall is simulated (the camera films the last part of a fall in vacuum that ends at this speed)".into(),
+        });
+    }
+    if matches!(contact.law, AnyLaw::WaltonBraun(_))
+        && let Some(e) = preset.and_then(|m| m.restitution_normal.as_ref())
+    {
+        calibrations.push(format!(
+            "Walton–Braun k_U fitted to Table 7's e_n = {}",
+            readable(e.value)
+        ));
+    }
+    if contact.law.is_rate_dependent() && gravity_during_contact {
+        warnings.push("gravity during the contact with a rate-dependent law: the engine integrates in time".into());
+    }
+    let model = DropEcho {
+        material: req.material.clone(),
+        diameter_m: d,
+        density_kg_m3: rho,
+        law: law_json(&law),
+        parameter_route: contact.parameter_route,
+        release: match release {
+            Release::Height(h) => json!({"height_m": h}),
+            Release::Velocity(v) => json!({"impact_velocity_m_per_s": v}),
+        },
+        air: air_echo,
+        gravity_m_per_s2: g,
+        target: target_echo,
+        tangential: match tangential {
+            Some((mu, k, why)) => json!({"friction_coefficient": mu, "stiffness_ratio": k, "source": why}),
+            None => {
+                json!({"friction_coefficient": 0.0, "source": "frictionless: no tangential law given and no preset"})
+            }
+        },
+        camera: filming.as_ref().map_or(Value::Null, |f| f.1.clone()),
+        tolerance,
+        model: if full { "full" } else { "reduced" },
+        calibrations,
+    };
+    let drop = Drop {
+        body,
+        law,
+        tangential: tangential_law,
+        release,
+        flight,
+        gravity_during_contact,
+        plate,
+        tilt: 0.0,
+        solver: SolverOptions {
+            method,
+            rtol,
+            ..Default::default()
+        },
+        filming: filming.map(|f| f.0),
+    };
+    Ok(DropJob {
+        drop,
+        report,
+        warnings,
+        model,
+        trajectory_points: points,
+        frames: req.frames.unwrap_or(true),
+        preset,
+        law_source: LawSource {
+            params: law_params,
+            preset_values,
+            partner: if target_compliance { partner } else { Partner::Rigid },
+            density: rho,
+        },
+    })
+}
