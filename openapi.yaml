@@ -253,6 +253,158 @@ paths:
         "415": { $ref: "#/components/responses/Problem" }
         "422": { $ref: "#/components/responses/Problem" }
         "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/drop:
+    post:
+      summary: One drop on the free-fall rig (fall through air, impact, rebound, filmed)
+      description: |
+        A granule released at `height_m` (or arriving at `impact_velocity_m_per_s`: no fall
+        is simulated) falls through air (drag with Kaskas' c_D and ½ρ_f v², buoyancy,
+        added mass), hits the rig's steel plate (inclined by `target.inclination_deg` for
+        oblique impacts, with the preset's friction fitted to Fig. 36) and rebounds to its
+        apex, filmed by a 4000 fps camera whose frames are tracked. Restitution three ways:
+        true, as the camera measures it (± its standard error), and from heights. Every
+        effect is estimated first and included only where it exceeds `tolerance`
+        (`model: full` includes all the rig has); `model_report` says which and why.
+        `Accept: text/csv` gives the trajectory (`?table=frames`: the frame table),
+        `image/svg+xml` a chart (`?chart=trajectory` with the camera's samples, or
+        `?chart=restitution`).
+      parameters:
+        - { name: table, in: query, schema: { type: string, enum: [trajectory, frames], default: trajectory } }
+        - { name: chart, in: query, schema: { type: string, enum: [trajectory, restitution], default: trajectory } }
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/DropRequest" }
+      responses:
+        "200":
+          description: The drop.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/DropResponse" }
+            text/csv:
+              schema: { type: string }
+            image/svg+xml:
+              schema: { type: string }
+        "400": { $ref: "#/components/responses/Problem" }
+        "406": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/drop/series:
+    post:
+      summary: A population of drops until enough valid rebounds (the paper's 50 per material)
+      description: |
+        The drop of a mean granule plus the series' fields. Each granule's diameter is drawn
+        within the fraction, its stiffness with Table 3's standard deviation, and the tilt
+        of its contact normal (non-sphericity, roughness) with the preset's spread, fitted
+        so that the fraction of valid rebounds (rebound angle ≤ 8°) is the paper's (80 / 30
+        / 30 / 20 %). Drops until `valid_drops` are valid or `max_drops` are made (then
+        `end_reason` is `max_drops` with the numbers). The camera measures each drop (it
+        films the frames its fits use) unless `camera` is false.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/DropSeriesRequest" }
+      responses:
+        "200":
+          description: The series.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/DropSeriesResponse" }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/drop/sweep:
+    post:
+      summary: One drop swept over impact speeds (Fig. 31) or impact angles (Figs. 36–37)
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/DropSweepRequest" }
+      responses:
+        "200":
+          description: The sweep.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/DropSweepResponse" }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/drop/frames:
+    post:
+      summary: The camera's frames of a drop as PNG (one frame, or a contact sheet around the impact)
+      description: |
+        The drop request plus `frames_png`: `frame` (a frame number of the frame table) for
+        that whole frame, else a contact sheet of the `around_impact` frames on each side of
+        the contact, each a `tile_px` square crop around the impact point. The same request
+        gives the same bytes.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/DropFramesRequest" }
+      responses:
+        "200":
+          description: 8-bit grayscale PNG.
+          content:
+            image/png:
+              schema: { type: string, contentMediaType: image/png }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/drop/analysis:
+    post:
+      summary: A user's own film measured like the simulated ones (frames as PNG, a ZIP, or a frame table)
+      description: |
+        `multipart/form-data` with the settings as text fields (`fps`, `pixel_size_m`,
+        optional `inclination_deg`, `plate_row_px`, `diameter_m`, `fit_frames`) and the
+        film as PNG files in `frame` parts (in order), one `frames_zip` part (PNGs sorted by
+        name) or a `frame_table` CSV part (`frame,x_px,y_px`, an optional units row); or
+        `application/json` with the settings and `frames` [{frame, x_px, y_px}]. The
+        granule is tracked by its intensity-weighted centroid (other bright regions, such
+        as a reflection, are ignored), quadratic fits over `fit_frames` frames on each side
+        are evaluated where they touch the plate row (a horizontal plate with
+        `plate_row_px`) or where they meet. This route takes bodies up to 64 MiB
+        (67108864 bytes), at most 4000 frames of at most 4194304 px each.
+      requestBody:
+        required: true
+        content:
+          multipart/form-data:
+            schema:
+              type: object
+              properties:
+                fps: { type: number, exclusiveMinimum: 0, maximum: 1.0e7 }
+                pixel_size_m: { type: number, exclusiveMinimum: 0, maximum: 1 }
+                inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0 }
+                plate_row_px: { type: number }
+                diameter_m: { type: number, exclusiveMinimum: 0, maximum: 1 }
+                fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
+                frame: { type: array, items: { type: string, contentMediaType: image/png } }
+                frames_zip: { type: string, contentMediaType: application/zip }
+                frame_table: { type: string, contentMediaType: text/csv }
+          application/json:
+            schema: { $ref: "#/components/schemas/FilmTableRequest" }
+      responses:
+        "200":
+          description: The tracked frames and the measurement.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/FilmAnalysis" }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
 components:
   responses:
     Problem:
@@ -261,6 +413,517 @@ components:
         application/problem+json:
           schema: { $ref: "#/components/schemas/Problem" }
   schemas:
+    Camera:
+      type: object
+      additionalProperties: false
+      properties:
+        fps: { type: number, exclusiveMinimum: 0, maximum: 1000000, default: 4000 }
+        width_px: { type: integer, minimum: 16, maximum: 65536, default: 512 }
+        height_px: { type: integer, minimum: 16, maximum: 65536, default: 256, description: "width_px × height_px at most 4194304 px" }
+        pixel_size_m: { type: number, minimum: 1.0e-7, maximum: 0.01, default: 6.0e-5 }
+        field_of_view:
+          type: object
+          additionalProperties: false
+          description: where the impact point is in the frame (default the middle column, 85 % of the height)
+          properties:
+            target_column_px: { type: number, minimum: 0 }
+            target_row_px: { type: number, minimum: 0 }
+        exposure_s: { type: number, minimum: 0, maximum: 1, default: 1.0e-5, description: "at most 1/fps; motion blur v·t_exp" }
+        noise: { type: number, minimum: 0, maximum: 50, default: 2, description: "sensor noise, grey levels (of 255)" }
+        seed: { type: integer, minimum: 0, default: 1 }
+        marker: { type: boolean, default: true, description: "a darker spot on the granule to measure its rotation (Fig. 35)" }
+        fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
+        frames_around_impact: { type: integer, minimum: 4, maximum: 2500, description: "film only this many frames on each side of the impact (default: every frame in the field of view)" }
+    DropRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        material: { type: string, description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+        law: { $ref: "#/components/schemas/Law" }
+        height_m: { type: number, exclusiveMinimum: 0, maximum: 100, description: "release height of the granule's lowest point above the plate (default 0.1 m)" }
+        impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
+        air:
+          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
+          oneOf:
+            - { type: string, enum: [air, vacuum] }
+            - type: object
+              additionalProperties: false
+              required: [density_kg_m3, viscosity_pa_s]
+              properties:
+                density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
+                viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
+        gravity_m_per_s2: { type: number, exclusiveMinimum: 0, maximum: 1000, default: 9.81 }
+        target:
+          oneOf:
+            - { type: string, enum: [steel, rigid] }
+            - type: object
+              additionalProperties: false
+              properties:
+                type:
+                  default: steel
+                  oneOf:
+                    - { type: string, enum: [steel, rigid] }
+                    - type: object
+                      additionalProperties: false
+                      required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
+                      properties:
+                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e13 }
+                        poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
+                        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+                inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
+                thickness_m: { type: number, exclusiveMinimum: 0, maximum: 10, default: 0.03 }
+                width_m: { type: number, exclusiveMinimum: 0, maximum: 100, default: 0.21 }
+        tangential:
+          type: object
+          additionalProperties: false
+          required: [friction_coefficient]
+          description: "default: the preset's μ fitted to Fig. 36; frictionless without a preset"
+          properties:
+            friction_coefficient: { type: number, minimum: 0, maximum: 2 }
+            stiffness_ratio: { type: number, exclusiveMinimum: 0, maximum: 10 }
+        camera:
+          description: "the camera films every drop unless false; defaults from the paper (4000 fps, 512 × 256 px)"
+          oneOf:
+            - { type: boolean }
+            - $ref: "#/components/schemas/Camera"
+        tolerance: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.001, description: "an effect is included where its estimated relative size exceeds this" }
+        model: { type: string, enum: [reduced, full], default: reduced }
+        solver:
+          type: object
+          additionalProperties: false
+          properties:
+            method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
+            rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
+        trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
+        frames: { type: boolean, default: true, description: "include the frame table" }
+    DropSeriesRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        material: { type: string, description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+        law: { $ref: "#/components/schemas/Law" }
+        height_m: { type: number, exclusiveMinimum: 0, maximum: 100, description: "release height of the granule's lowest point above the plate (default 0.1 m)" }
+        impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
+        air:
+          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
+          oneOf:
+            - { type: string, enum: [air, vacuum] }
+            - type: object
+              additionalProperties: false
+              required: [density_kg_m3, viscosity_pa_s]
+              properties:
+                density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
+                viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
+        gravity_m_per_s2: { type: number, exclusiveMinimum: 0, maximum: 1000, default: 9.81 }
+        target:
+          oneOf:
+            - { type: string, enum: [steel, rigid] }
+            - type: object
+              additionalProperties: false
+              properties:
+                type:
+                  default: steel
+                  oneOf:
+                    - { type: string, enum: [steel, rigid] }
+                    - type: object
+                      additionalProperties: false
+                      required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
+                      properties:
+                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e13 }
+                        poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
+                        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+                inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
+                thickness_m: { type: number, exclusiveMinimum: 0, maximum: 10, default: 0.03 }
+                width_m: { type: number, exclusiveMinimum: 0, maximum: 100, default: 0.21 }
+        tangential:
+          type: object
+          additionalProperties: false
+          required: [friction_coefficient]
+          description: "default: the preset's μ fitted to Fig. 36; frictionless without a preset"
+          properties:
+            friction_coefficient: { type: number, minimum: 0, maximum: 2 }
+            stiffness_ratio: { type: number, exclusiveMinimum: 0, maximum: 10 }
+        camera:
+          description: "the camera films every drop unless false; defaults from the paper (4000 fps, 512 × 256 px)"
+          oneOf:
+            - { type: boolean }
+            - $ref: "#/components/schemas/Camera"
+        tolerance: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.001, description: "an effect is included where its estimated relative size exceeds this" }
+        model: { type: string, enum: [reduced, full], default: reduced }
+        solver:
+          type: object
+          additionalProperties: false
+          properties:
+            method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
+            rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
+        trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
+        frames: { type: boolean, default: true, description: "include the frame table" }
+        valid_drops: { type: integer, minimum: 1, maximum: 5000, default: 50 }
+        max_drops: { type: integer, minimum: 1, maximum: 5000, description: "default 20 × valid_drops (at most 5000); at least valid_drops" }
+        seed: { type: integer, minimum: 0, default: 1 }
+        max_rebound_angle_deg: { type: number, exclusiveMinimum: 0, maximum: 90, default: 8 }
+        include_drops: { type: boolean, default: false }
+        variability:
+          type: object
+          additionalProperties: false
+          properties:
+            diameter_range_m: { type: array, items: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }, minItems: 2, maxItems: 2 }
+            stiffness_std: { type: number, minimum: 0, maximum: 1 }
+            tilt_std_deg: { type: number, minimum: 0, maximum: 45 }
+    DropSweepRequest:
+      type: object
+      additionalProperties: false
+      required: [sweep]
+      properties:
+        material: { type: string, description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+        law: { $ref: "#/components/schemas/Law" }
+        height_m: { type: number, exclusiveMinimum: 0, maximum: 100, description: "release height of the granule's lowest point above the plate (default 0.1 m)" }
+        impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
+        air:
+          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
+          oneOf:
+            - { type: string, enum: [air, vacuum] }
+            - type: object
+              additionalProperties: false
+              required: [density_kg_m3, viscosity_pa_s]
+              properties:
+                density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
+                viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
+        gravity_m_per_s2: { type: number, exclusiveMinimum: 0, maximum: 1000, default: 9.81 }
+        target:
+          oneOf:
+            - { type: string, enum: [steel, rigid] }
+            - type: object
+              additionalProperties: false
+              properties:
+                type:
+                  default: steel
+                  oneOf:
+                    - { type: string, enum: [steel, rigid] }
+                    - type: object
+                      additionalProperties: false
+                      required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
+                      properties:
+                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e13 }
+                        poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
+                        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+                inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
+                thickness_m: { type: number, exclusiveMinimum: 0, maximum: 10, default: 0.03 }
+                width_m: { type: number, exclusiveMinimum: 0, maximum: 100, default: 0.21 }
+        tangential:
+          type: object
+          additionalProperties: false
+          required: [friction_coefficient]
+          description: "default: the preset's μ fitted to Fig. 36; frictionless without a preset"
+          properties:
+            friction_coefficient: { type: number, minimum: 0, maximum: 2 }
+            stiffness_ratio: { type: number, exclusiveMinimum: 0, maximum: 10 }
+        camera:
+          description: "the camera films every drop unless false; defaults from the paper (4000 fps, 512 × 256 px)"
+          oneOf:
+            - { type: boolean }
+            - $ref: "#/components/schemas/Camera"
+        tolerance: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.001, description: "an effect is included where its estimated relative size exceeds this" }
+        model: { type: string, enum: [reduced, full], default: reduced }
+        solver:
+          type: object
+          additionalProperties: false
+          properties:
+            method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
+            rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
+        trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
+        frames: { type: boolean, default: true, description: "include the frame table" }
+        sweep:
+          type: object
+          additionalProperties: false
+          description: one of the two, 1 to 200 values
+          properties:
+            velocities_m_per_s: { type: array, minItems: 1, maxItems: 200, items: { type: number, exclusiveMinimum: 0, maximum: 100 } }
+            angles_deg: { type: array, minItems: 1, maxItems: 200, items: { type: number, minimum: 0, maximum: 80 } }
+    DropFramesRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        material: { type: string, description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+        law: { $ref: "#/components/schemas/Law" }
+        height_m: { type: number, exclusiveMinimum: 0, maximum: 100, description: "release height of the granule's lowest point above the plate (default 0.1 m)" }
+        impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
+        air:
+          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
+          oneOf:
+            - { type: string, enum: [air, vacuum] }
+            - type: object
+              additionalProperties: false
+              required: [density_kg_m3, viscosity_pa_s]
+              properties:
+                density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
+                viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
+        gravity_m_per_s2: { type: number, exclusiveMinimum: 0, maximum: 1000, default: 9.81 }
+        target:
+          oneOf:
+            - { type: string, enum: [steel, rigid] }
+            - type: object
+              additionalProperties: false
+              properties:
+                type:
+                  default: steel
+                  oneOf:
+                    - { type: string, enum: [steel, rigid] }
+                    - type: object
+                      additionalProperties: false
+                      required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
+                      properties:
+                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e13 }
+                        poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
+                        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+                inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
+                thickness_m: { type: number, exclusiveMinimum: 0, maximum: 10, default: 0.03 }
+                width_m: { type: number, exclusiveMinimum: 0, maximum: 100, default: 0.21 }
+        tangential:
+          type: object
+          additionalProperties: false
+          required: [friction_coefficient]
+          description: "default: the preset's μ fitted to Fig. 36; frictionless without a preset"
+          properties:
+            friction_coefficient: { type: number, minimum: 0, maximum: 2 }
+            stiffness_ratio: { type: number, exclusiveMinimum: 0, maximum: 10 }
+        camera:
+          description: "the camera films every drop unless false; defaults from the paper (4000 fps, 512 × 256 px)"
+          oneOf:
+            - { type: boolean }
+            - $ref: "#/components/schemas/Camera"
+        tolerance: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.001, description: "an effect is included where its estimated relative size exceeds this" }
+        model: { type: string, enum: [reduced, full], default: reduced }
+        solver:
+          type: object
+          additionalProperties: false
+          properties:
+            method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
+            rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
+        trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
+        frames: { type: boolean, default: true, description: "include the frame table" }
+        frames_png:
+          type: object
+          additionalProperties: false
+          properties:
+            frame: { type: integer, minimum: 0 }
+            around_impact: { type: integer, minimum: 0, maximum: 20, default: 4 }
+            tile_px: { type: integer, minimum: 16, maximum: 512, default: 96 }
+    Velocity:
+      type: object
+      required: [x_m_per_s, z_m_per_s]
+      properties:
+        x_m_per_s: { type: number }
+        z_m_per_s: { type: number, description: positive upwards }
+    ModelReport:
+      type: array
+      items:
+        type: object
+        required: [effect, estimate, included, reason]
+        properties:
+          effect: { type: string }
+          estimate: { type: number, description: estimated relative size on the reported results }
+          included: { type: boolean }
+          reason: { type: string }
+    FilmMeasurement:
+      type: object
+      required: [restitution, restitution_uncertainty, impact_velocity, rebound_velocity, rebound_angle_deg, rebound_angle_uncertainty_deg, evaluated_at_s, frames_fitted, rms_residual_m]
+      properties:
+        restitution: { type: number }
+        restitution_uncertainty: { type: number, description: standard error from the fits' covariances }
+        tangential_restitution: { type: [number, "null"] }
+        impact_velocity: { $ref: "#/components/schemas/Velocity" }
+        rebound_velocity: { $ref: "#/components/schemas/Velocity" }
+        rebound_angle_deg: { type: number }
+        rebound_angle_uncertainty_deg: { type: number }
+        angular_velocity_rad_per_s: { type: [number, "null"], description: "from the marker, positive rolling down-slope" }
+        angular_velocity_uncertainty_rad_per_s: { type: [number, "null"] }
+        evaluated_at_s: { type: array, items: { type: number } }
+        frames_fitted: { type: array, items: { type: integer } }
+        rms_residual_m: { type: number }
+    FrameRow:
+      type: object
+      required: [frame, time_s, x_px, y_px, x_m, z_m]
+      properties:
+        frame: { type: integer }
+        time_s: { type: number }
+        x_px: { type: number }
+        y_px: { type: number, description: rows grow downwards }
+        x_m: { type: number }
+        z_m: { type: number, description: height of the centre, up }
+        marker_angle_rad: { type: [number, "null"] }
+    DropResponse:
+      type: object
+      required: [impact_velocity_m_per_s, impact_velocity, rebound_velocity_m_per_s, rebound_velocity, restitution, rebound_angle_deg, angular_velocity_rad_per_s, impact, trajectory, model_report, warnings, model, solver]
+      properties:
+        impact_velocity_m_per_s: { type: number }
+        impact_velocity: { $ref: "#/components/schemas/Velocity" }
+        rebound_velocity_m_per_s: { type: number }
+        rebound_velocity: { $ref: "#/components/schemas/Velocity" }
+        restitution:
+          type: object
+          required: ["true"]
+          properties:
+            "true": { type: number, description: "e_n from the velocities at contact, normal to the plate" }
+            tangential_true: { type: [number, "null"] }
+            camera: { type: [number, "null"] }
+            camera_uncertainty: { type: [number, "null"] }
+            camera_tangential: { type: [number, "null"] }
+            from_heights: { type: [number, "null"], description: "√(h_R/h), biased low by drag" }
+        rebound_height_m: { type: [number, "null"] }
+        rebound_angle_deg: { type: number, description: "from the plate normal, positive down-slope" }
+        angular_velocity_rad_per_s: { type: number, description: "after the impact, positive rolling down-slope" }
+        fall_time_s: { type: [number, "null"] }
+        camera:
+          type: [object, "null"]
+          required: [frames_tracked, frames_lost, first_frame_s]
+          properties:
+            frames_tracked: { type: integer }
+            frames_lost: { type: integer }
+            first_frame_s: { type: number }
+            measurement: { oneOf: [{ type: "null" }, { $ref: "#/components/schemas/FilmMeasurement" }] }
+            error: { type: [string, "null"] }
+        frames: { type: [array, "null"], items: { $ref: "#/components/schemas/FrameRow" } }
+        impact:
+          type: object
+          description: the engine's result, as in ImpactResponse (without model)
+          required: [restitution, contact_time_s, max_force_n, max_overlap_m, rebound_velocity_m_per_s, solver]
+          properties:
+            restitution: { type: number }
+            contact_time_s: { type: number }
+            max_force_n: { type: number }
+            max_overlap_m: { type: number }
+            rebound_velocity_m_per_s: { type: number }
+            tangential: { $ref: "#/components/schemas/TangentialResult" }
+            solver: { $ref: "#/components/schemas/SolverReport" }
+        trajectory:
+          type: object
+          required: [time_s, x_m, z_m, vx_m_per_s, vz_m_per_s]
+          properties:
+            time_s: { type: array, items: { type: number } }
+            x_m: { type: array, items: { type: number } }
+            z_m: { type: array, items: { type: number } }
+            vx_m_per_s: { type: array, items: { type: number } }
+            vz_m_per_s: { type: array, items: { type: number } }
+        target:
+          type: [object, "null"]
+          properties:
+            longitudinal_wave_speed_m_per_s: { type: number, description: Eq. 52 }
+            transversal_wave_speed_m_per_s: { type: number }
+            minimum_thickness_m: { type: number, description: "Eq. 51, δ > v_l t_c/2" }
+            minimum_width_m: { type: number }
+            thick_enough: { type: boolean }
+            wide_enough: { type: boolean }
+        model_report: { $ref: "#/components/schemas/ModelReport" }
+        warnings: { type: array, items: { type: string } }
+        model: { type: object }
+        solver: { type: object, required: [wall_time_s] }
+    Stats:
+      type: object
+      required: [mean, std, n]
+      properties:
+        mean: { type: [number, "null"] }
+        std: { type: number }
+        n: { type: integer }
+    DropSeriesResponse:
+      type: object
+      required: [drops, valid_drops, valid_fraction, end_reason, end_detail, restitution_normal, rebound_angle_deg, histogram, variability, model_report, warnings, model, solver]
+      properties:
+        drops: { type: integer }
+        valid_drops: { type: integer }
+        valid_fraction: { type: number }
+        end_reason: { type: string, enum: [complete, max_drops, time_limit] }
+        end_detail: { type: string }
+        restitution_normal: { $ref: "#/components/schemas/Stats" }
+        restitution_normal_measured_by: { type: string }
+        rebound_angle_deg: { $ref: "#/components/schemas/Stats" }
+        histogram:
+          type: object
+          required: [bin_lower_edges, bin_width, counts]
+          properties:
+            bin_lower_edges: { type: array, items: { type: number } }
+            bin_width: { type: number }
+            counts: { type: array, items: { type: integer } }
+        paper: { type: [object, "null"] }
+        variability: { type: object }
+        seed: { type: integer }
+        single_drops: { type: [array, "null"], items: { type: object } }
+        model_report: { $ref: "#/components/schemas/ModelReport" }
+        warnings: { type: array, items: { type: string } }
+        model: { type: object }
+        solver: { type: object }
+    DropSweepResponse:
+      type: object
+      required: [over, points, complete, model_report, warnings, model, solver]
+      properties:
+        over: { type: string, enum: [velocity_m_per_s, angle_deg] }
+        points:
+          type: array
+          items:
+            type: object
+            required: [restitution_normal, rebound_angle_deg, angular_velocity_rad_per_s, contact_time_s, max_force_n]
+            properties:
+              velocity_m_per_s: { type: number }
+              angle_deg: { type: number }
+              restitution_normal: { type: number }
+              restitution_tangential: { type: [number, "null"] }
+              rebound_angle_deg: { type: number }
+              angular_velocity_rad_per_s: { type: number }
+              camera_restitution: { type: [number, "null"] }
+              camera_uncertainty: { type: [number, "null"] }
+              contact_time_s: { type: number }
+              max_force_n: { type: number }
+        complete: { type: boolean, description: false when the time budget ended the sweep early }
+        model_report: { $ref: "#/components/schemas/ModelReport" }
+        warnings: { type: array, items: { type: string } }
+        model: { type: object }
+        solver: { type: object }
+    FilmTableRequest:
+      type: object
+      additionalProperties: false
+      required: [fps, pixel_size_m, frames]
+      properties:
+        fps: { type: number, exclusiveMinimum: 0, maximum: 1.0e7 }
+        pixel_size_m: { type: number, exclusiveMinimum: 0, maximum: 1 }
+        inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0 }
+        plate_row_px: { type: number, minimum: -1000000, maximum: 1000000 }
+        diameter_m: { type: number, exclusiveMinimum: 0, maximum: 1 }
+        fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
+        frames:
+          type: array
+          maxItems: 4000
+          items:
+            type: object
+            additionalProperties: false
+            required: [frame, x_px, y_px]
+            properties:
+              frame: { type: integer, minimum: 0 }
+              x_px: { type: number }
+              y_px: { type: number }
+    FilmAnalysis:
+      type: object
+      required: [source, frames, frames_tracked, frames_without_granule, frames_with_other_objects, evaluated, warnings, settings, solver]
+      properties:
+        source: { type: string }
+        frames: { type: array, items: { $ref: "#/components/schemas/FrameRow" } }
+        frames_tracked: { type: integer }
+        frames_without_granule: { type: integer }
+        frames_with_other_objects: { type: integer }
+        radius_px: { type: [number, "null"] }
+        evaluated: { type: string }
+        measurement: { oneOf: [{ type: "null" }, { $ref: "#/components/schemas/FilmMeasurement" }] }
+        error: { type: [string, "null"] }
+        warnings: { type: array, items: { type: string } }
+        settings: { type: object }
+        solver: { type: object }
     Problem:
       type: object
       required: [status, title, detail, errors]

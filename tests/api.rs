@@ -90,7 +90,25 @@ async fn every_documented_route_answers() {
         let (status, _, body) = if method == "get" {
             get(&concrete).await
         } else {
-            let body = if path.ends_with("impact") {
+            let body = if path == "/api/v1/drop/analysis" {
+                let frames: Vec<Value> = (0..40)
+                    .map(|k| {
+                        // a ball falling and rebounding from row 200 (e = 0.7) at 4000 fps
+                        let t = k as f64 / 4000.0 - 0.005;
+                        let z = if t < 0.0 {
+                            -1.5 * t - 4.9 * t * t
+                        } else {
+                            1.05 * t - 4.9 * t * t
+                        };
+                        json!({"frame": k, "x_px": 100.0, "y_px": 200.0 - z / 60e-6})
+                    })
+                    .collect();
+                json!({"fps": 4000, "pixel_size_m": 60e-6, "frames": frames})
+            } else if path == "/api/v1/drop/sweep" {
+                json!({"material": "gamma-alumina", "camera": false, "sweep": {"angles_deg": [0, 30]}})
+            } else if path.starts_with("/api/v1/drop") {
+                json!({"material": "gamma-alumina", "height_m": 0.05})
+            } else if path.ends_with("impact") {
                 json!({"material": "gamma-alumina"})
             } else if path.ends_with("analysis") {
                 let s: Vec<f64> = (0..50).map(|i| i as f64 * 1e-7).collect();

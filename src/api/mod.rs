@@ -4,6 +4,7 @@
 pub mod compression;
 pub mod compute;
 pub mod drop;
+pub mod drop_analysis;
 pub mod drop_request;
 pub mod drop_series;
 pub mod error;
@@ -58,6 +59,11 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("post", "/api/v1/drop/series", post(drop_series::post_series)),
         ("post", "/api/v1/drop/sweep", post(drop_series::post_sweep)),
         ("post", "/api/v1/drop/frames", post(drop_series::post_frames)),
+        (
+            "post",
+            "/api/v1/drop/analysis",
+            post(drop_analysis::post).layer(axum::extract::DefaultBodyLimit::max(drop_analysis::FILM_BODY_LIMIT)),
+        ),
     ]
 }
 

@@ -210,7 +210,7 @@ pub fn run(d: &Drop, deadline: Option<std::time::Instant>) -> Result<DropResult,
     };
     let film = d
         .filming
-        .map(|f| film(d, &f, &approach, &rebound, t_contact, t_sep, omega * sign));
+        .map(|f| film(d, &f, (&approach, &rebound), (t_contact, t_sep), omega * sign, deadline));
     Ok(DropResult {
         impact_velocity: v_in,
         rebound_velocity: v_out,
@@ -283,7 +283,14 @@ fn state_at(
 }
 
 /// Film the drop, track every frame and measure.
-fn film(d: &Drop, f: &Filming, approach: &Flight, rebound: &Flight, t_contact: Real, t_sep: Real, omega: Real) -> Film {
+fn film(
+    d: &Drop,
+    f: &Filming,
+    (approach, rebound): (&Flight, &Flight),
+    (t_contact, t_sep): (Real, Real),
+    omega: Real,
+    deadline: Option<std::time::Instant>,
+) -> Film {
     let cam = &f.camera;
     let r_px = d.body.radius() / cam.pixel_size_m;
     let (t_begin, t_end) = (approach.path.span.0, rebound.end_time);
@@ -307,6 +314,11 @@ fn film(d: &Drop, f: &Filming, approach: &Flight, rebound: &Flight, t_contact: R
         None => (0, n_total),
     };
     for k in k_lo..k_hi {
+        if k % 64 == 0
+            && (deadline.is_some_and(|d| std::time::Instant::now() >= d) || crate::numerics::budget::cancelled())
+        {
+            break;
+        }
         let time = first + k as Real * dt;
         let (s, _) = state_at(approach, rebound, t_contact, t_sep, omega, time);
         let c = cam.to_image(s.position);
