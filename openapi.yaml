@@ -432,7 +432,7 @@ components:
         noise: { type: number, minimum: 0, maximum: 50, default: 2, description: "sensor noise, grey levels (of 255)" }
         seed: { type: integer, minimum: 0, default: 1 }
         marker: { type: boolean, default: true, description: "a darker spot on the granule to measure its rotation (Fig. 35)" }
-        fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
+        fit_frames: { type: integer, minimum: 4, maximum: 1000, description: "frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at 4000 fps)" }
         frames_around_impact: { type: integer, minimum: 4, maximum: 2500, description: "film only this many frames on each side of the impact (default: every frame in the field of view)" }
     DropRequest:
       type: object

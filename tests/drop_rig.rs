@@ -264,3 +264,104 @@ fn preset_calibrations_put_the_et_minimum_and_the_valid_fraction_where_the_paper
         assert!((f - fraction).abs() < 3.0 * se, "{id}: {f}");
     }
 }
+
+#[test]
+fn each_estimate_of_the_model_report_against_the_effect_it_estimates() {
+    use granulab::rigs::drop::effects::drag_on_fall;
+    for id in ["gamma-alumina", "zeolite-13x", "sodium-benzoate-coarse"] {
+        for h in [0.02, 0.2, 1.5] {
+            let base = preset_drop(id, Release::Height(h), FlightModel::vacuum(9.81));
+            let speed = |flight: FlightModel| {
+                let mut d = base;
+                d.flight = flight;
+                -run(&d, None).unwrap().impact_velocity[1]
+            };
+            let vac = speed(FlightModel::vacuum(9.81));
+            let with = |drag, buoyancy, added_mass| FlightModel {
+                gravity: 9.81,
+                fluid: Some(air()),
+                drag,
+                buoyancy,
+                added_mass,
+            };
+            // drag: the first-order estimate ∫F_D dz/(2mgh) against the integrated loss
+            let actual = 1.0 - speed(with(true, false, false)) / vac;
+            let est = drag_on_fall(&base.body, &air(), 9.81, h);
+            assert!(
+                est / actual > 0.9 && est / actual < 1.6,
+                "{id} {h}: drag {est} against {actual}"
+            );
+            // buoyancy ρ_f/(2ρ1) and added mass ρ_f/(4ρ1) on the impact velocity
+            let rho_ratio = air().density / base.body.density;
+            let b = 1.0 - speed(with(false, true, false)) / vac;
+            assert!((b / (0.5 * rho_ratio) - 1.0).abs() < 0.01, "{id}: buoyancy {b}");
+            let a = speed(with(false, true, false)) / speed(with(false, true, true)) - 1.0;
+            assert!((a / (0.25 * rho_ratio) - 1.0).abs() < 0.01, "{id}: added mass {a}");
+        }
+        // gravity during the contact: m g/F_max bounds its effect on e and t_c (for the
+        // linear Walton–Braun springs e is unchanged exactly: the loading and unloading
+        // works shift by the same 2mg/F_max)
+        let mut d = preset_drop(id, Release::Velocity(0.5), FlightModel::vacuum(9.81));
+        let off = run(&d, None).unwrap();
+        d.gravity_during_contact = true;
+        let on = run(&d, None).unwrap();
+        let est = d.body.mass() * 9.81 / off.impact.max_force_n;
+        let de = (on.restitution_normal / off.restitution_normal - 1.0).abs();
+        let dt = (on.impact.contact_time_s / off.impact.contact_time_s - 1.0).abs();
+        assert!(de < 1e-9 && dt > 0.0 && dt < 3.0 * est, "{id}: {de} {dt} against {est}");
+    }
+}
+
+/// Mean stated uncertainty of the camera's e over 8 seeds, the fits over the same 2.5 ms
+/// of flight on each side (10 frames at 4000 fps).
+fn mean_uncertainty(fps: f64, pixel: f64) -> f64 {
+    let mut sum = 0.0;
+    for seed in 0..8 {
+        let mut d = preset_drop("gamma-alumina", Release::Height(0.1), FlightModel::vacuum(9.81));
+        d.filming = Some(Filming {
+            camera: Camera {
+                seed,
+                fps,
+                pixel_size_m: pixel,
+                ..Camera::default()
+            },
+            fit_frames: (10.0 * fps / 4000.0).round() as usize,
+            max_frames: 5000,
+            window: None,
+        });
+        let r = run(&d, None).unwrap();
+        sum += r.film.unwrap().measurement.unwrap().restitution_uncertainty;
+    }
+    sum / 8.0
+}
+
+#[test]
+fn the_cameras_uncertainty_shrinks_with_fps_and_finer_pixels() {
+    let by_fps: Vec<f64> = [2000.0, 4000.0, 8000.0]
+        .iter()
+        .map(|f| mean_uncertainty(*f, 60e-6))
+        .collect();
+    assert!(by_fps.windows(2).all(|w| w[1] < w[0]), "{by_fps:?}");
+    let by_pixel: Vec<f64> = [120e-6, 60e-6, 30e-6]
+        .iter()
+        .map(|p| mean_uncertainty(4000.0, *p))
+        .collect();
+    assert!(by_pixel.windows(2).all(|w| w[1] < w[0]), "{by_pixel:?}");
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+    #[test]
+    fn no_oblique_impact_gains_energy(angle in 0.0f64..80.0, mu in 0.0f64..1.0, v in 0.3f64..5.0, which in 0usize..3) {
+        let id = ["gamma-alumina", "zeolite-4a", "sodium-benzoate-coarse"][which];
+        let mut d = preset_drop(id, Release::Velocity(v), FlightModel::vacuum(9.81));
+        d.plate = steel(angle);
+        d.tangential = Some(CundallStrack::new(mu, CundallStrack::mindlin_ratio(0.25).unwrap()).unwrap());
+        let r = run(&d, None).unwrap();
+        let m = d.body.mass();
+        let ke_in = 0.5 * m * (r.impact_velocity[0].powi(2) + r.impact_velocity[1].powi(2));
+        let inertia = 0.4 * m * d.body.radius().powi(2);
+        let ke_out = 0.5 * m * (r.rebound_velocity[0].powi(2) + r.rebound_velocity[1].powi(2)) + 0.5 * inertia * r.angular_velocity.powi(2);
+        proptest::prop_assert!(ke_out <= ke_in * (1.0 + 1e-9), "{} > {}", ke_out, ke_in);
+    }
+}

@@ -28,6 +28,8 @@ use serde_json::{Value, json};
 pub const MAX_CAMERA_PIXELS: u64 = 4_194_304;
 /// Most frames in one film.
 pub const MAX_FRAMES: usize = 5000;
+/// The flight time each fit spans by default, s.
+pub const FIT_WINDOW_S: f64 = 2.5e-3;
 /// Most trajectory points.
 pub const MAX_TRAJECTORY_POINTS: usize = 10_000;
 
@@ -53,7 +55,8 @@ pub struct CameraSpec {
     pub seed: Option<u64>,
     /// A marker on the granule (default true).
     pub marker: Option<bool>,
-    /// Frames per fit on each side of the impact (default 10).
+    /// Frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at
+    /// 4000 fps).
     pub fit_frames: Option<usize>,
     /// Film only this many frames on each side of the impact (default: every frame in
     /// the field of view).
@@ -443,9 +446,15 @@ fn camera(v: Option<&Value>, c: &mut Checker) -> Option<(Filming, Value)> {
         false,
     );
     let noise = c.range("/camera/noise", spec.noise.unwrap_or(d.noise), 0.0, 50.0, false);
-    let fit = spec.fit_frames.unwrap_or(10);
-    if !(4..=200).contains(&fit) {
-        c.push("/camera/fit_frames", format!("{fit} is out of range: allowed [4, 200]"));
+    // by default the fits span 2.5 ms of flight on each side (10 frames at 4000 fps)
+    let fit = spec
+        .fit_frames
+        .unwrap_or(((FIT_WINDOW_S * fps).round() as usize).clamp(4, 1000));
+    if !(4..=1000).contains(&fit) {
+        c.push(
+            "/camera/fit_frames",
+            format!("{fit} is out of range: allowed [4, 1000]"),
+        );
     }
     if let Some(n) = spec.frames_around_impact
         && !(fit..=MAX_FRAMES / 2).contains(&n)

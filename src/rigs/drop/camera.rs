@@ -6,8 +6,6 @@
 //! rendered for images.
 
 use crate::math::Real;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 
 /// Grey level of the granule (of 255).
 pub const GRANULE_LEVEL: Real = 220.0;
@@ -152,8 +150,9 @@ pub fn render(camera: &Camera, exposure: &Exposure, frame_index: u64, marker: bo
     };
     let (w, h) = (x1.saturating_sub(x0), y1.saturating_sub(y0));
     let mut pixels = vec![0u8; (w * h) as usize];
-    // noise: one stream per frame, so that a region and the whole frame agree
-    let mut rng = ChaCha8Rng::seed_from_u64(camera.seed ^ frame_index.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    // noise: a function of the seed, the frame and the pixel, so that a region and the
+    // whole frame agree pixel for pixel
+    let frame_key = splitmix64(camera.seed ^ splitmix64(frame_index));
     let k = exposure.instants.len().max(1) as Real;
     let discs: Vec<Disc> = exposure
         .instants
@@ -176,7 +175,8 @@ pub fn render(camera: &Camera, exposure: &Exposure, frame_index: u64, marker: bo
                 level += pixel_level(px, py, disc, r);
             }
             let noise = if camera.noise > 0.0 {
-                camera.noise * normal(&mut rng)
+                let key = frame_key ^ (((y0 + j) as u64) << 32 | (x0 + i) as u64);
+                camera.noise * normal(splitmix64(key))
             } else {
                 0.0
             };
@@ -253,12 +253,20 @@ fn square_coverage(delta: Real, nx: Real, ny: Real, norm: Real) -> Real {
     if delta >= 0.0 { 1.0 - small } else { small }
 }
 
-/// A deviate of zero mean and unit variance, nearly normal: the sum of four uniform
-/// 16-bit draws (Irwin–Hall), cheap enough for every pixel.
-fn normal(rng: &mut ChaCha8Rng) -> Real {
-    let bits: u64 = rng.random();
+/// A deviate of zero mean and unit variance, nearly normal, from 64 random bits: the sum
+/// of four uniform 16-bit draws (Irwin–Hall), cheap enough for every pixel.
+fn normal(bits: u64) -> Real {
     let sum: Real = (0..4).map(|k| ((bits >> (16 * k)) & 0xFFFF) as Real / 65_536.0).sum();
     (sum - 2.0) * 3f64.sqrt()
+}
+
+/// SplitMix64 (Steele, Lea & Flood 2014): a seeded hash whose outputs pass as random
+/// bits.
+fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
 }
 
 /// PNG bytes of an image (8-bit grayscale).

@@ -1,0 +1,598 @@
+//! The free-fall rig through the real router: numbers against Table 7, closed forms and
+//! the paper's figures, every format, the spec's schemas, the bad requests, and a user's
+//! own film (PNG frames with a reflection, a ZIP, a frame table) measured like a
+//! simulated one.
+
+use axum::body::Body;
+use axum::http::{Request, StatusCode, header};
+use granulab::api::app;
+use http_body_util::BodyExt;
+use serde_json::{Value, json};
+use tower::ServiceExt;
+
+mod common;
+use common::http::{assert_schema, post_json};
+
+async fn post(path: &str, body: &Value) -> (StatusCode, Value) {
+    let (s, _, b) = post_json(path, &body.to_string(), "application/json").await;
+    (s, serde_json::from_slice(&b).unwrap_or(Value::Null))
+}
+
+fn table7(id: &str) -> f64 {
+    match id {
+        "gamma-alumina" => 0.735,
+        "zeolite-4a" => 0.653,
+        "zeolite-13x" => 0.644,
+        _ => 0.53,
+    }
+}
+
+#[tokio::test]
+async fn one_drop_gives_table7_three_ways_with_its_report() {
+    for id in ["gamma-alumina", "zeolite-4a", "sodium-benzoate-coarse"] {
+        let (s, v) = post("/api/v1/drop", &json!({"material": id, "height_m": 0.16})).await;
+        assert_eq!(s, StatusCode::OK, "{v}");
+        assert_schema("DropResponse", &v);
+        let e = v["restitution"]["true"].as_f64().unwrap();
+        // Walton–Braun presets: e = √(k_L/k_U) (Eq. 46), Table 7 to its printed digits
+        let law = &v["model"]["law"];
+        let wb = (law["loading_stiffness_n_per_m"].as_f64().unwrap()
+            / law["unloading_stiffness_n_per_m"].as_f64().unwrap())
+        .sqrt();
+        assert!((e - wb).abs() < 1e-9, "{id}: {e} against {wb}");
+        assert!((e - table7(id)).abs() < 0.0025, "{id}: {e}");
+        // the camera within 3 standard errors of the true e
+        let cam = v["restitution"]["camera"].as_f64().unwrap();
+        let sigma = v["restitution"]["camera_uncertainty"].as_f64().unwrap();
+        assert!(
+            (cam - e).abs() < 3.0 * sigma && sigma < 0.01,
+            "{id}: {cam} ± {sigma} against {e}"
+        );
+        // from heights: biased low by drag, about 3 % at 0.16 m
+        let h = v["restitution"]["from_heights"].as_f64().unwrap();
+        assert!(h < e && h > 0.93 * e, "{id}: {h}");
+        // the report names every effect, and drag is included at 0.16 m, buoyancy not
+        let report = v["model_report"].as_array().unwrap();
+        let line = |name: &str| {
+            report
+                .iter()
+                .find(|l| l["effect"] == name)
+                .unwrap_or_else(|| panic!("{name}"))
+        };
+        for name in [
+            "drag",
+            "buoyancy",
+            "gravity_during_contact",
+            "target_compliance",
+            "elastic_waves",
+            "plate_thickness",
+            "yield",
+        ] {
+            let _ = line(name);
+        }
+        assert_eq!(line("drag")["included"], true);
+        assert_eq!(line("buoyancy")["included"], false);
+        // the fall time of a fall slowed by drag exceeds the vacuum one
+        assert!(v["fall_time_s"].as_f64().unwrap() > (2.0 * 0.16 / 9.81f64).sqrt());
+        assert!(v["frames"].as_array().unwrap().len() > 20);
+    }
+}
+
+#[tokio::test]
+async fn vacuum_and_a_given_speed_are_exact() {
+    let (s, v) = post(
+        "/api/v1/drop",
+        &json!({"material": "zeolite-4a", "height_m": 0.5, "air": "vacuum", "camera": false}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let v_in = v["impact_velocity_m_per_s"].as_f64().unwrap();
+    assert!((v_in / (2.0 * 9.81 * 0.5f64).sqrt() - 1.0).abs() < 1e-12);
+    let e = v["restitution"]["true"].as_f64().unwrap();
+    assert!((v["restitution"]["from_heights"].as_f64().unwrap() / e - 1.0).abs() < 1e-9);
+    assert!(v["camera"].is_null() && v["frames"].is_null());
+    // a given speed: no fall simulated, said so
+    let (_, v) = post(
+        "/api/v1/drop",
+        &json!({"material": "zeolite-4a", "impact_velocity_m_per_s": 3.0, "camera": false}),
+    )
+    .await;
+    assert!((v["impact_velocity_m_per_s"].as_f64().unwrap() - 3.0).abs() < 1e-12);
+    let fall = v["model_report"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|l| l["effect"] == "fall")
+        .unwrap();
+    assert_eq!(fall["included"], false);
+    assert!(v["fall_time_s"].is_null());
+}
+
+#[tokio::test]
+async fn csv_svg_and_the_same_bytes_for_the_same_request() {
+    let body = json!({"material": "gamma-alumina", "height_m": 0.05});
+    let (s, ct, b) = post_json("/api/v1/drop", &body.to_string(), "text/csv").await;
+    assert_eq!((s, ct.as_str()), (StatusCode::OK, "text/csv; charset=utf-8"));
+    let text = String::from_utf8(b).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("time_s,x_m,z_m,vx_m_per_s,vz_m_per_s"));
+    assert_eq!(lines.next(), Some("s,m,m,m/s,m/s"));
+    assert_eq!(lines.count(), 200);
+    let (_, _, b) = post_json("/api/v1/drop?table=frames", &body.to_string(), "text/csv").await;
+    let text = String::from_utf8(b).unwrap();
+    assert!(text.starts_with("frame,time_s,x_px,y_px,x_m,z_m\n1,s,px,px,m,m\n"));
+    for chart in ["trajectory", "restitution"] {
+        let (s, ct, b) = post_json(
+            &format!("/api/v1/drop?chart={chart}"),
+            &body.to_string(),
+            "image/svg+xml",
+        )
+        .await;
+        assert_eq!((s, ct.as_str()), (StatusCode::OK, "image/svg+xml"));
+        assert!(String::from_utf8(b).unwrap().contains("<svg"));
+    }
+    // determinism: the same bytes but the wall time
+    let strip = |mut v: Value| {
+        v["solver"]["wall_time_s"] = Value::Null;
+        v["impact"]["solver"]["wall_time_s"] = Value::Null;
+        v.to_string()
+    };
+    let (_, a) = post("/api/v1/drop", &body).await;
+    let (_, b) = post("/api/v1/drop", &body).await;
+    assert_eq!(strip(a), strip(b));
+}
+
+#[tokio::test]
+async fn bad_requests_are_refused_with_the_field() {
+    let cases = [
+        (json!({"material": "gamma-alumina", "height_m": -1}), "/height_m"),
+        (
+            json!({"material": "gamma-alumina", "target": {"inclination_deg": 90}}),
+            "/target/inclination_deg",
+        ),
+        (
+            json!({"material": "gamma-alumina", "camera": {"width_px": 100000, "height_px": 10000}}),
+            "/camera/width_px",
+        ),
+        (
+            json!({"material": "gamma-alumina", "camera": {"width_px": 40000, "height_px": 40000}}),
+            "/camera",
+        ),
+        (
+            json!({"material": "gamma-alumina", "camera": {"fps": 0}}),
+            "/camera/fps",
+        ),
+        (
+            json!({"material": "gamma-alumina", "camera": {"colour": true}}),
+            "/camera/colour",
+        ),
+        (json!({"material": "gamma-alumina", "air": "water"}), "/air"),
+        (
+            json!({"material": "gamma-alumina", "height_m": 0.1, "impact_velocity_m_per_s": 1}),
+            "/impact_velocity_m_per_s",
+        ),
+        (json!({"material": "gamma-alumina", "model": "everything"}), "/model"),
+        (
+            json!({"material": "gamma-alumina", "target": {"type": "glass"}}),
+            "/target/type",
+        ),
+        (json!({"material": "gamma-alumina", "tolerance": 0}), "/tolerance"),
+        (json!({"diameter_m": 1e-3}), "/density_kg_m3"),
+    ];
+    for (body, pointer) in cases {
+        let (s, v) = post("/api/v1/drop", &body).await;
+        assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{body}: {v}");
+        let fields: Vec<&str> = v["errors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e["field"].as_str().unwrap())
+            .collect();
+        assert!(fields.contains(&pointer), "{pointer} in {fields:?} for {body}");
+    }
+    // a series of 1e9 drops is refused before computing
+    let (s, v) = post(
+        "/api/v1/drop/series",
+        &json!({"material": "gamma-alumina", "valid_drops": 1_000_000_000u64}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(v["errors"][0]["field"], "/valid_drops");
+    let (s, v) = post(
+        "/api/v1/drop/series",
+        &json!({"material": "gamma-alumina", "colour": 1}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(v["errors"][0]["field"], "/colour");
+    // valid drops that can never be reached: a bounded number of drops and the reason
+    let (s, v) = post(
+        "/api/v1/drop/series",
+        &json!({"material": "zeolite-4a", "camera": false, "valid_drops": 10, "max_drops": 40, "max_rebound_angle_deg": 0.001}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_schema("DropSeriesResponse", &v);
+    assert_eq!(v["end_reason"], "max_drops");
+    assert_eq!(v["drops"], 40);
+    assert!(v["end_detail"].as_str().unwrap().contains("only"));
+}
+
+#[tokio::test]
+async fn series_of_fifty_valid_drops_like_table7() {
+    for id in ["gamma-alumina", "zeolite-4a", "zeolite-13x", "sodium-benzoate-coarse"] {
+        let (s, v) = post(
+            "/api/v1/drop/series",
+            &json!({"material": id, "height_m": 0.3, "include_drops": true}),
+        )
+        .await;
+        assert_eq!(s, StatusCode::OK, "{v}");
+        assert_schema("DropSeriesResponse", &v);
+        assert_eq!(v["valid_drops"], 50);
+        assert_eq!(v["end_reason"], "complete");
+        // the mean e_n as the camera measures it, against Table 7
+        let e = v["restitution_normal"]["mean"].as_f64().unwrap();
+        assert!((e - table7(id)).abs() < 0.006, "{id}: {e}");
+        // every valid drop's rebound within 8°, the valid fraction near the paper's
+        let drops = v["single_drops"].as_array().unwrap();
+        assert_eq!(drops.len() as u64, v["drops"].as_u64().unwrap());
+        for d in drops.iter().filter(|d| d["valid"] == true) {
+            assert!(d["rebound_angle_deg"].as_f64().unwrap().abs() <= 8.0);
+        }
+        let paper = v["paper"]["valid_fraction"].as_f64().unwrap();
+        let f = v["valid_fraction"].as_f64().unwrap();
+        let n = v["drops"].as_f64().unwrap();
+        assert!(
+            (f - paper).abs() < 3.0 * (paper * (1.0 - paper) / n).sqrt() + 0.02,
+            "{id}: {f} against {paper}"
+        );
+        let counts: u64 = v["histogram"]["counts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_u64().unwrap())
+            .sum();
+        assert_eq!(counts, 50);
+    }
+}
+
+#[tokio::test]
+async fn sweeps_show_figs_31_36_and_37() {
+    // Fig. 31: e independent of the impact velocity for these granules
+    let (s, v) = post(
+        "/api/v1/drop/sweep",
+        &json!({"material": "zeolite-13x", "camera": false, "sweep": {"velocities_m_per_s": [0.5, 1.0, 2.0, 3.0, 4.5]}}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_schema("DropSweepResponse", &v);
+    let e: Vec<f64> = v["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["restitution_normal"].as_f64().unwrap())
+        .collect();
+    assert!(e.iter().all(|x| (x - e[0]).abs() < 1e-6), "{e:?}");
+    // Fig. 36: e_n flat, e_t with its minimum near 30° (γ-Al₂O₃, μ fitted to it)
+    let angles: Vec<f64> = (1..=16).map(|i| 5.0 * i as f64).collect();
+    let (_, v) = post(
+        "/api/v1/drop/sweep",
+        &json!({"material": "gamma-alumina", "camera": false, "sweep": {"angles_deg": angles}}),
+    )
+    .await;
+    let pts = v["points"].as_array().unwrap();
+    let e_n: Vec<f64> = pts.iter().map(|p| p["restitution_normal"].as_f64().unwrap()).collect();
+    assert!(e_n.iter().all(|x| (x - e_n[0]).abs() < 1e-6));
+    let e_t: Vec<f64> = pts
+        .iter()
+        .map(|p| p["restitution_tangential"].as_f64().unwrap())
+        .collect();
+    let k = (0..e_t.len()).min_by(|a, b| e_t[*a].total_cmp(&e_t[*b])).unwrap();
+    assert!((angles[k] - 30.0).abs() <= 5.0, "minimum at {}", angles[k]);
+    // gross sliding at large angles: e_t = 1 − μ(1 + e_n)cot Θ
+    let mu = v["model"]["tangential"]["friction_coefficient"].as_f64().unwrap();
+    for (p, a) in pts.iter().zip(&angles).filter(|(_, a)| **a >= 60.0) {
+        let th = a.to_radians();
+        let closed = 1.0 - mu * (1.0 + e_n[0]) / th.tan();
+        assert!(
+            (p["restitution_tangential"].as_f64().unwrap() - closed).abs() < 1e-6,
+            "{a}°"
+        );
+    }
+    // Fig. 37: the rebound angle grows with the impact angle, the spin peaks between
+    let rebound: Vec<f64> = pts.iter().map(|p| p["rebound_angle_deg"].as_f64().unwrap()).collect();
+    assert!(rebound.windows(2).all(|w| w[1] > w[0]));
+    let w: Vec<f64> = pts
+        .iter()
+        .map(|p| p["angular_velocity_rad_per_s"].as_f64().unwrap())
+        .collect();
+    let kw = (0..w.len()).max_by(|a, b| w[*a].total_cmp(&w[*b])).unwrap();
+    assert!(kw > 0 && kw < w.len() - 1, "{w:?}");
+}
+
+#[tokio::test]
+async fn frames_as_png_and_a_contact_sheet() {
+    let body =
+        json!({"material": "gamma-alumina", "height_m": 0.05, "frames_png": {"around_impact": 3, "tile_px": 64}});
+    let (s, ct, b) = post_json("/api/v1/drop/frames", &body.to_string(), "image/png").await;
+    assert_eq!(
+        (s, ct.as_str()),
+        (StatusCode::OK, "image/png"),
+        "{}",
+        String::from_utf8_lossy(&b)
+    );
+    let img = granulab::rigs::drop::camera::decode_png(&b, 1 << 22).unwrap();
+    assert_eq!((img.width, img.height), (6 * 64 + 5 * 2, 64));
+    let (_, _, b2) = post_json("/api/v1/drop/frames", &body.to_string(), "image/png").await;
+    assert_eq!(b, b2);
+    // one whole frame, by its number in the frame table
+    let (_, v) = post("/api/v1/drop", &json!({"material": "gamma-alumina", "height_m": 0.05})).await;
+    let n = v["frames"][3]["frame"].as_u64().unwrap();
+    let body = json!({"material": "gamma-alumina", "height_m": 0.05, "frames_png": {"frame": n}});
+    let (s, _, b) = post_json("/api/v1/drop/frames", &body.to_string(), "image/png").await;
+    assert_eq!(s, StatusCode::OK);
+    let img = granulab::rigs::drop::camera::decode_png(&b, 1 << 22).unwrap();
+    assert_eq!((img.width, img.height), (512, 256));
+    // tracked again, the frame gives the table's centre
+    let spot = granulab::rigs::drop::tracking::locate(&img, None, 50.0).unwrap();
+    assert!((spot.centre[0] - v["frames"][3]["x_px"].as_f64().unwrap()).abs() < 1e-9);
+    assert!((spot.centre[1] - v["frames"][3]["y_px"].as_f64().unwrap()).abs() < 1e-9);
+    let body = json!({"material": "gamma-alumina", "height_m": 0.05, "frames_png": {"frame": 1_000_000}});
+    let (s, _, _) = post_json("/api/v1/drop/frames", &body.to_string(), "image/png").await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+}
+
+/// The rendered frames of a simulated drop as PNG, with a dimmer reflection of the
+/// granule mirrored below the plate row added to each.
+fn rendered_film(with_reflection: bool) -> (Vec<Vec<u8>>, f64, f64) {
+    use granulab::rigs::drop::camera::{Camera, encode_png, render};
+    use granulab::rigs::drop::flight::{Body, FlightModel};
+    use granulab::rigs::drop::presets::steel_plate;
+    use granulab::rigs::drop::run::exposure_at;
+    use granulab::rigs::drop::{Drop, Filming, Release, run};
+    let m = granulab::materials::library().get("gamma-alumina").unwrap();
+    let cam = Camera {
+        noise: 3.0,
+        seed: 11,
+        ..Camera::default()
+    };
+    let d = Drop {
+        body: Body {
+            diameter: m.diameter.value,
+            density: m.density.value,
+        },
+        law: m.drop_law,
+        tangential: None,
+        release: Release::Height(0.08),
+        flight: FlightModel::vacuum(9.81),
+        gravity_during_contact: false,
+        plate: steel_plate(),
+        tilt: 0.0,
+        solver: Default::default(),
+        filming: Some(Filming {
+            camera: cam,
+            fit_frames: 10,
+            max_frames: 5000,
+            window: Some(14),
+        }),
+    };
+    let r = run(&d, None).unwrap();
+    let film = r.film.as_ref().unwrap();
+    let r_px = d.body.radius() / cam.pixel_size_m;
+    let plate_row = cam.origin_px[1];
+    let pngs = film
+        .frames
+        .iter()
+        .map(|f| {
+            let time = film.first_frame_s + f.frame as f64 / cam.fps;
+            let mut img = render(&cam, &exposure_at(&r, &cam, time, r_px), f.frame, true, false);
+            if with_reflection {
+                // the mirror image in the polished plate, at 40 % of the brightness
+                let copy = img.clone();
+                for j in 0..img.height {
+                    let src = 2.0 * plate_row - j as f64 - 1.0 + 2.0 * r_px;
+                    if src >= 0.0 && (src as u32) < img.height && (j as f64) > plate_row {
+                        for i in 0..img.width {
+                            let v = copy.at(i, src as u32) as f64 * 0.4;
+                            let k = (j * img.width + i) as usize;
+                            img.pixels[k] = img.pixels[k].max(v as u8);
+                        }
+                    }
+                }
+            }
+            encode_png(&img)
+        })
+        .collect();
+    (pngs, r.restitution_normal, plate_row)
+}
+
+fn multipart(fields: &[(&str, &str)], files: &[(&str, &str, &str, Vec<u8>)]) -> (String, Vec<u8>) {
+    let boundary = "granulab-test-boundary";
+    let mut body = Vec::new();
+    for (name, value) in fields {
+        body.extend(
+            format!("--{boundary}\r\nContent-Disposition: form-data; name=\"{name}\"\r\n\r\n{value}\r\n").as_bytes(),
+        );
+    }
+    for (name, file, ct, bytes) in files {
+        body.extend(
+            format!("--{boundary}\r\nContent-Disposition: form-data; name=\"{name}\"; filename=\"{file}\"\r\nContent-Type: {ct}\r\n\r\n")
+                .as_bytes(),
+        );
+        body.extend(bytes);
+        body.extend(b"\r\n");
+    }
+    body.extend(format!("--{boundary}--\r\n").as_bytes());
+    (format!("multipart/form-data; boundary={boundary}"), body)
+}
+
+async fn send(ct: &str, body: Vec<u8>) -> (StatusCode, Value) {
+    let resp = app()
+        .oneshot(
+            Request::post("/api/v1/drop/analysis")
+                .header(header::CONTENT_TYPE, ct)
+                .body(Body::from(body))
+                .unwrap(),
+        )
+        .await
+        .unwrap();
+    let s = resp.status();
+    let b = resp.into_body().collect().await.unwrap().to_bytes();
+    (s, serde_json::from_slice(&b).unwrap_or(Value::Null))
+}
+
+#[tokio::test]
+async fn a_users_film_is_measured_like_a_simulated_one() {
+    let (pngs, e_true, plate_row) = rendered_film(true);
+    let row = plate_row.to_string();
+    let settings = [
+        ("fps", "4000"),
+        ("pixel_size_m", "6e-5"),
+        ("plate_row_px", row.as_str()),
+    ];
+    let files: Vec<(&str, &str, &str, Vec<u8>)> = pngs
+        .iter()
+        .map(|p| ("frame", "f.png", "image/png", p.clone()))
+        .collect();
+    let (ct, body) = multipart(&settings, &files);
+    let (s, v) = send(&ct, body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_schema("FilmAnalysis", &v);
+    assert_eq!(v["frames_tracked"].as_u64().unwrap() as usize, pngs.len());
+    // the reflection was seen and ignored
+    assert!(
+        v["frames_with_other_objects"].as_u64().unwrap() > 0,
+        "{}",
+        v["frames_with_other_objects"]
+    );
+    let m = &v["measurement"];
+    let (e, sigma) = (
+        m["restitution"].as_f64().unwrap(),
+        m["restitution_uncertainty"].as_f64().unwrap(),
+    );
+    assert!(
+        (e - e_true).abs() < 3.0 * sigma && sigma < 0.01,
+        "{e} ± {sigma} against {e_true}"
+    );
+    assert_eq!(v["evaluated"], "where the fits touch the plate row");
+    // the same frames as a ZIP, and without the plate row (the fits meet each other)
+    let mut zip_bytes = Vec::new();
+    {
+        let mut z = zip::ZipWriter::new(std::io::Cursor::new(&mut zip_bytes));
+        for (k, p) in pngs.iter().enumerate() {
+            z.start_file(format!("frame_{k:04}.png"), zip::write::SimpleFileOptions::default())
+                .unwrap();
+            std::io::Write::write_all(&mut z, p).unwrap();
+        }
+        z.finish().unwrap();
+    }
+    let (ct, body) = multipart(
+        &[("fps", "4000"), ("pixel_size_m", "6e-5")],
+        &[("frames_zip", "film.zip", "application/zip", zip_bytes)],
+    );
+    let (s, v2) = send(&ct, body).await;
+    assert_eq!(s, StatusCode::OK, "{v2}");
+    let e2 = v2["measurement"]["restitution"].as_f64().unwrap();
+    let s2 = v2["measurement"]["restitution_uncertainty"].as_f64().unwrap();
+    assert!((e2 - e_true).abs() < 3.0 * s2, "{e2} ± {s2}");
+    // the frame table of the first analysis, as CSV and as JSON: the same e
+    let rows: Vec<(u64, f64, f64)> = v["frames"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            (
+                f["frame"].as_u64().unwrap(),
+                f["x_px"].as_f64().unwrap(),
+                f["y_px"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    let mut csv_text = "frame,x_px,y_px\n1,px,px\n".to_string();
+    for (f, x, y) in &rows {
+        csv_text.push_str(&format!("{f},{x},{y}\n"));
+    }
+    let (ct, body) = multipart(
+        &settings,
+        &[("frame_table", "t.csv", "text/csv", csv_text.into_bytes())],
+    );
+    let (s, v3) = send(&ct, body).await;
+    assert_eq!(s, StatusCode::OK, "{v3}");
+    // without the tracked radius the plate is not used: the fits meet each other
+    assert_eq!(v3["evaluated"], "where the fits before and after the impact meet");
+    let e3 = v3["measurement"]["restitution"].as_f64().unwrap();
+    assert!((e3 - e2).abs() < 1e-9, "{e3} against {e2}");
+    let frames: Vec<Value> = rows
+        .iter()
+        .map(|(f, x, y)| json!({"frame": f, "x_px": x, "y_px": y}))
+        .collect();
+    let (s, v4) = send(
+        "application/json",
+        json!({"fps": 4000, "pixel_size_m": 6e-5, "frames": frames})
+            .to_string()
+            .into_bytes(),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v4}");
+    assert!((v4["measurement"]["restitution"].as_f64().unwrap() - e3).abs() < 1e-12);
+    // bad films
+    let (ct, body) = multipart(
+        &[("pixel_size_m", "6e-5")],
+        &[("frame", "a.png", "image/png", pngs[0].clone())],
+    );
+    let (s, v) = send(&ct, body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(v["errors"][0]["field"], "/fps");
+    let (ct, body) = multipart(&settings, &[("frame", "a.png", "image/png", b"not a png".to_vec())]);
+    let (s, v) = send(&ct, body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(v["errors"][0]["field"], "/frame/0");
+    let (s, _) = send("text/plain", b"hello".to_vec()).await;
+    assert_eq!(s, StatusCode::UNSUPPORTED_MEDIA_TYPE);
+}
+
+#[tokio::test]
+async fn the_reduced_model_agrees_with_the_full_one_within_the_tolerance() {
+    for id in ["gamma-alumina", "zeolite-13x", "sodium-benzoate-coarse"] {
+        for h in [0.02, 0.3, 1.5] {
+            for incl in [0.0, 30.0] {
+                let body = |model: &str| json!({"material": id, "height_m": h, "target": {"inclination_deg": incl}, "camera": false, "model": model});
+                let (_, r) = post("/api/v1/drop", &body("reduced")).await;
+                let (_, f) = post("/api/v1/drop", &body("full")).await;
+                let get = |v: &Value, p: &str| v.pointer(p).and_then(Value::as_f64);
+                for p in [
+                    "/restitution/true",
+                    "/restitution/tangential_true",
+                    "/restitution/from_heights",
+                    "/impact_velocity_m_per_s",
+                    "/rebound_velocity_m_per_s",
+                    "/rebound_height_m",
+                    "/impact/max_force_n",
+                    "/impact/contact_time_s",
+                    "/angular_velocity_rad_per_s",
+                ] {
+                    if let (Some(a), Some(b)) = (get(&r, p), get(&f, p)) {
+                        assert!(
+                            (a - b).abs() <= 1e-3 * b.abs().max(1e-12),
+                            "{id} h {h} Θ {incl} {p}: {a} against {b}"
+                        );
+                    }
+                }
+                // the full model includes every effect the rig has
+                let included = |v: &Value, name: &str| {
+                    v["model_report"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .find(|l| l["effect"] == name)
+                        .unwrap()["included"]
+                        == true
+                };
+                for name in ["drag", "buoyancy", "added_mass", "gravity_during_contact"] {
+                    assert!(included(&f, name), "{name}");
+                }
+                assert!(!included(&r, "buoyancy"));
+            }
+        }
+    }
+}
