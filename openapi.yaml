@@ -498,6 +498,7 @@ components:
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
         frames: { type: boolean, default: true, description: "include the frame table" }
+        svg: { type: boolean, default: false, description: "add both charts (trajectory, restitution) to the JSON" }
     DropSeriesRequest:
       type: object
       additionalProperties: false
@@ -560,8 +561,6 @@ components:
           properties:
             method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
-        trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
-        frames: { type: boolean, default: true, description: "include the frame table" }
         valid_drops: { type: integer, minimum: 1, maximum: 5000, default: 50 }
         max_drops: { type: integer, minimum: 1, maximum: 5000, description: "default 20 × valid_drops (at most 5000); at least valid_drops" }
         seed: { type: integer, minimum: 0, default: 1 }
@@ -637,8 +636,6 @@ components:
           properties:
             method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
-        trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
-        frames: { type: boolean, default: true, description: "include the frame table" }
         sweep:
           type: object
           additionalProperties: false
@@ -708,8 +705,6 @@ components:
           properties:
             method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
-        trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
-        frames: { type: boolean, default: true, description: "include the frame table" }
         frames_png:
           type: object
           additionalProperties: false
@@ -826,6 +821,12 @@ components:
         warnings: { type: array, items: { type: string } }
         model: { type: object }
         solver: { type: object, required: [wall_time_s] }
+        svg:
+          type: object
+          required: [trajectory, restitution]
+          properties:
+            trajectory: { type: string }
+            restitution: { type: string }
     Stats:
       type: object
       required: [mean, std, n]

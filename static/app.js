@@ -12,6 +12,7 @@ function showTab(name) {
   $("panel-impact").hidden = name !== "impact";
   $("panel-compression").hidden = name !== "compression";
   $("panel-wp").hidden = name !== "wp";
+  $("panel-drop").hidden = name !== "drop";
 }
 
 function currentPreset() {
@@ -351,6 +352,132 @@ async function runCompression(ev) {
   }
 }
 
+// The free-fall tab: one drop, a series, a sweep.
+function dropBody() {
+  const body = { material: $("d-material").value, height_m: Number($("d-height_m").value),
+    target: { inclination_deg: Number($("d-inclination_deg").value) }, air: $("d-air").value, model: $("d-model").value };
+  body.camera = $("d-camera").value === "off" ? false
+    : { fps: Number($("d-fps").value), pixel_size_m: Number($("d-pixel_size_m").value), noise: Number($("d-noise").value), seed: Number($("d-seed").value) };
+  return body;
+}
+
+function showDropProblem(data) {
+  const panel = $("panel-drop");
+  let placed = false;
+  for (const fe of data.errors || []) {
+    let field = fe.field;
+    let t = null;
+    while (!t && field) {
+      t = panel.querySelector(`.err[data-for="${field}"]`);
+      field = field.slice(0, field.lastIndexOf("/"));
+    }
+    if (t) { t.textContent = fe.message; placed = true; }
+  }
+  if (!placed) $("d-error").textContent = data.detail || data.title;
+}
+
+async function dropRequest(url, body) {
+  for (const e of $("panel-drop").querySelectorAll(".err")) e.textContent = "";
+  const resp = await post(url, body, "application/json");
+  const data = await resp.json();
+  if (!resp.ok) { showDropProblem(data); return null; }
+  return data;
+}
+
+const cell = (x, digits = 4) => (x === null || x === undefined ? "—" : Number(x).toFixed(digits));
+
+async function runDrop(ev) {
+  ev.preventDefault();
+  $("d-run").disabled = true;
+  try {
+    const body = dropBody();
+    const data = await dropRequest("/api/v1/drop", { ...body, svg: true });
+    if (!data) return;
+    const r = data.restitution;
+    const rows = [
+      ["impact velocity, m/s", cell(data.impact_velocity_m_per_s)],
+      ["e_n true", cell(r.true)],
+      ["e_n camera ± σ", r.camera === null ? (data.camera && data.camera.error) || "—" : `${cell(r.camera)} ± ${cell(r.camera_uncertainty, 4)}`],
+      ["e_n from heights √(h_R/h)", cell(r.from_heights)],
+      ["e_t true", cell(r.tangential_true)],
+      ["rebound angle, °", cell(data.rebound_angle_deg, 2)],
+      ["angular velocity, rad/s", cell(data.angular_velocity_rad_per_s, 1)],
+      ["contact time, µs", cell(data.impact.contact_time_s * 1e6, 3)],
+      ["frames tracked", data.camera ? data.camera.frames_tracked : "—"],
+    ];
+    $("d-table").tBodies[0].innerHTML = rows.map(([k, v]) => `<tr><th>${k}</th><td>${v}</td></tr>`).join("");
+    $("d-report").tBodies[0].innerHTML = data.model_report.map((l) => `<tr><td>${l.effect}</td><td>${l.included ? "included" : "left out"}</td><td>${l.reason}</td></tr>`).join("");
+    $("d-warnings").textContent = data.warnings.join(" · ");
+    $("d-chart-traj").innerHTML = data.svg.trajectory;
+    $("d-chart-e").innerHTML = data.svg.restitution;
+    const t = data.trajectory;
+    const lines = t.time_s.map((x, i) => [x, t.x_m[i], t.z_m[i], t.vx_m_per_s[i], t.vz_m_per_s[i]].join(","));
+    $("d-csv-link").href = URL.createObjectURL(new Blob([["time_s,x_m,z_m,vx_m_per_s,vz_m_per_s", "s,m,m,m/s,m/s", ...lines].join("\n") + "\n"], { type: "text/csv" }));
+    if (body.camera !== false) {
+      const png = await post("/api/v1/drop/frames", { ...body, frames_png: { around_impact: 3, tile_px: 96 } }, "image/png");
+      if (png.ok) $("d-strip").src = URL.createObjectURL(await png.blob());
+    }
+    $("d-results").hidden = false;
+  } catch (e) {
+    $("d-error").textContent = String(e);
+  } finally {
+    $("d-run").disabled = false;
+  }
+}
+
+function barsSvg(edges, counts, width) {
+  const max = Math.max(1, ...counts);
+  const w = 480, h = 200, bw = w / Math.max(1, counts.length);
+  const bars = counts.map((c, i) => `<rect class="bar" x="${(i * bw).toFixed(1)}" y="${(h - (c / max) * (h - 20)).toFixed(1)}" width="${(bw - 2).toFixed(1)}" height="${((c / max) * (h - 20)).toFixed(1)}" fill="#1f77b4"><title>${edges[i].toFixed(2)}–${(edges[i] + width).toFixed(2)}: ${c}</title></rect>`);
+  return `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h + 20}"><text x="0" y="${h + 16}" font-size="12">e_n from ${edges[0].toFixed(2)} to ${(edges[edges.length - 1] + width).toFixed(2)} in bins of ${width}</text>${bars.join("")}</svg>`;
+}
+
+async function runSeries() {
+  $("d-series-run").disabled = true;
+  try {
+    const data = await dropRequest("/api/v1/drop/series", dropBody());
+    if (!data) return;
+    const e = data.restitution_normal;
+    const paper = data.paper ? ` (paper: ${data.paper.restitution_normal.mean} ± ${data.paper.restitution_normal.std}, valid ${(100 * data.paper.valid_fraction).toFixed(0)} %)` : "";
+    $("d-series-summary").textContent = `e_n = ${cell(e.mean)} ± ${cell(e.std)} over ${e.n} valid drops of ${data.drops} (valid ${(100 * data.valid_fraction).toFixed(0)} %)${paper}; ${data.end_detail}`;
+    $("d-histogram").innerHTML = barsSvg(data.histogram.bin_lower_edges, data.histogram.counts, data.histogram.bin_width);
+    $("d-series").hidden = false;
+  } catch (e) {
+    $("d-error").textContent = String(e);
+  } finally {
+    $("d-series-run").disabled = false;
+  }
+}
+
+function linesSvg(points, keys) {
+  const w = 480, h = 240, colours = ["#1f77b4", "#ff7f0e", "#2ca02c"];
+  const xs = points.map((p) => p.angle_deg);
+  const x = (v) => 30 + (v / 80) * (w - 40);
+  const y = (v) => h - 20 - v * (h - 40);
+  const paths = keys.map((k, i) => `<polyline fill="none" stroke="${colours[i]}" stroke-width="2" points="${points.filter((p) => p[k] !== null).map((p) => `${x(p.angle_deg).toFixed(1)},${y(p[k]).toFixed(1)}`).join(" ")}"><title>${k}</title></polyline>`);
+  const legend = keys.map((k, i) => `<text x="${40 + 140 * i}" y="14" font-size="12" fill="${colours[i]}">${k}</text>`);
+  return `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}"><line x1="30" y1="${h - 20}" x2="${w - 10}" y2="${h - 20}" stroke="#888"/><text x="${w - 60}" y="${h - 4}" font-size="12">Θ to ${Math.max(...xs)}°</text>${paths.join("")}${legend.join("")}</svg>`;
+}
+
+async function runSweep() {
+  $("d-sweep-run").disabled = true;
+  try {
+    const body = dropBody();
+    delete body.target;
+    body.camera = false;
+    const angles = [0, 10, 20, 30, 40, 50, 60, 70, 80];
+    const data = await dropRequest("/api/v1/drop/sweep", { ...body, sweep: { angles_deg: angles } });
+    if (!data) return;
+    $("d-sweep-table").tBodies[0].innerHTML = data.points.map((p) => `<tr><td>${p.angle_deg.toFixed(0)}</td><td>${cell(p.restitution_normal)}</td><td>${cell(p.restitution_tangential)}</td><td>${cell(p.rebound_angle_deg, 2)}</td><td>${cell(p.angular_velocity_rad_per_s, 1)}</td></tr>`).join("");
+    $("d-sweep-chart").innerHTML = linesSvg(data.points, ["restitution_normal", "restitution_tangential"]);
+    $("d-sweep").hidden = false;
+  } catch (e) {
+    $("d-error").textContent = String(e);
+  } finally {
+    $("d-sweep-run").disabled = false;
+  }
+}
+
 async function init() {
   for (const t of document.querySelectorAll(".tab")) t.addEventListener("click", () => showTab(t.dataset.tab));
   $("law-type").addEventListener("change", buildLawFields);
@@ -358,6 +485,9 @@ async function init() {
   $("impact-form").addEventListener("submit", runImpact);
   $("wp-form").addEventListener("submit", runWorkPrecision);
   $("c-form").addEventListener("submit", runCompression);
+  $("d-form").addEventListener("submit", runDrop);
+  $("d-series-run").addEventListener("click", runSeries);
+  $("d-sweep-run").addEventListener("click", runSweep);
   renderSteps();
   $("c-steps").addEventListener("change", onStepsInput);
   $("c-steps").addEventListener("click", onStepsClick);
@@ -389,6 +519,13 @@ async function init() {
     o.textContent = `${m.id} — ${m.name}`;
     $("c-material").appendChild(o);
   }
+  for (const m of materials.filter((x) => x.default_laws.drop)) {
+    const o = document.createElement("option");
+    o.value = m.id;
+    o.textContent = `${m.id} — ${m.name}`;
+    $("d-material").appendChild(o);
+  }
+  $("d-material").value = "gamma-alumina";
   $("c-material").value = "zeolite-13x";
   $("material").value = "gamma-alumina";
   fillPreset();

@@ -233,6 +233,9 @@ pub struct DropResponse<'a> {
     pub model: &'a DropEcho,
     /// Solver.
     pub solver: Value,
+    /// Both charts, on request.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub svg: Option<Value>,
 }
 
 /// The response of one drop, built from the rig's result.
@@ -317,6 +320,7 @@ pub fn response<'a>(job: &'a DropJob, r: &'a DropResult, wall: Real) -> DropResp
             "flight": if job.drop.flight.is_ballistic() { "closed form (no drag)" } else { "dop853 with events at contact and apex" },
             "flight_rhs_evaluations": r.approach.rhs_evaluations + r.rebound.rhs_evaluations,
         }),
+        svg: None,
     }
 }
 
@@ -392,7 +396,10 @@ pub async fn post(
         .await?
         .map_err(drop_error)?;
     let wall = started.elapsed().as_secs_f64();
-    let body = response(&job, &result, wall);
+    let mut body = response(&job, &result, wall);
+    if req.svg == Some(true) {
+        body.svg = Some(json!({"trajectory": svg(&body, "trajectory"), "restitution": svg(&body, "restitution")}));
+    }
     match format {
         Format::Csv if table == "frames" => Ok(csv_response(
             &["frame", "time_s", "x_px", "y_px", "x_m", "z_m"],

@@ -129,6 +129,33 @@ pub struct DropRequest {
     pub trajectory_points: Option<usize>,
     /// Include the frame table (default true).
     pub frames: Option<bool>,
+    /// Add both charts (SVG) to the JSON.
+    pub svg: Option<bool>,
+}
+
+impl DropRequest {
+    /// The fields that shape one drop's response, refused by the routes that answer
+    /// otherwise (series, sweep, frames), so that nothing sent is silently ignored.
+    pub fn refuse_single_drop_fields(&self, route: &str) -> Result<(), ApiError> {
+        let given = [
+            ("trajectory_points", self.trajectory_points.is_some()),
+            ("frames", self.frames.is_some()),
+            ("svg", self.svg.is_some()),
+        ];
+        let errors: Vec<FieldError> = given
+            .iter()
+            .filter(|(_, g)| *g)
+            .map(|(name, _)| FieldError {
+                field: format!("/{name}"),
+                message: format!("shapes the answer of one drop (/api/v1/drop); {route} does not return it"),
+            })
+            .collect();
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(ApiError::invalid(errors))
+        }
+    }
 }
 
 /// What was simulated, echoed.

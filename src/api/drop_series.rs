@@ -230,6 +230,7 @@ pub struct SweepRequest {
 /// `POST /api/v1/drop/sweep`.
 pub async fn post_sweep(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) -> Result<Response, ApiError> {
     let (req, drop): (SweepRequest, DropRequest) = split_body(&body, &["sweep"])?;
+    drop.refuse_single_drop_fields("a sweep")?;
     let mut c = Checker::default();
     let over = match (&req.sweep.velocities_m_per_s, &req.sweep.angles_deg) {
         (Some(v), None) => {
@@ -339,6 +340,7 @@ pub struct FramesRequest {
 /// `POST /api/v1/drop/frames`: PNG.
 pub async fn post_frames(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) -> Result<Response, ApiError> {
     let (req, drop_req): (FramesRequest, DropRequest) = split_body(&body, &["frames_png"])?;
+    drop_req.refuse_single_drop_fields("the frames route")?;
     let spec = req.frames_png.unwrap_or_default();
     let mut c = Checker::default();
     let around = spec.around_impact.unwrap_or(4);

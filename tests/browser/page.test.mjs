@@ -209,6 +209,34 @@ await check("the compression tab runs a cyclic program and shows the cycle table
   await page.waitForFunction(() => document.querySelector('#panel-compression .err[data-for="/program"]').textContent.includes("speed_m_per_s"), null, { timeout: 15000 });
 });
 
+await check("the free-fall tab drops, films, runs a series and a sweep", async (page, errors) => {
+  await page.goto(base + "/");
+  await page.waitForSelector("body[data-ready=true]");
+  await page.click("#tab-drop");
+  await page.click("#d-run");
+  await page.waitForSelector("#d-chart-traj svg", { timeout: 20000 });
+  const table = await page.textContent("#d-table");
+  assert(table.includes("e_n true") && table.includes("0.7349"), "the true e of γ-Al₂O₃: " + table);
+  assert(/e_n camera ± σ0\.7\d+ ± 0\.00/.test(table), "the camera's e with its uncertainty: " + table);
+  assert(table.includes("from heights"), "e from heights");
+  await page.waitForFunction(() => document.querySelector("#d-strip").naturalWidth > 0, null, { timeout: 20000 });
+  const w = await page.evaluate(() => document.querySelector("#d-strip").naturalWidth);
+  assert(w === 6 * 96 + 5 * 2, `a strip of 6 frames, got ${w} px`);
+  assert((await page.locator("#d-report tbody tr").count()) >= 7, "the model report");
+  assert((await page.getAttribute("#d-csv-link", "href")).startsWith("blob:"), "CSV link");
+  await page.click("#d-series-run");
+  await page.waitForSelector("#d-histogram svg rect", { timeout: 30000 });
+  const summary = await page.textContent("#d-series-summary");
+  assert(summary.includes("over 50 valid drops") && summary.includes("paper: 0.735"), summary);
+  await page.click("#d-sweep-run");
+  await page.waitForFunction(() => document.querySelectorAll("#d-sweep-table tbody tr").length === 9, null, { timeout: 20000 });
+  assert(errors.length === 0, "console errors: " + errors.join("; "));
+  // a bad height: the server's message next to the field
+  await page.fill("#d-height_m", "-1");
+  await page.click("#d-run");
+  await page.waitForFunction(() => document.querySelector('#panel-drop .err[data-for="/height_m"]').textContent.includes("out of range"), null, { timeout: 15000 });
+});
+
 await browser.close();
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);
