@@ -573,6 +573,7 @@ components:
             diameter_range_m: { type: array, items: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }, minItems: 2, maxItems: 2 }
             stiffness_std: { type: number, minimum: 0, maximum: 1 }
             tilt_std_deg: { type: number, minimum: 0, maximum: 45 }
+            restitution_std: { type: number, minimum: 0, maximum: 0.5, description: "relative spread of a Walton–Braun granule's e (default: Table 7's std over its mean)" }
     DropSweepRequest:
       type: object
       additionalProperties: false

@@ -41,4 +41,6 @@ timeout 600 "$VENV/bin/schemathesis" run "http://127.0.0.1:$PORT/openapi.yaml" \
   --max-examples 100 --seed 1 --request-timeout 15 --no-color
 echo "== examples/compression_cycles.sh against the same server"
 bash examples/compression_cycles.sh "http://127.0.0.1:$PORT"
+echo "== examples/drop_series.sh against the same server"
+bash examples/drop_series.sh "http://127.0.0.1:$PORT"
 kill $SERVER 2>/dev/null || true

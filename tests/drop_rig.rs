@@ -251,6 +251,7 @@ fn preset_calibrations_put_the_et_minimum_and_the_valid_fraction_where_the_paper
                 diameter_range: m.diameter_range_m,
                 stiffness_std: 0.1,
                 tilt_std: c.tilt_std,
+                restitution_std: 0.0,
             },
             valid_drops: 400,
             max_drops: 400,

@@ -35,6 +35,9 @@ pub struct VariabilitySpec {
     /// Standard deviation of the contact normal's tilt, degrees (default: the preset's
     /// fitted value).
     pub tilt_std_deg: Option<f64>,
+    /// Relative standard deviation of a Walton–Braun granule's e (default: Table 7's
+    /// std over its mean; 0 for other laws).
+    pub restitution_std: Option<f64>,
 }
 
 /// The series' own fields (the rest of the body is the drop of a mean granule).
@@ -96,6 +99,9 @@ pub async fn post_series(State(state): State<AppState>, ApiJson(body): ApiJson<V
     if let Some(std) = var.stiffness_std {
         c.range("/variability/stiffness_std", std, 0.0, 1.0, false);
     }
+    if let Some(r) = var.restitution_std {
+        c.range("/variability/restitution_std", r, 0.0, 0.5, false);
+    }
     if let Some(t) = var.tilt_std_deg {
         c.range("/variability/tilt_std_deg", t, 0.0, 45.0, false);
     }
@@ -137,6 +143,12 @@ pub async fn post_series(State(state): State<AppState>, ApiJson(body): ApiJson<V
             .map(|t| t.to_radians())
             .or(cal.as_ref().map(|c| c.tilt_std))
             .unwrap_or(0.0),
+        restitution_std: var.restitution_std.unwrap_or_else(|| {
+            match (job.drop.law, preset.and_then(|m| m.restitution_normal.as_ref())) {
+                (crate::contact::AnyLaw::WaltonBraun(_), Some(e)) => e.std.unwrap_or(0.0) / e.value,
+                _ => 0.0,
+            }
+        }),
     };
     let include = req.include_drops.unwrap_or(false);
     let seed = req.seed.unwrap_or(1);
@@ -178,6 +190,12 @@ pub async fn post_series(State(state): State<AppState>, ApiJson(body): ApiJson<V
     {
         calibrations.push(format!("tilt of the contact normal: {}", c.tilt_note));
     }
+    if var.restitution_std.is_none() && variability.restitution_std > 0.0 {
+        calibrations.push(format!(
+            "granule-to-granule spread of e: Table 7's std over its mean, {} (so the series' std of e_n reproduces Table 7's by construction: a calibration round trip)",
+            readable(variability.restitution_std)
+        ));
+    }
     let body = json!({
         "drops": n,
         "valid_drops": n_valid,
@@ -193,6 +211,7 @@ pub async fn post_series(State(state): State<AppState>, ApiJson(body): ApiJson<V
             "diameter_range_m": variability.diameter_range,
             "stiffness_std": variability.stiffness_std,
             "tilt_std_deg": variability.tilt_std.to_degrees(),
+            "restitution_std": variability.restitution_std,
         },
         "seed": seed,
         "single_drops": include.then(|| result.drops.iter().map(|d| json!({

@@ -5,6 +5,7 @@
 
 use super::run::{Drop, DropError, DropResult, run};
 use crate::contact::AnyLaw;
+use crate::contact::walton_braun::{WaltonBraun, WaltonBraunUnloading};
 use crate::math::Real;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -18,6 +19,9 @@ pub struct Variability {
     pub stiffness_std: Real,
     /// Standard deviation of the tilt of the contact normal, rad.
     pub tilt_std: Real,
+    /// Relative standard deviation of a Walton–Braun granule's restitution (k_U drawn
+    /// so that e = √(k_L/k_U) varies by it; other laws keep theirs).
+    pub restitution_std: Real,
 }
 
 /// A series.
@@ -166,12 +170,23 @@ pub fn run_series(s: &Series, deadline: Option<std::time::Instant>) -> Result<Se
         let diameter = d_lo + (d_hi - d_lo) * rng.random::<Real>();
         let factor = (1.0 + v.stiffness_std * normal(&mut rng)).clamp(0.3, 3.0);
         let tilt = v.tilt_std * normal(&mut rng);
+        let e_factor = 1.0 + v.restitution_std * normal(&mut rng);
         let mut d = s.drop;
         d.body.diameter = diameter;
         d.law = (s.law_for_diameter)(diameter)
             .unwrap_or(d.law)
             .with_stiffness_factor(factor)
             .map_err(DropError::Scene)?;
+        if let AnyLaw::WaltonBraun(wb) = d.law
+            && let WaltonBraunUnloading::Constant(k_u) = wb.unloading
+            && v.restitution_std > 0.0
+        {
+            // e' = e·f, at most 1 (k_U ≥ k_L)
+            let e = (wb.loading_stiffness / k_u).sqrt();
+            let f = e_factor.clamp(0.2, 1.0 / e);
+            d.law =
+                AnyLaw::WaltonBraun(WaltonBraun::new(wb.loading_stiffness, k_u / (f * f)).map_err(DropError::Scene)?);
+        }
         d.tilt = tilt;
         if let Some(f) = d.filming.as_mut() {
             f.camera.seed = f.camera.seed.wrapping_add(drops.len() as u64);
