@@ -302,7 +302,8 @@ paths:
         so that the fraction of valid rebounds (rebound angle ≤ 8°) is the paper's (80 / 30
         / 30 / 20 %). Drops until `valid_drops` are valid or `max_drops` are made (then
         `end_reason` is `max_drops` with the numbers). The camera measures each drop (it
-        films the frames its fits use) unless `camera` is false.
+        films the frames its fits use, without the marker: a series measures e_n and the
+        rebound angle, not the spin) unless `camera` is false.
       requestBody:
         required: true
         content:

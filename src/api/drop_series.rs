@@ -113,9 +113,11 @@ pub async fn post_series(State(state): State<AppState>, ApiJson(body): ApiJson<V
     let job = prepare(&drop_req);
     c.finish().map_err(ApiError::invalid)?;
     let mut job = job?;
-    // a series films the frames its fits use (the lab tracks those)
+    // a series films the frames its fits use (the lab tracks those), without the marker
+    // (a series measures e_n and the rebound angle, not the spin)
     if let Some(f) = job.drop.filming.as_mut() {
-        f.window = f.window.or(Some(f.fit_frames + 2));
+        f.window = f.window.or(Some(f.fit_frames));
+        f.camera.marker = false;
     }
     let preset = job.preset;
     if preset.is_none() && (var.tilt_std_deg.is_none() || var.diameter_range_m.is_none() || var.stiffness_std.is_none())

@@ -138,7 +138,7 @@ pub fn render(camera: &Camera, exposure: &Exposure, frame_index: u64, marker: bo
     }
     let (fw, fh) = (camera.width_px, camera.height_px);
     let (x0, x1, y0, y1) = if roi {
-        let m = r + 3.0;
+        let m = r + 2.0;
         (
             (x_lo - m).floor().clamp(0.0, fw as Real) as u32,
             (x_hi + m).ceil().clamp(0.0, fw as Real) as u32,

@@ -308,8 +308,10 @@ fn film(
     let mut history: Vec<[Real; 2]> = Vec::new();
     let (k_lo, k_hi) = match f.window {
         Some(n) => {
+            // n + 1 frames up to the contact and n + 1 after it: n for each fit and the
+            // frame nearest the plate, which neither fit uses
             let k_c = ((t_contact - first) / dt).floor().max(0.0) as usize;
-            (k_c.saturating_sub(n + 1), (k_c + n + 3).min(n_total))
+            (k_c.saturating_sub(n), (k_c + n + 2).min(n_total))
         }
         None => (0, n_total),
     };

@@ -49,6 +49,7 @@ pub fn locate(img: &GrayImage, prediction: Option<[Real; 2]>, min_area: Real) ->
     let mut label = vec![0u32; w * h];
     let mut regions: Vec<Region> = Vec::new();
     let mut stack: Vec<(usize, usize)> = Vec::new();
+    let inv_saturation = 1.0 / (SATURATION * peak);
     for start in 0..w * h {
         if label[start] != 0 || img.pixels[start] < threshold {
             continue;
@@ -58,7 +59,7 @@ pub fn locate(img: &GrayImage, prediction: Option<[Real; 2]>, min_area: Real) ->
         label[start] = id;
         stack.push((start % w, start / w));
         while let Some((i, j)) = stack.pop() {
-            reg.add(img, i, j, peak);
+            reg.add(img, i, j, inv_saturation);
             let (i0, i1) = (i.saturating_sub(1), (i + 1).min(w - 1));
             let (j0, j1) = (j.saturating_sub(1), (j + 1).min(h - 1));
             for nj in j0..=j1 {
@@ -110,9 +111,9 @@ struct Region {
 }
 
 impl Region {
-    fn add(&mut self, img: &GrayImage, i: usize, j: usize, peak: Real) {
+    fn add(&mut self, img: &GrayImage, i: usize, j: usize, inv_saturation: Real) {
         let v = img.pixels[j * img.width as usize + i] as Real;
-        let w = (v / (SATURATION * peak)).min(1.0);
+        let w = (v * inv_saturation).min(1.0);
         if self.area == 0.0 {
             self.min = [i, j];
             self.max = [i, j];
