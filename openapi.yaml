@@ -1704,7 +1704,7 @@ components:
         sliding_throughout: { type: boolean }
     ImpactResponse:
       type: object
-      required: [restitution, restitution_from_impulse, restitution_from_energies, contact_time_s, max_force_n, max_overlap_m, permanent_overlap_m, dissipated_energy_j, impact_energy_j, rebound_velocity_m_per_s, solver, model]
+      required: [restitution, restitution_from_impulse, restitution_from_energies, contact_time_s, max_force_n, max_overlap_m, permanent_overlap_m, dissipated_energy_j, impact_energy_j, rebound_velocity_m_per_s, solver, model, model_report]
       properties:
         restitution: { type: number, description: "Eq. (44): rebound / impact normal velocity" }
         restitution_from_impulse: { type: number }
@@ -1733,6 +1733,7 @@ components:
             permanent_overlap_m: { type: number }
         curve: { $ref: "#/components/schemas/Curves" }
         solver: { $ref: "#/components/schemas/SolverReport" }
+        model_report: { $ref: "#/components/schemas/ModelReport" }
         svg:
           type: object
           required: [force_overlap, force_time]

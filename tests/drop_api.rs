@@ -596,3 +596,69 @@ async fn the_reduced_model_agrees_with_the_full_one_within_the_tolerance() {
         }
     }
 }
+
+#[tokio::test]
+async fn the_marker_measures_the_spin_and_the_fits_the_rebound_angle() {
+    for incl in [20.0, 40.0] {
+        let (s, v) = post(
+            "/api/v1/drop",
+            &json!({"material": "gamma-alumina", "height_m": 0.3, "target": {"inclination_deg": incl}}),
+        )
+        .await;
+        assert_eq!(s, StatusCode::OK, "{v}");
+        let m = &v["camera"]["measurement"];
+        let w_true = v["angular_velocity_rad_per_s"].as_f64().unwrap();
+        let (w, sw) = (
+            m["angular_velocity_rad_per_s"].as_f64().unwrap(),
+            m["angular_velocity_uncertainty_rad_per_s"].as_f64().unwrap(),
+        );
+        assert!(
+            w_true > 100.0 && (w - w_true).abs() < 3.0 * sw.max(1e-3 * w_true),
+            "{incl}°: ω {w} ± {sw} against {w_true}"
+        );
+        let a_true = v["rebound_angle_deg"].as_f64().unwrap();
+        let (a, sa) = (
+            m["rebound_angle_deg"].as_f64().unwrap(),
+            m["rebound_angle_uncertainty_deg"].as_f64().unwrap(),
+        );
+        assert!(
+            (a - a_true).abs() < 3.0 * sa.max(0.01),
+            "{incl}°: {a} ± {sa} against {a_true}"
+        );
+        let et = v["restitution"]["tangential_true"].as_f64().unwrap();
+        assert!((m["tangential_restitution"].as_f64().unwrap() - et).abs() < 0.005);
+    }
+}
+
+#[tokio::test]
+async fn the_impact_route_reports_its_effects_too() {
+    // γ-Al₂O₃ with Hertz on the steel plate: PHYSICS.md §0.3, the plate lowers F_max by 2.6 %
+    let (s, v) = post(
+        "/api/v1/impact",
+        &json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "velocity_m_per_s": 5}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_schema("ImpactResponse", &v);
+    let report = v["model_report"].as_array().unwrap();
+    let line = |name: &str| report.iter().find(|l| l["effect"] == name).unwrap().clone();
+    let c = line("target_compliance");
+    assert_eq!(c["included"], true);
+    assert!((c["estimate"].as_f64().unwrap() - 0.026).abs() < 0.004, "{c}");
+    // at 5 m/s an elastic law misses yield (v_F ≈ 3.2 m/s by route B)
+    assert!(line("yield")["estimate"].as_f64().unwrap() > 0.01);
+    assert_eq!(line("gravity_during_contact")["included"], false);
+    let (_, v) = post(
+        "/api/v1/impact",
+        &json!({"material": "gamma-alumina", "gravity_m_per_s2": 9.81, "initial_gap_m": 1e-3}),
+    )
+    .await;
+    let g = v["model_report"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|l| l["effect"] == "gravity_during_contact")
+        .unwrap()
+        .clone();
+    assert_eq!(g["included"], true);
+}

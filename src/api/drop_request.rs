@@ -7,16 +7,16 @@ use super::impact_request::{law_pointer, preset_by_id};
 use super::law_echo::law_json;
 use super::law_parse::{describe, parse_law};
 use super::validate::Checker;
-use crate::contact::assembly::{Contact, Granule, Partner, PresetValues, assemble};
+use crate::contact::assembly::{Granule, Partner, PresetValues, assemble};
 use crate::contact::geometry::ElasticBody;
 use crate::contact::law_table::LawParams;
 use crate::contact::tangential::CundallStrack;
-use crate::contact::{AnyLaw, History, Kinematics, NormalLaw};
-use crate::impact::{ImpactScene, SolverOptions};
+use crate::contact::{AnyLaw, NormalLaw};
+use crate::impact::SolverOptions;
 use crate::materials::{Material, library};
 use crate::math::{GRAVITY, Real, readable};
 use crate::rigs::drop::camera::Camera;
-use crate::rigs::drop::effects::{Decision, Effect, Scene, decide};
+use crate::rigs::drop::effects::{Decision, Effect, Scene, decide, impact_estimates, law_yields};
 use crate::rigs::drop::flight::{Body, Fluid};
 use crate::rigs::drop::plate::{Plate, PlateMaterial};
 use crate::rigs::drop::presets::calibration;
@@ -524,25 +524,6 @@ fn camera(v: Option<&Value>, c: &mut Checker) -> Option<(Filming, Value)> {
     ))
 }
 
-/// Estimated peak force and contact time of an impact at `speed`, and the relative
-/// change of the peak force that the plate's compliance makes.
-fn estimates(contact: &Contact, rigid: Option<&Contact>, mass: Real, radius: Real, speed: Real) -> (Real, Real, Real) {
-    let Ok(scene) = ImpactScene::normal(contact.law, mass, radius, speed.max(1e-6)) else {
-        return (1.0, 1e-5, 0.0);
-    };
-    let s = scene.max_overlap_estimate();
-    let f = contact.law.force(&Kinematics::at(s), &History::default());
-    let change = rigid.map_or(0.0, |r| {
-        let fr = r.law.force(&Kinematics::at(s), &History::default());
-        if fr > 0.0 {
-            ((f / fr).powf(0.4) - 1.0).abs()
-        } else {
-            0.0
-        }
-    });
-    (f.max(1e-12), scene.contact_time_estimate(), change)
-}
-
 /// Validate a request and size the model, without computing.
 pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
     let preset = req.material.as_deref().map(preset_by_id).transpose()?;
@@ -666,12 +647,9 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
         Release::Height(h) => (2.0 * g * h).sqrt(),
         Release::Velocity(v) => v,
     };
-    let (max_force, contact_time, compliance_change) = estimates(&contact, rigid.as_ref(), body.mass(), 0.5 * d, speed);
-    let law_yields = match contact.law {
-        AnyLaw::Hertz(_) => None,
-        AnyLaw::KelvinVoigt(_) | AnyLaw::Maxwell(_) | AnyLaw::HertzDamped(_) => Some(false),
-        _ => Some(true),
-    };
+    let (max_force, contact_time, compliance_change) =
+        impact_estimates(contact.law, rigid.as_ref().map(|r| r.law), body.mass(), 0.5 * d, speed);
+    let law_yields = law_yields(&contact.law);
     let yield_velocity = match (&contact.law, preset) {
         (AnyLaw::Hertz(h), Some(m)) => Some(crate::closed_form::elastic_plastic_impact::yield_velocity(
             m.yield_pressure.value,

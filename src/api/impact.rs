@@ -20,6 +20,7 @@ struct ImpactResponse<'a> {
     #[serde(flatten)]
     result: &'a ImpactResult,
     model: &'a ModelEcho,
+    model_report: &'a [crate::rigs::drop::effects::Effect],
     #[serde(skip_serializing_if = "Option::is_none")]
     svg: Option<Charts>,
 }
@@ -119,6 +120,7 @@ pub async fn post_impact(
         options,
         model,
         notes,
+        report,
     } = job;
     // Every integration goes to the pool under its budget. Energy-quadrature alone is
     // computed inline: its work is bounded by construction (at most a few thousand force
@@ -174,6 +176,7 @@ pub async fn post_impact(
             let body = serde_json::to_vec(&ImpactResponse {
                 result: &result,
                 model: &model,
+                model_report: &report,
                 svg,
             })
             .map_err(internal)?;

@@ -131,6 +131,8 @@ pub struct ImpactJob {
     pub model: ModelEcho,
     /// Warnings about the request itself (options the method does not use).
     pub notes: Vec<String>,
+    /// The effects of this scene, their estimated sizes and whether they are modelled.
+    pub report: Vec<crate::rigs::drop::effects::Effect>,
 }
 
 /// The preset of this id, or a 422 at /material listing the known ones.
@@ -435,12 +437,132 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
         angle_deg: angle,
         spin_rad_per_s: spin,
     };
+    let rigid_law = match partner {
+        Partner::Wall(_) => assemble(
+            Granule {
+                diameter: d,
+                density: rho,
+            },
+            Partner::Rigid,
+            law_params.as_ref(),
+            &preset_values,
+            plate,
+        )
+        .ok()
+        .map(|c| c.law),
+        _ => None,
+    };
+    let report = impact_report(&scene, &contact, partner, rigid_law, preset, (d, rho), gravity);
     Ok(ImpactJob {
         scene,
         options,
         model,
         notes,
+        report,
     })
+}
+
+/// The model report of an impact: the rig's estimates of gravity during the contact,
+/// the target's compliance, elastic waves and the plate's thickness (the rig's steel
+/// plate), yield and rotation, each with whether this scene models it (the impact route
+/// models what the request asks: gravity when `gravity_m_per_s2` is given, the target as
+/// chosen).
+fn impact_report(
+    scene: &ImpactScene,
+    contact: &crate::contact::assembly::Contact,
+    partner: Partner,
+    rigid_law: Option<crate::contact::AnyLaw>,
+    preset: Option<&Material>,
+    (d, rho): (f64, f64),
+    gravity: f64,
+) -> Vec<crate::rigs::drop::effects::Effect> {
+    use crate::rigs::drop::effects::{Scene, decide, impact_estimates, law_yields};
+    use crate::rigs::drop::flight::Body;
+    use crate::rigs::drop::plate::{Plate, PlateMaterial};
+    let steel = library().target.elastic_body();
+    let mut plate = crate::rigs::drop::presets::steel_plate();
+    if !matches!(partner, Partner::Wall(b) if b == steel) {
+        plate.material = PlateMaterial::Rigid;
+    }
+    let plate = Plate {
+        inclination: 0.0,
+        ..plate
+    };
+    let v = scene.normal_velocity();
+    let (max_force, contact_time, change) =
+        impact_estimates(contact.law, rigid_law, scene.mass, contact.granule_radius, v);
+    let yield_velocity = match (&contact.law, preset) {
+        (crate::contact::AnyLaw::Hertz(h), Some(m)) => Some(
+            crate::closed_form::elastic_plastic_impact::yield_velocity(m.yield_pressure.value, h.e_star, rho),
+        ),
+        _ => None,
+    };
+    let s = Scene {
+        body: Body {
+            diameter: d,
+            density: rho,
+        },
+        fluid: None,
+        gravity: if gravity > 0.0 { gravity } else { crate::math::GRAVITY },
+        height: None,
+        impact_speed: v,
+        plate,
+        max_force,
+        contact_time,
+        compliance_change: change,
+        law_yields: law_yields(&contact.law),
+        yield_velocity,
+        oblique: scene.is_oblique(),
+    };
+    let mut report = decide(&s, 1e-3, false).report;
+    report.retain(|l| {
+        [
+            "gravity_during_contact",
+            "target_compliance",
+            "elastic_waves",
+            "plate_thickness",
+            "yield",
+            "rotation",
+        ]
+        .contains(&l.effect)
+    });
+    for l in &mut report {
+        match l.effect {
+            "gravity_during_contact" => {
+                l.included = gravity > 0.0;
+                l.reason = format!(
+                    "{}: m g/F_max = {} with F_max ≈ {} N",
+                    if gravity > 0.0 {
+                        "included, as gravity_m_per_s2 asks"
+                    } else {
+                        "neglected (gravity_m_per_s2 = 0, the default)"
+                    },
+                    crate::math::readable(l.estimate),
+                    crate::math::readable(max_force)
+                );
+            }
+            "target_compliance" => {
+                l.included = contact.partner_compliance_entered && !matches!(partner, Partner::Rigid);
+                l.reason = match partner {
+                    Partner::Rigid => "a rigid target has none".into(),
+                    Partner::Granule { .. } => "a granule partner: its compliance is in E* (Eq. 4)".into(),
+                    Partner::Wall(_) if l.included => format!(
+                        "included in E* by Eq. 4: against a rigid wall F_max would be {} higher (relative)",
+                        crate::math::readable(l.estimate)
+                    ),
+                    Partner::Wall(_) => format!(
+                        "did not enter: the {} law's stiffnesses are given directly and do not use E*",
+                        contact.law.name()
+                    ),
+                };
+            }
+            "elastic_waves" | "plate_thickness" if !matches!(partner, Partner::Wall(b) if b == steel) => {
+                l.reason = "estimated for the rig's steel plate only".into();
+            }
+            _ => {}
+        }
+    }
+    report
 }
 
 /// The scene of an assembled contact: normal, oblique or spinning, with a history.

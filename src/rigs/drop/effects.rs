@@ -8,6 +8,8 @@ use super::plate::Plate;
 use crate::closed_form::drag::drag_force;
 use crate::closed_form::restitution::thornton;
 use crate::closed_form::waves::radiated_energy_fraction;
+use crate::contact::{AnyLaw, History, Kinematics, NormalLaw};
+use crate::impact::ImpactScene;
 use crate::math::{Real, readable};
 use crate::numerics::gauss_legendre::rule;
 use serde::Serialize;
@@ -98,6 +100,42 @@ pub fn drag_on_fall(body: &Body, fluid: &Fluid, g: Real, h: Real) -> Real {
     }
     let f = |z: Real| drag_force((2.0 * g * z).sqrt(), body.diameter, fluid.density, fluid.viscosity);
     rule(16).integrate(f, 0.0, h) / (2.0 * body.mass() * g * h)
+}
+
+/// Estimated peak force (N) and contact time (s) of an impact of `law` at `speed`, and
+/// the relative change of the peak force that the plate's compliance makes against the
+/// same law on a rigid plate (`rigid_law`; F_max ∝ k^{2/5} for Hertz).
+pub fn impact_estimates(
+    law: AnyLaw,
+    rigid_law: Option<AnyLaw>,
+    mass: Real,
+    radius: Real,
+    speed: Real,
+) -> (Real, Real, Real) {
+    let Ok(scene) = ImpactScene::normal(law, mass, radius, speed.max(1e-6)) else {
+        return (1.0, 1e-5, 0.0);
+    };
+    let s = scene.max_overlap_estimate();
+    let f = law.force(&Kinematics::at(s), &History::default());
+    let change = rigid_law.map_or(0.0, |r| {
+        let fr = r.force(&Kinematics::at(s), &History::default());
+        if fr > 0.0 {
+            ((f / fr).powf(0.4) - 1.0).abs()
+        } else {
+            0.0
+        }
+    });
+    (f.max(1e-12), scene.contact_time_estimate(), change)
+}
+
+/// Whether a law yields (`Some(true)`), dissipates otherwise (`Some(false)`), or is
+/// elastic (`None`, to be checked against the yield velocity).
+pub fn law_yields(law: &AnyLaw) -> Option<bool> {
+    match law {
+        AnyLaw::Hertz(_) => None,
+        AnyLaw::KelvinVoigt(_) | AnyLaw::Maxwell(_) | AnyLaw::HertzDamped(_) => Some(false),
+        _ => Some(true),
+    }
 }
 
 /// Estimate every effect and decide.
