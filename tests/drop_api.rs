@@ -662,3 +662,43 @@ async fn the_impact_route_reports_its_effects_too() {
         .clone();
     assert_eq!(g["included"], true);
 }
+
+#[tokio::test]
+async fn the_papers_plate_is_too_thin_for_zeolites_at_half_a_metre_per_second() {
+    // PHYSICS.md §2.6: with the Hertz contact time (Eq. 17, ν1 = 0.25, steel wall) zeolite
+    // 4A at 0.5 m/s needs δ > v_l t/2 = 52.5 mm (v_l by Eq. 52); the paper's plate is 30 mm
+    let (s, v) = post(
+        "/api/v1/drop",
+        &json!({"material": "zeolite-4a", "impact_velocity_m_per_s": 0.5, "law": {"type": "hertz"}, "camera": false}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let t = &v["target"];
+    assert!((t["longitudinal_wave_speed_m_per_s"].as_f64().unwrap() - 5665.85).abs() < 0.01);
+    assert!(
+        (t["minimum_thickness_m"].as_f64().unwrap() / 52.5e-3 - 1.0).abs() < 0.01,
+        "{t}"
+    );
+    assert_eq!(t["thick_enough"], false);
+    assert!(
+        v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w.as_str().unwrap().starts_with("the plate (0.03 m) is thinner"))
+    );
+    // γ-Al₂O₃ at 4.5 m/s: thick enough, no warning
+    let (_, v) = post(
+        "/api/v1/drop",
+        &json!({"material": "gamma-alumina", "impact_velocity_m_per_s": 4.5, "law": {"type": "hertz"}, "camera": false}),
+    )
+    .await;
+    assert_eq!(v["target"]["thick_enough"], true);
+    assert!(
+        !v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w.as_str().unwrap().starts_with("the plate"))
+    );
+}

@@ -260,6 +260,18 @@ pub fn response<'a>(job: &'a DropJob, r: &'a DropResult, wall: Real) -> DropResp
     }
     let mut warnings = job.warnings.clone();
     warnings.extend(r.impact.solver.warnings.iter().cloned());
+    // the plate's thickness against the contact time that ran (the report's estimate came
+    // before it)
+    let waves = job.drop.plate.wave_check(r.impact.contact_time_s);
+    warnings.retain(|w| !w.starts_with("the plate ("));
+    if let Some(w) = waves.filter(|w| !w.thick_enough) {
+        warnings.push(format!(
+            "the plate ({} m) is thinner than Eq. 51's {} m for this contact time ({} s): reflected waves return during the contact (PHYSICS.md §2.6)",
+            readable(job.drop.plate.thickness),
+            readable(w.minimum_thickness_m),
+            readable(r.impact.contact_time_s)
+        ));
+    }
     if let Some(f) = &r.film
         && f.frames.len() + f.frames_lost >= crate::api::drop_request::MAX_FRAMES
     {
