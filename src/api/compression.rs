@@ -101,18 +101,7 @@ pub struct HardeningSpec {
     pub alpha: Option<f64>,
 }
 
-/// One line of the model report.
-#[derive(Clone, Debug, Serialize)]
-pub struct ModelLine {
-    /// Effect.
-    pub effect: &'static str,
-    /// Its estimated relative size on the reported results.
-    pub estimate: f64,
-    /// Whether it is modelled in this test.
-    pub included: bool,
-    /// Why, in words.
-    pub reason: String,
-}
+use crate::rigs::model_report::Effect as ModelLine;
 
 /// The response.
 #[derive(Serialize)]

@@ -129,39 +129,6 @@ impl From<&FilmMeasurement> for Measurement {
     }
 }
 
-/// A row of the frame table.
-#[derive(Serialize)]
-pub struct FrameRow {
-    /// Frame number.
-    pub frame: u64,
-    /// Time, s.
-    pub time_s: Real,
-    /// Centre column, px.
-    pub x_px: Real,
-    /// Centre row, px.
-    pub y_px: Real,
-    /// Centre, m.
-    pub x_m: Real,
-    /// Height of the centre, m.
-    pub z_m: Real,
-    /// Marker angle, rad.
-    pub marker_angle_rad: Option<Real>,
-}
-
-impl From<&TrackedFrame> for FrameRow {
-    fn from(f: &TrackedFrame) -> Self {
-        FrameRow {
-            frame: f.frame,
-            time_s: f.time_s,
-            x_px: f.x_px,
-            y_px: f.y_px,
-            x_m: f.x_m,
-            z_m: f.z_m,
-            marker_angle_rad: f.marker_angle_rad,
-        }
-    }
-}
-
 /// The sampled trajectory.
 #[derive(Serialize, Default)]
 pub struct Trajectory {
@@ -218,7 +185,7 @@ pub struct DropResponse<'a> {
     /// The camera.
     pub camera: Option<CameraResult>,
     /// The frame table.
-    pub frames: Option<Vec<FrameRow>>,
+    pub frames: Option<Vec<TrackedFrame>>,
     /// The engine's result.
     pub impact: &'a ImpactResult,
     /// The trajectory.
@@ -304,11 +271,7 @@ pub fn response<'a>(job: &'a DropJob, r: &'a DropResult, wall: Real) -> DropResp
             measurement: f.measurement.as_ref().ok().map(Measurement::from),
             error: f.measurement.as_ref().err().map(|e| e.to_string()),
         }),
-        frames: r
-            .film
-            .as_ref()
-            .filter(|_| job.frames)
-            .map(|f| f.frames.iter().map(FrameRow::from).collect()),
+        frames: r.film.as_ref().filter(|_| job.frames).map(|f| f.frames.clone()),
         impact: &r.impact,
         trajectory,
         target: job

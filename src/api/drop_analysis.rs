@@ -4,7 +4,7 @@
 //! and a frame table. The route takes bodies up to 64 MiB.
 
 use super::AppState;
-use super::drop::{FrameRow, Measurement, json_response};
+use super::drop::{Measurement, json_response};
 use super::error::ApiError;
 use super::json::typed;
 use super::validate::Checker;
@@ -317,7 +317,7 @@ pub async fn post(State(state): State<AppState>, req: Request) -> Result<Respons
     }
     json_response(&json!({
         "source": source,
-        "frames": tracked.frames.iter().map(FrameRow::from).collect::<Vec<_>>(),
+        "frames": tracked.frames,
         "frames_tracked": tracked.frames.len(),
         "frames_without_granule": tracked.frames_without,
         "frames_with_other_objects": tracked.frames_with_other_objects,

@@ -3,7 +3,7 @@
 //! scene by the rig's effect estimates, and turned into a drop.
 
 use super::error::{ApiError, FieldError};
-use super::impact_request::{law_pointer, preset_by_id};
+use super::impact_request::{TangentialSpec, law_pointer, preset_by_id};
 use super::law_echo::law_json;
 use super::law_parse::{describe, parse_law};
 use super::validate::Checker;
@@ -71,16 +71,6 @@ pub struct FieldOfView {
     pub target_column_px: Option<f64>,
     /// Row, px (default: 85 % of the height, the plate in the lower part).
     pub target_row_px: Option<f64>,
-}
-
-/// Tangential law.
-#[derive(Clone, Copy, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TangentialSpec {
-    /// μ.
-    pub friction_coefficient: f64,
-    /// k_t/k_n (default Mindlin's, from ν1).
-    pub stiffness_ratio: Option<f64>,
 }
 
 /// Solver of the impact.

@@ -7,3 +7,4 @@
 
 pub mod compression;
 pub mod drop;
+pub mod model_report;

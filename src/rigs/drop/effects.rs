@@ -12,20 +12,8 @@ use crate::contact::{AnyLaw, History, Kinematics, NormalLaw};
 use crate::impact::ImpactScene;
 use crate::math::{Real, readable};
 use crate::numerics::gauss_legendre::rule;
-use serde::Serialize;
 
-/// One line of the model report.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Effect {
-    /// Name.
-    pub effect: &'static str,
-    /// Estimated relative size on the reported results.
-    pub estimate: Real,
-    /// Whether the simulation included it.
-    pub included: bool,
-    /// Why, with the numbers.
-    pub reason: String,
-}
+pub use crate::rigs::model_report::Effect;
 
 /// What the estimates need to know of a scene.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -161,29 +149,33 @@ pub fn decide(s: &Scene, tolerance: Real, full: bool) -> Decision {
             )
         }
     };
-    let (drag_in, why) = reason_included("drag", drag, tolerance, full);
-    report.push(Effect {
-        effect: "drag",
-        estimate: drag,
-        included: drag_in && s.fluid.is_some(),
-        reason: format!("{why}: Kaskas' c_D with ½ρ_f v² (Eq. 48 corrected), {drag_basis}"),
-    });
-    let buoyancy = 0.5 * rho_ratio;
-    let (buoy_in, why) = reason_included("buoyancy", buoyancy, tolerance, full);
-    report.push(Effect {
-        effect: "buoyancy",
-        estimate: buoyancy,
-        included: buoy_in && s.fluid.is_some(),
-        reason: format!("{why}: ρ_f/(2ρ1) on the velocities of the flight"),
-    });
-    let added = 0.25 * rho_ratio;
-    let (added_in, why) = reason_included("added mass", added, tolerance, full);
-    report.push(Effect {
-        effect: "added_mass",
-        estimate: added,
-        included: added_in && s.fluid.is_some(),
-        reason: format!("{why}: ½ρ_f V accelerated with the granule, ρ_f/(4ρ1) on the velocities"),
-    });
+    // the flight's effects: included where they exceed the tolerance, and only in a fluid
+    let mut flight = |effect: &'static str, estimate: Real, what: String| {
+        let (inside, why) = reason_included(effect, estimate, tolerance, full);
+        let included = inside && s.fluid.is_some();
+        report.push(Effect {
+            effect,
+            estimate,
+            included,
+            reason: format!("{why}: {what}"),
+        });
+        included
+    };
+    let drag_in = flight(
+        "drag",
+        drag,
+        format!("Kaskas' c_D with ½ρ_f v² (Eq. 48 corrected), {drag_basis}"),
+    );
+    let buoy_in = flight(
+        "buoyancy",
+        0.5 * rho_ratio,
+        "ρ_f/(2ρ1) on the velocities of the flight".into(),
+    );
+    let added_in = flight(
+        "added_mass",
+        0.25 * rho_ratio,
+        "½ρ_f V accelerated with the granule, ρ_f/(4ρ1) on the velocities".into(),
+    );
     let grav = s.body.mass() * s.gravity / s.max_force.max(1e-300);
     let (grav_in, why) = reason_included("gravity during contact", grav, tolerance, full);
     report.push(Effect {
@@ -248,9 +240,9 @@ pub fn decide(s: &Scene, tolerance: Real, full: bool) -> Decision {
         flight: FlightModel {
             gravity: s.gravity,
             fluid: s.fluid,
-            drag: drag_in && s.fluid.is_some(),
-            buoyancy: buoy_in && s.fluid.is_some(),
-            added_mass: added_in && s.fluid.is_some(),
+            drag: drag_in,
+            buoyancy: buoy_in,
+            added_mass: added_in,
         },
         gravity_during_contact: grav_in,
         target_compliance: comp_in,

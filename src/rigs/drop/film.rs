@@ -64,17 +64,12 @@ pub fn track_images(images: &[GrayImage], g: &FilmGeometry) -> Tracked {
                 others += (spot.regions > 1) as usize;
                 history.push(spot.centre);
                 radius_sum += (spot.area / PI).sqrt();
-                let lab = g.to_lab(spot.centre);
-                frames.push(TrackedFrame {
-                    frame: k as u64,
-                    time_s: k as Real / g.fps,
-                    x_px: spot.centre[0],
-                    y_px: spot.centre[1],
-                    x_m: lab[0],
-                    z_m: lab[1],
-                    marker_angle_rad: spot.marker_angle,
-                    touches_edge: spot.touches_edge,
-                });
+                frames.push(TrackedFrame::from_spot(
+                    &spot,
+                    k as u64,
+                    k as Real / g.fps,
+                    g.to_lab(spot.centre),
+                ));
             }
             None => without += 1,
         }

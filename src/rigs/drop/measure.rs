@@ -8,8 +8,8 @@ use super::plate::Plate;
 use crate::math::Real;
 use crate::numerics::least_squares::{PolynomialFit, fit_polynomial};
 
-/// The granule in one frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The granule in one frame (a row of the frame table).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct TrackedFrame {
     /// Frame number.
     pub frame: u64,
@@ -26,7 +26,24 @@ pub struct TrackedFrame {
     /// Marker angle, rad (lab sense, counter-clockwise).
     pub marker_angle_rad: Option<Real>,
     /// Whether the granule touches the frame's edge (not used in the fits).
+    #[serde(skip)]
     pub touches_edge: bool,
+}
+
+impl TrackedFrame {
+    /// The granule found in frame `frame` at `time` (s), at lab point `lab` (m).
+    pub fn from_spot(spot: &super::tracking::Spot, frame: u64, time: Real, lab: [Real; 2]) -> Self {
+        TrackedFrame {
+            frame,
+            time_s: time,
+            x_px: spot.centre[0],
+            y_px: spot.centre[1],
+            x_m: lab[0],
+            z_m: lab[1],
+            marker_angle_rad: spot.marker_angle,
+            touches_edge: spot.touches_edge,
+        }
+    }
 }
 
 /// Where the target is.

@@ -413,17 +413,7 @@ pub fn track(
     time: Real,
 ) -> Option<TrackedFrame> {
     let spot = locate(img, prediction, 0.3 * crate::math::PI * r_px * r_px)?;
-    let lab = cam.to_lab(spot.centre);
-    Some(TrackedFrame {
-        frame,
-        time_s: time,
-        x_px: spot.centre[0],
-        y_px: spot.centre[1],
-        x_m: lab[0],
-        z_m: lab[1],
-        marker_angle_rad: spot.marker_angle,
-        touches_edge: spot.touches_edge,
-    })
+    Some(TrackedFrame::from_spot(&spot, frame, time, cam.to_lab(spot.centre)))
 }
 
 /// Linear prediction of the next centre from the last two.
