@@ -384,11 +384,11 @@ paths:
             schema:
               type: object
               properties:
-                fps: { type: number, exclusiveMinimum: 0, maximum: 1.0e7 }
-                pixel_size_m: { type: number, exclusiveMinimum: 0, maximum: 1 }
+                fps: { type: number, minimum: 1, maximum: 1.0e7 }
+                pixel_size_m: { type: number, minimum: 1.0e-9, maximum: 1 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0 }
                 plate_row_px: { type: number }
-                diameter_m: { type: number, exclusiveMinimum: 0, maximum: 1 }
+                diameter_m: { type: number, minimum: 1.0e-7, maximum: 1 }
                 fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
                 frame: { type: array, items: { type: string, contentMediaType: image/png } }
                 frames_zip: { type: string, contentMediaType: application/zip }
@@ -418,7 +418,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        fps: { type: number, exclusiveMinimum: 0, maximum: 1000000, default: 4000 }
+        fps: { type: number, minimum: 1, maximum: 1000000, default: 4000 }
         width_px: { type: integer, minimum: 16, maximum: 65536, default: 512 }
         height_px: { type: integer, minimum: 16, maximum: 65536, default: 256, description: "width_px × height_px at most 4194304 px" }
         pixel_size_m: { type: number, minimum: 1.0e-7, maximum: 0.01, default: 6.0e-5 }
@@ -894,11 +894,11 @@ components:
       additionalProperties: false
       required: [fps, pixel_size_m, frames]
       properties:
-        fps: { type: number, exclusiveMinimum: 0, maximum: 1.0e7 }
-        pixel_size_m: { type: number, exclusiveMinimum: 0, maximum: 1 }
+        fps: { type: number, minimum: 1, maximum: 1.0e7 }
+        pixel_size_m: { type: number, minimum: 1.0e-9, maximum: 1 }
         inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0 }
         plate_row_px: { type: number, minimum: -1000000, maximum: 1000000 }
-        diameter_m: { type: number, exclusiveMinimum: 0, maximum: 1 }
+        diameter_m: { type: number, minimum: 1.0e-7, maximum: 1 }
         fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
         frames:
           type: array

@@ -58,14 +58,14 @@ pub struct TableRow {
 
 fn geometry(s: &FilmSettings, c: &mut Checker) -> FilmGeometry {
     let fps = match s.fps {
-        Some(f) => c.range("/fps", f, 0.0, 1e7, true),
+        Some(f) => c.range("/fps", f, 1.0, 1e7, false),
         None => {
             c.push("/fps", "is required: the camera's frames per second");
             1.0
         }
     };
     let pixel = match s.pixel_size_m {
-        Some(p) => c.range("/pixel_size_m", p, 0.0, 1.0, true),
+        Some(p) => c.range("/pixel_size_m", p, 1e-9, 1.0, false),
         None => {
             c.push(
                 "/pixel_size_m",
@@ -85,7 +85,7 @@ fn geometry(s: &FilmSettings, c: &mut Checker) -> FilmGeometry {
             .range("/inclination_deg", s.inclination_deg.unwrap_or(0.0), 0.0, 80.0, false)
             .to_radians(),
         plate_row_px: s.plate_row_px.map(|r| c.range("/plate_row_px", r, -1e6, 1e6, false)),
-        diameter_m: s.diameter_m.map(|d| c.range("/diameter_m", d, 0.0, 1.0, true)),
+        diameter_m: s.diameter_m.map(|d| c.range("/diameter_m", d, 1e-7, 1.0, false)),
         fit_frames: fit,
     }
 }

@@ -427,7 +427,7 @@ fn camera(v: Option<&Value>, c: &mut Checker) -> Option<(Filming, Value)> {
         }
     };
     let d = Camera::default();
-    let fps = c.range("/camera/fps", spec.fps.unwrap_or(d.fps), 0.0, 1e6, true);
+    let fps = c.range("/camera/fps", spec.fps.unwrap_or(d.fps), 1.0, 1e6, false);
     let w = spec.width_px.unwrap_or(d.width_px as u64);
     let h = spec.height_px.unwrap_or(d.height_px as u64);
     for (k, v) in [("width_px", w), ("height_px", h)] {

@@ -217,6 +217,10 @@ pub fn measure(
     let (vn_in, vn_out) = (comp(v_in, n), comp(v_out, n));
     let (vt_in, vt_out) = (comp(v_in, t_dir), comp(v_out, t_dir));
     let e = -vn_out / vn_in;
+    let finite = |v: [Real; 2]| v[0].is_finite() && v[1].is_finite();
+    if !(e.is_finite() && finite(v_in) && finite(v_out) && vn_in != 0.0) {
+        return Err(fail());
+    }
     let (s_in, s_out) = (pre.velocity_std(t_in, n), post.velocity_std(t_out, n));
     let e_std = e.abs() * ((s_in / vn_in).powi(2) + (s_out / vn_out).powi(2)).sqrt();
     let angle = vt_out.atan2(vn_out);

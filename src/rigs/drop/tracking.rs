@@ -1,4 +1,4 @@
-//! Tracking a bright granule on a dark background in one frame: the connected bright
+//! Tracking a bright granule on a dark background in one frame: the (4-)connected bright
 //! regions, the one that is the granule (nearest to the prediction from earlier frames,
 //! else the brightest), and its centroid to a fraction of a pixel.
 //!
@@ -60,17 +60,25 @@ pub fn locate(img: &GrayImage, prediction: Option<[Real; 2]>, min_area: Real) ->
         stack.push((start % w, start / w));
         while let Some((i, j)) = stack.pop() {
             reg.add(img, i, j, inv_saturation);
-            let (i0, i1) = (i.saturating_sub(1), (i + 1).min(w - 1));
-            let (j0, j1) = (j.saturating_sub(1), (j + 1).min(h - 1));
-            for nj in j0..=j1 {
-                let row = nj * w;
-                for ni in i0..=i1 {
-                    let nk = row + ni;
-                    if label[nk] == 0 && img.pixels[nk] >= threshold {
-                        label[nk] = id;
-                        stack.push((ni, nj));
-                    }
+            // 4-connected: a disc, blurred or not, is 4-connected
+            let k = j * w + i;
+            let mut visit = |nk: usize, ni: usize, nj: usize| {
+                if label[nk] == 0 && img.pixels[nk] >= threshold {
+                    label[nk] = id;
+                    stack.push((ni, nj));
                 }
+            };
+            if i > 0 {
+                visit(k - 1, i - 1, j);
+            }
+            if i + 1 < w {
+                visit(k + 1, i + 1, j);
+            }
+            if j > 0 {
+                visit(k - w, i, j - 1);
+            }
+            if j + 1 < h {
+                visit(k + w, i, j + 1);
             }
         }
         regions.push(reg);
