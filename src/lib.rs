@@ -11,7 +11,9 @@
 //! * [`rigs`] — the compression tester and the free-fall rig, using impact, contact,
 //!   numerics, materials and closed_form;
 //! * [`charts`] — SVG charts of results;
-//! * [`api`] — the HTTP service: parse, call, serialize, map errors to JSON pointers.
+//! * [`api`] — the HTTP service: parse, call, serialize, map errors to JSON pointers;
+//! * [`reproduction`] — the paper reproduced number by number, each row a request to the
+//!   API.
 
 #![warn(missing_docs)]
 
@@ -23,4 +25,5 @@ pub mod impact;
 pub mod materials;
 pub mod math;
 pub mod numerics;
+pub mod reproduction;
 pub mod rigs;

@@ -13,6 +13,33 @@ function showTab(name) {
   $("panel-compression").hidden = name !== "compression";
   $("panel-wp").hidden = name !== "wp";
   $("panel-drop").hidden = name !== "drop";
+  $("panel-repro").hidden = name !== "repro";
+  if (name === "repro" && !$("r-tables").dataset.loaded) loadReproduction();
+}
+
+// The reproduction report: one table per section, the status coloured, each row's
+// request runnable.
+let reproRows = [];
+async function loadReproduction() {
+  const doc = await fetch("/api/v1/reproduction").then((r) => r.json());
+  reproRows = doc.rows;
+  $("r-summary").textContent = Object.entries(doc.statuses).filter(([, n]) => n > 0).map(([s, n]) => `${n} ${s}`).join(" · ");
+  const sections = [...new Set(doc.rows.map((r) => r.section))];
+  $("r-tables").innerHTML = sections.map((s) => `<h3>${s}</h3><table class="repro"><thead><tr><th>source</th><th>quantity</th><th>unit</th><th>paper</th><th>granulab</th><th>difference</th><th>tolerance</th><th>status</th><th></th></tr></thead><tbody>${
+    doc.rows.map((r, i) => [r, i]).filter(([r]) => r.section === s).map(([r, i]) => `<tr class="status-${r.status}" title="${r.note.replace(/"/g, "&quot;")}"><td>${r.source}</td><td>${r.quantity}</td><td>${r.unit}</td><td>${r.paper}</td><td>${r.granulab}</td><td>${(100 * r.relative_difference).toFixed(2)} %</td><td>${(100 * r.tolerance).toFixed(1)} %</td><td class="status">${r.status}</td><td><button type="button" class="r-run" data-row="${i}">run</button> <span class="r-value" id="r-value-${i}"></span></td></tr>`).join("")
+  }</tbody></table>`).join("");
+  $("r-tables").dataset.loaded = "true";
+}
+
+async function runReproductionRow(ev) {
+  const i = ev.target.dataset.row;
+  if (i === undefined) return;
+  const r = reproRows[Number(i)].request;
+  const resp = r.method === "GET" ? await fetch(r.route) : await post(r.route, r.body, "application/json");
+  const data = await resp.json();
+  let v = data;
+  for (const k of r.pointer.split("/").slice(1)) v = v === undefined || v === null ? v : v[k];
+  $(`r-value-${i}`).textContent = resp.ok ? `→ ${r.pointer} = ${v}` : `→ ${resp.status}`;
 }
 
 function currentPreset() {
@@ -486,6 +513,7 @@ async function init() {
   $("wp-form").addEventListener("submit", runWorkPrecision);
   $("c-form").addEventListener("submit", runCompression);
   $("d-form").addEventListener("submit", runDrop);
+  $("r-tables").addEventListener("click", runReproductionRow);
   $("d-series-run").addEventListener("click", runSeries);
   $("d-sweep-run").addEventListener("click", runSweep);
   renderSteps();

@@ -50,6 +50,7 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("get", "/api/v1/materials", get(materials::list)),
         ("get", "/api/v1/materials/{id}", get(materials::get_one)),
         ("get", "/api/v1/models", get(models::list)),
+        ("get", "/api/v1/reproduction", get(static_files::reproduction)),
         ("post", "/api/v1/impact", post(impact::post_impact)),
         ("post", "/api/v1/work-precision", post(work_precision::post)),
         ("post", "/api/v1/compression", post(compression::post)),

@@ -237,6 +237,24 @@ await check("the free-fall tab drops, films, runs a series and a sweep", async (
   await page.waitForFunction(() => document.querySelector('#panel-drop .err[data-for="/height_m"]').textContent.includes("out of range"), null, { timeout: 15000 });
 });
 
+await check("the reproduction tab shows every row coloured by its status and runs a row's request", async (page, errors) => {
+  await page.goto(base + "/");
+  await page.waitForSelector("body[data-ready=true]");
+  await page.click("#tab-repro");
+  await page.waitForSelector("table.repro tbody tr", { timeout: 15000 });
+  const doc = await page.evaluate(() => fetch("/api/v1/reproduction").then((r) => r.json()));
+  const rows = await page.locator("table.repro tbody tr").count();
+  assert(rows === doc.rows.length, `${rows} rows shown of ${doc.rows.length}`);
+  const bg = await page.evaluate(() => getComputedStyle(document.querySelector("tr.status-reproduced td.status")).backgroundColor);
+  assert(bg === "rgb(212, 237, 218)", "reproduced rows are green: " + bg);
+  assert((await page.locator("tr.status-paper_inconsistent").count()) > 0, "inconsistent rows shown");
+  // run the Table 7 e_n row of γ-Al₂O₃: the value comes back from the drop route
+  const i = doc.rows.findIndex((r) => r.id === "table7-gamma-alumina-e-n");
+  await page.click(`button.r-run[data-row="${i}"]`);
+  await page.waitForFunction((k) => document.querySelector(`#r-value-${k}`).textContent.includes("0.7349"), i, { timeout: 15000 });
+  assert(errors.length === 0, "console errors: " + errors.join("; "));
+});
+
 await browser.close();
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

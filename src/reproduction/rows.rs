@@ -1,0 +1,568 @@
+//! The rows of the report: each a number of the paper, the request that computes it, the
+//! tolerance and the status expected, stated here before anything is computed.
+
+use serde_json::{Value, json};
+
+/// What a row is expected to show.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Expect {
+    /// Within the tolerance (else the row reads `not_reproduced`).
+    Reproduced,
+    /// The paper is inconsistent with itself (the note says how).
+    PaperInconsistent,
+    /// The paper's data cannot give it (the note says why).
+    NotReproducible,
+    /// It needs an input the paper does not give, or was calibrated to the paper's value.
+    Assumption,
+}
+
+/// A row before computing.
+pub struct RowSpec {
+    /// Stable id.
+    pub id: String,
+    /// Section of the report.
+    pub section: &'static str,
+    /// Where in the paper.
+    pub source: &'static str,
+    /// What.
+    pub quantity: String,
+    /// Unit.
+    pub unit: &'static str,
+    /// As printed.
+    pub paper: f64,
+    /// Relative tolerance.
+    pub tolerance: f64,
+    /// Expected status.
+    pub expect: Expect,
+    /// Why.
+    pub note: &'static str,
+    /// `GET` or `POST`.
+    pub method: &'static str,
+    /// Route.
+    pub route: String,
+    /// Body (POST).
+    pub body: Value,
+    /// JSON pointer of the value in the answer.
+    pub pointer: String,
+    /// From the value read (and the whole answer) to the paper's quantity and unit.
+    pub transform: fn(f64, &Value) -> f64,
+}
+
+fn same(v: f64, _: &Value) -> f64 {
+    v
+}
+fn milli(v: f64, _: &Value) -> f64 {
+    v * 1e3
+}
+fn micro(v: f64, _: &Value) -> f64 {
+    v * 1e6
+}
+
+#[allow(clippy::too_many_arguments)]
+fn row(
+    id: &str,
+    section: &'static str,
+    source: &'static str,
+    quantity: &str,
+    unit: &'static str,
+    paper: f64,
+    tolerance: f64,
+    expect: Expect,
+    note: &'static str,
+    (method, route, body, pointer): (&'static str, &str, Value, &str),
+    transform: fn(f64, &Value) -> f64,
+) -> RowSpec {
+    RowSpec {
+        id: id.into(),
+        section,
+        source,
+        quantity: quantity.into(),
+        unit,
+        paper,
+        tolerance,
+        expect,
+        note,
+        method,
+        route: route.into(),
+        body,
+        pointer: pointer.into(),
+        transform,
+    }
+}
+
+const PRESETS: [(&str, &str); 4] = [
+    ("gamma-alumina", "γ-Al₂O₃"),
+    ("zeolite-4a", "zeolite 4A"),
+    ("zeolite-13x", "zeolite 13X"),
+    ("sodium-benzoate-coarse", "sodium benzoate"),
+];
+
+/// Table 2: the material data as used.
+fn table2() -> Vec<RowSpec> {
+    let data = [(1.8, 1040.0), (2.3, 1140.0), (1.4, 1150.0), (1.39, 1440.0)];
+    let mut out = Vec::new();
+    for ((id, name), (d, rho)) in PRESETS.iter().zip(data) {
+        let get = |p: &str| ("GET", format!("/api/v1/materials/{id}"), Value::Null, p.to_string());
+        let (m, r, b, p) = get("/diameter/value");
+        out.push(row(
+            &format!("table2-{id}-d50"),
+            "Table 2",
+            "Table 2",
+            &format!("d50 of {name}"),
+            "mm",
+            d,
+            0.0,
+            Expect::Reproduced,
+            "the preset's data as used",
+            (m, &r, b, &p),
+            milli,
+        ));
+        let (m, r, b, p) = get("/density/value");
+        out.push(row(
+            &format!("table2-{id}-density"),
+            "Table 2",
+            "Table 2",
+            &format!("granule density of {name}"),
+            "kg/m³",
+            rho,
+            0.0,
+            Expect::Reproduced,
+            "",
+            (m, &r, b, &p),
+            same,
+        ));
+    }
+    out
+}
+
+/// Table 3: the elastic stiffness at the yield point from a compression test to F_F.
+fn table3() -> Vec<RowSpec> {
+    fn k_el(v: f64, a: &Value) -> f64 {
+        // k_el,g = 3 F_F/s_F (Hertz through the yield point in total displacement, N/mm)
+        3.0 * a
+            .pointer("/cycles/0/max_force_n")
+            .and_then(Value::as_f64)
+            .unwrap_or(f64::NAN)
+            / v
+            / 1e3
+    }
+    [("gamma-alumina", "γ-Al₂O₃", 8.5, 2120.0), ("zeolite-4a", "zeolite 4A", 16.4, 983.0), ("zeolite-13x", "zeolite 13X", 1.0, 294.0)]
+        .iter()
+        .map(|(id, name, ff, k)| {
+            let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": ff}}]}});
+            row(
+                &format!("table3-{id}-k-el"),
+                "Table 3",
+                "Table 3",
+                &format!("k_n,el,g of {name} at F_F = {ff} N"),
+                "N/mm",
+                *k,
+                0.04,
+                Expect::Reproduced,
+                "3F_F/s_F of the rig's curve at the yield point (PHYSICS.md §0.5: the tabulated k is close to, not exactly, Hertz through the measured yield point; γ-Al₂O₃ −3.8 %)",
+                ("POST", "/api/v1/compression", body, "/cycles/0/max_displacement_m"),
+                k_el,
+            )
+        })
+        .collect()
+}
+
+/// Table 4: contact diameters of sodium benzoate at 40 µm.
+fn table4() -> Vec<RowSpec> {
+    [("sodium-benzoate-fine", "fine", 0.87e-3, 264.0), ("sodium-benzoate-coarse", "coarse", 1.39e-3, 333.0)]
+        .iter()
+        .map(|(id, name, d, dk)| {
+            let body = json!({"material": id, "diameter_m": d, "plates": "rigid", "breakage": {"enabled": false},
+                "program": {"steps": [{"type": "load", "until": {"displacement_m": 40e-6}}]}});
+            row(
+                &format!("table4-{id}-contact-diameter"),
+                "Table 4",
+                "Table 4, Eq. 34",
+                &format!("contact diameter d_k,pl at s = 40 µm, {name} fraction"),
+                "µm",
+                *dk,
+                0.015,
+                Expect::Reproduced,
+                "the rig reports the exact truncation geometry (Eq. 33, r² = 2R s_c − s_c² per contact); Table 4 uses Eq. 34's r² ≈ R1 s, 1.2 % larger at 40 µm for the fine fraction",
+                ("POST", "/api/v1/compression", body, "/summary/max_contact_diameter_m"),
+                micro,
+            )
+        })
+        .collect()
+}
+
+/// Table 5: the loading work to F_U.
+fn table5() -> Vec<RowSpec> {
+    let cases = [
+        (
+            "gamma-alumina",
+            "γ-Al₂O₃",
+            20.0,
+            358.0,
+            Expect::PaperInconsistent,
+            "Table 5's W_el-pl of 310 µJ cannot be reproduced from Table 3 by any route (150–200 µJ, PHYSICS.md §2.3): its W_L follows it",
+        ),
+        (
+            "zeolite-4a",
+            "zeolite 4A",
+            20.0,
+            518.1,
+            Expect::Reproduced,
+            "route B at d50 with the preset's unloading; the paper's 4A energies agree to about 2 % (PHYSICS.md §3)",
+        ),
+        (
+            "zeolite-13x",
+            "zeolite 13X",
+            7.3,
+            117.5,
+            Expect::PaperInconsistent,
+            "Table 5's W_el-pl of 112.7 µJ cannot be reproduced from Table 3 (190–240 µJ, PHYSICS.md §2.3)",
+        ),
+        (
+            "sodium-benzoate-coarse",
+            "sodium benzoate",
+            11.5,
+            200.0,
+            Expect::PaperInconsistent,
+            "200 µJ needs k_wgw = 330.6 N/mm; Table 3's k_pl,g/2 = 245.5 N/mm gives 269 µJ (PHYSICS.md §2.3)",
+        ),
+    ];
+    cases
+        .iter()
+        .map(|(id, name, fu, w, expect, note)| {
+            let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [
+                {"type": "load", "until": {"force_n": fu}}, {"type": "unload", "until": {"force_n": 0}}]}});
+            row(
+                &format!("table5-{id}-w-l"),
+                "Table 5",
+                "Table 5",
+                &format!("loading work W_L of {name} to F_U = {fu} N"),
+                "µJ",
+                *w,
+                0.05,
+                *expect,
+                note,
+                ("POST", "/api/v1/compression", body, "/cycles/0/loading_work_j"),
+                micro,
+            )
+        })
+        .collect()
+}
+
+/// Table 6: zeolite 13X at stepped amplitudes.
+fn table6() -> Vec<RowSpec> {
+    fn per_mass(v: f64, _: &Value) -> f64 {
+        v / (std::f64::consts::PI / 6.0 * 1.62e-3f64.powi(3) * 1150.0)
+    }
+    let steps: Vec<Value> = [2.2, 5.2, 8.2, 11.2]
+        .iter()
+        .map(|f| json!({"type": "cycle", "count": 5, "steps": [{"type": "load", "until": {"force_n": f}}, {"type": "unload", "until": {"force_n": 0}}]}))
+        .collect();
+    let body = json!({"material": "zeolite-13x", "diameter_m": 1.62e-3, "breakage": {"enabled": false}, "program": {"steps": steps}});
+    [(0, 2.2, 5.7), (5, 5.2, 19.3), (10, 8.2, 31.5), (15, 11.2, 48.3)]
+        .iter()
+        .map(|(cycle, f, w)| {
+            row(
+                &format!("table6-w-l-{f}N"),
+                "Table 6",
+                "Table 6",
+                &format!("W_L/m1 of the first cycle at {f} N (zeolite 13X, d = 1.62 mm)"),
+                "J/kg",
+                *w,
+                0.15,
+                Expect::NotReproducible,
+                "no elastic-plastic granule reproduces Table 6 (tests/table6.rs: the best fit still misses the ends); the table's dissipated work grows as 1 : 3.2 : 5.2 : 7.8, a constant-p_F plastic branch as 1 : 4.6 : 8.3 : 12.0",
+                ("POST", "/api/v1/compression", body.clone(), &format!("/cycles/{cycle}/loading_work_j")),
+                per_mass,
+            )
+        })
+        .collect()
+}
+
+/// Table 7: restitution from the drop rig and from compression.
+fn table7() -> Vec<RowSpec> {
+    let e_n = [
+        (
+            "gamma-alumina",
+            "γ-Al₂O₃",
+            0.735,
+            Expect::Reproduced,
+            "Walton–Braun e = √(k_L/k_U) with the paper's k_U and k_L = k_el-pl,g (PHYSICS.md §2.7)",
+        ),
+        (
+            "zeolite-4a",
+            "zeolite 4A",
+            0.653,
+            Expect::Reproduced,
+            "Walton–Braun with the paper's k_U and k_L = k_el-pl,g",
+        ),
+        (
+            "zeolite-13x",
+            "zeolite 13X",
+            0.644,
+            Expect::Assumption,
+            "the paper's k_U = 636 N/mm matches neither stiffness (0.634); the preset's k_U is fitted to this e_n (a calibration round trip)",
+        ),
+        (
+            "sodium-benzoate-coarse",
+            "sodium benzoate",
+            0.532,
+            Expect::Reproduced,
+            "Walton–Braun with k_L = k_pl,g = 491 N/mm and the paper's k_U",
+        ),
+    ];
+    let mut out: Vec<RowSpec> = e_n
+        .iter()
+        .map(|(id, name, e, expect, note)| {
+            row(
+                &format!("table7-{id}-e-n"),
+                "Table 7",
+                "Table 7, Eq. 46",
+                &format!("e_n of {name} (drop rig, 2 m/s)"),
+                "1",
+                *e,
+                0.002,
+                *expect,
+                note,
+                (
+                    "POST",
+                    "/api/v1/drop",
+                    json!({"material": id, "impact_velocity_m_per_s": 2.0, "camera": false}),
+                    "/restitution/true",
+                ),
+                same,
+            )
+        })
+        .collect();
+    for (id, name, fu, e) in [
+        ("gamma-alumina", "γ-Al₂O₃", 20.0, 0.57),
+        ("zeolite-4a", "zeolite 4A", 20.0, 0.50),
+        ("zeolite-13x", "zeolite 13X", 7.3, 0.52),
+        ("sodium-benzoate-coarse", "sodium benzoate", 11.5, 0.11),
+    ] {
+        let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [
+            {"type": "load", "until": {"force_n": fu}}, {"type": "unload", "until": {"force_n": 0}}]}});
+        out.push(row(&format!("table7-{id}-e-eq"), "Table 7", "Table 7, Eq. 61", &format!("e_eq of {name} to F_U = {fu} N (compression rig)"), "1", e, 0.02, Expect::Assumption,
+            "the paper gives no unloading stiffness of compression: the preset's k_U is calibrated to this e_eq (a calibration round trip)",
+            ("POST", "/api/v1/compression", body, "/cycles/0/equivalent_restitution"), same));
+    }
+    out
+}
+
+/// Closed forms and the paper's inconsistencies among them.
+fn closed_forms() -> Vec<RowSpec> {
+    fn constant(t: f64, _: &Value) -> f64 {
+        // t_el/(m²/(v R E*²))^{1/5}, γ-Al₂O₃ (d 1.8 mm, ρ 1040, E1 14.5 GPa, ν 0.25) on a rigid wall at 1 m/s
+        let (d, rho, e1, nu, v) = (1.8e-3f64, 1040.0, 14.5e9, 0.25f64, 1.0);
+        let m = std::f64::consts::PI / 6.0 * d.powi(3) * rho;
+        let e_star = 2.0 * e1 / (1.0 - nu * nu);
+        t / (m * m / (v * 0.5 * d * e_star * e_star)).powf(0.2)
+    }
+    let hertz = json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "target": "rigid", "velocity_m_per_s": 1.0});
+    let waves = json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "impact_velocity_m_per_s": 0.5, "camera": false});
+    vec![
+        row(
+            "eq17-constant",
+            "Closed forms",
+            "Eq. 17",
+            "contact-time constant of a Hertz impact",
+            "1",
+            3.78,
+            1e-3,
+            Expect::PaperInconsistent,
+            "the paper rounds 2·(2/5)B(2/5, 1/2)(15/8)^{2/5} = 3.784699 to 3.78 (0.124 % low); granulab uses the exact constant",
+            ("POST", "/api/v1/impact", hertz, "/contact_time_s"),
+            constant,
+        ),
+        row(
+            "eq46-13x-paper-k-u",
+            "Closed forms",
+            "Eq. 46, §4.5.1",
+            "Walton–Braun e of zeolite 13X with the paper's k_U = 636 N/mm and k_L = k_el-pl,g = 256 N/mm",
+            "1",
+            0.644,
+            0.002,
+            Expect::PaperInconsistent,
+            "the paper's k_U gives 0.634 with k_el-pl,g (0.680 with k_el,g): possibly a misprint of k_U (PHYSICS.md §2.7)",
+            (
+                "POST",
+                "/api/v1/impact",
+                json!({"diameter_m": 1.4e-3, "density_kg_m3": 1150, "law": {"type": "walton-braun", "loading_stiffness_n_per_m": 256e3, "unloading_stiffness_n_per_m": 636e3}, "velocity_m_per_s": 2.0}),
+                "/restitution",
+            ),
+            same,
+        ),
+        row(
+            "eq52-longitudinal",
+            "Closed forms",
+            "Eq. 52",
+            "longitudinal wave speed in the steel plate",
+            "m/s",
+            5367.0,
+            1e-3,
+            Expect::PaperInconsistent,
+            "Eq. 52 with E = 210 GPa, ν = 0.25, ρ = 7850 gives 5665.85 m/s; the printed 5367 does not follow from it (PHYSICS.md §2.6)",
+            (
+                "POST",
+                "/api/v1/drop",
+                waves.clone(),
+                "/target/longitudinal_wave_speed_m_per_s",
+            ),
+            same,
+        ),
+        row(
+            "eq52-transversal",
+            "Closed forms",
+            "Eq. 52",
+            "transversal wave speed in the steel plate",
+            "m/s",
+            3626.0,
+            1e-3,
+            Expect::PaperInconsistent,
+            "Eq. 52 gives 3271.18 m/s; the printed 3626 does not follow from it, and the pair contradicts the text's v_t < 0.64 v_l",
+            (
+                "POST",
+                "/api/v1/drop",
+                waves.clone(),
+                "/target/transversal_wave_speed_m_per_s",
+            ),
+            same,
+        ),
+        row(
+            "eq51-thickness",
+            "Closed forms",
+            "Eq. 51",
+            "minimum plate thickness for γ-Al₂O₃ at 0.5 m/s (Hertz contact time)",
+            "mm",
+            21.0,
+            0.05,
+            Expect::Reproduced,
+            "δ > v_l t_c/2 with Eq. 52's v_l and the exact Eq. 17 on the steel wall (PHYSICS.md §2.6: 20.7 mm)",
+            ("POST", "/api/v1/drop", waves, "/target/minimum_thickness_m"),
+            milli,
+        ),
+    ]
+}
+
+/// The figures whose numbers can be read.
+fn figures() -> Vec<RowSpec> {
+    fn ratio_to_first(v: f64, a: &Value) -> f64 {
+        v / a
+            .pointer("/points/0/restitution_normal")
+            .and_then(Value::as_f64)
+            .unwrap_or(f64::NAN)
+    }
+    fn angle_of_min_et(_: f64, a: &Value) -> f64 {
+        let pts = a["points"].as_array().cloned().unwrap_or_default();
+        pts.iter()
+            .filter_map(|p| Some((p["angle_deg"].as_f64()?, p["restitution_tangential"].as_f64()?)))
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .map_or(f64::NAN, |p| p.0)
+    }
+    let angles: Vec<f64> = (1..=14).map(|i| 5.0 * i as f64).collect();
+    vec![
+        row(
+            "fig14-gamma-1.5m",
+            "Figures",
+            "Fig. 14, Eq. 48",
+            "impact velocity of γ-Al₂O₃ after a fall of 1.5 m in air",
+            "m/s",
+            4.5,
+            0.05,
+            Expect::Reproduced,
+            "the paper reads ≈ 4.5 m/s; with the ½ of the standard drag (Eq. 48 corrected) 4.38 m/s",
+            (
+                "POST",
+                "/api/v1/drop",
+                json!({"material": "gamma-alumina", "height_m": 1.5, "camera": false}),
+                "/impact_velocity_m_per_s",
+            ),
+            same,
+        ),
+        row(
+            "eq48-printed",
+            "Figures",
+            "Eq. 48",
+            "impact velocity after 1.5 m with the drag as printed (no ½): 3.63 m/s",
+            "m/s",
+            3.63,
+            0.01,
+            Expect::PaperInconsistent,
+            "Eq. 48 as printed lacks the ½ of ½ρ_f v²; it would give 3.63 m/s and a terminal velocity of 4.03 m/s, against the paper's own ≈ 4.5 m/s; granulab implements the corrected form (this row shows its value)",
+            (
+                "POST",
+                "/api/v1/drop",
+                json!({"material": "gamma-alumina", "height_m": 1.5, "camera": false}),
+                "/impact_velocity_m_per_s",
+            ),
+            same,
+        ),
+        row(
+            "fig31-constant-e",
+            "Figures",
+            "Fig. 31",
+            "e_n at 4.5 m/s over e_n at 0.5 m/s (zeolite 13X): constant",
+            "1",
+            1.0,
+            0.01,
+            Expect::Reproduced,
+            "Walton–Braun's e does not depend on the impact velocity, as Fig. 31 shows for these granules",
+            (
+                "POST",
+                "/api/v1/drop/sweep",
+                json!({"material": "zeolite-13x", "camera": false, "sweep": {"velocities_m_per_s": [0.5, 4.5]}}),
+                "/points/1/restitution_normal",
+            ),
+            ratio_to_first,
+        ),
+        row(
+            "fig36-et-minimum",
+            "Figures",
+            "Fig. 36",
+            "impact angle of the e_t minimum, γ-Al₂O₃ at 2.3 m/s",
+            "°",
+            30.0,
+            0.2,
+            Expect::Assumption,
+            "the paper gives no friction coefficient: μ is fitted so that the minimum lies at Fig. 36's 30° (a calibration round trip, on a 5° grid here)",
+            (
+                "POST",
+                "/api/v1/drop/sweep",
+                json!({"material": "gamma-alumina", "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": angles}}),
+                "/points/0/restitution_normal",
+            ),
+            angle_of_min_et,
+        ),
+        row(
+            "s32-valid-fraction",
+            "Figures",
+            "§3.2",
+            "fraction of valid drops of γ-Al₂O₃ (rebound angle ≤ 8°)",
+            "1",
+            0.8,
+            0.1,
+            Expect::Assumption,
+            "the spread of the contact normal's tilt is fitted to this fraction (a calibration round trip)",
+            (
+                "POST",
+                "/api/v1/drop/series",
+                json!({"material": "gamma-alumina", "height_m": 0.3, "camera": false}),
+                "/valid_fraction",
+            ),
+            same,
+        ),
+    ]
+}
+
+/// Every row, in the report's order.
+pub fn rows() -> Vec<RowSpec> {
+    let mut out = table2();
+    out.extend(table3());
+    out.extend(table4());
+    out.extend(table5());
+    out.extend(table6());
+    out.extend(table7());
+    out.extend(closed_forms());
+    out.extend(figures());
+    out
+}
