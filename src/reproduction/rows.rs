@@ -167,6 +167,98 @@ fn table3() -> Vec<RowSpec> {
         .collect()
 }
 
+/// Table 3 at 0.98 F_B: κ_A (Eq. 23) at the rig's displacement and the granule's
+/// elastic-plastic stiffness (twice the rig's slope).
+fn table3_at_breakage() -> Vec<RowSpec> {
+    fn kappa(s: f64, a: &Value) -> f64 {
+        // Eq. 23 with the total displacements: κ_A = 1 − (1/3)(s_F/s)^{1/3}
+        let sf = a
+            .pointer("/model/law/yield_overlap_m")
+            .and_then(Value::as_f64)
+            .unwrap_or(f64::NAN)
+            * 2.0;
+        1.0 - (sf / s).cbrt() / 3.0
+    }
+    fn k_elpl(_: f64, a: &Value) -> f64 {
+        // the last two samples of the loading curve: k_g = 2 dF/ds (N/mm)
+        let f = a["curve"]["force_n"].as_array().cloned().unwrap_or_default();
+        let s = a["curve"]["displacement_m"].as_array().cloned().unwrap_or_default();
+        let n = f.len().min(s.len());
+        if n < 2 {
+            return f64::NAN;
+        }
+        let g = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+        2.0 * (g(&f[n - 1]) - g(&f[n - 2])) / (g(&s[n - 1]) - g(&s[n - 2])) / 1e3
+    }
+    let mut out = Vec::new();
+    for (id, name, fb, kappa_paper, k_paper) in [
+        ("gamma-alumina", "γ-Al₂O₃", 39.0, 0.79, 1819.0),
+        ("zeolite-4a", "zeolite 4A", 26.1, 0.70, 893.0),
+        ("zeolite-13x", "zeolite 13X", 8.8, 0.81, 256.0),
+    ] {
+        let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": 0.98 * fb}}]}});
+        out.push(row(&format!("table3-{id}-kappa"), "Table 3", "Table 3, Eq. 23", &format!("κ_A of {name} at 0.98 F_B"), "1", kappa_paper, 0.03, Expect::Reproduced,
+            "route B (p_F = 6F_F/(π d50 s_F)), Eq. 23 at the rig's displacement; PHYSICS.md §2.1: 0.787 / 0.707 / 0.825",
+            ("POST", "/api/v1/compression", body.clone(), "/cycles/0/max_displacement_m"), kappa));
+        out.push(row(&format!("table3-{id}-k-el-pl"), "Table 3", "Table 3, Eq. 30", &format!("k_n,el-pl,g of {name} at 0.98 F_B"), "N/mm", k_paper, 0.12, Expect::Reproduced,
+            "twice the rig's slope at 0.98 F_B (Eq. 30 in total displacement), route B; PHYSICS.md §2.1: 1750 / 792 / 265 against 1819 / 893 / 256 (4A 11 % low)",
+            ("POST", "/api/v1/compression", body, "/cycles/0/max_force_n"), k_elpl));
+    }
+    out
+}
+
+/// Eq. 53: the breakage strength of sodium benzoate at s_B (Table 4).
+fn breakage_strength() -> Vec<RowSpec> {
+    fn sigma_fine(f: f64, _: &Value) -> f64 {
+        f / (std::f64::consts::PI * 0.435e-3f64.powi(2)) / 1e6
+    }
+    fn sigma_coarse(f: f64, _: &Value) -> f64 {
+        f / (std::f64::consts::PI * 0.695e-3f64.powi(2)) / 1e6
+    }
+    let body = |id: &str, d: f64, sb: f64| {
+        json!({"material": id, "diameter_m": d, "plates": "rigid", "breakage": {"enabled": false},
+            "program": {"steps": [{"type": "load", "until": {"displacement_m": sb}}]}})
+    };
+    vec![
+        row(
+            "eq53-sodium-benzoate-fine",
+            "Table 4",
+            "Table 4, Eq. 53",
+            "breakage strength σ_max of the fine fraction at s_B = 43 µm",
+            "MPa",
+            10.5,
+            0.02,
+            Expect::Reproduced,
+            "σ = F(s_B)/(πR1²) = (s_B/R1)p_F with p_F from k_pl,g (105.4 MPa); Table 4's own p_F of 114 MPa would give 11.27 MPa (PHYSICS.md §2.2)",
+            (
+                "POST",
+                "/api/v1/compression",
+                body("sodium-benzoate-fine", 0.87e-3, 43e-6),
+                "/summary/max_force_n",
+            ),
+            sigma_fine,
+        ),
+        row(
+            "eq53-sodium-benzoate-coarse",
+            "Table 4",
+            "Table 4, Eq. 53",
+            "breakage strength σ_max of the coarse fraction at s_B = 66 µm",
+            "MPa",
+            10.7,
+            0.02,
+            Expect::Reproduced,
+            "σ = F(s_B)/(πR1²) with p_F from k_pl,g (112.4 MPa)",
+            (
+                "POST",
+                "/api/v1/compression",
+                body("sodium-benzoate-coarse", 1.39e-3, 66e-6),
+                "/summary/max_force_n",
+            ),
+            sigma_coarse,
+        ),
+    ]
+}
+
 /// Table 4: contact diameters of sodium benzoate at 40 µm.
 fn table4() -> Vec<RowSpec> {
     [("sodium-benzoate-fine", "fine", 0.87e-3, 264.0), ("sodium-benzoate-coarse", "coarse", 1.39e-3, 333.0)]
@@ -246,6 +338,19 @@ fn table5() -> Vec<RowSpec> {
                 micro,
             )
         })
+        .chain(std::iter::once(row(
+            "table5-gamma-alumina-w-el-el",
+            "Table 5",
+            "Table 5, Eq. 38",
+            "elastic work W_el,el of γ-Al₂O₃ to the yield point",
+            "µJ",
+            48.0,
+            0.05,
+            Expect::Assumption,
+            "(2/5)F_F s_F = 42.5 µJ by construction from Table 3; the paper's 48 µJ needs ν1 = 0.237 at d50 (PHYSICS.md §3): the paper gives no ν1",
+            ("POST", "/api/v1/compression", json!({"material": "gamma-alumina", "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": 8.5}}]}}), "/cycles/0/loading_work_j"),
+            micro,
+        )))
         .collect()
 }
 
@@ -349,6 +454,28 @@ fn table7() -> Vec<RowSpec> {
     out
 }
 
+/// Eq. 63 from the law an impact answer echoes: v_F = (πp_F/E*)²√(2p_F/(5ρ1)).
+fn yield_velocity(p_f: f64, a: &Value) -> f64 {
+    let e_star = a
+        .pointer("/model/law/effective_modulus_paper_pa")
+        .and_then(Value::as_f64)
+        .unwrap_or(f64::NAN);
+    let rho = a
+        .pointer("/model/density_kg_m3")
+        .and_then(Value::as_f64)
+        .unwrap_or(f64::NAN);
+    crate::closed_form::elastic_plastic_impact::yield_velocity(p_f, e_star, rho)
+}
+
+/// Eq. 62's constant from a Hertz impact's contact time (γ-Al₂O₃ on a rigid wall, 1 m/s):
+/// t_el,crit (Eq. 20) over [m1² E1^{1/2} (1−ν1²)²/(v1 R1⁶ ρ1^{5/2})]^{1/5}.
+fn critical_constant(t: f64, _: &Value) -> f64 {
+    let (d, rho, e1, nu, v) = (1.8e-3f64, 1040.0f64, 14.5e9f64, 0.25f64, 1.0f64);
+    let (r, m) = (0.5 * d, std::f64::consts::PI / 6.0 * d.powi(3) * rho);
+    let t_crit = t * (e1 / (4.0 * r * r * rho)).sqrt();
+    t_crit / (m * m * e1.sqrt() * (1.0 - nu * nu).powi(2) / (v * r.powi(6) * rho.powf(2.5))).powf(0.2)
+}
+
 /// Closed forms and the paper's inconsistencies among them.
 fn closed_forms() -> Vec<RowSpec> {
     fn constant(t: f64, _: &Value) -> f64 {
@@ -373,6 +500,24 @@ fn closed_forms() -> Vec<RowSpec> {
             "the paper rounds 2·(2/5)B(2/5, 1/2)(15/8)^{2/5} = 3.784699 to 3.78 (0.124 % low); granulab uses the exact constant",
             ("POST", "/api/v1/impact", hertz, "/contact_time_s"),
             constant,
+        ),
+        row(
+            "eq62-constant",
+            "Closed forms",
+            "Eqs. 20, 62",
+            "constant of the critical time ratio t_el,crit = t_el √(E1/(4R1²ρ1))",
+            "1",
+            1.43,
+            1e-3,
+            Expect::PaperInconsistent,
+            "(3.784699/2)·4^{−1/5} = 1.43413, printed 1.43 (0.29 % low); the text's \"t_crit → 1 as v → ∞\" is also wrong (t_crit ∝ v^{−1/5} → 0, PHYSICS.md row 62)",
+            (
+                "POST",
+                "/api/v1/impact",
+                json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "target": "rigid", "velocity_m_per_s": 1.0}),
+                "/contact_time_s",
+            ),
+            critical_constant,
         ),
         row(
             "eq46-13x-paper-k-u",
@@ -427,6 +572,42 @@ fn closed_forms() -> Vec<RowSpec> {
                 "/target/transversal_wave_speed_m_per_s",
             ),
             same,
+        ),
+        row(
+            "eq63-gamma-yield-velocity",
+            "Closed forms",
+            "Eq. 63",
+            "yield velocity of γ-Al₂O₃ on the steel plate",
+            "m/s",
+            3.6,
+            0.1,
+            Expect::Reproduced,
+            "v_F = (πp_F/E*)²√(2p_F/(5ρ1)) with the impact law as used (route B on steel); the paper's quoted values follow no single route (PHYSICS.md §2.8)",
+            (
+                "POST",
+                "/api/v1/impact",
+                json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 2.0}),
+                "/model/law/yield_pressure_pa",
+            ),
+            yield_velocity,
+        ),
+        row(
+            "eq63-13x-yield-velocity",
+            "Closed forms",
+            "Eq. 63",
+            "yield velocity of zeolite 13X on the steel plate",
+            "m/s",
+            1.7,
+            0.1,
+            Expect::Reproduced,
+            "as for γ-Al₂O₃; PHYSICS.md §2.8 finds 1.5–1.9 m/s by the routes",
+            (
+                "POST",
+                "/api/v1/impact",
+                json!({"material": "zeolite-13x", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 1.0}),
+                "/model/law/yield_pressure_pa",
+            ),
+            yield_velocity,
         ),
         row(
             "eq51-thickness",
@@ -558,7 +739,9 @@ fn figures() -> Vec<RowSpec> {
 pub fn rows() -> Vec<RowSpec> {
     let mut out = table2();
     out.extend(table3());
+    out.extend(table3_at_breakage());
     out.extend(table4());
+    out.extend(breakage_strength());
     out.extend(table5());
     out.extend(table6());
     out.extend(table7());
