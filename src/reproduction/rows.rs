@@ -625,6 +625,17 @@ fn closed_forms() -> Vec<RowSpec> {
     ]
 }
 
+/// The first cycle whose plastic increment is below 0.5 % of the first cycle's.
+fn cycles_to_saturation(first: f64, a: &Value) -> f64 {
+    a["cycles"]
+        .as_array()
+        .and_then(|c| {
+            c.iter()
+                .position(|c| c["plastic_displacement_m"].as_f64().is_some_and(|p| p < 0.005 * first))
+        })
+        .map_or(f64::NAN, |i| (i + 1) as f64)
+}
+
 /// The figures whose numbers can be read.
 fn figures() -> Vec<RowSpec> {
     fn ratio_to_first(v: f64, a: &Value) -> f64 {
@@ -642,6 +653,24 @@ fn figures() -> Vec<RowSpec> {
     }
     let angles: Vec<f64> = (1..=14).map(|i| 5.0 * i as f64).collect();
     vec![
+        row(
+            "fig28-saturation",
+            "Figures",
+            "Figs. 26–28, Eq. 57",
+            "cycles of zeolite 13X at 7 N until the plastic increment falls below 0.5 % of the first (\"saturation after about 15 cycles\")",
+            "cycles",
+            15.0,
+            0.0,
+            Expect::Reproduced,
+            "s_pl,z = s_pl,1/z^α with the paper's α = 2, counted on the rig's 20 cycles (d = 1.68 mm)",
+            (
+                "POST",
+                "/api/v1/compression",
+                json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "program": {"steps": [{"type": "cycle", "count": 20, "steps": [{"type": "load", "until": {"force_n": 7.0}}, {"type": "unload", "until": {"force_n": 0.0}}]}]}}),
+                "/cycles/0/plastic_displacement_m",
+            ),
+            cycles_to_saturation,
+        ),
         row(
             "fig14-gamma-1.5m",
             "Figures",
