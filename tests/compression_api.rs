@@ -9,7 +9,7 @@ use serde_json::{Value, json};
 use tower::ServiceExt;
 
 mod common;
-use common::http::{assert_schema, post_json};
+use common::http::{assert_schema, error_fields, post_json};
 
 async fn post(body: &Value, accept: &str) -> (StatusCode, String, Vec<u8>) {
     post_json("/api/v1/compression", &body.to_string(), accept).await
@@ -251,12 +251,7 @@ async fn bad_programs_are_refused_with_their_pointers() {
         let body = json!({"material": "gamma-alumina", "breakage": {"enabled": false}, "program": program});
         let (s, v) = json_of(body).await;
         assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{program}: {v}");
-        let fields: Vec<&str> = v["errors"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|e| e["field"].as_str().unwrap())
-            .collect();
+        let fields = error_fields(&v);
         assert!(fields.contains(&pointer), "{pointer} in {fields:?} for {program}");
     }
     // too many samples: refused before computing, with the estimate

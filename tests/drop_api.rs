@@ -11,7 +11,7 @@ use serde_json::{Value, json};
 use tower::ServiceExt;
 
 mod common;
-use common::http::{assert_schema, post_json};
+use common::http::{assert_schema, error_fields, post_json};
 
 async fn post(path: &str, body: &Value) -> (StatusCode, Value) {
     let (s, _, b) = post_json(path, &body.to_string(), "application/json").await;
@@ -182,12 +182,7 @@ async fn bad_requests_are_refused_with_the_field() {
     for (body, pointer) in cases {
         let (s, v) = post("/api/v1/drop", &body).await;
         assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{body}: {v}");
-        let fields: Vec<&str> = v["errors"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|e| e["field"].as_str().unwrap())
-            .collect();
+        let fields = error_fields(&v);
         assert!(fields.contains(&pointer), "{pointer} in {fields:?} for {body}");
     }
     // a series of 1e9 drops is refused before computing

@@ -48,3 +48,11 @@ pub async fn post_json(path: &str, body: &str, accept: &str) -> (StatusCode, Str
     )
     .await
 }
+
+/// The JSON pointers of a problem's field errors.
+pub fn error_fields(problem: &Value) -> Vec<&str> {
+    problem["errors"]
+        .as_array()
+        .map(|a| a.iter().filter_map(|e| e["field"].as_str()).collect())
+        .unwrap_or_default()
+}

@@ -39,29 +39,9 @@ pub fn angle_of_minimum(base: &Drop, plate: Plate, friction: Real, stiffness_rat
     let grid: Vec<Real> = (1..=25).map(|i| (3.0 * i as Real).to_radians()).collect();
     let values: Vec<Real> = grid.iter().map(|a| f(*a)).collect();
     let k = (0..grid.len()).min_by(|a, b| values[*a].total_cmp(&values[*b]))?;
-    let (mut lo, mut hi) = (grid[k.saturating_sub(1)], grid[(k + 1).min(grid.len() - 1)]);
-    let phi = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut x1, mut x2) = (hi - phi * (hi - lo), lo + phi * (hi - lo));
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..40 {
-        if f1 < f2 {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - phi * (hi - lo);
-            f1 = f(x1);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + phi * (hi - lo);
-            f2 = f(x2);
-        }
-        if hi - lo < 1e-4 {
-            break;
-        }
-    }
-    Some(0.5 * (lo + hi))
+    let (lo, hi) = (grid[k.saturating_sub(1)], grid[(k + 1).min(grid.len() - 1)]);
+    // the minimum of e_t is the maximum of −e_t
+    Some(crate::numerics::roots::golden_max(|a| -f(a), lo, hi, 1e-4).0)
 }
 
 /// μ whose e_t minimum lies at `angle` (rad), by bisection on μ in [0.005, 1].
