@@ -338,6 +338,22 @@ fn table5() -> Vec<RowSpec> {
                 micro,
             )
         })
+        .chain(
+            [
+                ("gamma-alumina", "γ-Al₂O₃", 20.0, 8.5, 12.5e-6, 310.0, Expect::PaperInconsistent, "cannot be reproduced from Table 3 by any route: 150–200 µJ (PHYSICS.md §2.3)"),
+                ("zeolite-4a", "zeolite 4A", 20.0, 16.4, 50e-6, 172.9, Expect::Reproduced, "the paper's 4A energies agree to about 2 % (PHYSICS.md §3); route B at d50"),
+                ("zeolite-13x", "zeolite 13X", 7.3, 1.0, 10e-6, 112.7, Expect::PaperInconsistent, "cannot be reproduced from Table 3: 190–240 µJ (PHYSICS.md §2.3)"),
+            ]
+            .iter()
+            .map(|(id, name, fu, ff, sf, w, expect, note)| {
+                let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [
+                    {"type": "load", "until": {"force_n": fu}}, {"type": "unload", "until": {"force_n": 0}}]}});
+                // W_el-pl = W_L − W_el,el with W_el,el = (2/5)F_F s_F (Eq. 38)
+                let _ = (ff, sf);
+                row(&format!("table5-{id}-w-el-pl"), "Table 5", "Table 5, Eq. 39", &format!("elastic-plastic work W_el-pl of {name} from F_F to F_U = {fu} N"), "µJ", *w, 0.05, *expect, note,
+                    ("POST", "/api/v1/compression", body, "/cycles/0/loading_work_j"), match *id { "gamma-alumina" => w_el_pl_gamma, "zeolite-4a" => w_el_pl_4a, _ => w_el_pl_13x })
+            }),
+        )
         .chain(std::iter::once(row(
             "table5-gamma-alumina-w-el-el",
             "Table 5",
@@ -352,6 +368,34 @@ fn table5() -> Vec<RowSpec> {
             micro,
         )))
         .collect()
+}
+
+fn w_el_pl_gamma(w: f64, _: &Value) -> f64 {
+    (w - 0.4 * 8.5 * 12.5e-6) * 1e6
+}
+fn w_el_pl_4a(w: f64, _: &Value) -> f64 {
+    (w - 0.4 * 16.4 * 50e-6) * 1e6
+}
+fn w_el_pl_13x(w: f64, _: &Value) -> f64 {
+    (w - 0.4 * 1.0 * 10e-6) * 1e6
+}
+
+/// Table 4's p_F of sodium benzoate: the preset's, from k_pl,g.
+fn table4_pressure() -> Vec<RowSpec> {
+    fn mega(v: f64, _: &Value) -> f64 {
+        v / 1e6
+    }
+    [
+        ("sodium-benzoate-fine", "fine", 0.87e-3, 114.0, Expect::PaperInconsistent, "Table 4's 114 MPa disagrees with everything else of the fine fraction: F_B/(πR s_B) 105.5, k_pl,g/(2πR) 105.4 and σ_max R/s_B 106.2 MPa (PHYSICS.md §2.2)"),
+        ("sodium-benzoate-coarse", "coarse", 1.39e-3, 112.0, Expect::Reproduced, "k_pl,g/(2πR1) of Table 3 (PHYSICS.md §0.6: 112.4 MPa)"),
+    ]
+    .iter()
+    .map(|(id, name, d, p, expect, note)| {
+        let body = json!({"material": id, "diameter_m": d, "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": 1.0}}]}});
+        row(&format!("table4-{id}-p-f"), "Table 4", "Table 4, Eq. 36", &format!("yield pressure p_F of the {name} fraction"), "MPa", *p, 0.01, *expect, note,
+            ("POST", "/api/v1/compression", body, "/model/law/yield_pressure_pa"), mega)
+    })
+    .collect()
 }
 
 /// Table 6: zeolite 13X at stepped amplitudes.
@@ -439,6 +483,84 @@ fn table7() -> Vec<RowSpec> {
             )
         })
         .collect();
+    fn dissipated(e: f64, _: &Value) -> f64 {
+        1.0 - e * e
+    }
+    for (id, name, frac) in [
+        ("gamma-alumina", "γ-Al₂O₃", 0.46),
+        ("zeolite-4a", "zeolite 4A", 0.57),
+        ("zeolite-13x", "zeolite 13X", 0.59),
+        ("sodium-benzoate-coarse", "sodium benzoate", 0.72),
+    ] {
+        out.push(row(
+            &format!("table7-{id}-dissipated-impact"),
+            "Table 7",
+            "Table 7",
+            &format!("dissipated fraction 1 − e_n² of {name} (impact)"),
+            "1",
+            frac,
+            0.02,
+            Expect::Reproduced,
+            "1 − e² of the drop rig's e_n (PHYSICS.md §2.5: 0.4598 / 0.5736 / 0.5853 / 0.7170)",
+            (
+                "POST",
+                "/api/v1/drop",
+                json!({"material": id, "impact_velocity_m_per_s": 2.0, "camera": false}),
+                "/restitution/true",
+            ),
+            dissipated,
+        ));
+    }
+    for (id, name, fu, frac, expect, note) in [
+        (
+            "gamma-alumina",
+            "γ-Al₂O₃",
+            20.0,
+            0.68,
+            Expect::Assumption,
+            "1 − e_eq² with e_eq calibrated to Table 7 (a calibration round trip)",
+        ),
+        (
+            "zeolite-4a",
+            "zeolite 4A",
+            20.0,
+            0.77,
+            Expect::PaperInconsistent,
+            "Table 7's own e_eq = 0.50 gives 1 − e_eq² = 0.750, not the printed 0.77 (PHYSICS.md §2.5)",
+        ),
+        (
+            "zeolite-13x",
+            "zeolite 13X",
+            7.3,
+            0.72,
+            Expect::PaperInconsistent,
+            "Table 7's own e_eq = 0.52 gives 0.730, not the printed 0.72 (PHYSICS.md §2.5)",
+        ),
+        (
+            "sodium-benzoate-coarse",
+            "sodium benzoate",
+            11.5,
+            0.99,
+            Expect::Assumption,
+            "1 − e_eq² with e_eq calibrated to Table 7 (a calibration round trip)",
+        ),
+    ] {
+        let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [
+            {"type": "load", "until": {"force_n": fu}}, {"type": "unload", "until": {"force_n": 0}}]}});
+        out.push(row(
+            &format!("table7-{id}-dissipated-compression"),
+            "Table 7",
+            "Table 7",
+            &format!("dissipated fraction 1 − e_eq² of {name} (compression)"),
+            "1",
+            frac,
+            0.02,
+            expect,
+            note,
+            ("POST", "/api/v1/compression", body, "/cycles/0/equivalent_restitution"),
+            dissipated,
+        ));
+    }
     for (id, name, fu, e) in [
         ("gamma-alumina", "γ-Al₂O₃", 20.0, 0.57),
         ("zeolite-4a", "zeolite 4A", 20.0, 0.50),
@@ -771,6 +893,7 @@ pub fn rows() -> Vec<RowSpec> {
     out.extend(table3_at_breakage());
     out.extend(table4());
     out.extend(breakage_strength());
+    out.extend(table4_pressure());
     out.extend(table5());
     out.extend(table6());
     out.extend(table7());
