@@ -207,6 +207,173 @@ fn table3_at_breakage() -> Vec<RowSpec> {
     out
 }
 
+/// A simulated compression curve of a preset to 0.98 F_B (the rig at 1 kHz, d50, steel
+/// plates), thinned to about 120 points: what a user would send to the analysis route.
+fn simulated_curve(id: &str, f_b: f64) -> Value {
+    use crate::rigs::compression::{Breakage, Control, Machine, Program, Specimen, Step, Until, run};
+    let Some(m) = crate::materials::library().get(id) else {
+        return Value::Null;
+    };
+    let spec = Specimen {
+        law: m.compression_law,
+        diameter: m.diameter.value,
+        mass: m.mass(),
+        hardening: None,
+    };
+    let program = Program {
+        pretest: None,
+        steps: vec![Step::Load {
+            control: Control::Position,
+            speed: 2e-5,
+            force_rate: 0.0,
+            until: Until::Force(0.98 * f_b),
+        }],
+    };
+    let Ok(steps) = program.expand() else {
+        return Value::Null;
+    };
+    let r = run(&spec, None, &steps, &Machine::default(), &Breakage::default(), None);
+    let k = (r.curve.force_n.len() / 120).max(1);
+    let thin = |v: &[f64]| {
+        v.iter()
+            .step_by(k)
+            .map(|x| crate::reproduction::sig6(*x))
+            .collect::<Vec<_>>()
+    };
+    json!({"displacement_m": thin(&r.curve.displacement_m), "force_n": thin(&r.curve.force_n)})
+}
+
+/// Table 3 by the analysis route applied to the rig's own curves of the presets.
+fn table3_analysis() -> Vec<RowSpec> {
+    fn giga(v: f64, _: &Value) -> f64 {
+        v / 1e9
+    }
+    fn per_mm(v: f64, _: &Value) -> f64 {
+        v / 1e3
+    }
+    let mut out = Vec::new();
+    for (id, name, fb, e1, ff, kel, kelpl, kappa, e1_expect, e1_note) in [
+        (
+            "gamma-alumina",
+            "γ-Al₂O₃",
+            39.0,
+            14.5,
+            8.5,
+            2120.0,
+            1819.0,
+            0.79,
+            Expect::PaperInconsistent,
+            "Table 3's E1, F_F and s_F are mutually inconsistent for γ-Al₂O₃: no ν1 ≥ 0 passes Hertz through the yield point with E1 = 14.5 GPa at d ≥ 1.583 mm (PHYSICS.md §2.1)",
+        ),
+        (
+            "zeolite-4a",
+            "zeolite 4A",
+            26.1,
+            2.7,
+            16.4,
+            983.0,
+            893.0,
+            0.70,
+            Expect::Assumption,
+            "E1 from the Hertz part needs ν1, which the paper does not give (0.25 assumed; 4A fits ν1 = 0.26 at d50, PHYSICS.md §2.1)",
+        ),
+        (
+            "zeolite-13x",
+            "zeolite 13X",
+            8.8,
+            2.3,
+            1.0,
+            294.0,
+            256.0,
+            0.81,
+            Expect::Assumption,
+            "E1 from the Hertz part needs ν1 (0.25 assumed; 13X fits ν1 = 0.30 at 1.4 mm, PHYSICS.md §2.1)",
+        ),
+    ] {
+        let d = crate::materials::library().get(id).map_or(1e-3, |m| m.diameter.value);
+        let body = json!({"diameter_m": d, "poisson_ratio": 0.25, "curve": simulated_curve(id, fb)});
+        let req = |p: &str| {
+            (
+                "POST",
+                "/api/v1/compression/analysis".to_string(),
+                body.clone(),
+                p.to_string(),
+            )
+        };
+        let (m, r, b, p) = req("/youngs_modulus_pa/value");
+        out.push(row(
+            &format!("table3-{id}-analysis-e1"),
+            "Table 3",
+            "Table 3, Eq. 10",
+            &format!("E1 of {name} from the Hertz part of the rig's curve (analysis route)"),
+            "GPa",
+            e1,
+            0.05,
+            e1_expect,
+            e1_note,
+            (m, &r, b, &p),
+            giga,
+        ));
+        let (m, r, b, p) = req("/yield_force_n");
+        out.push(row(
+            &format!("table3-{id}-analysis-f-f"),
+            "Table 3",
+            "Table 3",
+            &format!("yield force F_F of {name} found where the rig's curve leaves Hertz (analysis route)"),
+            "N",
+            ff,
+            0.1,
+            Expect::Reproduced,
+            "the analysis route's criterion on a curve of about 120 points (the criteria are in its answer); for zeolite 13X s_F = 10 µm spans about 12 samples and the criterion finds the departure from Hertz late",
+            (m, &r, b, &p),
+            same,
+        ));
+        let (m, r, b, p) = req("/stiffness_elastic_n_per_m");
+        out.push(row(
+            &format!("table3-{id}-analysis-k-el"),
+            "Table 3",
+            "Table 3",
+            &format!("k_n,el,g of {name} (analysis route)"),
+            "N/mm",
+            kel,
+            0.05,
+            Expect::Reproduced,
+            "Table 3's definition applied to the rig's curve",
+            (m, &r, b, &p),
+            per_mm,
+        ));
+        let (m, r, b, p) = req("/stiffness_elastic_plastic_n_per_m");
+        out.push(row(
+            &format!("table3-{id}-analysis-k-el-pl"),
+            "Table 3",
+            "Table 3",
+            &format!("k_n,el-pl,g of {name} at 0.98 F_B (analysis route)"),
+            "N/mm",
+            kelpl,
+            0.12,
+            Expect::Reproduced,
+            "route B; PHYSICS.md §2.1 finds 1750 / 792 / 265 (4A 11 % low)",
+            (m, &r, b, &p),
+            per_mm,
+        ));
+        let (m, r, b, p) = req("/area_coefficient");
+        out.push(row(
+            &format!("table3-{id}-analysis-kappa"),
+            "Table 3",
+            "Table 3, Eq. 22",
+            &format!("κ_A of {name} at 0.98 F_B (analysis route)"),
+            "1",
+            kappa,
+            0.03,
+            Expect::Reproduced,
+            "from the curve's end (PHYSICS.md §2.1: 0.787 / 0.707 / 0.825)",
+            (m, &r, b, &p),
+            same,
+        ));
+    }
+    out
+}
+
 /// Eq. 53: the breakage strength of sodium benzoate at s_B (Table 4).
 fn breakage_strength() -> Vec<RowSpec> {
     fn sigma_fine(f: f64, _: &Value) -> f64 {
@@ -891,6 +1058,7 @@ pub fn rows() -> Vec<RowSpec> {
     let mut out = table2();
     out.extend(table3());
     out.extend(table3_at_breakage());
+    out.extend(table3_analysis());
     out.extend(table4());
     out.extend(breakage_strength());
     out.extend(table4_pressure());
