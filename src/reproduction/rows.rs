@@ -914,6 +914,18 @@ fn closed_forms() -> Vec<RowSpec> {
     ]
 }
 
+/// The impact angle of the largest angular velocity in a sweep over angles.
+fn angle_of_max_spin(_: f64, a: &Value) -> f64 {
+    a["points"]
+        .as_array()
+        .and_then(|pts| {
+            pts.iter()
+                .filter_map(|p| Some((p["angle_deg"].as_f64()?, p["angular_velocity_rad_per_s"].as_f64()?)))
+                .max_by(|x, y| x.1.total_cmp(&y.1))
+        })
+        .map_or(f64::NAN, |p| p.0)
+}
+
 /// The first cycle whose plastic increment is below 0.5 % of the first cycle's.
 fn cycles_to_saturation(first: f64, a: &Value) -> f64 {
     a["cycles"]
@@ -1031,6 +1043,24 @@ fn figures() -> Vec<RowSpec> {
                 "/points/0/restitution_normal",
             ),
             angle_of_min_et,
+        ),
+        row(
+            "fig37-spin-maximum",
+            "Figures",
+            "Fig. 37b",
+            "impact angle of the largest angular velocity after the rebound, γ-Al₂O₃ at 2.3 m/s (\"a maximum at about 50°\")",
+            "°",
+            50.0,
+            0.2,
+            Expect::Reproduced,
+            "the transition from rolling to sliding of the Cundall–Strack contact with μ fitted to Fig. 36, on a 5° grid: with the e_t minimum put at 30°, the spin peaks near 35°; one μ of this contact cannot place both where the paper's rough granules have them",
+            (
+                "POST",
+                "/api/v1/drop/sweep",
+                json!({"material": "gamma-alumina", "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": (1..=16).map(|i| 5.0 * i as f64).collect::<Vec<_>>()}}),
+                "/points/0/angular_velocity_rad_per_s",
+            ),
+            angle_of_max_spin,
         ),
         row(
             "s32-valid-fraction",
