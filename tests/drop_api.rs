@@ -228,7 +228,10 @@ async fn series_of_fifty_valid_drops_like_table7() {
         // the mean e_n as the camera measures it, against Table 7
         let e = v["restitution_normal"]["mean"].as_f64().unwrap();
         assert!((e - table7(id)).abs() < 0.006, "{id}: {e}");
-        // every valid drop's rebound within 8°, the valid fraction near the paper's
+        // every valid drop's rebound within 8°, the valid fraction near the paper's (a
+        // calibration round trip: the tilt's spread is fitted to it; what this checks
+        // independently is that the fitted spread, derived from a single tilted drop,
+        // carries over to a population of diameters, stiffnesses and e)
         let drops = v["single_drops"].as_array().unwrap();
         assert_eq!(drops.len() as u64, v["drops"].as_u64().unwrap());
         for d in drops.iter().filter(|d| d["valid"] == true) {

@@ -23,6 +23,11 @@ pub const FILM_BODY_LIMIT: usize = 64 * 1024 * 1024;
 pub const MAX_FILM_FRAMES: usize = 4000;
 /// Largest frame, pixels.
 pub const MAX_FILM_FRAME_PIXELS: u64 = 4_194_304;
+/// Most pixels of a whole film once decoded (a PNG compresses black frames a thousandfold:
+/// the body limit alone does not bound the work).
+pub const MAX_FILM_PIXELS: u64 = 268_435_456;
+/// Most bytes unpacked from a ZIP.
+pub const MAX_UNZIPPED_BYTES: u64 = 268_435_456;
 
 /// The settings of a film.
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -138,8 +143,8 @@ fn parse_table(text: &str) -> Result<Vec<(u64, Real, Real)>, ApiError> {
     Ok(rows)
 }
 
-/// Every PNG of a ZIP, sorted by name.
-fn unzip(bytes: &[u8]) -> Result<Vec<GrayImage>, ApiError> {
+/// The PNG files of a ZIP, sorted by name, unpacked up to MAX_UNZIPPED_BYTES in all.
+fn unzip(bytes: &[u8]) -> Result<Vec<Vec<u8>>, ApiError> {
     let bad = |m: String| ApiError::field("/frames_zip", m);
     let mut archive =
         zip::ZipArchive::new(std::io::Cursor::new(bytes)).map_err(|e| bad(format!("is not a readable ZIP: {e}")))?;
@@ -155,22 +160,61 @@ fn unzip(bytes: &[u8]) -> Result<Vec<GrayImage>, ApiError> {
             names.len()
         )));
     }
-    let mut images = Vec::with_capacity(names.len());
+    let mut left = MAX_UNZIPPED_BYTES;
+    let mut files = Vec::with_capacity(names.len());
     for n in names {
-        let mut f = archive.by_name(&n).map_err(|e| bad(format!("{n}: {e}")))?;
-        if f.size() > 64 * 1024 * 1024 {
-            return Err(bad(format!("{n} is larger than 64 MiB unpacked")));
+        let f = archive.by_name(&n).map_err(|e| bad(format!("{n}: {e}")))?;
+        let mut buf = Vec::new();
+        // read at most what is left of the budget, whatever the entry declares
+        let read = std::io::Read::read_to_end(&mut std::io::Read::take(f, left + 1), &mut buf)
+            .map_err(|e| bad(format!("{n}: {e}")))? as u64;
+        if read > left {
+            return Err(bad(format!(
+                "unpacks to more than {} MiB of PNG",
+                MAX_UNZIPPED_BYTES / (1024 * 1024)
+            )));
         }
-        let mut buf = Vec::with_capacity(f.size() as usize);
-        std::io::Read::read_to_end(&mut f, &mut buf).map_err(|e| bad(format!("{n}: {e}")))?;
-        images.push(decode_png(&buf, MAX_FILM_FRAME_PIXELS).map_err(|e| bad(format!("{n}: {e}")))?);
+        left -= read;
+        files.push(buf);
+    }
+    Ok(files)
+}
+
+/// Decode the frames (under the deadline and a budget of MAX_FILM_PIXELS decoded pixels).
+fn decode_all(pngs: &[Vec<u8>], zipped: bool, deadline: std::time::Instant) -> Result<Vec<GrayImage>, ApiError> {
+    let field = |k: usize| {
+        if zipped {
+            "/frames_zip".to_string()
+        } else {
+            format!("/frame/{k}")
+        }
+    };
+    let mut left = MAX_FILM_PIXELS;
+    let mut images = Vec::with_capacity(pngs.len());
+    for (k, png) in pngs.iter().enumerate() {
+        if std::time::Instant::now() >= deadline || crate::numerics::budget::cancelled() {
+            return Err(ApiError::new(
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "Too large",
+                format!("decoding the film ran out of the time budget after {k} frames"),
+            ));
+        }
+        let img = decode_png(png, MAX_FILM_FRAME_PIXELS.min(left)).map_err(|e| {
+            ApiError::field(
+                field(k),
+                format!("frame {k}: {e} (a film may have {MAX_FILM_PIXELS} px in all)"),
+            )
+        })?;
+        left -= img.pixels.len() as u64;
+        images.push(img);
     }
     Ok(images)
 }
 
 /// What the body held.
 enum Film {
-    Images(Vec<GrayImage>),
+    /// PNG files, in order; `true` when they came from a ZIP.
+    Pngs(Vec<Vec<u8>>, bool),
     Table(Vec<(u64, Real, Real)>),
 }
 
@@ -179,7 +223,8 @@ async fn read_multipart(req: Request, state: &AppState) -> Result<(FilmSettings,
         .await
         .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "Malformed multipart body", e.body_text()))?;
     let mut settings = serde_json::Map::new();
-    let mut images = Vec::new();
+    let mut pngs: Vec<Vec<u8>> = Vec::new();
+    let mut zipped = false;
     let mut table = None;
     let too_large = |e: axum::extract::multipart::MultipartError| {
         ApiError::new(
@@ -198,16 +243,15 @@ async fn read_multipart(req: Request, state: &AppState) -> Result<(FilmSettings,
         let bytes = field.bytes().await.map_err(too_large)?;
         match name.as_str() {
             "frame" | "frames" => {
-                if images.len() >= MAX_FILM_FRAMES {
+                if pngs.len() >= MAX_FILM_FRAMES {
                     return Err(ApiError::field("/frame", format!("at most {MAX_FILM_FRAMES} frames")));
                 }
-                let k = images.len();
-                images.push(
-                    decode_png(&bytes, MAX_FILM_FRAME_PIXELS)
-                        .map_err(|e| ApiError::field(format!("/frame/{k}"), e.to_string()))?,
-                );
+                pngs.push(bytes.to_vec());
             }
-            "frames_zip" => images.extend(unzip(&bytes)?),
+            "frames_zip" => {
+                pngs.extend(unzip(&bytes)?);
+                zipped = true;
+            }
             "frame_table" => table = Some(parse_table(&String::from_utf8_lossy(&bytes))?),
             _ if is_file => {
                 return Err(ApiError::field(
@@ -229,8 +273,8 @@ async fn read_multipart(req: Request, state: &AppState) -> Result<(FilmSettings,
         }
     }
     let settings: FilmSettings = typed(&Value::Object(settings))?;
-    let film = match (images.is_empty(), table) {
-        (false, None) => Film::Images(images),
+    let film = match (pngs.is_empty(), table) {
+        (false, None) => Film::Pngs(pngs, zipped),
         (true, Some(t)) => Film::Table(t),
         (true, None) => {
             return Err(ApiError::field(
@@ -288,14 +332,15 @@ pub async fn post(State(state): State<AppState>, req: Request) -> Result<Respons
     let started = std::time::Instant::now();
     let (tracked, source) = state
         .pool
-        .run(move |_deadline| match film {
-            Film::Images(images) => {
+        .run(move |deadline| match film {
+            Film::Pngs(pngs, zipped) => {
+                let images = decode_all(&pngs, zipped, deadline)?;
                 let n = images.len();
-                (track_images(&images, &g), format!("{n} PNG frames"))
+                Ok((track_images(&images, &g, Some(deadline)), format!("{n} PNG frames")))
             }
             Film::Table(rows) => {
                 let n = rows.len();
-                (
+                Ok((
                     Tracked {
                         frames: from_table(&rows, &g),
                         frames_without: 0,
@@ -303,10 +348,10 @@ pub async fn post(State(state): State<AppState>, req: Request) -> Result<Respons
                         radius_px: None,
                     },
                     format!("a frame table of {n} rows"),
-                )
+                ))
             }
         })
-        .await?;
+        .await??;
     let measured = analyse(&tracked.frames, &g, tracked.radius_px);
     let mut warnings = Vec::new();
     if tracked.frames_with_other_objects > 0 {

@@ -16,7 +16,7 @@ use crate::impact::SolverOptions;
 use crate::materials::{Material, library};
 use crate::math::{GRAVITY, Real, readable};
 use crate::rigs::drop::camera::Camera;
-use crate::rigs::drop::effects::{Decision, Effect, Scene, decide, impact_estimates, law_yields};
+use crate::rigs::drop::effects::{Decision, Effect, Scene, decide, impact_estimates, law_yields, yield_velocity_of};
 use crate::rigs::drop::flight::{Body, Fluid};
 use crate::rigs::drop::plate::{Plate, PlateMaterial};
 use crate::rigs::drop::presets::calibration;
@@ -640,19 +640,7 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
     let (max_force, contact_time, compliance_change) =
         impact_estimates(contact.law, rigid.as_ref().map(|r| r.law), body.mass(), 0.5 * d, speed);
     let law_yields = law_yields(&contact.law);
-    let yield_velocity = match (&contact.law, preset) {
-        (AnyLaw::Hertz(h), Some(m)) => Some(crate::closed_form::elastic_plastic_impact::yield_velocity(
-            m.yield_pressure.value,
-            h.e_star,
-            rho,
-        )),
-        (AnyLaw::ElasticPlastic(l), _) => Some(crate::closed_form::elastic_plastic_impact::yield_velocity(
-            l.yield_point.yield_pressure,
-            l.yield_point.e_star,
-            rho,
-        )),
-        _ => None,
-    };
+    let yield_velocity = yield_velocity_of(&contact.law, preset.map(|m| m.yield_pressure.value), rho);
     // friction: as given, else the preset's fitted μ, else none
     let nu = contact
         .poisson_ratio

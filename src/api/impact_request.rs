@@ -476,7 +476,7 @@ fn impact_report(
     (d, rho): (f64, f64),
     gravity: f64,
 ) -> Vec<crate::rigs::drop::effects::Effect> {
-    use crate::rigs::drop::effects::{Scene, decide, impact_estimates, law_yields};
+    use crate::rigs::drop::effects::{Scene, decide, impact_estimates, law_yields, yield_velocity_of};
     use crate::rigs::drop::flight::Body;
     use crate::rigs::drop::plate::{Plate, PlateMaterial};
     let steel = library().target.elastic_body();
@@ -491,12 +491,7 @@ fn impact_report(
     let v = scene.normal_velocity();
     let (max_force, contact_time, change) =
         impact_estimates(contact.law, rigid_law, scene.mass, contact.granule_radius, v);
-    let yield_velocity = match (&contact.law, preset) {
-        (crate::contact::AnyLaw::Hertz(h), Some(m)) => Some(
-            crate::closed_form::elastic_plastic_impact::yield_velocity(m.yield_pressure.value, h.e_star, rho),
-        ),
-        _ => None,
-    };
+    let yield_velocity = yield_velocity_of(&contact.law, preset.map(|m| m.yield_pressure.value), rho);
     let s = Scene {
         body: Body {
             diameter: d,

@@ -76,6 +76,8 @@ pub fn app() -> Router {
 
 /// The application with an explicit computation pool.
 pub fn app_with(pool: ComputePool) -> Router {
+    // the presets' fitted friction and tilt, computed once before any request needs them
+    crate::rigs::drop::presets::warm();
     let mut router = Router::new();
     for (_, path, handler) in routes() {
         router = router.route(path, handler);

@@ -7,5 +7,6 @@ pub mod least_squares;
 pub mod ode;
 pub mod optimize;
 pub mod quadrature;
+pub mod random;
 pub mod roots;
 pub mod special;

@@ -3,7 +3,6 @@
 
 use crate::math::Real;
 use rand::SeedableRng;
-use rand::distr::Distribution;
 use rand_chacha::ChaCha8Rng;
 
 /// The machine's settings.
@@ -62,12 +61,7 @@ pub fn draw_breakage_force(mean: Real, std: Real, seed: u64) -> Real {
     (mean + std * z).max(0.05 * mean)
 }
 
-/// One standard normal deviate (Box–Muller).
-pub fn standard_normal(rng: &mut ChaCha8Rng) -> Real {
-    let u = rand::distr::Uniform::new(Real::EPSILON, 1.0).expect("valid range");
-    let (a, b): (Real, Real) = (u.sample(rng), u.sample(rng));
-    (-2.0 * a.ln()).sqrt() * (2.0 * crate::math::PI * b).cos()
-}
+pub use crate::numerics::random::standard_normal;
 
 /// The force sensor: noise and resolution.
 pub struct Sensor {

@@ -116,6 +116,21 @@ pub fn impact_estimates(
     (f.max(1e-12), scene.contact_time_estimate(), change)
 }
 
+/// The yield velocity (Eq. 63) of an impact: the elastic-plastic law's own, or for an
+/// elastic Hertz law the material's (its E* with the preset's p_F); `None` otherwise, m/s.
+pub fn yield_velocity_of(law: &AnyLaw, preset_yield_pressure: Option<Real>, density: Real) -> Option<Real> {
+    use crate::closed_form::elastic_plastic_impact::yield_velocity;
+    match (law, preset_yield_pressure) {
+        (AnyLaw::Hertz(h), Some(p)) => Some(yield_velocity(p, h.e_star, density)),
+        (AnyLaw::ElasticPlastic(l), _) => Some(yield_velocity(
+            l.yield_point.yield_pressure,
+            l.yield_point.e_star,
+            density,
+        )),
+        _ => None,
+    }
+}
+
 /// Whether a law yields (`Some(true)`), dissipates otherwise (`Some(false)`), or is
 /// elastic (`None`, to be checked against the yield velocity).
 pub fn law_yields(law: &AnyLaw) -> Option<bool> {

@@ -51,13 +51,18 @@ impl FilmGeometry {
     }
 }
 
-/// Track the granule in each image (frame k at time k/fps).
-pub fn track_images(images: &[GrayImage], g: &FilmGeometry) -> Tracked {
+/// Track the granule in each image (frame k at time k/fps), up to the deadline (the
+/// frames after it count as without granule).
+pub fn track_images(images: &[GrayImage], g: &FilmGeometry, deadline: Option<std::time::Instant>) -> Tracked {
     let mut frames = Vec::new();
     let mut history: Vec<[Real; 2]> = Vec::new();
     let (mut without, mut others) = (0, 0);
     let mut radius_sum = 0.0;
     for (k, img) in images.iter().enumerate() {
+        if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+            without += images.len() - k;
+            break;
+        }
         // specks below 12 px are noise, not a granule
         match locate(img, predict(&history), 12.0) {
             Some(spot) => {

@@ -45,6 +45,14 @@ pub fn steel_plate() -> Plate {
     }
 }
 
+/// Compute every preset's calibration now (about 60 ms once per process), so that no
+/// request does it outside its computation budget.
+pub fn warm() {
+    for m in &library().materials {
+        let _ = calibration(m);
+    }
+}
+
 /// The calibration of a preset (cached).
 pub fn calibration(m: &Material) -> DropCalibration {
     static CACHE: OnceLock<Mutex<HashMap<String, DropCalibration>>> = OnceLock::new();

@@ -7,6 +7,7 @@ use super::run::{Drop, DropError, DropResult, run};
 use crate::contact::AnyLaw;
 use crate::contact::walton_braun::{WaltonBraun, WaltonBraunUnloading};
 use crate::math::Real;
+use crate::numerics::random::standard_normal;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -143,13 +144,6 @@ impl SeriesResult {
     }
 }
 
-/// A standard normal deviate (Box–Muller).
-fn normal(rng: &mut ChaCha8Rng) -> Real {
-    let u1: Real = rng.random::<Real>().max(1e-300);
-    let u2: Real = rng.random::<Real>();
-    (-2.0 * u1.ln()).sqrt() * (2.0 * crate::math::PI * u2).cos()
-}
-
 /// Run a series, under a deadline.
 pub fn run_series(s: &Series, deadline: Option<std::time::Instant>) -> Result<SeriesResult, DropError> {
     let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
@@ -168,9 +162,9 @@ pub fn run_series(s: &Series, deadline: Option<std::time::Instant>) -> Result<Se
         }
         let [d_lo, d_hi] = v.diameter_range;
         let diameter = d_lo + (d_hi - d_lo) * rng.random::<Real>();
-        let factor = (1.0 + v.stiffness_std * normal(&mut rng)).clamp(0.3, 3.0);
-        let tilt = v.tilt_std * normal(&mut rng);
-        let e_factor = 1.0 + v.restitution_std * normal(&mut rng);
+        let factor = (1.0 + v.stiffness_std * standard_normal(&mut rng)).clamp(0.3, 3.0);
+        let tilt = v.tilt_std * standard_normal(&mut rng);
+        let e_factor = 1.0 + v.restitution_std * standard_normal(&mut rng);
         let mut d = s.drop;
         d.body.diameter = diameter;
         d.law = (s.law_for_diameter)(diameter)
