@@ -10,6 +10,7 @@
 //! * [`impact`] — the impact engine, driving the core;
 //! * [`rigs`] — the compression tester and the free-fall rig, using impact, contact,
 //!   numerics, materials and closed_form;
+//! * [`dem`] — calibrations exported to LAMMPS, LIGGGHTS and Yade, driving the core;
 //! * [`charts`] — SVG charts of results;
 //! * [`api`] — the HTTP service: parse, call, serialize, map errors to JSON pointers;
 //! * [`reproduction`] — the paper reproduced number by number, each row a request to the
@@ -21,6 +22,7 @@ pub mod api;
 pub mod charts;
 pub mod closed_form;
 pub mod contact;
+pub mod dem;
 pub mod impact;
 pub mod materials;
 pub mod math;

@@ -148,7 +148,7 @@ pub fn preset_by_id(id: &str) -> Result<&'static Material, ApiError> {
 
 /// The target: `"steel"` (default, the rig's plate), `"rigid"`, an elastic wall or a
 /// second granule.
-fn target(v: Option<&Value>, c: &mut Checker) -> (Partner, String) {
+pub fn target(v: Option<&Value>, c: &mut Checker) -> (Partner, String) {
     let steel = library().target.elastic_body();
     let steel_name = "steel plate (E = 210 GPa, ν = 0.25), the rig's plate".to_string();
     let Some(v) = v else {

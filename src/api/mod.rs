@@ -3,6 +3,7 @@
 
 pub mod compression;
 pub mod compute;
+pub mod dem_export;
 pub mod drop;
 pub mod drop_analysis;
 pub mod drop_request;
@@ -57,6 +58,7 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("post", "/api/v1/compression/series", post(compression::post_series)),
         ("post", "/api/v1/compression/analysis", post(compression::post_analysis)),
         ("post", "/api/v1/drop", post(drop::post)),
+        ("post", "/api/v1/dem-export", post(dem_export::post)),
         ("post", "/api/v1/drop/series", post(drop_series::post_series)),
         ("post", "/api/v1/drop/sweep", post(drop_series::post_sweep)),
         ("post", "/api/v1/drop/frames", post(drop_series::post_frames)),

@@ -1,0 +1,448 @@
+//! `POST /api/v1/dem-export`: a calibration exported as a LAMMPS, LIGGGHTS or Yade
+//! contact model with a runnable check script. The calibration is granulab's impact
+//! engine on the request's granule and law (the impact route's fields) at each velocity;
+//! the fit, the code models and the script are `crate::dem`'s.
+
+use super::AppState;
+use super::error::ApiError;
+use super::impact_request::{ImpactRequest, engine_error, prepare, target};
+use super::json::{ApiJson, split_body};
+use super::validate::Checker;
+use crate::charts::{Series, line_chart_svg};
+use crate::contact::assembly::Partner;
+use crate::dem::codes::{Code, Convention, Model, Parameter};
+use crate::dem::export::{Mismatch, Reference, Timestep};
+use crate::dem::fit::FitError;
+use crate::dem::{Export, ExportError, GranuleData, Setup, export};
+use crate::impact::{EndReason, SolverOptions, simulate};
+use crate::math::PI;
+use axum::Json;
+use axum::extract::State;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+/// Most velocities of one export.
+pub const MAX_VELOCITIES: usize = 50;
+
+/// The export's own fields (the granule, law and target are the impact route's).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DemRequest {
+    /// `lammps`, `liggghts` or `yade`.
+    pub code: String,
+    /// The code's model family.
+    pub model: String,
+    /// The velocity range of the user's simulation, m/s; the first is the check velocity.
+    pub velocities_m_per_s: Vec<f64>,
+    /// ν1 for the code's Hertz models (default: the preset's assumed ν1, else 0.25).
+    pub poisson_ratio: Option<f64>,
+    /// A restitution measured on the free-fall rig (the drop analysis's e_n), used at
+    /// every velocity instead of the law's.
+    pub measured_restitution: Option<f64>,
+    /// Add the mismatch chart (SVG).
+    pub svg: Option<bool>,
+}
+
+const OWN: [&str; 6] = [
+    "code",
+    "model",
+    "velocities_m_per_s",
+    "poisson_ratio",
+    "measured_restitution",
+    "svg",
+];
+
+#[derive(Serialize)]
+struct ParameterOut {
+    name: String,
+    value: f64,
+    unit: &'static str,
+    meaning: String,
+}
+
+#[derive(Serialize)]
+struct PointOut {
+    velocity_m_per_s: f64,
+    restitution: f64,
+    contact_time_s: f64,
+    max_force_n: f64,
+}
+
+#[derive(Serialize)]
+struct MismatchOut {
+    velocity_m_per_s: f64,
+    granulab: PointOut,
+    code: PointOut,
+    restitution_relative_difference: f64,
+    contact_time_relative_difference: f64,
+    max_force_relative_difference: f64,
+}
+
+#[derive(Serialize)]
+struct TimestepOut {
+    timestep_s: f64,
+    critical_timestep_s: f64,
+    stability_margin: f64,
+    restitution_error_at_timestep: f64,
+    contact_time_error_at_timestep: f64,
+    basis: &'static str,
+}
+
+#[derive(Serialize)]
+struct ConventionOut {
+    name: &'static str,
+    description: String,
+    relative_size: f64,
+    compensated: bool,
+}
+
+#[derive(Serialize)]
+struct CheckOut {
+    velocity_m_per_s: f64,
+    timestep_s: f64,
+    steps: u64,
+    file_name: &'static str,
+    command: String,
+    prints: &'static str,
+}
+
+#[derive(Serialize)]
+struct CalibrationOut {
+    source: String,
+    law: Value,
+    target: String,
+    diameter_m: f64,
+    density_kg_m3: f64,
+    mass_kg: f64,
+    poisson_ratio: f64,
+    poisson_ratio_source: &'static str,
+    restitution_source: &'static str,
+}
+
+#[derive(Serialize)]
+struct ExportOut {
+    code: &'static str,
+    code_version: &'static str,
+    model: &'static str,
+    model_description: &'static str,
+    calibration: CalibrationOut,
+    parameters: Vec<ParameterOut>,
+    input: String,
+    check: CheckOut,
+    timestep_s: f64,
+    timestep: TimestepOut,
+    predicted: Vec<PointOut>,
+    mismatch: Vec<MismatchOut>,
+    conventions: Vec<ConventionOut>,
+    warnings: Vec<String>,
+    fit_iterations: u32,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    chart_svg: Option<String>,
+}
+
+fn point(r: &Reference) -> PointOut {
+    PointOut {
+        velocity_m_per_s: r.speed,
+        restitution: r.restitution,
+        contact_time_s: r.contact_time_s,
+        max_force_n: r.max_force_n,
+    }
+}
+
+fn mismatch_out(m: &Mismatch) -> MismatchOut {
+    MismatchOut {
+        velocity_m_per_s: m.granulab.speed,
+        granulab: point(&m.granulab),
+        code: point(&m.code),
+        restitution_relative_difference: m.code.restitution / m.granulab.restitution - 1.0,
+        contact_time_relative_difference: m.code.contact_time_s / m.granulab.contact_time_s - 1.0,
+        max_force_relative_difference: m.code.max_force_n / m.granulab.max_force_n - 1.0,
+    }
+}
+
+fn timestep_out(t: &Timestep) -> TimestepOut {
+    TimestepOut {
+        timestep_s: t.timestep_s,
+        critical_timestep_s: t.critical_timestep_s,
+        stability_margin: t.stability_margin,
+        restitution_error_at_timestep: t.restitution_error,
+        contact_time_error_at_timestep: t.contact_time_error,
+        basis: "the shortest contact time of the range / 50; critical: velocity Verlet's 2/ω at the tangent stiffness of the largest overlap of the fastest impact; errors: granulab's velocity Verlet on the code's force law at that step, at the check velocity",
+    }
+}
+
+fn convention_out(c: &Convention) -> ConventionOut {
+    ConventionOut {
+        name: c.name,
+        description: c.description.clone(),
+        relative_size: c.relative_size,
+        compensated: c.compensated,
+    }
+}
+
+fn parameter_out(p: &Parameter) -> ParameterOut {
+    ParameterOut {
+        name: p.name.clone(),
+        value: p.value,
+        unit: p.unit,
+        meaning: p.meaning.clone(),
+    }
+}
+
+/// Fields of the impact route that an export does not use, refused by name.
+const NOT_USED: [(&str, &str); 11] = [
+    ("velocity_m_per_s", "give the range as velocities_m_per_s"),
+    ("angle_deg", "the export calibrates normal impacts"),
+    ("spin_rad_per_s", "the export calibrates normal impacts"),
+    ("tangential", "the export calibrates the normal contact (frictionless)"),
+    ("prior_max_overlap_m", "the export calibrates a virgin contact"),
+    ("curve_points", "the export returns no curves"),
+    ("initial_gap_m", "the export starts at contact"),
+    ("gravity_m_per_s2", "the export neglects gravity during the contact"),
+    ("record_flight", "the export records no flight"),
+    ("solver", "the calibration runs the impact engine's auto method"),
+    ("svg", ""),
+];
+
+/// Check the export's own fields.
+fn check(req: &DemRequest, body: &Value) -> Result<Model, ApiError> {
+    let mut c = Checker::default();
+    for (field, why) in NOT_USED.iter().filter(|(f, _)| *f != "svg") {
+        if body.get(field).is_some() {
+            c.push(&format!("/{field}"), format!("is not used by the DEM export: {why}"));
+        }
+    }
+    let code = Code::from_name(&req.code);
+    if code.is_none() {
+        c.push(
+            "/code",
+            format!(
+                "{:?} is not a DEM code granulab exports to: lammps, liggghts or yade",
+                req.code
+            ),
+        );
+    }
+    let model = code.and_then(|code| {
+        let m = Model::from_names(code, &req.model);
+        if m.is_none() {
+            let known: Vec<_> = code.models().iter().map(|m| m.name()).collect();
+            c.push(
+                "/model",
+                format!(
+                    "{:?} is not a model of {}: {}",
+                    req.model,
+                    code.name(),
+                    known.join(", ")
+                ),
+            );
+        }
+        m
+    });
+    let n = req.velocities_m_per_s.len();
+    if n == 0 || n > MAX_VELOCITIES {
+        c.push(
+            "/velocities_m_per_s",
+            format!("has {n} velocities: give 1 to {MAX_VELOCITIES} (the first is the check velocity)"),
+        );
+    }
+    for (i, v) in req.velocities_m_per_s.iter().enumerate().take(MAX_VELOCITIES) {
+        c.range(&format!("/velocities_m_per_s/{i}"), *v, 0.0, 100.0, true);
+    }
+    if let Some(nu) = req.poisson_ratio {
+        c.range("/poisson_ratio", nu, 0.0, 0.4999, false);
+    }
+    if let Some(e) = req.measured_restitution {
+        c.range("/measured_restitution", e, 0.0, 1.0, true);
+    }
+    c.finish().map_err(ApiError::invalid)?;
+    Ok(model.expect("checked above"))
+}
+
+/// The wall of the export, from the impact route's target.
+fn wall(imp: &ImpactRequest) -> Result<Option<crate::contact::geometry::ElasticBody>, ApiError> {
+    let mut c = Checker::default();
+    let (partner, _) = target(imp.target.as_ref(), &mut c);
+    c.finish().map_err(ApiError::invalid)?;
+    match partner {
+        Partner::Rigid => Ok(None),
+        Partner::Wall(b) => Ok(Some(b)),
+        Partner::Granule { .. } => Err(ApiError::field(
+            "/target",
+            "the DEM export calibrates granule–wall contacts: give \"steel\", \"rigid\" or a wall (youngs_modulus_pa and poisson_ratio without diameter_m)",
+        )),
+    }
+}
+
+fn export_error(e: ExportError, model: Model) -> ApiError {
+    match e {
+        ExportError::Fit(FitError::TooLow { lowest, asked }) => ApiError::field(
+            "/model",
+            format!(
+                "{} {} cannot reach the calibrated restitution {asked:.4} at the check velocity: its lowest is {lowest:.4}; choose another model",
+                model.code().name(),
+                model.name()
+            ),
+        ),
+        ExportError::Fit(FitError::NoConvergence) => ApiError::field(
+            "/velocities_m_per_s/0",
+            "the code's inputs could not be fitted to the calibration at this velocity",
+        ),
+        ExportError::Fit(FitError::Budget(_)) | ExportError::Budget(_) => {
+            super::compute::over_budget(std::time::Duration::from_secs(0))
+        }
+    }
+}
+
+/// The handler.
+pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) -> Result<Json<Value>, ApiError> {
+    if !body.is_object() {
+        return Err(ApiError::field("", "the request must be a JSON object"));
+    }
+    let (req, imp): (DemRequest, ImpactRequest) = split_body(&body, &OWN)?;
+    let model = check(&req, &body)?;
+    let wall = wall(&imp)?;
+    let mut jobs = Vec::with_capacity(req.velocities_m_per_s.len());
+    for v in &req.velocities_m_per_s {
+        let r = ImpactRequest {
+            velocity_m_per_s: Some(*v),
+            curve_points: Some(0),
+            ..imp.clone()
+        };
+        jobs.push(prepare(&r)?);
+    }
+    let echo = jobs[0].model.clone();
+    let preset = imp
+        .material
+        .as_deref()
+        .and_then(|id| crate::materials::library().get(id));
+    let (poisson_ratio, poisson_ratio_source) = match (req.poisson_ratio, preset) {
+        (Some(nu), _) => (nu, "the request"),
+        (None, Some(m)) => (m.poisson_ratio.value, "the preset's assumed ν1"),
+        (None, None) => (0.25, "assumed 0.25 (give poisson_ratio)"),
+    };
+    let d = echo.diameter_m;
+    let rho = echo.density_kg_m3;
+    let setup = Setup {
+        granule: GranuleData {
+            radius: 0.5 * d,
+            density: rho,
+            mass: PI / 6.0 * d.powi(3) * rho,
+            poisson_ratio,
+        },
+        wall,
+        reference_speed: req.velocities_m_per_s[0],
+    };
+    let measured = req.measured_restitution;
+    let budget = state.pool.budget;
+    let scenes: Vec<_> = jobs.iter().map(|j| (j.scene, j.options)).collect();
+    let outcome = state
+        .pool
+        .run(move |deadline| -> Result<Export, ApiError> {
+            let mut refs = Vec::with_capacity(scenes.len());
+            for (i, (scene, options)) in scenes.iter().enumerate() {
+                let r = simulate(
+                    scene,
+                    &SolverOptions {
+                        deadline: Some(deadline),
+                        ..*options
+                    },
+                )
+                .map_err(|e| {
+                    let mut err = engine_error(e);
+                    for f in &mut err.errors {
+                        if f.field == "/velocity_m_per_s" {
+                            f.field = format!("/velocities_m_per_s/{i}");
+                        }
+                    }
+                    err
+                })?;
+                if r.solver.end_reason == EndReason::TimeLimit {
+                    return Err(super::compute::over_budget(budget));
+                }
+                refs.push(Reference {
+                    speed: scene.velocity,
+                    restitution: measured.unwrap_or(r.restitution),
+                    contact_time_s: r.contact_time_s,
+                    max_force_n: r.max_force_n,
+                });
+            }
+            export(model, &setup, &refs, Some(deadline)).map_err(|e| match e {
+                ExportError::Fit(FitError::Budget(_)) | ExportError::Budget(_) => super::compute::over_budget(budget),
+                other => export_error(other, model),
+            })
+        })
+        .await??;
+    let out = ExportOut {
+        code: model.code().name(),
+        code_version: model.code().version(),
+        model: model.name(),
+        model_description: model.description(),
+        calibration: CalibrationOut {
+            source: match (&imp.material, imp.law.is_some()) {
+                (Some(m), false) => format!("the preset {m}'s drop-rig law"),
+                (Some(m), true) => format!("the request's law with the preset {m}'s defaults"),
+                (None, _) => "the request's law".into(),
+            },
+            law: echo.law.clone(),
+            target: echo.target.clone(),
+            diameter_m: d,
+            density_kg_m3: rho,
+            mass_kg: setup.granule.mass,
+            poisson_ratio,
+            poisson_ratio_source,
+            restitution_source: if measured.is_some() {
+                "measured_restitution at every velocity (the law gives the contact time and peak force)"
+            } else {
+                "granulab's impact engine on the law at each velocity"
+            },
+        },
+        parameters: outcome.parameters.iter().map(parameter_out).collect(),
+        input: outcome.script.clone(),
+        check: CheckOut {
+            velocity_m_per_s: outcome.check.speed,
+            timestep_s: outcome.check.dt,
+            steps: outcome.check.steps,
+            file_name: model.code().input_file(),
+            command: model.code().run_command(model.code().input_file()),
+            prints: "granulab_check e=<restitution> tc=<contact time, s>",
+        },
+        timestep_s: outcome.timestep.timestep_s,
+        timestep: timestep_out(&outcome.timestep),
+        predicted: outcome.predicted.iter().map(point).collect(),
+        mismatch: outcome.mismatch.iter().map(mismatch_out).collect(),
+        conventions: outcome.conventions.iter().map(convention_out).collect(),
+        warnings: outcome.warnings.clone(),
+        fit_iterations: outcome.fit_iterations,
+        chart_svg: req.svg.unwrap_or(false).then(|| chart(&outcome)),
+    };
+    Ok(Json(serde_json::to_value(out).map_err(|_| {
+        ApiError::field("", "the export produced a number that JSON cannot carry")
+    })?))
+}
+
+/// Restitution against velocity: granulab's law and the code's model.
+fn chart(x: &Export) -> String {
+    let g: Vec<_> = x
+        .mismatch
+        .iter()
+        .map(|m| (m.granulab.speed, m.granulab.restitution))
+        .collect();
+    let c: Vec<_> = x.mismatch.iter().map(|m| (m.code.speed, m.code.restitution)).collect();
+    line_chart_svg(
+        &format!(
+            "Restitution: granulab's law and {} {}",
+            x.model.code().name(),
+            x.model.name()
+        ),
+        "impact velocity, m/s",
+        "restitution e",
+        &[
+            Series::new("granulab (calibration)", g),
+            Series::new(format!("{} {}", x.model.code().name(), x.model.name()), c),
+        ],
+        false,
+        false,
+        640,
+        400,
+    )
+}

@@ -1,0 +1,180 @@
+//! LIGGGHTS-PUBLIC 3.8.0, `pair gran` / `fix wall/gran` normal models as in
+//! `normal_model_hertz.h` and `normal_model_hooke.h`:
+//!
+//! * Y* = 1/((1−ν1²)/Y1 + (1−ν2²)/Y2) with the wall's own material (type 2); a wall's
+//!   effective radius is the granule's R and its effective mass the granule's m.
+//! * `hertz`: k_n = (4/3)Y*√(Rδ), γ_n = −2√(5/6)·β·√(S_n m) with S_n = 2Y*√(Rδ) and
+//!   β = ln e/√(ln²e + π²).
+//! * `hooke`: k_n = (16/15)√R·Y*·(15 m V²/(16√R Y*))^(1/5) with V the
+//!   `characteristicVelocity`, γ_n = √(4 m k_n/(1 + (π/ln e)²)).
+//! * The dashpot may pull before the overlap closes (`limitForce` is off by default).
+
+use super::{CheckRun, Inputs, Model, Parameter, Setup, num};
+use crate::dem::dashpot::PowerDashpot;
+use crate::math::{PI, Real};
+
+/// LIGGGHTS' β from the coefficient of restitution (≤ 0).
+pub fn beta(e: Real) -> Real {
+    if e >= 1.0 {
+        return 0.0;
+    }
+    let l = e.ln();
+    l / (l * l + PI * PI).sqrt()
+}
+
+/// The force law of a LIGGGHTS model.
+pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> PowerDashpot {
+    let g = &setup.granule;
+    let (m, r) = (g.mass, g.radius);
+    let y = setup.effective_modulus(inputs.stiffness);
+    let e = inputs.damping;
+    match model {
+        Model::LiggghtsHooke => {
+            let v = setup.reference_speed;
+            let kn = 16.0 / 15.0 * r.sqrt() * y * (15.0 * m * v * v / (16.0 * r.sqrt() * y)).powf(0.2);
+            let gamma = if e >= 1.0 {
+                0.0
+            } else {
+                (4.0 * m * kn / (1.0 + (PI / e.ln()).powi(2))).sqrt()
+            };
+            PowerDashpot {
+                stiffness: kn,
+                exponent: 1.0,
+                damping: gamma,
+                damping_exponent: 0.0,
+                no_tension: false,
+            }
+        }
+        _ => PowerDashpot {
+            stiffness: 4.0 / 3.0 * y * r.sqrt(),
+            exponent: 1.5,
+            damping: 2.0 * (5.0_f64 / 6.0).sqrt() * (-beta(e)) * (2.0 * y * r.sqrt() * m).sqrt(),
+            damping_exponent: 0.25,
+            no_tension: false,
+        },
+    }
+}
+
+/// The parameters in LIGGGHTS' names.
+pub fn parameters(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> Vec<Parameter> {
+    let w = setup.wall_body(inputs.stiffness);
+    let mut p = vec![
+        Parameter {
+            name: "youngsModulus (type 1, granule)".into(),
+            value: inputs.stiffness,
+            unit: "Pa",
+            meaning: "fix property/global youngsModulus peratomtype".into(),
+        },
+        Parameter {
+            name: "youngsModulus (type 2, wall)".into(),
+            value: w.youngs_modulus,
+            unit: "Pa",
+            meaning: "the target's modulus (a rigid target: a wall a million times stiffer)".into(),
+        },
+        Parameter {
+            name: "poissonsRatio (type 1, granule)".into(),
+            value: setup.granule.poisson_ratio,
+            unit: "1",
+            meaning: "fix property/global poissonsRatio peratomtype".into(),
+        },
+        Parameter {
+            name: "poissonsRatio (type 2, wall)".into(),
+            value: w.poisson_ratio,
+            unit: "1",
+            meaning: "the target's Poisson ratio".into(),
+        },
+        Parameter {
+            name: "coefficientRestitution (1–2)".into(),
+            value: inputs.damping,
+            unit: "1",
+            meaning: "fix property/global coefficientRestitution peratomtypepair".into(),
+        },
+    ];
+    if model == Model::LiggghtsHooke {
+        p.push(Parameter {
+            name: "characteristicVelocity".into(),
+            value: check.speed,
+            unit: "m/s",
+            meaning: "fix property/global characteristicVelocity scalar: the speed hooke's stiffness is set for".into(),
+        });
+    }
+    p
+}
+
+/// The check input.
+pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> String {
+    let g = &setup.granule;
+    let d = 2.0 * g.radius;
+    let w = setup.wall_body(inputs.stiffness);
+    let e = num(inputs.damping);
+    let name = if model == Model::LiggghtsHooke {
+        "hooke"
+    } else {
+        "hertz"
+    };
+    let char_vel = if model == Model::LiggghtsHooke {
+        format!(
+            "fix m5 all property/global characteristicVelocity scalar {}\n",
+            num(check.speed)
+        )
+    } else {
+        String::new()
+    };
+    format!(
+        "# granulab export: {desc}\n\
+         # {version}; one granule (type 1) hits the wall z = 0 (type 2) at {v} m/s (no gravity, frictionless).\n\
+         # Run: {run}   (another velocity: add -var v <m/s>; the run is long enough for faster impacts)\n\
+         atom_style granular\n\
+         atom_modify map array\n\
+         boundary f f f\n\
+         newton off\n\
+         communicate single vel yes\n\
+         units si\n\
+         hard_particles yes\n\
+         region reg block {lo} {hi} {lo} {hi} {zlo} {zhi} units box\n\
+         create_box 2 reg\n\
+         neighbor {skin} bin\n\
+         neigh_modify delay 0\n\
+         fix m1 all property/global youngsModulus peratomtype {y1} {y2}\n\
+         fix m2 all property/global poissonsRatio peratomtype {nu1} {nu2}\n\
+         fix m3 all property/global coefficientRestitution peratomtypepair 2 {e} {e} {e} {e}\n\
+         fix m4 all property/global coefficientFriction peratomtypepair 2 0.0 0.0 0.0 0.0\n\
+         {char_vel}\
+         pair_style gran model {name} tangential history\n\
+         pair_coeff * *\n\
+         timestep {dt}\n\
+         fix wall all wall/gran model {name} tangential history primitive type 2 zplane 0.0\n\
+         variable d equal {d}\n\
+         variable R equal v_d/2\n\
+         variable v index {v}\n\
+         create_atoms 1 single 0 0 ${{R}}\n\
+         set atom 1 diameter ${{d}} density {rho}\n\
+         velocity all set 0 0 -${{v}}\n\
+         fix integrate all nve/sphere\n\
+         thermo {steps}\n\
+         run {steps}\n\
+         variable z equal z[1]\n\
+         variable vz equal vz[1]\n\
+         # the contact ended when the overlap closed; extrapolate back along the free flight\n\
+         variable tc equal step*dt-(v_z-v_R)/v_vz\n\
+         variable e equal v_vz/v_v\n\
+         print \"granulab_check e=${{e}} tc=${{tc}}\"\n",
+        desc = model.description(),
+        version = model.code().version(),
+        run = model.code().run_command(model.code().input_file()),
+        v = num(check.speed),
+        d = num(d),
+        rho = num(g.density),
+        lo = num(-2.0 * d),
+        hi = num(2.0 * d),
+        zlo = num(-d),
+        zhi = num(3.0 * d),
+        skin = num(0.1 * d),
+        dt = num(check.dt),
+        steps = check.steps,
+        y1 = num(inputs.stiffness),
+        y2 = num(w.youngs_modulus),
+        nu1 = num(g.poisson_ratio),
+        nu2 = num(w.poisson_ratio),
+    )
+}

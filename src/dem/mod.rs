@@ -1,0 +1,16 @@
+//! From granulab to DEM: a calibration exported as the inputs of a LAMMPS, LIGGGHTS or
+//! Yade contact model, with a runnable check script, the step to use, what the code will
+//! compute (granulab simulates the code's own force law with its conventions), and the
+//! mismatch between the code's model and granulab's calibrated law.
+//!
+//! Drives the core; knows nothing of HTTP or JSON.
+
+pub mod codes;
+pub mod collision;
+pub mod conventions;
+pub mod dashpot;
+pub mod export;
+pub mod fit;
+
+pub use codes::{Code, GranuleData, Inputs, Model, Setup};
+pub use export::{Export, ExportError, Reference, export};
