@@ -334,6 +334,39 @@ paths:
         "415": { $ref: "#/components/responses/Problem" }
         "422": { $ref: "#/components/responses/Problem" }
         "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/dem-export:
+    post:
+      summary: A calibration exported as a LAMMPS, LIGGGHTS or Yade contact model, with a runnable check input
+      description: |
+        The granule, law and target as for `/api/v1/impact` (a wall target only), plus the
+        code, its model family and the velocity range of the user's simulation. granulab runs
+        its impact engine on the law at each velocity (the calibration), fits the code's two
+        inputs (a stiffness and a damping) so that the code's own force law — with its
+        conventions for a wall's radius and mass, its damping definitions and its quirks —
+        gives the calibrated restitution and contact time at the first (check) velocity, and
+        answers the code's parameters in its names, a complete input that prints
+        `granulab_check e=<value> tc=<value>`, the step to use, what the code will compute at
+        every velocity (`predicted`), the mismatch between the code's model and granulab's law,
+        each convention with its size, and a warning for each above 1e-3. Verified by running
+        Debian's lammps 20220106, liggghts 3.8.0 and yade 2023.02a (tests/dem_codes.rs).
+        Models: lammps `hertz_tsuji`, `hertz_viscoelastic`, `hooke`; liggghts `hertz`, `hooke`;
+        yade `viscoelastic`, `hertz_mindlin`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/DemExportRequest" }
+      responses:
+        "200":
+          description: The export.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/DemExportResponse" }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/sweep:
     post:
       summary: One drop swept over impact speeds (Fig. 31) or impact angles (Figs. 36–37)
@@ -621,6 +654,128 @@ components:
             stiffness_std: { type: number, minimum: 0, maximum: 1 }
             tilt_std_deg: { type: number, minimum: 0, maximum: 45 }
             restitution_std: { type: number, minimum: 0, maximum: 0.5, description: "relative spread of a Walton–Braun granule's e (default: Table 7's std over its mean)" }
+    DemExportRequest:
+      type: object
+      additionalProperties: false
+      required: [code, model, velocities_m_per_s]
+      properties:
+        material: { type: string, description: "preset id (its d50, ρ, drop-rig law and assumed ν1)" }
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+        law: { $ref: "#/components/schemas/Law" }
+        target: { $ref: "#/components/schemas/Target" }
+        code: { type: string, enum: [lammps, liggghts, yade] }
+        model: { type: string, enum: [hertz_tsuji, hertz_viscoelastic, hooke, hertz, viscoelastic, hertz_mindlin], description: "lammps: hertz_tsuji, hertz_viscoelastic, hooke; liggghts: hertz, hooke; yade: viscoelastic, hertz_mindlin" }
+        velocities_m_per_s:
+          type: array
+          minItems: 1
+          maxItems: 50
+          items: { type: number, exclusiveMinimum: 0, maximum: 100 }
+          description: "the velocity range of the user's simulation, m/s; the first is the check velocity the inputs are fitted at"
+        poisson_ratio: { type: number, minimum: 0, maximum: 0.4999, description: "ν1 for the codes' Hertz models (default: the preset's assumed ν1, else 0.25)" }
+        measured_restitution: { type: number, exclusiveMinimum: 0, maximum: 1, description: "a restitution measured on the free-fall rig (the drop analysis's e_n), used at every velocity instead of the law's; the law still gives contact time and peak force" }
+        svg: { type: boolean, default: false, description: "add the restitution-against-velocity chart of granulab's law and the code's model as chart_svg" }
+    DemPoint:
+      type: object
+      additionalProperties: false
+      required: [velocity_m_per_s, restitution, contact_time_s, max_force_n]
+      properties:
+        velocity_m_per_s: { type: number }
+        restitution: { type: number }
+        contact_time_s: { type: number }
+        max_force_n: { type: number }
+    DemExportResponse:
+      type: object
+      additionalProperties: false
+      required: [code, code_version, model, model_description, calibration, parameters, input, check, timestep_s, timestep, predicted, mismatch, conventions, warnings, fit_iterations]
+      properties:
+        code: { type: string }
+        code_version: { type: string, description: "the version whose behaviour granulab models (and CI runs)" }
+        model: { type: string }
+        model_description: { type: string }
+        calibration:
+          type: object
+          additionalProperties: false
+          required: [source, law, target, diameter_m, density_kg_m3, mass_kg, poisson_ratio, poisson_ratio_source, restitution_source]
+          properties:
+            source: { type: string }
+            law: { type: object, description: "granulab's law with its effective constants" }
+            target: { type: string }
+            diameter_m: { type: number }
+            density_kg_m3: { type: number }
+            mass_kg: { type: number }
+            poisson_ratio: { type: number }
+            poisson_ratio_source: { type: string }
+            restitution_source: { type: string }
+        parameters:
+          type: array
+          description: the code's inputs in its own names and SI units
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, value, unit, meaning]
+            properties:
+              name: { type: string }
+              value: { type: number }
+              unit: { type: string }
+              meaning: { type: string }
+        input: { type: string, description: "a complete input for one granule hitting the wall at the check velocity; prints granulab_check e=<value> tc=<value>" }
+        check:
+          type: object
+          additionalProperties: false
+          required: [velocity_m_per_s, timestep_s, steps, file_name, command, prints]
+          properties:
+            velocity_m_per_s: { type: number }
+            timestep_s: { type: number, description: "the check input's step (contact time / 5000)" }
+            steps: { type: integer }
+            file_name: { type: string }
+            command: { type: string }
+            prints: { type: string }
+        timestep_s: { type: number, description: "the step to use in production: the shortest contact time of the range / 50" }
+        timestep:
+          type: object
+          additionalProperties: false
+          required: [timestep_s, critical_timestep_s, stability_margin, restitution_error_at_timestep, contact_time_error_at_timestep, basis]
+          properties:
+            timestep_s: { type: number }
+            critical_timestep_s: { type: number, description: "velocity Verlet's stability limit 2/ω at the stiffest point of the range" }
+            stability_margin: { type: number }
+            restitution_error_at_timestep: { type: number, description: relative }
+            contact_time_error_at_timestep: { type: number, description: relative }
+            basis: { type: string }
+        predicted:
+          type: array
+          description: what the code will compute with the exported inputs at each velocity of the range (the first is the check)
+          items: { $ref: "#/components/schemas/DemPoint" }
+        mismatch:
+          type: array
+          description: the code's model against granulab's law at each velocity
+          items:
+            type: object
+            additionalProperties: false
+            required: [velocity_m_per_s, granulab, code, restitution_relative_difference, contact_time_relative_difference, max_force_relative_difference]
+            properties:
+              velocity_m_per_s: { type: number }
+              granulab: { $ref: "#/components/schemas/DemPoint" }
+              code: { $ref: "#/components/schemas/DemPoint" }
+              restitution_relative_difference: { type: number }
+              contact_time_relative_difference: { type: number }
+              max_force_relative_difference: { type: number }
+        conventions:
+          type: array
+          description: each convention of the code that changes a number, with its relative size for this export (the code's value over the textbook reading's, minus 1)
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, description, relative_size, compensated]
+            properties:
+              name: { type: string }
+              description: { type: string }
+              relative_size: { type: number }
+              compensated: { type: boolean, description: "whether the exported inputs already make up for it" }
+        warnings: { type: array, items: { type: string }, description: "every convention above 1e-3, the mismatch across the range, a step error above 1e-3" }
+        fit_iterations: { type: integer }
+        chart_svg: { type: string, description: "with svg: true" }
     DropSweepRequest:
       type: object
       additionalProperties: false

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test command: installs what the tests need on a fresh machine (Debian's chromium
-# for the browser test, the test's npm package playwright-core), then runs every test.
+# for the browser test, the test's npm package playwright-core, Debian's lammps, liggghts
+# and yade for the DEM exports' runs), then runs every test.
 #     bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,6 +11,13 @@ if ! command -v chromium >/dev/null 2>&1; then
   SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq chromium >/dev/null
+fi
+if ! command -v lmp >/dev/null 2>&1 || ! command -v liggghts >/dev/null 2>&1 || ! command -v yade >/dev/null 2>&1; then
+  echo "== installing Debian's lammps, liggghts and yade (tests/dem_codes.rs runs the exports)"
+  export DEBIAN_FRONTEND=noninteractive
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends lammps liggghts yade >/dev/null
 fi
 if [ ! -d tests/browser/node_modules/playwright-core ]; then
   echo "== installing playwright-core (npm ci)"

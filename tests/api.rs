@@ -106,6 +106,8 @@ async fn every_documented_route_answers() {
                 json!({"fps": 4000, "pixel_size_m": 60e-6, "frames": frames})
             } else if path == "/api/v1/drop/sweep" {
                 json!({"material": "gamma-alumina", "camera": false, "sweep": {"angles_deg": [0, 30]}})
+            } else if path == "/api/v1/dem-export" {
+                json!({"material": "gamma-alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2]})
             } else if path.starts_with("/api/v1/drop") {
                 json!({"material": "gamma-alumina", "height_m": 0.05})
             } else if path.ends_with("impact") {

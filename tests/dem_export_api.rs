@@ -1,0 +1,315 @@
+//! `POST /api/v1/dem-export` through the real router: the calibration is the impact
+//! route's result, the exported models' predictions against closed forms written here,
+//! the conventions' sizes against exact ratios, the spec's schema, determinism, and the
+//! bad requests named by field.
+
+use serde_json::{Value, json};
+
+mod common;
+use common::http::{assert_schema, error_fields, post_json};
+
+async fn post(path: &str, body: &Value) -> (u16, Value) {
+    let (s, _, b) = post_json(path, &body.to_string(), "application/json").await;
+    (s.as_u16(), serde_json::from_slice(&b).unwrap_or(Value::Null))
+}
+
+async fn export(body: Value) -> Value {
+    let (s, v) = post("/api/v1/dem-export", &body).await;
+    assert_eq!(s, 200, "{v}");
+    assert_schema("DemExportResponse", &v);
+    v
+}
+
+fn param(x: &Value, name: &str) -> f64 {
+    x["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == name)
+        .unwrap_or_else(|| panic!("no parameter {name}: {}", x["parameters"]))["value"]
+        .as_f64()
+        .unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a / b - 1.0).abs()
+}
+
+#[tokio::test]
+async fn the_calibration_is_the_impact_routes_result_at_the_check_velocity() {
+    for (code, model) in [
+        ("lammps", "hertz_tsuji"),
+        ("liggghts", "hertz"),
+        ("yade", "hertz_mindlin"),
+    ] {
+        let x =
+            export(json!({"material": "zeolite-4a", "code": code, "model": model, "velocities_m_per_s": [3.0, 1.0]}))
+                .await;
+        let (_, imp) = post(
+            "/api/v1/impact",
+            &json!({"material": "zeolite-4a", "velocity_m_per_s": 3.0}),
+        )
+        .await;
+        let p = &x["predicted"][0];
+        assert!(
+            rel(p["restitution"].as_f64().unwrap(), imp["restitution"].as_f64().unwrap()) < 1e-9,
+            "{code} {model}"
+        );
+        assert!(
+            rel(
+                p["contact_time_s"].as_f64().unwrap(),
+                imp["contact_time_s"].as_f64().unwrap()
+            ) < 1e-9
+        );
+        let g = &x["mismatch"][1]["granulab"];
+        let (_, imp1) = post(
+            "/api/v1/impact",
+            &json!({"material": "zeolite-4a", "velocity_m_per_s": 1.0}),
+        )
+        .await;
+        assert!(
+            rel(
+                g["restitution"].as_f64().unwrap(),
+                imp1["restitution"].as_f64().unwrap()
+            ) < 1e-12
+        );
+        assert!(x["input"].as_str().unwrap().contains("granulab_check e="));
+    }
+}
+
+/// Linear spring-dashpot with tension: e = exp(−γπ/ω_d), t_c = π/ω_d, the same at every
+/// velocity; LAMMPS hooke's dashpot is η_n0·m.
+#[tokio::test]
+async fn lammps_hooke_predictions_follow_the_linear_dashpot_closed_form() {
+    let x = export(
+        json!({"material": "gamma-alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2.0, 0.5, 4.0]}),
+    )
+    .await;
+    let m = x["calibration"]["mass_kg"].as_f64().unwrap();
+    let (k, eta) = (param(&x, "k_n"), param(&x, "η_n0"));
+    let gamma = eta / 2.0;
+    let wd = (k / m - gamma * gamma).sqrt();
+    for p in x["predicted"].as_array().unwrap() {
+        assert!(
+            rel(
+                p["restitution"].as_f64().unwrap(),
+                (-gamma * std::f64::consts::PI / wd).exp()
+            ) < 1e-8,
+            "{p}"
+        );
+        assert!(
+            rel(p["contact_time_s"].as_f64().unwrap(), std::f64::consts::PI / wd) < 1e-8,
+            "{p}"
+        );
+    }
+}
+
+/// LIGGGHTS hooke: k_n = (16/15)√R·Y*·(15 m V²/(16√R Y*))^(1/5), γ_n from e; with tension
+/// the restitution is the input's.
+#[tokio::test]
+async fn liggghts_hooke_stiffness_from_the_characteristic_velocity() {
+    let x = export(
+        json!({"material": "zeolite-13x", "code": "liggghts", "model": "hooke", "velocities_m_per_s": [1.5, 3.0]}),
+    )
+    .await;
+    let m = x["calibration"]["mass_kg"].as_f64().unwrap();
+    let r = x["calibration"]["diameter_m"].as_f64().unwrap() / 2.0;
+    let (y1, y2) = (
+        param(&x, "youngsModulus (type 1, granule)"),
+        param(&x, "youngsModulus (type 2, wall)"),
+    );
+    let (n1, n2) = (
+        param(&x, "poissonsRatio (type 1, granule)"),
+        param(&x, "poissonsRatio (type 2, wall)"),
+    );
+    let e = param(&x, "coefficientRestitution (1–2)");
+    let v = param(&x, "characteristicVelocity");
+    assert_eq!(v, 1.5);
+    let y = 1.0 / ((1.0 - n1 * n1) / y1 + (1.0 - n2 * n2) / y2);
+    let kn = 16.0 / 15.0 * r.sqrt() * y * (15.0 * m * v * v / (16.0 * r.sqrt() * y)).powf(0.2);
+    let pi = std::f64::consts::PI;
+    let gn = (4.0 * m * kn / (1.0 + (pi / e.ln()).powi(2))).sqrt();
+    let wd = (kn / m - (gn / (2.0 * m)).powi(2)).sqrt();
+    for p in x["predicted"].as_array().unwrap() {
+        assert!(rel(p["restitution"].as_f64().unwrap(), e) < 1e-8, "{p}");
+        assert!(rel(p["contact_time_s"].as_f64().unwrap(), pi / wd) < 1e-8, "{p}");
+    }
+}
+
+/// Yade's ViscElMat against a wall: k and c halved, the force clipped at zero; the
+/// clipped linear dashpot in closed form: x = A e^(−γt) sin ωt until k x + c ẋ = 0, then
+/// free flight.
+#[tokio::test]
+async fn yade_viscoelastic_wall_contact_in_closed_form() {
+    let x = export(json!({"material": "sodium-benzoate-fine", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1.0]})).await;
+    let m = x["calibration"]["mass_kg"].as_f64().unwrap();
+    let (tc_in, en) = (param(&x, "ViscElMat.tc"), param(&x, "ViscElMat.en"));
+    let pi = std::f64::consts::PI;
+    let k = 0.5 * m * (pi * pi + en.ln().powi(2)) / (tc_in * tc_in);
+    let c = 0.5 * m * (-2.0 * en.ln()) / tc_in;
+    let gamma = c / (2.0 * m);
+    let w = (k / m - gamma * gamma).sqrt();
+    // k sin ωt + c(ω cos ωt − γ sin ωt) = 0, ωt in (π/2, π)
+    let t0 = (pi + (-c * w / (k - c * gamma)).atan()) / w;
+    let a = 1.0 / w; // unit impact speed
+    let xs = a * (-gamma * t0).exp() * (w * t0).sin();
+    let vs = a * (-gamma * t0).exp() * (w * (w * t0).cos() - gamma * (w * t0).sin());
+    let p = &x["predicted"][0];
+    assert!(rel(p["restitution"].as_f64().unwrap(), -vs) < 1e-8, "{p} {}", -vs);
+    assert!(rel(p["contact_time_s"].as_f64().unwrap(), t0 + xs / -vs) < 1e-8, "{p}");
+    // the calibrated restitution and contact time are realised, not the material's en, tc
+    let conv: Vec<&str> = x["conventions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    assert!(conv.contains(&"wall_halves_stiffness_and_damping"), "{conv:?}");
+    assert!(
+        x["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w.as_str().unwrap().contains("m/2"))
+    );
+}
+
+/// Yade Hertz–Mindlin's wall radius: R* = R/2 lengthens the contact by 2^(1/5) exactly
+/// (the dashpot scales with √k_n, so the law is scale-free).
+#[tokio::test]
+async fn yade_wall_radius_lengthens_the_contact_by_two_to_the_fifth() {
+    let x = export(
+        json!({"material": "gamma-alumina", "code": "yade", "model": "hertz_mindlin", "velocities_m_per_s": [2.0]}),
+    )
+    .await;
+    let c = x["conventions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == "wall_radius")
+        .unwrap()
+        .clone();
+    assert!(
+        (c["relative_size"].as_f64().unwrap() - (2f64.powf(0.2) - 1.0)).abs() < 1e-6,
+        "{c}"
+    );
+}
+
+/// LAMMPS hertz/material's (1−ν): the spring is (1+ν) times stiffer; for the undamped
+/// Hertz part the contact time scales as k^(−2/5).
+#[tokio::test]
+async fn lammps_hertz_material_poisson_quirk_sized() {
+    let x = export(json!({"material": "zeolite-4a", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [2.0], "poisson_ratio": 0.3})).await;
+    let c = x["conventions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == "hertz_material_poisson")
+        .unwrap()
+        .clone();
+    let expected = 1.3f64.powf(-0.4) - 1.0;
+    assert!(
+        (c["relative_size"].as_f64().unwrap() - expected).abs() < 0.01,
+        "{c} against {expected}"
+    );
+    assert_eq!(param(&x, "ν"), 0.3);
+    assert_eq!(x["calibration"]["poisson_ratio_source"], "the request");
+    let t = x["conventions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == "tsuji_restitution")
+        .unwrap()
+        .clone();
+    assert!(
+        t["relative_size"].as_f64().unwrap() > 0.01,
+        "Tsuji's polynomial gives more than the e written: {t}"
+    );
+}
+
+#[tokio::test]
+async fn measured_restitution_replaces_the_laws_and_the_step_is_stable() {
+    let x = export(json!({"material": "zeolite-13x", "code": "liggghts", "model": "hertz", "velocities_m_per_s": [2.0, 4.0], "measured_restitution": 0.644, "svg": true})).await;
+    for m in x["mismatch"].as_array().unwrap() {
+        assert!(rel(m["granulab"]["restitution"].as_f64().unwrap(), 0.644) < 1e-15);
+    }
+    assert!(rel(x["predicted"][0]["restitution"].as_f64().unwrap(), 0.644) < 1e-9);
+    // LIGGGHTS' hertz damping gives a velocity-independent restitution
+    assert!(rel(x["predicted"][1]["restitution"].as_f64().unwrap(), 0.644) < 1e-6);
+    let t = &x["timestep"];
+    assert!(t["stability_margin"].as_f64().unwrap() > 5.0, "{t}");
+    assert!(t["restitution_error_at_timestep"].as_f64().unwrap().abs() < 0.01, "{t}");
+    assert!(x["chart_svg"].as_str().unwrap().starts_with("<svg"));
+}
+
+#[tokio::test]
+async fn the_same_request_gives_the_same_bytes() {
+    let body =
+        json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1.0, 2.0]})
+            .to_string();
+    let (_, _, a) = post_json("/api/v1/dem-export", &body, "application/json").await;
+    let (_, _, b) = post_json("/api/v1/dem-export", &body, "application/json").await;
+    assert_eq!(a, b);
+}
+
+#[tokio::test]
+async fn bad_requests_name_their_fields() {
+    let cases = [
+        (
+            json!({"material": "gamma-alumina", "code": "pfc", "model": "hooke", "velocities_m_per_s": [1]}),
+            "/code",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "hooke", "velocities_m_per_s": [1]}),
+            "/model",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": []}),
+            "/velocities_m_per_s",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, -2]}),
+            "/velocities_m_per_s/1",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "angle_deg": 30}),
+            "/angle_deg",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "velocity_m_per_s": 2}),
+            "/velocity_m_per_s",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "measured_restitution": 1.5}),
+            "/measured_restitution",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "poisson_ratio": 0.7}),
+            "/poisson_ratio",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "target": {"youngs_modulus_pa": 1e9, "poisson_ratio": 0.3, "diameter_m": 1e-3, "density_kg_m3": 1000}}),
+            "/target",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "colour": "red"}),
+            "/colour",
+        ),
+        (
+            json!({"code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1]}),
+            "/law",
+        ),
+        // Tsuji's polynomial stops at α = 1.27: LAMMPS' tsuji damping cannot go this low
+        (
+            json!({"material": "gamma-alumina", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [1], "measured_restitution": 0.05}),
+            "/model",
+        ),
+    ];
+    for (body, field) in cases {
+        let (s, v) = post("/api/v1/dem-export", &body).await;
+        assert_eq!(s, 422, "{body}: {v}");
+        assert!(error_fields(&v).contains(&field), "{body}: {v}");
+        let text = v.to_string();
+        assert!(!text.contains("f64") && !text.contains("Option<"), "{text}");
+    }
+}
