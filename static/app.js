@@ -14,6 +14,7 @@ function showTab(name) {
   $("panel-wp").hidden = name !== "wp";
   $("panel-drop").hidden = name !== "drop";
   $("panel-repro").hidden = name !== "repro";
+  $("panel-dem").hidden = name !== "dem";
   if (name === "repro" && !$("r-tables").dataset.loaded) loadReproduction();
 }
 
@@ -505,6 +506,55 @@ async function runSweep() {
   }
 }
 
+// The DEM export tab: one request, the code's parameters, the mismatch table and chart,
+// the check input to download.
+const demModels = { lammps: ["hertz_tsuji", "hertz_viscoelastic", "hooke"], liggghts: ["hertz", "hooke"], yade: ["viscoelastic", "hertz_mindlin"] };
+function fillDemModels() {
+  $("x-model").innerHTML = demModels[$("x-code").value].map((m) => `<option value="${m}">${m}</option>`).join("");
+}
+
+async function runDemExport(ev) {
+  ev.preventDefault();
+  $("x-run").disabled = true;
+  try {
+    for (const e of $("panel-dem").querySelectorAll(".err")) e.textContent = "";
+    const body = { material: $("x-material").value, code: $("x-code").value, model: $("x-model").value, svg: true,
+      velocities_m_per_s: $("x-velocities").value.split(/[ ,;]+/).filter((x) => x !== "").map(Number) };
+    if ($("x-measured").value !== "") body.measured_restitution = Number($("x-measured").value);
+    const resp = await post("/api/v1/dem-export", body, "application/json");
+    const data = await resp.json();
+    if (!resp.ok) {
+      let placed = false;
+      for (const fe of data.errors || []) {
+        let field = fe.field;
+        let t = null;
+        while (!t && field) {
+          t = $("panel-dem").querySelector(`.err[data-for="${field}"]`);
+          field = field.slice(0, field.lastIndexOf("/"));
+        }
+        if (t) { t.textContent = fe.message; placed = true; }
+      }
+      if (!placed) $("x-error").textContent = data.detail || data.title;
+      return;
+    }
+    $("x-results").hidden = false;
+    $("x-title").textContent = `${data.code_version}: ${data.model}`;
+    $("x-params").tBodies[0].innerHTML = data.parameters.map((p) => `<tr><td>${p.name}</td><td class="value">${Number(p.value).toPrecision(8)}</td><td>${p.unit}</td><td>${p.meaning}</td></tr>`).join("");
+    const t = data.timestep;
+    $("x-step").textContent = `Step to use: ${t.timestep_s.toExponential(3)} s (velocity Verlet is stable up to ${t.critical_timestep_s.toExponential(3)} s, margin ${t.stability_margin.toFixed(1)}; at this step e changes by ${(100 * t.restitution_error_at_timestep).toFixed(3)} %).`;
+    $("x-warnings").innerHTML = data.warnings.map((w) => `<li>${w}</li>`).join("");
+    $("x-mismatch").tBodies[0].innerHTML = data.mismatch.map((m) => `<tr><td>${m.velocity_m_per_s}</td><td>${m.granulab.restitution.toFixed(4)}</td><td>${m.code.restitution.toFixed(4)}</td><td>${(1e6 * m.granulab.contact_time_s).toFixed(3)}</td><td>${(1e6 * m.code.contact_time_s).toFixed(3)}</td><td>${m.granulab.max_force_n.toFixed(3)}</td><td>${m.code.max_force_n.toFixed(3)}</td></tr>`).join("");
+    $("x-chart").innerHTML = data.chart_svg || "";
+    $("x-input").textContent = data.input;
+    $("x-command").textContent = data.check.command;
+    const link = $("x-download");
+    link.download = data.check.file_name;
+    link.href = URL.createObjectURL(new Blob([data.input], { type: "text/plain" }));
+  } finally {
+    $("x-run").disabled = false;
+  }
+}
+
 async function init() {
   for (const t of document.querySelectorAll(".tab")) t.addEventListener("click", () => showTab(t.dataset.tab));
   $("law-type").addEventListener("change", buildLawFields);
@@ -516,6 +566,9 @@ async function init() {
   $("r-tables").addEventListener("click", runReproductionRow);
   $("d-series-run").addEventListener("click", runSeries);
   $("d-sweep-run").addEventListener("click", runSweep);
+  $("x-form").addEventListener("submit", runDemExport);
+  $("x-code").addEventListener("change", fillDemModels);
+  fillDemModels();
   renderSteps();
   $("c-steps").addEventListener("change", onStepsInput);
   $("c-steps").addEventListener("click", onStepsClick);
@@ -553,6 +606,13 @@ async function init() {
     o.textContent = `${m.id} — ${m.name}`;
     $("d-material").appendChild(o);
   }
+  for (const m of materials.filter((x) => x.default_laws.drop)) {
+    const o = document.createElement("option");
+    o.value = m.id;
+    o.textContent = `${m.id} — ${m.name}`;
+    $("x-material").appendChild(o);
+  }
+  $("x-material").value = "gamma-alumina";
   $("d-material").value = "gamma-alumina";
   $("c-material").value = "zeolite-13x";
   $("material").value = "gamma-alumina";

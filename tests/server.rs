@@ -127,7 +127,7 @@ fn web_page_in_headless_chromium() {
     println!("{stdout}{}", String::from_utf8_lossy(&out.stderr));
     server.terminate();
     assert!(out.status.success(), "browser tests failed:\n{stdout}");
-    assert!(stdout.contains("10 passed, 0 failed"), "{stdout}");
+    assert!(stdout.contains("11 passed, 0 failed"), "{stdout}");
 }
 
 #[test]

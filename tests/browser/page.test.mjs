@@ -255,6 +255,32 @@ await check("the reproduction tab shows every row coloured by its status and run
   assert(errors.length === 0, "console errors: " + errors.join("; "));
 });
 
+await check("the DEM export tab fits a Yade model, shows the mismatch and offers the check input", async (page, errors) => {
+  await page.goto(base + "/");
+  await page.waitForSelector("body[data-ready=true]");
+  await page.click("#tab-dem");
+  await page.selectOption("#x-code", "yade");
+  await page.selectOption("#x-model", "hertz_mindlin");
+  await page.click("#x-run");
+  await page.waitForFunction(() => document.querySelectorAll("#x-mismatch tbody tr").length === 5, null, { timeout: 15000 });
+  const params = await page.textContent("#x-params");
+  assert(params.includes("FrictMat.young (granule)") && params.includes("Ip2_FrictMat_FrictMat_MindlinPhys.en"), params);
+  const warnings = await page.textContent("#x-warnings");
+  assert(warnings.includes("R* = R/2"), "the wall-radius convention is warned: " + warnings);
+  const first = await page.textContent("#x-mismatch tbody tr td:nth-child(2)");
+  const code = await page.textContent("#x-mismatch tbody tr td:nth-child(3)");
+  assert(first === code && first === "0.7349", `the check velocity reproduces granulab's e: ${first} / ${code}`);
+  assert((await page.textContent("#x-input")).includes("granulab_check e="), "the check input");
+  assert((await page.getAttribute("#x-download", "href")).startsWith("blob:"), "download link");
+  assert((await page.getAttribute("#x-download", "download")) === "granulab_check.py", "Yade's file name");
+  assert((await page.locator("#x-chart svg").count()) === 1, "the chart");
+  assert(errors.length === 0, "console errors: " + errors.join("; "));
+  // a bad velocity: the server's message next to the field
+  await page.fill("#x-velocities", "1, -2");
+  await page.click("#x-run");
+  await page.waitForFunction(() => document.querySelector('#panel-dem .err[data-for="/velocities_m_per_s"]').textContent.includes("out of range"), null, { timeout: 15000 });
+});
+
 await browser.close();
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);
