@@ -214,12 +214,19 @@ fn warnings(
     let (de, ve) = worst(&|m| m.code.restitution / m.granulab.restitution - 1.0);
     let (dt, vt) = worst(&|m| m.code.contact_time_s / m.granulab.contact_time_s - 1.0);
     let (df, vf) = worst(&|m| m.code.max_force_n / m.granulab.max_force_n - 1.0);
-    if de.abs() > WARNING_THRESHOLD || dt.abs() > WARNING_THRESHOLD || df.abs() > WARNING_THRESHOLD {
+    let parts: Vec<String> = [
+        ("restitution", de, ve),
+        ("contact time", dt, vt),
+        ("peak force", df, vf),
+    ]
+    .iter()
+    .filter(|(_, d, _)| d.abs() > WARNING_THRESHOLD)
+    .map(|(name, d, v)| format!("{name} by up to {:+.1} % (at {v} m/s)", 100.0 * d))
+    .collect();
+    if !parts.is_empty() {
         w.push(format!(
-            "across the velocity range the code's model departs from granulab's law: restitution by up to {:+.1} % (at {ve} m/s), contact time by {:+.1} % (at {vt} m/s), peak force by {:+.1} % (at {vf} m/s); see mismatch",
-            100.0 * de,
-            100.0 * dt,
-            100.0 * df
+            "across the velocity range the code's model departs from granulab's law: {}; see mismatch",
+            parts.join(", ")
         ));
     }
     if timestep.restitution_error.abs() > WARNING_THRESHOLD {
