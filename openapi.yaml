@@ -349,7 +349,7 @@ paths:
         every velocity (`predicted`), the mismatch between the code's model and granulab's law,
         each convention with its size, and a warning for each above 1e-3. Verified by running
         Debian's lammps 20220106, liggghts 3.8.0 and yade 2023.02a (tests/dem_codes.rs).
-        Models: lammps `hertz_tsuji`, `hertz_viscoelastic`, `hooke`; liggghts `hertz`, `hooke`;
+        Models: lammps `hertz_tsuji`, `hertz_viscoelastic`, `hooke`; liggghts `hertz`, `hooke`, `thornton_ning`;
         yade `viscoelastic`, `hertz_mindlin`.
       requestBody:
         required: true
@@ -665,7 +665,7 @@ components:
         law: { $ref: "#/components/schemas/Law" }
         target: { $ref: "#/components/schemas/Target" }
         code: { type: string, enum: [lammps, liggghts, yade] }
-        model: { type: string, enum: [hertz_tsuji, hertz_viscoelastic, hooke, hertz, viscoelastic, hertz_mindlin], description: "lammps: hertz_tsuji, hertz_viscoelastic, hooke; liggghts: hertz, hooke; yade: viscoelastic, hertz_mindlin" }
+        model: { type: string, enum: [hertz_tsuji, hertz_viscoelastic, hooke, hertz, thornton_ning, viscoelastic, hertz_mindlin], description: "lammps: hertz_tsuji, hertz_viscoelastic, hooke; liggghts: hertz, hooke, thornton_ning; yade: viscoelastic, hertz_mindlin" }
         velocities_m_per_s:
           type: array
           minItems: 1

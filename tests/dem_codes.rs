@@ -19,12 +19,13 @@ const PRESETS: [&str; 5] = [
     "sodium-benzoate-fine",
     "sodium-benzoate-coarse",
 ];
-const MODELS: [(&str, &str); 7] = [
+const MODELS: [(&str, &str); 8] = [
     ("lammps", "hertz_tsuji"),
     ("lammps", "hertz_viscoelastic"),
     ("lammps", "hooke"),
     ("liggghts", "hertz"),
     ("liggghts", "hooke"),
+    ("liggghts", "thornton_ning"),
     ("yade", "viscoelastic"),
     ("yade", "hertz_mindlin"),
 ];

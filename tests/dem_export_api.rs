@@ -227,6 +227,66 @@ async fn lammps_hertz_material_poisson_quirk_sized() {
     );
 }
 
+/// LIGGGHTS thornton_ning in closed form (written here): Hertz K = (4/3)Y*√R to
+/// δ_y = a_y²/R, slope 2Y*a_y beyond; unloading F_max − K(δ_max^1.5 − δ^1.5) to zero;
+/// e² = W_unloading/W_loading; and its unloading against Thornton's (1997) e(v/v_y).
+#[tokio::test]
+async fn liggghts_thornton_ning_in_closed_form() {
+    let x = export(json!({"material": "zeolite-13x", "law": {"type": "elastic-plastic"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [4.0, 2.0, 5.0]})).await;
+    let m = x["calibration"]["mass_kg"].as_f64().unwrap();
+    let rho = x["calibration"]["density_kg_m3"].as_f64().unwrap();
+    let r = x["calibration"]["diameter_m"].as_f64().unwrap() / 2.0;
+    let (y1, y2) = (
+        param(&x, "youngsModulus (type 1, granule)"),
+        param(&x, "youngsModulus (type 2, wall)"),
+    );
+    let (n1, n2) = (
+        param(&x, "poissonsRatio (type 1, granule)"),
+        param(&x, "poissonsRatio (type 2, wall)"),
+    );
+    let y = 1.0 / ((1.0 - n1 * n1) / y1 + (1.0 - n2 * n2) / y2);
+    let ay = param(&x, "coefficientYieldRatio (type 1)") * r;
+    let k = 4.0 / 3.0 * y * r.sqrt();
+    let (dy, kp) = (ay * ay / r, 2.0 * y * ay);
+    let fy = k * dy.powf(1.5);
+    for p in x["predicted"].as_array().unwrap() {
+        let v = p["velocity_m_per_s"].as_f64().unwrap();
+        let w = 0.5 * m * v * v;
+        let wy = 0.4 * k * dy.powf(2.5);
+        assert!(w > wy, "the check velocities yield");
+        let dm = dy + (-fy + (fy * fy + 2.0 * kp * (w - wy)).sqrt()) / kp;
+        let fm = fy + kp * (dm - dy);
+        let d0 = (dm.powf(1.5) - fm / k).powf(2.0 / 3.0);
+        let w_un = (fm - k * dm.powf(1.5)) * (dm - d0) + 0.4 * k * (dm.powf(2.5) - d0.powf(2.5));
+        assert!(rel(p["restitution"].as_f64().unwrap(), (w_un / w).sqrt()) < 1e-8, "{p}");
+        assert!(rel(p["max_force_n"].as_f64().unwrap(), fm) < 1e-9, "{p}");
+    }
+    // Thornton (1997) with the same yield: σ_y = 2Y*a_y/(πR), v_y = (πσ_y/(2Y*))²√(2σ_y/(5ρ))
+    let pi = std::f64::consts::PI;
+    let sy = 2.0 * y * ay / (pi * r);
+    let vy = (pi * sy / (2.0 * y)).powi(2) * (2.0 * sy / (5.0 * rho)).sqrt();
+    let q = vy / 4.0;
+    let e_thornton = (6.0 * 3f64.sqrt() / 5.0).sqrt()
+        * (1.0 - q * q / 6.0).sqrt()
+        * (q / (q + 2.0 * (1.2 - q * q / 5.0).sqrt())).powf(0.25);
+    let c = x["conventions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == "unloading_radius")
+        .unwrap()
+        .clone();
+    let e0 = x["predicted"][0]["restitution"].as_f64().unwrap();
+    assert!(
+        (c["relative_size"].as_f64().unwrap() - (e0 / e_thornton - 1.0)).abs() < 1e-8,
+        "{c}"
+    );
+    assert!(
+        c["relative_size"].as_f64().unwrap() < -0.01,
+        "the code unloads below Thornton: {c}"
+    );
+}
+
 #[tokio::test]
 async fn measured_restitution_replaces_the_laws_and_the_step_is_stable() {
     let x = export(json!({"material": "zeolite-13x", "code": "liggghts", "model": "hertz", "velocities_m_per_s": [2.0, 4.0], "measured_restitution": 0.644, "svg": true})).await;

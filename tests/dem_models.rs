@@ -6,7 +6,7 @@
 
 use granulab::contact::geometry::ElasticBody;
 use granulab::dem::codes::{GranuleData, Inputs, Model, Setup};
-use granulab::dem::collision::collide;
+use granulab::dem::collision::collide_law;
 use granulab::math::PI;
 
 fn setup(wall: Option<ElasticBody>) -> Setup {
@@ -24,7 +24,7 @@ fn setup(wall: Option<ElasticBody>) -> Setup {
 }
 
 fn check(model: Model, s: &Setup, inputs: Inputs, e_code: f64, tc_code: f64) {
-    let c = collide(&model.law(s, inputs), s.granule.mass, 1.0, None).unwrap();
+    let c = collide_law(&model.law(s, inputs), s.granule.mass, 1.0, None).unwrap();
     // the codes' own discretisation at 1e-9 s is below 3e-5
     assert!(
         (c.restitution / e_code - 1.0).abs() < 5e-5,
@@ -62,6 +62,23 @@ fn liggghts_hertz_with_a_wall_of_its_own() {
         damping: 0.7,
     };
     check(Model::LiggghtsHertz, &s, i, 0.699996856419776, 7.62012634028274e-06);
+}
+
+/// LIGGGHTS `model thornton_ning`, the same granule and wall, coefficientYieldRatio 0.02,
+/// no surface energy (the step's first-order error in the incremental force is 7e-5).
+#[test]
+fn liggghts_thornton_ning_unloads_with_the_granules_radius() {
+    let s = setup(Some(ElasticBody {
+        youngs_modulus: 2.1e11,
+        poisson_ratio: 0.3,
+    }));
+    let i = Inputs {
+        stiffness: 1e10,
+        damping: 0.02,
+    };
+    let c = collide_law(&Model::LiggghtsThorntonNing.law(&s, i), s.granule.mass, 1.0, None).unwrap();
+    assert!((c.restitution / 0.604596039518184 - 1.0).abs() < 2e-4, "{c:?}");
+    assert!((c.contact_time_s / 1.0824550351458e-05 - 1.0).abs() < 2e-4, "{c:?}");
 }
 
 /// Yade `ViscElMat(en=0.7, tc=1e-5)` against `utils.wall`: t_c = 1.41e-5 s and e = 0.788

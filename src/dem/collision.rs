@@ -4,6 +4,7 @@
 //! code steps it (velocity Verlet at a fixed step, the end found at step ends).
 
 use super::dashpot::PowerDashpot;
+use super::law::CodeLaw;
 use crate::math::Real;
 use crate::numerics::ode::{EventSystem, Limit, Method, OdeSystem, StepOutcome, Stepper, StepperConfig, Vector};
 use std::time::Instant;
@@ -88,6 +89,33 @@ impl EventSystem<2> for Ode {
             Event::Separation => y[0],
             Event::ForceZero => self.law.unclipped_force(y[0], y[1]),
         }
+    }
+}
+
+/// One impact on any code law, to high accuracy.
+pub fn collide_law(
+    law: &CodeLaw,
+    mass: Real,
+    speed: Real,
+    deadline: Option<Instant>,
+) -> Result<Collision, CollisionError> {
+    match law {
+        CodeLaw::Dashpot(l) => collide(l, mass, speed, deadline),
+        CodeLaw::ThorntonNing(l) => super::thornton_ning::collide(l, mass, speed, deadline),
+    }
+}
+
+/// One impact on any code law stepped as the code steps it.
+pub fn collide_law_verlet(
+    law: &CodeLaw,
+    mass: Real,
+    speed: Real,
+    dt: Real,
+    deadline: Option<Instant>,
+) -> Result<Collision, CollisionError> {
+    match law {
+        CodeLaw::Dashpot(l) => collide_verlet(l, mass, speed, dt, deadline),
+        CodeLaw::ThorntonNing(l) => super::thornton_ning::collide_verlet(l, mass, speed, dt, deadline),
     }
 }
 

@@ -5,6 +5,9 @@
 use super::codes::{Convention, Inputs, Model, Setup, lammps};
 use super::collision::{Collision, CollisionError, collide};
 use super::dashpot::PowerDashpot;
+use super::law::CodeLaw;
+use super::thornton_ning::ThorntonNing;
+use crate::closed_form::restitution::{thornton, thornton_yield_velocity};
 use crate::math::Real;
 use std::time::Instant;
 
@@ -17,7 +20,10 @@ pub fn conventions(
     deadline: Option<Instant>,
 ) -> Result<Vec<Convention>, CollisionError> {
     let m = setup.granule.mass;
-    let law = model.law(setup, inputs);
+    let law = match model.law(setup, inputs) {
+        CodeLaw::Dashpot(l) => l,
+        CodeLaw::ThorntonNing(l) => return thornton_ning(&l, setup, speed, deadline),
+    };
     let run = |l: &PowerDashpot| collide(l, m, speed, deadline);
     let code = run(&law)?;
     let mut out = Vec::new();
@@ -121,7 +127,7 @@ pub fn conventions(
                 compensated: true,
             });
         }
-        Model::LammpsHooke => {}
+        Model::LammpsHooke | Model::LiggghtsThorntonNing => {}
     }
     Ok(out)
 }
@@ -152,4 +158,37 @@ fn tension(
             compensated: true,
         }
     })
+}
+
+/// thornton_ning's unloading against Thornton's (1997) with the same yield: the code
+/// unloads with the radius unchanged; Thornton with the enlarged R_p.
+fn thornton_ning(
+    law: &ThorntonNing,
+    setup: &Setup,
+    speed: Real,
+    deadline: Option<Instant>,
+) -> Result<Vec<Convention>, CollisionError> {
+    let code = super::thornton_ning::collide(law, setup.granule.mass, speed, deadline)?;
+    let v_y = thornton_yield_velocity(law.yield_stress(), law.modulus, setup.granule.density);
+    let textbook = thornton(speed, v_y);
+    Ok(vec![
+        Convention {
+            name: "unloading_radius",
+            description: format!(
+                "thornton_ning unloads with the Hertz tangent of the current overlap and the granule's radius (with zero surface energy its modified radius is R), where Thornton (1997) unloads along a Hertz curve of the enlarged radius R_p: e = {:.4} against Thornton's {:.4} for the same yield (σ_y = {:.3e} Pa, v_y = {:.3} m/s); the exported yield ratio is chosen for the code's e",
+                code.restitution,
+                textbook,
+                law.yield_stress(),
+                v_y
+            ),
+            relative_size: code.restitution / textbook - 1.0,
+            compensated: true,
+        },
+        Convention {
+            name: "incremental_force",
+            description: "the code integrates the force step by step (f += k_n·Δδ), so its result depends on the step to first order; see timestep".into(),
+            relative_size: 0.0,
+            compensated: false,
+        },
+    ])
 }

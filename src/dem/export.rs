@@ -3,7 +3,7 @@
 //! velocity range, and the mismatch between the code's model and granulab's law there.
 
 use super::codes::{self, CheckRun, Convention, Inputs, Model, Parameter, Setup};
-use super::collision::{Collision, CollisionError, collide, collide_verlet, undamped_max_overlap};
+use super::collision::{Collision, CollisionError, collide_law, collide_law_verlet};
 use super::conventions::conventions;
 use super::fit::{Aim, FitError, fit};
 use crate::math::Real;
@@ -127,7 +127,7 @@ pub fn export(
     let m = setup.granule.mass;
     let mut predicted = Vec::with_capacity(references.len());
     for r in references {
-        predicted.push(reference(r.speed, &collide(&law, m, r.speed, deadline)?));
+        predicted.push(reference(r.speed, &collide_law(&law, m, r.speed, deadline)?));
     }
     let mismatch = references
         .iter()
@@ -140,10 +140,10 @@ pub fn export(
         .map(|p| p.contact_time_s)
         .fold(Real::INFINITY, Real::min);
     let v_max = predicted.iter().map(|p| p.speed).fold(0.0, Real::max);
-    let k_max = law.spring_slope(undamped_max_overlap(&law, m, v_max));
+    let k_max = law.max_tangent_stiffness(law.max_overlap_bound(m, v_max));
     let critical = 2.0 * (m / k_max).sqrt();
     let dt = tc_min / PRODUCTION_STEPS_PER_CONTACT;
-    let stepped = collide_verlet(&law, m, first.speed, dt, deadline)?;
+    let stepped = collide_law_verlet(&law, m, first.speed, dt, deadline)?;
     let timestep = Timestep {
         timestep_s: dt,
         critical_timestep_s: critical,

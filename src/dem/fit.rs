@@ -3,7 +3,7 @@
 //! time by the model's power law t_c ∝ p_k^s, alternating until both agree to 1e-12.
 
 use super::codes::{DampingRange, Inputs, Model, Setup};
-use super::collision::{Collision, CollisionError, collide, undamped_max_overlap};
+use super::collision::{Collision, CollisionError, collide_law, undamped_max_overlap};
 use crate::math::Real;
 use crate::numerics::roots::brent;
 use std::time::Instant;
@@ -52,11 +52,12 @@ pub enum FitError {
 /// Fit the model's inputs to `aim`.
 pub fn fit(model: Model, setup: &Setup, aim: Aim, deadline: Option<Instant>) -> Result<Fitted, FitError> {
     let mut stiffness = model.stiffness_guess(setup, aim.contact_time_s, aim.speed);
-    let s = model.contact_time_exponent();
+    let s_model = model.contact_time_exponent();
+    let mut previous: Option<(Real, Real)> = None;
     for iteration in 1..=60 {
         let damping = solve_damping(model, setup, stiffness, aim, deadline)?;
         let inputs = Inputs { stiffness, damping };
-        let c = collide(&model.law(setup, inputs), setup.granule.mass, aim.speed, deadline)?;
+        let c = collide_law(&model.law(setup, inputs), setup.granule.mass, aim.speed, deadline)?;
         let ratio = c.contact_time_s / aim.contact_time_s;
         if (ratio - 1.0).abs() < 1e-12 && iteration > 1 {
             return Ok(Fitted {
@@ -65,7 +66,17 @@ pub fn fit(model: Model, setup: &Setup, aim: Aim, deadline: Option<Instant>) -> 
                 iterations: iteration,
             });
         }
-        stiffness *= ratio.powf(-1.0 / s);
+        // ln t_c against ln p_k: the model's exponent first, then the secant's
+        let (lk, lt) = (stiffness.ln(), c.contact_time_s.ln());
+        let slope = match previous {
+            Some((lk0, lt0)) if (lk - lk0).abs() > 1e-14 => {
+                let s = (lt - lt0) / (lk - lk0);
+                if s.is_finite() && s * s_model > 0.0 { s } else { s_model }
+            }
+            _ => s_model,
+        };
+        previous = Some((lk, lt));
+        stiffness = (lk - ratio.ln() / slope).exp();
     }
     Err(FitError::NoConvergence)
 }
@@ -77,7 +88,7 @@ fn restitution(
     speed: Real,
     deadline: Option<Instant>,
 ) -> Result<Real, CollisionError> {
-    Ok(collide(&model.law(setup, inputs), setup.granule.mass, speed, deadline)?.restitution)
+    Ok(collide_law(&model.law(setup, inputs), setup.granule.mass, speed, deadline)?.restitution)
 }
 
 /// The damping input giving the aim's restitution at this stiffness; at the undamped end
@@ -111,13 +122,16 @@ fn solve_damping(
                 return Ok(0.0);
             }
             // a start at a damping ratio of about 0.1 at the undamped maximum overlap
-            let law1 = model.law(
-                setup,
-                Inputs {
-                    stiffness,
-                    damping: 1.0,
-                },
-            );
+            let law1 = *model
+                .law(
+                    setup,
+                    Inputs {
+                        stiffness,
+                        damping: 1.0,
+                    },
+                )
+                .dashpot()
+                .expect("a damping coefficient belongs to a spring-dashpot");
             let m = setup.granule.mass;
             let s_max = undamped_max_overlap(&law1, m, aim.speed);
             let c1 = law1.damping
@@ -136,6 +150,25 @@ fn solve_damping(
                 }
             }
             (0.0, hi, false)
+        }
+        DampingRange::YieldRatio => {
+            // above the contact radius of the elastic impact nothing yields (e = 1)
+            let e1 = setup.effective_modulus(stiffness);
+            let (m, r, v) = (setup.granule.mass, setup.granule.radius, aim.speed);
+            let s_hertz = (15.0 * m * v * v / (16.0 * e1 * r.sqrt())).powf(0.4);
+            let hi = 1.001 * (r * s_hertz).sqrt() / r;
+            if aim.restitution >= 1.0 - 1e-12 {
+                return Ok(hi);
+            }
+            let lo = 1e-4 * hi;
+            let bottom = e_of(lo)?;
+            if aim.restitution < bottom {
+                return Err(FitError::TooLow {
+                    lowest: bottom,
+                    asked: aim.restitution,
+                });
+            }
+            (lo, hi, true)
         }
     };
     let root = brent(

@@ -11,6 +11,8 @@ pub mod conventions;
 pub mod dashpot;
 pub mod export;
 pub mod fit;
+pub mod law;
+pub mod thornton_ning;
 
 pub use codes::{Code, GranuleData, Inputs, Model, Setup};
 pub use export::{Export, ExportError, Reference, export};

@@ -11,6 +11,8 @@
 
 use super::{CheckRun, Inputs, Model, Parameter, Setup, num};
 use crate::dem::dashpot::PowerDashpot;
+use crate::dem::law::CodeLaw;
+use crate::dem::thornton_ning::ThorntonNing;
 use crate::math::{PI, Real};
 
 /// LIGGGHTS' β from the coefficient of restitution (≤ 0).
@@ -23,7 +25,7 @@ pub fn beta(e: Real) -> Real {
 }
 
 /// The force law of a LIGGGHTS model.
-pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> PowerDashpot {
+pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> CodeLaw {
     let g = &setup.granule;
     let (m, r) = (g.mass, g.radius);
     let y = setup.effective_modulus(inputs.stiffness);
@@ -37,21 +39,26 @@ pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> PowerDashpot {
             } else {
                 (4.0 * m * kn / (1.0 + (PI / e.ln()).powi(2))).sqrt()
             };
-            PowerDashpot {
+            CodeLaw::Dashpot(PowerDashpot {
                 stiffness: kn,
                 exponent: 1.0,
                 damping: gamma,
                 damping_exponent: 0.0,
                 no_tension: false,
-            }
+            })
         }
-        _ => PowerDashpot {
+        Model::LiggghtsThorntonNing => CodeLaw::ThorntonNing(ThorntonNing {
+            modulus: y,
+            radius: r,
+            yield_radius: inputs.damping * r,
+        }),
+        _ => CodeLaw::Dashpot(PowerDashpot {
             stiffness: 4.0 / 3.0 * y * r.sqrt(),
             exponent: 1.5,
             damping: 2.0 * (5.0_f64 / 6.0).sqrt() * (-beta(e)) * (2.0 * y * r.sqrt() * m).sqrt(),
             damping_exponent: 0.25,
             no_tension: false,
-        },
+        }),
     }
 }
 
@@ -83,13 +90,34 @@ pub fn parameters(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun)
             unit: "1",
             meaning: "the target's Poisson ratio".into(),
         },
-        Parameter {
+    ];
+    if model == Model::LiggghtsThorntonNing {
+        p.push(Parameter {
+            name: "coefficientYieldRatio (type 1)".into(),
+            value: inputs.damping,
+            unit: "1",
+            meaning: "fix property/global coefficientYieldRatio peratomtype: the contact radius at yield over the granule's radius".into(),
+        });
+        p.push(Parameter {
+            name: "surfaceEnergy (1–2)".into(),
+            value: 0.0,
+            unit: "J/m²",
+            meaning: "fix property/global surfaceEnergy peratomtypepair: no adhesion".into(),
+        });
+        p.push(Parameter {
+            name: "coefficientRestitution (1–2)".into(),
+            value: 1.0,
+            unit: "1",
+            meaning: "required by the model for its tangential damping only; the normal force has no dashpot".into(),
+        });
+    } else {
+        p.push(Parameter {
             name: "coefficientRestitution (1–2)".into(),
             value: inputs.damping,
             unit: "1",
             meaning: "fix property/global coefficientRestitution peratomtypepair".into(),
-        },
-    ];
+        });
+    }
     if model == Model::LiggghtsHooke {
         p.push(Parameter {
             name: "characteristicVelocity".into(),
@@ -106,19 +134,30 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
     let g = &setup.granule;
     let d = 2.0 * g.radius;
     let w = setup.wall_body(inputs.stiffness);
-    let e = num(inputs.damping);
-    let name = if model == Model::LiggghtsHooke {
-        "hooke"
-    } else {
-        "hertz"
+    let name = match model {
+        Model::LiggghtsHooke => "hooke",
+        Model::LiggghtsThorntonNing => "thornton_ning",
+        _ => "hertz",
     };
-    let char_vel = if model == Model::LiggghtsHooke {
-        format!(
+    // thornton_ning has no normal dashpot; its coefficientRestitution damps the tangential
+    // force only, and the export's impacts are frictionless
+    let e = num(if model == Model::LiggghtsThorntonNing {
+        1.0
+    } else {
+        inputs.damping
+    });
+    let char_vel = match model {
+        Model::LiggghtsHooke => format!(
             "fix m5 all property/global characteristicVelocity scalar {}\n",
             num(check.speed)
-        )
-    } else {
-        String::new()
+        ),
+        Model::LiggghtsThorntonNing => format!(
+            "fix m5 all property/global surfaceEnergy peratomtypepair 2 0.0 0.0 0.0 0.0\n\
+             fix m6 all property/global coefficientYieldRatio peratomtype {} {}\n",
+            num(inputs.damping),
+            num(inputs.damping)
+        ),
+        _ => String::new(),
     };
     format!(
         "# granulab export: {desc}\n\

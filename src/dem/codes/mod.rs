@@ -10,7 +10,7 @@ pub mod lammps;
 pub mod liggghts;
 pub mod yade;
 
-use super::dashpot::PowerDashpot;
+use super::law::CodeLaw;
 use crate::contact::geometry::ElasticBody;
 use crate::math::{PI, Real};
 
@@ -89,6 +89,8 @@ pub enum Model {
     LiggghtsHertz,
     /// LIGGGHTS `model hooke` (stiffness from the characteristic velocity).
     LiggghtsHooke,
+    /// LIGGGHTS `model thornton_ning` (elastic-perfectly plastic, no surface energy).
+    LiggghtsThorntonNing,
     /// Yade `ViscElMat` with `Law2_ScGeom_ViscElPhys_Basic` (en, tc).
     YadeViscoelastic,
     /// Yade `FrictMat` with `Ip2_FrictMat_FrictMat_MindlinPhys(en)` and
@@ -98,12 +100,13 @@ pub enum Model {
 
 impl Model {
     /// Every model.
-    pub const ALL: [Model; 7] = [
+    pub const ALL: [Model; 8] = [
         Model::LammpsHertzTsuji,
         Model::LammpsHertzViscoelastic,
         Model::LammpsHooke,
         Model::LiggghtsHertz,
         Model::LiggghtsHooke,
+        Model::LiggghtsThorntonNing,
         Model::YadeViscoelastic,
         Model::YadeHertzMindlin,
     ];
@@ -112,7 +115,7 @@ impl Model {
     pub fn code(self) -> Code {
         match self {
             Model::LammpsHertzTsuji | Model::LammpsHertzViscoelastic | Model::LammpsHooke => Code::Lammps,
-            Model::LiggghtsHertz | Model::LiggghtsHooke => Code::Liggghts,
+            Model::LiggghtsHertz | Model::LiggghtsHooke | Model::LiggghtsThorntonNing => Code::Liggghts,
             Model::YadeViscoelastic | Model::YadeHertzMindlin => Code::Yade,
         }
     }
@@ -125,6 +128,7 @@ impl Model {
             Model::LammpsHooke => "hooke",
             Model::LiggghtsHertz => "hertz",
             Model::LiggghtsHooke => "hooke",
+            Model::LiggghtsThorntonNing => "thornton_ning",
             Model::YadeViscoelastic => "viscoelastic",
             Model::YadeHertzMindlin => "hertz_mindlin",
         }
@@ -153,6 +157,9 @@ impl Model {
             Model::LiggghtsHooke => {
                 "pair/wall gran model hooke: linear spring from Y* and characteristicVelocity, dashpot from the coefficient of restitution"
             }
+            Model::LiggghtsThorntonNing => {
+                "pair/wall gran model thornton_ning: elastic-perfectly plastic (Thornton & Ning 1998): Hertz up to the contact radius a_y = coefficientYieldRatio·R, a plastic slope 2Y*a_y beyond, Hertzian unloading; no surface energy, no normal damping"
+            }
             Model::YadeViscoelastic => {
                 "ViscElMat(en, tc) with Ip2_ViscElMat_ViscElMat_ViscElPhys and Law2_ScGeom_ViscElPhys_Basic: linear spring-dashpot from en and tc"
             }
@@ -170,6 +177,7 @@ impl Model {
             | Model::LammpsHertzViscoelastic
             | Model::LiggghtsHertz
             | Model::LiggghtsHooke
+            | Model::LiggghtsThorntonNing
             | Model::YadeHertzMindlin => -0.4,
             Model::LammpsHooke => -0.5,
             Model::YadeViscoelastic => 1.0,
@@ -181,16 +189,17 @@ impl Model {
         match self {
             Model::LammpsHertzViscoelastic | Model::LammpsHooke => DampingRange::Coefficient,
             Model::LammpsHertzTsuji => DampingRange::Restitution { lowest: 0.001 },
+            Model::LiggghtsThorntonNing => DampingRange::YieldRatio,
             _ => DampingRange::Restitution { lowest: 1e-4 },
         }
     }
 
     /// The code's force law for this granule against this wall with these inputs.
-    pub fn law(self, setup: &Setup, inputs: Inputs) -> PowerDashpot {
+    pub fn law(self, setup: &Setup, inputs: Inputs) -> CodeLaw {
         match self.code() {
-            Code::Lammps => lammps::law(self, setup, inputs),
+            Code::Lammps => CodeLaw::Dashpot(lammps::law(self, setup, inputs)),
             Code::Liggghts => liggghts::law(self, setup, inputs),
-            Code::Yade => yade::law(self, setup, inputs),
+            Code::Yade => CodeLaw::Dashpot(yade::law(self, setup, inputs)),
         }
     }
 
@@ -224,6 +233,9 @@ pub enum DampingRange {
         /// Smallest value tried.
         lowest: Real,
     },
+    /// A yield contact radius over the granule's radius, in (0, ∞): the later the yield,
+    /// the higher the restitution (1 for an impact that does not yield).
+    YieldRatio,
 }
 
 /// The granule as the DEM codes see it.

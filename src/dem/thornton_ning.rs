@@ -1,0 +1,283 @@
+//! LIGGGHTS' `model thornton_ning` without surface energy (normal_model_thornton_ning.h
+//! of 3.8.0): Hertz loading k_n = 2Y*a with a = √(Rδ) until a reaches a_y = yieldRatio·R,
+//! then a plastic slope 2Y*a_y (Thornton's πR·σ_y with σ_y = 2Y*a_y/(πR)); unloading from
+//! δ_max with the Hertz tangent 2Y*√(Rδ) of the *current* overlap and the radius
+//! unchanged (with zero surface energy the code's modified radius R·F_max/F_max is R),
+//! where Thornton (1997) unloads with the enlarged radius R_p. No normal damping; the force
+//! is integrated step by step (f += k_n·Δδ), and the contact detaches where it reaches 0.
+
+use super::collision::{Collision, CollisionError};
+use crate::math::Real;
+use crate::numerics::ode::{EventSystem, Method, OdeSystem, StepOutcome, Stepper, StepperConfig, Vector};
+use std::time::Instant;
+
+/// The law for a granule on a wall.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThorntonNing {
+    /// Y*, the usual effective modulus of granule and wall, Pa.
+    pub modulus: Real,
+    /// Effective radius (the granule's, for a wall), m.
+    pub radius: Real,
+    /// Contact radius at yield a_y, m.
+    pub yield_radius: Real,
+}
+
+impl ThorntonNing {
+    /// K = (4/3)Y*√R, N/m^(3/2).
+    pub fn hertz_constant(&self) -> Real {
+        4.0 / 3.0 * self.modulus * self.radius.sqrt()
+    }
+    /// Overlap at yield δ_y = a_y²/R, m.
+    pub fn yield_overlap(&self) -> Real {
+        self.yield_radius * self.yield_radius / self.radius
+    }
+    /// Plastic slope 2Y*a_y, N/m.
+    pub fn plastic_slope(&self) -> Real {
+        2.0 * self.modulus * self.yield_radius
+    }
+    /// σ_y = 2Y*a_y/(πR), Pa (Thornton's limiting contact pressure).
+    pub fn yield_stress(&self) -> Real {
+        2.0 * self.modulus * self.yield_radius / (std::f64::consts::PI * self.radius)
+    }
+    /// Force on the virgin loading curve at overlap `d`, N.
+    pub fn loading_force(&self, d: Real) -> Real {
+        let dy = self.yield_overlap();
+        if d <= dy {
+            self.hertz_constant() * d.max(0.0).powf(1.5)
+        } else {
+            self.hertz_constant() * dy.powf(1.5) + self.plastic_slope() * (d - dy)
+        }
+    }
+    /// Work of virgin loading to `d`, J.
+    pub fn loading_work(&self, d: Real) -> Real {
+        let (k, dy) = (self.hertz_constant(), self.yield_overlap());
+        if d <= dy {
+            0.4 * k * d.max(0.0).powf(2.5)
+        } else {
+            0.4 * k * dy.powf(2.5) + k * dy.powf(1.5) * (d - dy) + 0.5 * self.plastic_slope() * (d - dy).powi(2)
+        }
+    }
+    /// Largest overlap of an impact at `speed` (m/s) of mass `mass` (kg), m.
+    pub fn max_overlap(&self, mass: Real, speed: Real) -> Real {
+        let w = 0.5 * mass * speed * speed;
+        let (k, dy) = (self.hertz_constant(), self.yield_overlap());
+        let wy = 0.4 * k * dy.powf(2.5);
+        if w <= wy {
+            return (w / (0.4 * k)).powf(0.4);
+        }
+        let (fy, kp) = (k * dy.powf(1.5), self.plastic_slope());
+        dy + (-fy + (fy * fy + 2.0 * kp * (w - wy)).sqrt()) / kp
+    }
+    /// Force on unloading from `d_max` at overlap `d` (clipped at zero), N.
+    pub fn unloading_force(&self, d_max: Real, d: Real) -> Real {
+        let k = self.hertz_constant();
+        (self.loading_force(d_max) - k * (d_max.powf(1.5) - d.max(0.0).powf(1.5))).max(0.0)
+    }
+    /// Overlap where the unloading force reaches zero, m.
+    pub fn detach_overlap(&self, d_max: Real) -> Real {
+        let k = self.hertz_constant();
+        (d_max.powf(1.5) - self.loading_force(d_max) / k)
+            .max(0.0)
+            .powf(2.0 / 3.0)
+    }
+    /// Restitution at `speed` from the works: e² = W_unloading/W_loading.
+    pub fn restitution(&self, mass: Real, speed: Real) -> Real {
+        let dm = self.max_overlap(mass, speed);
+        let d0 = self.detach_overlap(dm);
+        let (k, f) = (self.hertz_constant(), self.loading_force(dm));
+        let w_un = (f - k * dm.powf(1.5)) * (dm - d0) + 0.4 * k * (dm.powf(2.5) - d0.powf(2.5));
+        (w_un / (0.5 * mass * speed * speed)).sqrt()
+    }
+    /// Largest tangent stiffness of an impact reaching `d_max`, N/m (unloading starts at
+    /// the Hertz tangent of d_max).
+    pub fn max_tangent_stiffness(&self, d_max: Real) -> Real {
+        (2.0 * self.modulus * (self.radius * d_max).sqrt()).max(self.plastic_slope())
+    }
+}
+
+/// One impact on the law: the shared stepper (DOP853) with events at the largest
+/// overlap and where the unloading force vanishes, then free flight to zero overlap.
+pub fn collide(
+    law: &ThorntonNing,
+    mass: Real,
+    speed: Real,
+    deadline: Option<Instant>,
+) -> Result<Collision, CollisionError> {
+    let d_max = law.max_overlap(mass, speed);
+    let t_scale = d_max / speed;
+    let mut sys = Ode {
+        law: *law,
+        mass,
+        unloading_from: None,
+    };
+    let config = StepperConfig {
+        method: Method::Dop853,
+        atol: Vector::<2>::new(1e-12 * d_max, 1e-12 * speed),
+        dt: 0.0,
+        events: true,
+        max_attempts: 200_000,
+        floor: 1e-16 * t_scale,
+        max_step: 0.05 * t_scale,
+        growth: 5.0,
+        deadline,
+    };
+    let mut stepper = Stepper::new(&sys, 0.0, Vector::<2>::new(0.0, speed), 1e-4 * t_scale, config);
+    loop {
+        match stepper.step(&sys) {
+            StepOutcome::Limit(l) => return Err(CollisionError::Budget(l)),
+            StepOutcome::Accepted { .. } => {}
+            StepOutcome::Event { event, .. } => match event {
+                Event::MaxOverlap => {
+                    sys.unloading_from = Some(stepper.y[0]);
+                    stepper.y[1] = 0.0;
+                    stepper.restart(&sys);
+                }
+                Event::Detach => {
+                    let (d, v) = (stepper.y[0], stepper.y[1]);
+                    return Ok(Collision {
+                        restitution: -v / speed,
+                        contact_time_s: stepper.t + d / (-v).max(1e-300),
+                        max_force_n: law.loading_force(sys.unloading_from.unwrap_or(d_max)),
+                    });
+                }
+            },
+        }
+    }
+}
+
+/// The impact stepped as LIGGGHTS steps it: velocity Verlet at `dt` with the force
+/// integrated incrementally (f += k_n(δ)·Δδ, k_n the loading or unloading tangent at the
+/// new overlap), detaching where f < 0; the end read where the overlap is first negative.
+pub fn collide_verlet(
+    law: &ThorntonNing,
+    mass: Real,
+    speed: Real,
+    dt: Real,
+    deadline: Option<Instant>,
+) -> Result<Collision, CollisionError> {
+    let (mut d, mut v, mut t) = (0.0_f64, speed, 0.0_f64);
+    let (mut f, mut d_max, mut f_max, mut yielded, mut detached) = (0.0_f64, 0.0_f64, 0.0_f64, false, false);
+    let dy = law.yield_overlap();
+    let mut n: u64 = 0;
+    loop {
+        n += 1;
+        if n.is_multiple_of(4096)
+            && (crate::numerics::budget::cancelled() || deadline.is_some_and(|dl| Instant::now() >= dl))
+        {
+            return Err(CollisionError::Budget(crate::numerics::ode::Limit::Time));
+        }
+        if n > 100_000_000 {
+            return Err(CollisionError::Budget(crate::numerics::ode::Limit::Steps));
+        }
+        // velocity Verlet: half kick, drift, force, half kick (the overlap rate is −v_z)
+        v -= 0.5 * dt * f / mass;
+        let d_old = d;
+        d += dt * v;
+        t += dt;
+        if d < 0.0 && v < 0.0 {
+            return Ok(Collision {
+                restitution: -v / speed,
+                contact_time_s: t - d / v,
+                max_force_n: f_max,
+            });
+        }
+        if !detached {
+            let dn = d - d_old;
+            let k = if d >= d_max {
+                d_max = d;
+                if d >= dy {
+                    yielded = true;
+                }
+                if yielded {
+                    law.plastic_slope()
+                } else {
+                    2.0 * law.modulus * (law.radius * d).sqrt()
+                }
+            } else {
+                2.0 * law.modulus * (law.radius * d.max(0.0)).sqrt()
+            };
+            f += k * dn;
+            if f < 0.0 {
+                f = 0.0;
+                detached = true;
+            }
+        }
+        f_max = f_max.max(f);
+        v -= 0.5 * dt * f / mass;
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Event {
+    MaxOverlap,
+    Detach,
+}
+
+struct Ode {
+    law: ThorntonNing,
+    mass: Real,
+    unloading_from: Option<Real>,
+}
+
+impl Ode {
+    fn force(&self, d: Real) -> Real {
+        match self.unloading_from {
+            None => self.law.loading_force(d),
+            Some(dm) => self.law.unloading_force(dm, d),
+        }
+    }
+}
+
+impl OdeSystem<2> for Ode {
+    fn rhs(&self, _t: Real, y: &Vector<2>) -> Vector<2> {
+        Vector::<2>::new(y[1], -self.force(y[0]) / self.mass)
+    }
+}
+
+impl EventSystem<2> for Ode {
+    type Event = Event;
+    fn active_events(&self) -> ([Event; 2], usize) {
+        match self.unloading_from {
+            None => ([Event::MaxOverlap, Event::MaxOverlap], 1),
+            Some(_) => ([Event::Detach, Event::Detach], 1),
+        }
+    }
+    fn event_value(&self, event: Event, y: &Vector<2>) -> Real {
+        match (event, self.unloading_from) {
+            (Event::MaxOverlap, _) => y[1],
+            (Event::Detach, Some(dm)) => y[0] - self.law.detach_overlap(dm),
+            (Event::Detach, None) => 1.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn loading_work_is_the_integral_of_the_loading_force() {
+        let l = ThorntonNing {
+            modulus: 1e10,
+            radius: 1e-3,
+            yield_radius: 2e-5,
+        };
+        let d = 5.0 * l.yield_overlap();
+        let n = 200_000;
+        let h = d / n as f64;
+        let w: f64 = (0..n).map(|i| l.loading_force((i as f64 + 0.5) * h) * h).sum();
+        assert!((w / l.loading_work(d) - 1.0).abs() < 1e-8);
+        // elastic below yield: e = 1
+        let m = 1e-6;
+        let slow = (2.0 * l.loading_work(0.5 * l.yield_overlap()) / m).sqrt();
+        assert!((l.restitution(m, slow) - 1.0).abs() < 1e-12);
+        // the stepped impact agrees with the works, and the code's incremental scheme
+        // converges to it
+        let fast = 10.0 * slow;
+        let c = collide(&l, m, fast, None).unwrap();
+        assert!((c.restitution / l.restitution(m, fast) - 1.0).abs() < 1e-9, "{c:?}");
+        let v = collide_verlet(&l, m, fast, c.contact_time_s / 20_000.0, None).unwrap();
+        assert!((v.restitution / c.restitution - 1.0).abs() < 1e-4, "{v:?} {c:?}");
+        assert!((v.contact_time_s / c.contact_time_s - 1.0).abs() < 1e-4, "{v:?} {c:?}");
+    }
+}
