@@ -349,7 +349,7 @@ paths:
         every velocity (`predicted`), the mismatch between the code's model and granulab's law,
         each convention with its size, and a warning for each above 1e-3. Verified by running
         Debian's lammps 20220106, liggghts 3.8.0 and yade 2023.02a (tests/dem_codes.rs).
-        Models: lammps `hertz_tsuji`, `hertz_viscoelastic`, `hooke`; liggghts `hertz`, `hooke`, `thornton_ning`;
+        Models: lammps `hertz_tsuji`, `hertz_viscoelastic`, `hooke`; liggghts `hertz`, `hooke`, `thornton_ning`, `hooke_hysteresis`;
         yade `viscoelastic`, `hertz_mindlin`.
       requestBody:
         required: true
@@ -665,7 +665,7 @@ components:
         law: { $ref: "#/components/schemas/Law" }
         target: { $ref: "#/components/schemas/Target" }
         code: { type: string, enum: [lammps, liggghts, yade] }
-        model: { type: string, enum: [hertz_tsuji, hertz_viscoelastic, hooke, hertz, thornton_ning, viscoelastic, hertz_mindlin], description: "lammps: hertz_tsuji, hertz_viscoelastic, hooke; liggghts: hertz, hooke, thornton_ning; yade: viscoelastic, hertz_mindlin" }
+        model: { type: string, enum: [hertz_tsuji, hertz_viscoelastic, hooke, hertz, thornton_ning, hooke_hysteresis, viscoelastic, hertz_mindlin], description: "lammps: hertz_tsuji, hertz_viscoelastic, hooke; liggghts: hertz, hooke, thornton_ning, hooke_hysteresis; yade: viscoelastic, hertz_mindlin" }
         velocities_m_per_s:
           type: array
           minItems: 1
@@ -719,14 +719,14 @@ components:
               value: { type: number }
               unit: { type: string }
               meaning: { type: string }
-        input: { type: string, description: "a complete input for one granule hitting the wall at the check velocity; prints granulab_check e=<value> tc=<value>" }
+        input: { type: string, description: "a complete input for one granule hitting the wall at the check velocity; prints granulab_check e=<value> tc=<value>, tc the duration of the wall force (the steps with a force times the step)" }
         check:
           type: object
           additionalProperties: false
           required: [velocity_m_per_s, timestep_s, steps, file_name, command, prints]
           properties:
             velocity_m_per_s: { type: number }
-            timestep_s: { type: number, description: "the check input's step (contact time / 5000)" }
+            timestep_s: { type: number, description: "the check input's step (contact time / 10000)" }
             steps: { type: integer }
             file_name: { type: string }
             command: { type: string }

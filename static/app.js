@@ -508,7 +508,7 @@ async function runSweep() {
 
 // The DEM export tab: one request, the code's parameters, the mismatch table and chart,
 // the check input to download.
-const demModels = { lammps: ["hertz_tsuji", "hertz_viscoelastic", "hooke"], liggghts: ["hertz", "hooke", "thornton_ning"], yade: ["viscoelastic", "hertz_mindlin"] };
+const demModels = { lammps: ["hertz_tsuji", "hertz_viscoelastic", "hooke"], liggghts: ["hertz", "hooke", "thornton_ning", "hooke_hysteresis"], yade: ["viscoelastic", "hertz_mindlin"] };
 function fillDemModels() {
   $("x-model").innerHTML = demModels[$("x-code").value].map((m) => `<option value="${m}">${m}</option>`).join("");
 }

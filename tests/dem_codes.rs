@@ -19,13 +19,14 @@ const PRESETS: [&str; 5] = [
     "sodium-benzoate-fine",
     "sodium-benzoate-coarse",
 ];
-const MODELS: [(&str, &str); 8] = [
+const MODELS: [(&str, &str); 9] = [
     ("lammps", "hertz_tsuji"),
     ("lammps", "hertz_viscoelastic"),
     ("lammps", "hooke"),
     ("liggghts", "hertz"),
     ("liggghts", "hooke"),
     ("liggghts", "thornton_ning"),
+    ("liggghts", "hooke_hysteresis"),
     ("yade", "viscoelastic"),
     ("yade", "hertz_mindlin"),
 ];

@@ -137,8 +137,8 @@ async fn liggghts_hooke_stiffness_from_the_characteristic_velocity() {
 }
 
 /// Yade's ViscElMat against a wall: k and c halved, the force clipped at zero; the
-/// clipped linear dashpot in closed form: x = A e^(−γt) sin ωt until k x + c ẋ = 0, then
-/// free flight.
+/// clipped linear dashpot in closed form: x = A e^(−γt) sin ωt until k x + c ẋ = 0, where
+/// the force ends.
 #[tokio::test]
 async fn yade_viscoelastic_wall_contact_in_closed_form() {
     let x = export(json!({"material": "sodium-benzoate-fine", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1.0]})).await;
@@ -156,7 +156,8 @@ async fn yade_viscoelastic_wall_contact_in_closed_form() {
     let vs = a * (-gamma * t0).exp() * (w * (w * t0).cos() - gamma * (w * t0).sin());
     let p = &x["predicted"][0];
     assert!(rel(p["restitution"].as_f64().unwrap(), -vs) < 1e-8, "{p} {}", -vs);
-    assert!(rel(p["contact_time_s"].as_f64().unwrap(), t0 + xs / -vs) < 1e-8, "{p}");
+    // the contact time is the force's duration (the clip ends it at t0)
+    assert!(rel(p["contact_time_s"].as_f64().unwrap(), t0) < 1e-8, "{p} {xs}");
     // the calibrated restitution and contact time are realised, not the material's en, tc
     let conv: Vec<&str> = x["conventions"]
         .as_array()

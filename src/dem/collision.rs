@@ -1,5 +1,6 @@
-//! One granule hitting a wall under a [`PowerDashpot`] law: restitution, contact time and
-//! peak force, integrated on the shared event-aware stepper (DOP853 with events at the
+//! One granule hitting a wall under a [`PowerDashpot`] law: restitution, contact time (the
+//! duration of the contact force: first touch until the overlap closes, or until the force
+//! vanishes for codes without tension) and peak force, integrated on the shared event-aware stepper (DOP853 with events at the
 //! force maximum and at the contact's end), and the same impact stepped the way a DEM
 //! code steps it (velocity Verlet at a fixed step, the end found at step ends).
 
@@ -14,8 +15,8 @@ use std::time::Instant;
 pub struct Collision {
     /// Rebound over impact normal speed.
     pub restitution: Real,
-    /// From first touch to the end of the contact (the overlap closing, or the force
-    /// vanishing for codes without tension), s.
+    /// Duration of the contact force: from first touch until the overlap closes (codes
+    /// with tension) or the force vanishes (codes that clip it, plastic laws), s.
     pub contact_time_s: Real,
     /// Largest normal force, N.
     pub max_force_n: Real,
@@ -101,7 +102,8 @@ pub fn collide_law(
 ) -> Result<Collision, CollisionError> {
     match law {
         CodeLaw::Dashpot(l) => collide(l, mass, speed, deadline),
-        CodeLaw::ThorntonNing(l) => super::thornton_ning::collide(l, mass, speed, deadline),
+        CodeLaw::ThorntonNing(l) => super::rate_independent::collide(l, mass, speed, deadline),
+        CodeLaw::Hysteresis(l) => super::rate_independent::collide(l, mass, speed, deadline),
     }
 }
 
@@ -115,7 +117,8 @@ pub fn collide_law_verlet(
 ) -> Result<Collision, CollisionError> {
     match law {
         CodeLaw::Dashpot(l) => collide_verlet(l, mass, speed, dt, deadline),
-        CodeLaw::ThorntonNing(l) => super::thornton_ning::collide_verlet(l, mass, speed, dt, deadline),
+        CodeLaw::ThorntonNing(l) => super::rate_independent::collide_verlet(l, mass, speed, dt, deadline),
+        CodeLaw::Hysteresis(l) => super::rate_independent::collide_verlet(l, mass, speed, dt, deadline),
     }
 }
 
@@ -180,10 +183,10 @@ pub fn collide(
                         });
                     }
                     Event::ForceZero => {
-                        // free flight from here until the overlap closes
+                        // the force has ended; free flight from here
                         return Ok(Collision {
                             restitution: -v / speed,
-                            contact_time_s: stepper.t + d / (-v).max(1e-300),
+                            contact_time_s: stepper.t,
                             max_force_n: max_force,
                         });
                     }
@@ -194,8 +197,8 @@ pub fn collide(
 }
 
 /// The same impact stepped as a DEM code steps it: velocity Verlet at the fixed step `dt`
-/// (s), the contact's end read where the overlap is first negative, its time
-/// extrapolated back along the free flight, as the exported check scripts do.
+/// (s), the rebound read once the overlap is negative, the contact time counted as the
+/// steps with a force, as the exported check scripts count it.
 pub fn collide_verlet(
     law: &PowerDashpot,
     mass: Real,
@@ -221,6 +224,7 @@ pub fn collide_verlet(
     };
     let mut stepper = Stepper::new(&sys, 0.0, Vector::<2>::new(0.0, speed), dt, config);
     let mut max_force: Real = 0.0;
+    let mut with_force: u64 = 0;
     loop {
         match stepper.step(&sys) {
             StepOutcome::Limit(l) => return Err(CollisionError::Budget(l)),
@@ -229,11 +233,15 @@ pub fn collide_verlet(
                 if d < 0.0 && v < 0.0 {
                     return Ok(Collision {
                         restitution: -v / speed,
-                        contact_time_s: stepper.t - d / v,
+                        contact_time_s: with_force as Real * dt,
                         max_force_n: max_force,
                     });
                 }
-                max_force = max_force.max(law.force(d, v));
+                let f = law.force(d, v);
+                if f != 0.0 {
+                    with_force += 1;
+                }
+                max_force = max_force.max(f);
             }
         }
     }
@@ -298,6 +306,7 @@ mod tests {
         let r = collide(&law, 3e-6, 1.0, None).unwrap();
         let v = collide_verlet(&law, 3e-6, 1.0, r.contact_time_s / 4000.0, None).unwrap();
         assert!((v.restitution / r.restitution - 1.0).abs() < 1e-5, "{r:?} {v:?}");
-        assert!((v.contact_time_s / r.contact_time_s - 1.0).abs() < 1e-4, "{r:?} {v:?}");
+        // the steps with a force, counted: within a step (1/4000)
+        assert!((v.contact_time_s / r.contact_time_s - 1.0).abs() < 3e-4, "{r:?} {v:?}");
     }
 }

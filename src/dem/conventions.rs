@@ -23,6 +23,17 @@ pub fn conventions(
     let law = match model.law(setup, inputs) {
         CodeLaw::Dashpot(l) => l,
         CodeLaw::ThorntonNing(l) => return thornton_ning(&l, setup, speed, deadline),
+        CodeLaw::Hysteresis(l) => {
+            return Ok(vec![Convention {
+                name: "characteristic_velocity",
+                description: format!(
+                    "model hooke/hysteresis loads with hooke's k_n = {:.4e} N/m set by characteristicVelocity (the check velocity), and unloads with k_2 rising with δ_max, so e = √(k_n/k_2) falls with the impact speed; see the mismatch table",
+                    l.loading_stiffness
+                ),
+                relative_size: 0.0,
+                compensated: true,
+            }]);
+        }
     };
     let run = |l: &PowerDashpot| collide(l, m, speed, deadline);
     let code = run(&law)?;
@@ -127,7 +138,7 @@ pub fn conventions(
                 compensated: true,
             });
         }
-        Model::LammpsHooke | Model::LiggghtsThorntonNing => {}
+        Model::LammpsHooke | Model::LiggghtsThorntonNing | Model::LiggghtsHysteresis => {}
     }
     Ok(out)
 }
@@ -168,7 +179,7 @@ fn thornton_ning(
     speed: Real,
     deadline: Option<Instant>,
 ) -> Result<Vec<Convention>, CollisionError> {
-    let code = super::thornton_ning::collide(law, setup.granule.mass, speed, deadline)?;
+    let code = super::rate_independent::collide(law, setup.granule.mass, speed, deadline)?;
     let v_y = thornton_yield_velocity(law.yield_stress(), law.modulus, setup.granule.density);
     let textbook = thornton(speed, v_y);
     Ok(vec![

@@ -11,7 +11,7 @@ use std::time::Instant;
 
 /// Steps per contact time of the check scripts (their discretisation error in e and t_c
 /// stays below 3e-4 in every code; tests/dem_codes.rs).
-pub const CHECK_STEPS_PER_CONTACT: f64 = 5000.0;
+pub const CHECK_STEPS_PER_CONTACT: f64 = 10000.0;
 /// Steps per shortest contact time of the recommended production step.
 pub const PRODUCTION_STEPS_PER_CONTACT: f64 = 50.0;
 /// A convention is a warning when it changes a number by more than this.

@@ -151,6 +151,21 @@ fn solve_damping(
             }
             (0.0, hi, false)
         }
+        DampingRange::StiffnessRatio => {
+            if aim.restitution >= 1.0 - 1e-12 {
+                return Ok(1.0);
+            }
+            let mut hi = 2.0;
+            let mut n = 0;
+            while e_of(hi)? > aim.restitution {
+                hi = 1.0 + 2.0 * (hi - 1.0);
+                n += 1;
+                if n > 80 {
+                    return Err(FitError::NoConvergence);
+                }
+            }
+            (1.0, hi, false)
+        }
         DampingRange::YieldRatio => {
             // above the contact radius of the elastic impact nothing yields (e = 1)
             let e1 = setup.effective_modulus(stiffness);

@@ -2,6 +2,8 @@
 //! LIGGGHTS' elastic-perfectly plastic `thornton_ning` ([`ThorntonNing`]).
 
 use super::dashpot::PowerDashpot;
+use super::hysteresis::Hysteresis;
+use super::rate_independent::RateIndependent;
 use super::thornton_ning::ThorntonNing;
 use crate::math::Real;
 
@@ -12,6 +14,8 @@ pub enum CodeLaw {
     Dashpot(PowerDashpot),
     /// Elastic-perfectly plastic with the code's unloading.
     ThorntonNing(ThorntonNing),
+    /// Walton–Braun-type linear hysteresis.
+    Hysteresis(Hysteresis),
 }
 
 impl CodeLaw {
@@ -20,6 +24,7 @@ impl CodeLaw {
         match self {
             CodeLaw::Dashpot(l) => super::collision::undamped_max_overlap(l, mass, speed),
             CodeLaw::ThorntonNing(l) => l.max_overlap(mass, speed),
+            CodeLaw::Hysteresis(l) => l.max_overlap(mass, speed),
         }
     }
     /// Largest tangent stiffness of an impact reaching `d_max`, N/m.
@@ -27,13 +32,14 @@ impl CodeLaw {
         match self {
             CodeLaw::Dashpot(l) => l.spring_slope(d_max),
             CodeLaw::ThorntonNing(l) => l.max_tangent_stiffness(d_max),
+            CodeLaw::Hysteresis(l) => l.unloading_stiffness(d_max),
         }
     }
     /// The spring-dashpot, if this is one.
     pub fn dashpot(&self) -> Option<&PowerDashpot> {
         match self {
             CodeLaw::Dashpot(l) => Some(l),
-            CodeLaw::ThorntonNing(_) => None,
+            CodeLaw::ThorntonNing(_) | CodeLaw::Hysteresis(_) => None,
         }
     }
 }

@@ -11,7 +11,9 @@ pub mod conventions;
 pub mod dashpot;
 pub mod export;
 pub mod fit;
+pub mod hysteresis;
 pub mod law;
+pub mod rate_independent;
 pub mod thornton_ning;
 
 pub use codes::{Code, GranuleData, Inputs, Model, Setup};

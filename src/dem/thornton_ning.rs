@@ -6,10 +6,8 @@
 //! where Thornton (1997) unloads with the enlarged radius R_p. No normal damping; the force
 //! is integrated step by step (f += k_n·Δδ), and the contact detaches where it reaches 0.
 
-use super::collision::{Collision, CollisionError};
+use super::rate_independent::{RateIndependent, Stepped};
 use crate::math::Real;
-use crate::numerics::ode::{EventSystem, Method, OdeSystem, StepOutcome, Stepper, StepperConfig, Vector};
-use std::time::Instant;
 
 /// The law for a granule on a wall.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -95,159 +93,39 @@ impl ThorntonNing {
     }
 }
 
-/// One impact on the law: the shared stepper (DOP853) with events at the largest
-/// overlap and where the unloading force vanishes, then free flight to zero overlap.
-pub fn collide(
-    law: &ThorntonNing,
-    mass: Real,
-    speed: Real,
-    deadline: Option<Instant>,
-) -> Result<Collision, CollisionError> {
-    let d_max = law.max_overlap(mass, speed);
-    let t_scale = d_max / speed;
-    let mut sys = Ode {
-        law: *law,
-        mass,
-        unloading_from: None,
-    };
-    let config = StepperConfig {
-        method: Method::Dop853,
-        atol: Vector::<2>::new(1e-12 * d_max, 1e-12 * speed),
-        dt: 0.0,
-        events: true,
-        max_attempts: 200_000,
-        floor: 1e-16 * t_scale,
-        max_step: 0.05 * t_scale,
-        growth: 5.0,
-        deadline,
-    };
-    let mut stepper = Stepper::new(&sys, 0.0, Vector::<2>::new(0.0, speed), 1e-4 * t_scale, config);
-    loop {
-        match stepper.step(&sys) {
-            StepOutcome::Limit(l) => return Err(CollisionError::Budget(l)),
-            StepOutcome::Accepted { .. } => {}
-            StepOutcome::Event { event, .. } => match event {
-                Event::MaxOverlap => {
-                    sys.unloading_from = Some(stepper.y[0]);
-                    stepper.y[1] = 0.0;
-                    stepper.restart(&sys);
-                }
-                Event::Detach => {
-                    let (d, v) = (stepper.y[0], stepper.y[1]);
-                    return Ok(Collision {
-                        restitution: -v / speed,
-                        contact_time_s: stepper.t + d / (-v).max(1e-300),
-                        max_force_n: law.loading_force(sys.unloading_from.unwrap_or(d_max)),
-                    });
-                }
-            },
-        }
+impl RateIndependent for ThorntonNing {
+    fn loading_force(&self, d: Real) -> Real {
+        ThorntonNing::loading_force(self, d)
     }
-}
-
-/// The impact stepped as LIGGGHTS steps it: velocity Verlet at `dt` with the force
-/// integrated incrementally (f += k_n(δ)·Δδ, k_n the loading or unloading tangent at the
-/// new overlap), detaching where f < 0; the end read where the overlap is first negative.
-pub fn collide_verlet(
-    law: &ThorntonNing,
-    mass: Real,
-    speed: Real,
-    dt: Real,
-    deadline: Option<Instant>,
-) -> Result<Collision, CollisionError> {
-    let (mut d, mut v, mut t) = (0.0_f64, speed, 0.0_f64);
-    let (mut f, mut d_max, mut f_max, mut yielded, mut detached) = (0.0_f64, 0.0_f64, 0.0_f64, false, false);
-    let dy = law.yield_overlap();
-    let mut n: u64 = 0;
-    loop {
-        n += 1;
-        if n.is_multiple_of(4096)
-            && (crate::numerics::budget::cancelled() || deadline.is_some_and(|dl| Instant::now() >= dl))
-        {
-            return Err(CollisionError::Budget(crate::numerics::ode::Limit::Time));
-        }
-        if n > 100_000_000 {
-            return Err(CollisionError::Budget(crate::numerics::ode::Limit::Steps));
-        }
-        // velocity Verlet: half kick, drift, force, half kick (the overlap rate is −v_z)
-        v -= 0.5 * dt * f / mass;
-        let d_old = d;
-        d += dt * v;
-        t += dt;
-        if d < 0.0 && v < 0.0 {
-            return Ok(Collision {
-                restitution: -v / speed,
-                contact_time_s: t - d / v,
-                max_force_n: f_max,
-            });
-        }
-        if !detached {
-            let dn = d - d_old;
-            let k = if d >= d_max {
-                d_max = d;
-                if d >= dy {
-                    yielded = true;
-                }
-                if yielded {
-                    law.plastic_slope()
-                } else {
-                    2.0 * law.modulus * (law.radius * d).sqrt()
-                }
-            } else {
-                2.0 * law.modulus * (law.radius * d.max(0.0)).sqrt()
-            };
-            f += k * dn;
-            if f < 0.0 {
-                f = 0.0;
-                detached = true;
+    fn unloading_force(&self, d_max: Real, d: Real) -> Real {
+        ThorntonNing::unloading_force(self, d_max, d)
+    }
+    fn detach_overlap(&self, d_max: Real) -> Real {
+        ThorntonNing::detach_overlap(self, d_max)
+    }
+    fn max_overlap(&self, mass: Real, speed: Real) -> Real {
+        ThorntonNing::max_overlap(self, mass, speed)
+    }
+    /// The code's incremental update f += k_n·Δδ with the loading or unloading tangent at
+    /// the new overlap.
+    fn stepped_force(&self, s: &mut Stepped, d: Real) -> Real {
+        let dn = d - s.overlap;
+        let k = if d >= s.max_overlap {
+            s.max_overlap = d;
+            if d >= self.yield_overlap() {
+                s.yielded = true;
             }
-        }
-        f_max = f_max.max(f);
-        v -= 0.5 * dt * f / mass;
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Event {
-    MaxOverlap,
-    Detach,
-}
-
-struct Ode {
-    law: ThorntonNing,
-    mass: Real,
-    unloading_from: Option<Real>,
-}
-
-impl Ode {
-    fn force(&self, d: Real) -> Real {
-        match self.unloading_from {
-            None => self.law.loading_force(d),
-            Some(dm) => self.law.unloading_force(dm, d),
-        }
-    }
-}
-
-impl OdeSystem<2> for Ode {
-    fn rhs(&self, _t: Real, y: &Vector<2>) -> Vector<2> {
-        Vector::<2>::new(y[1], -self.force(y[0]) / self.mass)
-    }
-}
-
-impl EventSystem<2> for Ode {
-    type Event = Event;
-    fn active_events(&self) -> ([Event; 2], usize) {
-        match self.unloading_from {
-            None => ([Event::MaxOverlap, Event::MaxOverlap], 1),
-            Some(_) => ([Event::Detach, Event::Detach], 1),
-        }
-    }
-    fn event_value(&self, event: Event, y: &Vector<2>) -> Real {
-        match (event, self.unloading_from) {
-            (Event::MaxOverlap, _) => y[1],
-            (Event::Detach, Some(dm)) => y[0] - self.law.detach_overlap(dm),
-            (Event::Detach, None) => 1.0,
-        }
+            if s.yielded {
+                self.plastic_slope()
+            } else {
+                2.0 * self.modulus * (self.radius * d).sqrt()
+            }
+        } else {
+            2.0 * self.modulus * (self.radius * d.max(0.0)).sqrt()
+        };
+        s.overlap = d;
+        s.force = (s.force + k * dn).max(0.0);
+        s.force
     }
 }
 
@@ -274,9 +152,9 @@ mod tests {
         // the stepped impact agrees with the works, and the code's incremental scheme
         // converges to it
         let fast = 10.0 * slow;
-        let c = collide(&l, m, fast, None).unwrap();
+        let c = super::super::rate_independent::collide(&l, m, fast, None).unwrap();
         assert!((c.restitution / l.restitution(m, fast) - 1.0).abs() < 1e-9, "{c:?}");
-        let v = collide_verlet(&l, m, fast, c.contact_time_s / 20_000.0, None).unwrap();
+        let v = super::super::rate_independent::collide_verlet(&l, m, fast, c.contact_time_s / 20_000.0, None).unwrap();
         assert!((v.restitution / c.restitution - 1.0).abs() < 1e-4, "{v:?} {c:?}");
         assert!((v.contact_time_s / c.contact_time_s - 1.0).abs() < 1e-4, "{v:?} {c:?}");
     }

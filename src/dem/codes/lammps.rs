@@ -150,12 +150,13 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
          fix wall all wall/gran granular {normal} tangential linear_nohistory 0 0 zplane 0.0 NULL\n\
          fix integrate all nve/sphere\n\
          timestep {dt}\n\
+         # the contact time: the steps with a wall force (fz ≠ 0) times the step\n\
+         variable on equal \"fz[1] != 0.0\"\n\
+         fix contact all ave/time 1 {steps} {steps} v_on\n\
          thermo {steps}\n\
          run {steps}\n\
-         variable z equal z[1]\n\
          variable vz equal vz[1]\n\
-         # the contact ended when the overlap closed; extrapolate back along the free flight\n\
-         variable tc equal step*dt-(v_z-v_R)/v_vz\n\
+         variable tc equal f_contact*{steps}*dt\n\
          variable e equal v_vz/v_v\n\
          print \"granulab_check e=${{e}} tc=${{tc}}\"\n",
         desc = model.description(),

@@ -11,9 +11,22 @@
 
 use super::{CheckRun, Inputs, Model, Parameter, Setup, num};
 use crate::dem::dashpot::PowerDashpot;
+use crate::dem::hysteresis::Hysteresis;
 use crate::dem::law::CodeLaw;
 use crate::dem::thornton_ning::ThorntonNing;
 use crate::math::{PI, Real};
+
+/// coefficientPlasticityDepth of the hysteresis export: δ_lim is at least a tenth of the
+/// radius, beyond the overlaps of the impacts exported.
+pub const PLASTICITY_DEPTH: Real = 0.05;
+
+/// k_n of `model hooke` (and hooke/hysteresis), N/m.
+pub fn hooke_stiffness(setup: &Setup, youngs_modulus: Real) -> Real {
+    let (m, r) = (setup.granule.mass, setup.granule.radius);
+    let y = setup.effective_modulus(youngs_modulus);
+    let v = setup.reference_speed;
+    16.0 / 15.0 * r.sqrt() * y * (15.0 * m * v * v / (16.0 * r.sqrt() * y)).powf(0.2)
+}
 
 /// LIGGGHTS' β from the coefficient of restitution (≤ 0).
 pub fn beta(e: Real) -> Real {
@@ -47,6 +60,12 @@ pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> CodeLaw {
                 no_tension: false,
             })
         }
+        Model::LiggghtsHysteresis => CodeLaw::Hysteresis(Hysteresis::new(
+            hooke_stiffness(setup, inputs.stiffness),
+            inputs.damping,
+            PLASTICITY_DEPTH,
+            r,
+        )),
         Model::LiggghtsThorntonNing => CodeLaw::ThorntonNing(ThorntonNing {
             modulus: y,
             radius: r,
@@ -110,6 +129,32 @@ pub fn parameters(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun)
             unit: "1",
             meaning: "required by the model for its tangential damping only; the normal force has no dashpot".into(),
         });
+    } else if model == Model::LiggghtsHysteresis {
+        for (name, value, meaning) in [
+            (
+                "coefficientMaxElasticStiffness (1–2)",
+                inputs.damping,
+                "k_2max/k_n: sets the unloading stiffness k_2 = k_n + (k_2max − k_n)δ_max/δ_lim",
+            ),
+            (
+                "coefficientPlasticityDepth (1–2)",
+                PLASTICITY_DEPTH,
+                "φ_F: δ_lim = k_2max/(k_2max − k_n)·φ_F·2R, here beyond every overlap of the range",
+            ),
+            ("coefficientAdhesionStiffness (1–2)", 0.0, "k_c/k_n: no adhesion"),
+            (
+                "coefficientRestitution (1–2)",
+                1.0,
+                "1: no dashpot (the hysteresis alone dissipates)",
+            ),
+        ] {
+            p.push(Parameter {
+                name: name.into(),
+                value,
+                unit: "1",
+                meaning: meaning.into(),
+            });
+        }
     } else {
         p.push(Parameter {
             name: "coefficientRestitution (1–2)".into(),
@@ -118,7 +163,7 @@ pub fn parameters(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun)
             meaning: "fix property/global coefficientRestitution peratomtypepair".into(),
         });
     }
-    if model == Model::LiggghtsHooke {
+    if model == Model::LiggghtsHooke || model == Model::LiggghtsHysteresis {
         p.push(Parameter {
             name: "characteristicVelocity".into(),
             value: check.speed,
@@ -137,19 +182,31 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
     let name = match model {
         Model::LiggghtsHooke => "hooke",
         Model::LiggghtsThorntonNing => "thornton_ning",
+        Model::LiggghtsHysteresis => "hooke/hysteresis",
         _ => "hertz",
     };
     // thornton_ning has no normal dashpot; its coefficientRestitution damps the tangential
     // force only, and the export's impacts are frictionless
-    let e = num(if model == Model::LiggghtsThorntonNing {
-        1.0
-    } else {
-        inputs.damping
-    });
+    let e = num(
+        if matches!(model, Model::LiggghtsThorntonNing | Model::LiggghtsHysteresis) {
+            1.0
+        } else {
+            inputs.damping
+        },
+    );
     let char_vel = match model {
         Model::LiggghtsHooke => format!(
             "fix m5 all property/global characteristicVelocity scalar {}\n",
             num(check.speed)
+        ),
+        Model::LiggghtsHysteresis => format!(
+            "fix m5 all property/global characteristicVelocity scalar {v}\n\
+             fix m6 all property/global coefficientMaxElasticStiffness peratomtypepair 2 {r} {r} {r} {r}\n\
+             fix m7 all property/global coefficientAdhesionStiffness peratomtypepair 2 0.0 0.0 0.0 0.0\n\
+             fix m8 all property/global coefficientPlasticityDepth peratomtypepair 2 {p} {p} {p} {p}\n",
+            v = num(check.speed),
+            r = num(inputs.damping),
+            p = num(PLASTICITY_DEPTH)
         ),
         Model::LiggghtsThorntonNing => format!(
             "fix m5 all property/global surfaceEnergy peratomtypepair 2 0.0 0.0 0.0 0.0\n\
@@ -190,12 +247,13 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
          set atom 1 diameter ${{d}} density {rho}\n\
          velocity all set 0 0 -${{v}}\n\
          fix integrate all nve/sphere\n\
+         # the contact time: the steps with a wall force (fz ≠ 0) times the step\n\
+         variable on equal \"fz[1] != 0.0\"\n\
+         fix contact all ave/time 1 {steps} {steps} v_on\n\
          thermo {steps}\n\
          run {steps}\n\
-         variable z equal z[1]\n\
          variable vz equal vz[1]\n\
-         # the contact ended when the overlap closed; extrapolate back along the free flight\n\
-         variable tc equal step*dt-(v_z-v_R)/v_vz\n\
+         variable tc equal f_contact*{steps}*dt\n\
          variable e equal v_vz/v_v\n\
          print \"granulab_check e=${{e}} tc=${{tc}}\"\n",
         desc = model.description(),

@@ -91,6 +91,8 @@ pub enum Model {
     LiggghtsHooke,
     /// LIGGGHTS `model thornton_ning` (elastic-perfectly plastic, no surface energy).
     LiggghtsThorntonNing,
+    /// LIGGGHTS `model hooke/hysteresis` (Walton–Braun-type, no adhesion, no dashpot).
+    LiggghtsHysteresis,
     /// Yade `ViscElMat` with `Law2_ScGeom_ViscElPhys_Basic` (en, tc).
     YadeViscoelastic,
     /// Yade `FrictMat` with `Ip2_FrictMat_FrictMat_MindlinPhys(en)` and
@@ -100,13 +102,14 @@ pub enum Model {
 
 impl Model {
     /// Every model.
-    pub const ALL: [Model; 8] = [
+    pub const ALL: [Model; 9] = [
         Model::LammpsHertzTsuji,
         Model::LammpsHertzViscoelastic,
         Model::LammpsHooke,
         Model::LiggghtsHertz,
         Model::LiggghtsHooke,
         Model::LiggghtsThorntonNing,
+        Model::LiggghtsHysteresis,
         Model::YadeViscoelastic,
         Model::YadeHertzMindlin,
     ];
@@ -115,7 +118,9 @@ impl Model {
     pub fn code(self) -> Code {
         match self {
             Model::LammpsHertzTsuji | Model::LammpsHertzViscoelastic | Model::LammpsHooke => Code::Lammps,
-            Model::LiggghtsHertz | Model::LiggghtsHooke | Model::LiggghtsThorntonNing => Code::Liggghts,
+            Model::LiggghtsHertz | Model::LiggghtsHooke | Model::LiggghtsThorntonNing | Model::LiggghtsHysteresis => {
+                Code::Liggghts
+            }
             Model::YadeViscoelastic | Model::YadeHertzMindlin => Code::Yade,
         }
     }
@@ -129,6 +134,7 @@ impl Model {
             Model::LiggghtsHertz => "hertz",
             Model::LiggghtsHooke => "hooke",
             Model::LiggghtsThorntonNing => "thornton_ning",
+            Model::LiggghtsHysteresis => "hooke_hysteresis",
             Model::YadeViscoelastic => "viscoelastic",
             Model::YadeHertzMindlin => "hertz_mindlin",
         }
@@ -160,6 +166,9 @@ impl Model {
             Model::LiggghtsThorntonNing => {
                 "pair/wall gran model thornton_ning: elastic-perfectly plastic (Thornton & Ning 1998): Hertz up to the contact radius a_y = coefficientYieldRatio·R, a plastic slope 2Y*a_y beyond, Hertzian unloading; no surface energy, no normal damping"
             }
+            Model::LiggghtsHysteresis => {
+                "pair/wall gran model hooke/hysteresis: Walton–Braun-type linear loading k_n (hooke's, from characteristicVelocity) and unloading k_2 = k_n + (k_2max − k_n)δ_max/δ_lim; no adhesion, no dashpot"
+            }
             Model::YadeViscoelastic => {
                 "ViscElMat(en, tc) with Ip2_ViscElMat_ViscElMat_ViscElPhys and Law2_ScGeom_ViscElPhys_Basic: linear spring-dashpot from en and tc"
             }
@@ -178,6 +187,7 @@ impl Model {
             | Model::LiggghtsHertz
             | Model::LiggghtsHooke
             | Model::LiggghtsThorntonNing
+            | Model::LiggghtsHysteresis
             | Model::YadeHertzMindlin => -0.4,
             Model::LammpsHooke => -0.5,
             Model::YadeViscoelastic => 1.0,
@@ -189,7 +199,10 @@ impl Model {
         match self {
             Model::LammpsHertzViscoelastic | Model::LammpsHooke => DampingRange::Coefficient,
             Model::LammpsHertzTsuji => DampingRange::Restitution { lowest: 0.001 },
+            // LIGGGHTS refuses a coefficientRestitution of 0.05 or less
+            Model::LiggghtsHertz | Model::LiggghtsHooke => DampingRange::Restitution { lowest: 0.0501 },
             Model::LiggghtsThorntonNing => DampingRange::YieldRatio,
+            Model::LiggghtsHysteresis => DampingRange::StiffnessRatio,
             _ => DampingRange::Restitution { lowest: 1e-4 },
         }
     }
@@ -236,6 +249,9 @@ pub enum DampingRange {
     /// A yield contact radius over the granule's radius, in (0, ∞): the later the yield,
     /// the higher the restitution (1 for an impact that does not yield).
     YieldRatio,
+    /// A ratio of unloading to loading stiffness ≥ 1 (1: elastic); the restitution falls
+    /// as it rises.
+    StiffnessRatio,
 }
 
 /// The granule as the DEM codes see it.

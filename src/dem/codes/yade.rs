@@ -155,18 +155,23 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
          {materials}\
          wall = O.bodies.append(utils.wall(0.0, axis=2, sense=1, material=wall_mat))\n\
          ball = O.bodies.append(utils.sphere((0, 0, R), R, material=mat))\n\
+         # the contact time: the steps with a wall force times the step\n\
+         steps_with_force = [0]\n\
+         def count_force():\n\
+         \x20   if O.forces.f(ball)[2] != 0.0:\n\
+         \x20       steps_with_force[0] += 1\n\
          O.engines = [\n\
          \x20   ForceResetter(),\n\
          \x20   InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], verletDist=0),\n\
          \x20   InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [{ip2}], [{law2}]),\n\
+         \x20   PyRunner(command='count_force()', iterPeriod=1),\n\
          \x20   NewtonIntegrator(damping=0, gravity=(0, 0, 0)),\n\
          ]\n\
          O.dt = {dt}\n\
          O.bodies[ball].state.vel = (0, 0, -v)\n\
          O.run({steps}, True)\n\
          s = O.bodies[ball].state\n\
-         # the contact ended when the overlap closed; extrapolate back along the free flight\n\
-         tc = O.time - (s.pos[2] - R) / s.vel[2]\n\
+         tc = steps_with_force[0] * O.dt\n\
          print(\"granulab_check e=%.15g tc=%.15g\" % (s.vel[2] / v, tc))\n",
         desc = model.description(),
         version = model.code().version(),
