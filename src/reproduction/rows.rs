@@ -204,6 +204,18 @@ fn table3_at_breakage() -> Vec<RowSpec> {
             "twice the rig's slope at 0.98 F_B (Eq. 30 in total displacement), route B; PHYSICS.md §2.1: 1750 / 792 / 265 against 1819 / 893 / 256 (4A 11 % low)",
             ("POST", "/api/v1/compression", body, "/cycles/0/max_force_n"), k_elpl));
     }
+    for (id, name, fb, fb_std) in [
+        ("gamma-alumina", "γ-Al₂O₃", 39.0, 3.6),
+        ("zeolite-4a", "zeolite 4A", 26.1, 4.4),
+        ("zeolite-13x", "zeolite 13X", 8.8, 1.1),
+        ("sodium-benzoate-coarse", "sodium benzoate (coarse)", 16.3, 2.9),
+    ] {
+        let body =
+            json!({"material": id, "repeats": 50, "program": {"steps": [{"type": "load", "until": {"break": true}}]}});
+        out.push(row(&format!("table3-{id}-breakage-force"), "Table 3", "Table 3", &format!("mean breakage force F_B of 50 {name} granules broken on the rig"), "N", fb, (300.0 * fb_std / fb / 50f64.sqrt()).round() / 100.0, Expect::Assumption,
+            "a calibration round trip: the paper gives no breakage criterion to compute F_B from, so the rig draws each granule's F_B from Table 3's mean and standard deviation; the row checks that the rig's break detection (a drop of the force from its peak) returns that mean within 3 standard errors (rounded to a percent)",
+            ("POST", "/api/v1/compression/series", body, "/statistics/breakage_force_n/mean"), same));
+    }
     out
 }
 
@@ -765,6 +777,65 @@ fn critical_constant(t: f64, _: &Value) -> f64 {
     t_crit / (m * m * e1.sqrt() * (1.0 - nu * nu).powi(2) / (v * r.powi(6) * rho.powf(2.5))).powf(0.2)
 }
 
+/// The Hertz impact of a response echoing its law (paper E*, R*), mass and velocity.
+fn hertz_of(a: &Value) -> crate::closed_form::hertz_impact::HertzImpact {
+    let f = |p: &str| a.pointer(p).and_then(Value::as_f64).unwrap_or(f64::NAN);
+    crate::closed_form::hertz_impact::HertzImpact {
+        mass: f("/model/effective_mass_kg"),
+        velocity: f("/model/velocity_m_per_s"),
+        e_star: f("/model/law/effective_modulus_paper_pa"),
+        radius: f("/model/law/effective_radius_m"),
+    }
+}
+
+/// Engine over Eq. 15.
+fn over_eq15(s: f64, a: &Value) -> f64 {
+    s / hertz_of(a).max_overlap()
+}
+
+/// Engine over Eq. 16.
+fn over_eq16(f: f64, a: &Value) -> f64 {
+    f / hertz_of(a).max_force()
+}
+
+/// The yield point of an elastic-perfectly plastic response's law.
+fn yield_point_of(a: &Value) -> Option<crate::contact::yield_point::YieldPoint> {
+    let f = |p: &str| a.pointer(p).and_then(Value::as_f64).unwrap_or(f64::NAN);
+    crate::contact::yield_point::YieldPoint::new(
+        f("/model/law/effective_modulus_paper_pa"),
+        f("/model/law/effective_radius_m"),
+        f("/model/law/yield_pressure_pa"),
+    )
+    .ok()
+}
+
+/// Engine over Eq. 64.
+fn over_eq64(f: f64, a: &Value) -> f64 {
+    let rho = a
+        .pointer("/model/density_kg_m3")
+        .and_then(Value::as_f64)
+        .unwrap_or(f64::NAN);
+    let v = a
+        .pointer("/model/velocity_m_per_s")
+        .and_then(Value::as_f64)
+        .unwrap_or(f64::NAN);
+    yield_point_of(a).map_or(f64::NAN, |y| {
+        f / crate::closed_form::elastic_plastic_impact::max_force(&y, rho, v)
+    })
+}
+
+/// Eq. 66 as printed, from the engine's e, over the engine's s_max.
+fn eq66_printed_over_engine(s: f64, a: &Value) -> f64 {
+    let g = |p: &str| a.pointer(p).and_then(Value::as_f64).unwrap_or(f64::NAN);
+    crate::closed_form::elastic_plastic_impact::max_overlap_from_restitution_printed(
+        g("/model/law/effective_radius_m"),
+        g("/model/velocity_m_per_s"),
+        g("/model/density_kg_m3"),
+        g("/restitution"),
+        g("/model/law/yield_pressure_pa"),
+    ) / s
+}
+
 /// Closed forms and the paper's inconsistencies among them.
 fn closed_forms() -> Vec<RowSpec> {
     fn constant(t: f64, _: &Value) -> f64 {
@@ -776,7 +847,60 @@ fn closed_forms() -> Vec<RowSpec> {
     }
     let hertz = json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "target": "rigid", "velocity_m_per_s": 1.0});
     let waves = json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "impact_velocity_m_per_s": 0.5, "camera": false});
+    let epp = |v: f64| json!({"material": "gamma-alumina", "law": {"type": "elastic-perfectly-plastic", "plastic_geometry": "hertz"}, "velocity_m_per_s": v, "curve_points": 0});
     vec![
+        row(
+            "eq15-hertz-max-overlap",
+            "Closed forms",
+            "Eq. 15",
+            "maximum overlap of a Hertz impact (γ-Al₂O₃, rigid wall, 1 m/s): integrated over Eq. 15",
+            "1",
+            1.0,
+            1e-6,
+            Expect::Reproduced,
+            "Eq. 15 states the overlap an integration must reach; the paper prints the equation, not a number (the ratio checks the engine against it)",
+            ("POST", "/api/v1/impact", hertz.clone(), "/max_overlap_m"),
+            over_eq15,
+        ),
+        row(
+            "eq16-hertz-max-force",
+            "Closed forms",
+            "Eq. 16",
+            "maximum force of a Hertz impact (γ-Al₂O₃, rigid wall, 1 m/s): integrated over Eq. 16",
+            "1",
+            1.0,
+            1e-6,
+            Expect::Reproduced,
+            "as Eq. 15: the equation, not a number, is printed",
+            ("POST", "/api/v1/impact", hertz.clone(), "/max_force_n"),
+            over_eq16,
+        ),
+        row(
+            "eq64-max-force",
+            "Closed forms",
+            "Eq. 64",
+            "maximum force of an elastic-perfectly plastic impact (γ-Al₂O₃, Hertz geometry, steel, 10 m/s): integrated over Eq. 64",
+            "1",
+            1.0,
+            1e-6,
+            Expect::Reproduced,
+            "F_max = F_F√((6/5)(v/v_F)² − 1/5), derived for the plastic slope πR·p_F of the Hertz geometry (PHYSICS.md row 64); the paper prints the equation only",
+            ("POST", "/api/v1/impact", epp(10.0), "/max_force_n"),
+            over_eq64,
+        ),
+        row(
+            "eq66-printed",
+            "Closed forms",
+            "Eq. 66",
+            "s_max from the restitution by Eq. 66 as printed (8ρ1), over the integrated s_max (γ-Al₂O₃, Hertz geometry, 40 m/s, the engine's e = 0.645)",
+            "1",
+            1.0,
+            0.05,
+            Expect::PaperInconsistent,
+            "the printed 8ρ1 belongs to the total-displacement (compression) form of Eq. 32; for the single contact of an impact the energy balance gives 4ρ1, √2 less (PHYSICS.md row 66; granulab's closed form is the single-contact one). Both neglect the elastic recovery, valid as e → 0: at e = 0.645 the single-contact form gives 0.73 of the integrated s_max and the printed one 1.04 — near 1 by two errors cancelling",
+            ("POST", "/api/v1/impact", epp(40.0), "/max_overlap_m"),
+            eq66_printed_over_engine,
+        ),
         row(
             "eq17-constant",
             "Closed forms",
