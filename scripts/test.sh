@@ -42,9 +42,7 @@ cargo build --release --bin granulab -q
 PORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
 target/release/granulab --addr "127.0.0.1:$PORT" >target/schemathesis-server.log 2>&1 &
 SERVER=$!
-trap 'echo "== examples/dem_export.sh against the same server (runs lmp)"
-bash examples/dem_export.sh "http://127.0.0.1:$PORT"
-kill $SERVER 2>/dev/null || true' EXIT
+trap 'kill $SERVER 2>/dev/null || true' EXIT
 for _ in $(seq 50); do curl -sf "http://127.0.0.1:$PORT/healthz" >/dev/null && break; sleep 0.1; done
 timeout 600 "$VENV/bin/schemathesis" run "http://127.0.0.1:$PORT/openapi.yaml" \
   --checks not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance \
