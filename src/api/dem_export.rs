@@ -311,17 +311,43 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         jobs.push(prepare(&r)?);
     }
     let echo = jobs[0].model.clone();
+    let (setup, poisson_ratio_source) = setup_of(&req, &imp, &echo, wall);
+    let measured = req.measured_restitution;
+    let budget = state.pool.budget;
+    let scenes: Vec<_> = jobs.iter().map(|j| (j.scene, j.options)).collect();
+    let outcome = state
+        .pool
+        .run(move |deadline| -> Result<Export, ApiError> {
+            let refs = calibrate(&scenes, measured, deadline, budget)?;
+            export(model, &setup, &refs, Some(deadline)).map_err(|e| match e {
+                ExportError::Fit(FitError::Budget(_)) | ExportError::Budget(_) => super::compute::over_budget(budget),
+                other => export_error(other, model),
+            })
+        })
+        .await??;
+    let out = response(&req, &imp, &echo, &setup, poisson_ratio_source, &outcome);
+    Ok(Json(serde_json::to_value(out).map_err(|_| {
+        ApiError::field("", "the export produced a number that JSON cannot carry")
+    })?))
+}
+
+/// The granule and wall as the codes see them, and where ν1 came from.
+fn setup_of(
+    req: &DemRequest,
+    imp: &ImpactRequest,
+    echo: &super::impact_request::ModelEcho,
+    wall: Option<crate::contact::geometry::ElasticBody>,
+) -> (Setup, &'static str) {
     let preset = imp
         .material
         .as_deref()
         .and_then(|id| crate::materials::library().get(id));
-    let (poisson_ratio, poisson_ratio_source) = match (req.poisson_ratio, preset) {
+    let (poisson_ratio, source) = match (req.poisson_ratio, preset) {
         (Some(nu), _) => (nu, "the request"),
         (None, Some(m)) => (m.poisson_ratio.value, "the preset's assumed ν1"),
         (None, None) => (0.25, "assumed 0.25 (give poisson_ratio)"),
     };
-    let d = echo.diameter_m;
-    let rho = echo.density_kg_m3;
+    let (d, rho) = (echo.diameter_m, echo.density_kg_m3);
     let setup = Setup {
         granule: GranuleData {
             radius: 0.5 * d,
@@ -332,47 +358,60 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         wall,
         reference_speed: req.velocities_m_per_s[0],
     };
-    let measured = req.measured_restitution;
-    let budget = state.pool.budget;
-    let scenes: Vec<_> = jobs.iter().map(|j| (j.scene, j.options)).collect();
-    let outcome = state
-        .pool
-        .run(move |deadline| -> Result<Export, ApiError> {
-            let mut refs = Vec::with_capacity(scenes.len());
-            for (i, (scene, options)) in scenes.iter().enumerate() {
-                let r = simulate(
-                    scene,
-                    &SolverOptions {
-                        deadline: Some(deadline),
-                        ..*options
-                    },
-                )
-                .map_err(|e| {
-                    let mut err = engine_error(e);
-                    for f in &mut err.errors {
-                        if f.field == "/velocity_m_per_s" {
-                            f.field = format!("/velocities_m_per_s/{i}");
-                        }
-                    }
-                    err
-                })?;
-                if r.solver.end_reason == EndReason::TimeLimit {
-                    return Err(super::compute::over_budget(budget));
+    (setup, source)
+}
+
+/// granulab's impact engine at each velocity: the calibration.
+fn calibrate(
+    scenes: &[(crate::impact::ImpactScene, SolverOptions)],
+    measured: Option<f64>,
+    deadline: std::time::Instant,
+    budget: std::time::Duration,
+) -> Result<Vec<Reference>, ApiError> {
+    let mut refs = Vec::with_capacity(scenes.len());
+    for (i, (scene, options)) in scenes.iter().enumerate() {
+        let r = simulate(
+            scene,
+            &SolverOptions {
+                deadline: Some(deadline),
+                ..*options
+            },
+        )
+        .map_err(|e| {
+            let mut err = engine_error(e);
+            for f in &mut err.errors {
+                if f.field == "/velocity_m_per_s" {
+                    f.field = format!("/velocities_m_per_s/{i}");
                 }
-                refs.push(Reference {
-                    speed: scene.velocity,
-                    restitution: measured.unwrap_or(r.restitution),
-                    contact_time_s: r.contact_time_s,
-                    max_force_n: r.max_force_n,
-                });
             }
-            export(model, &setup, &refs, Some(deadline)).map_err(|e| match e {
-                ExportError::Fit(FitError::Budget(_)) | ExportError::Budget(_) => super::compute::over_budget(budget),
-                other => export_error(other, model),
-            })
-        })
-        .await??;
-    let out = ExportOut {
+            err
+        })?;
+        if r.solver.end_reason == EndReason::TimeLimit {
+            return Err(super::compute::over_budget(budget));
+        }
+        refs.push(Reference {
+            speed: scene.velocity,
+            restitution: measured.unwrap_or(r.restitution),
+            contact_time_s: r.contact_time_s,
+            max_force_n: r.max_force_n,
+        });
+    }
+    Ok(refs)
+}
+
+/// The response body.
+fn response(
+    req: &DemRequest,
+    imp: &ImpactRequest,
+    echo: &super::impact_request::ModelEcho,
+    setup: &Setup,
+    poisson_ratio_source: &'static str,
+    outcome: &Export,
+) -> ExportOut {
+    let model = outcome.model;
+    let measured = req.measured_restitution;
+    let (d, rho, poisson_ratio) = (echo.diameter_m, echo.density_kg_m3, setup.granule.poisson_ratio);
+    ExportOut {
         code: model.code().name(),
         code_version: model.code().version(),
         model: model.name(),
@@ -413,11 +452,8 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         conventions: outcome.conventions.iter().map(convention_out).collect(),
         warnings: outcome.warnings.clone(),
         fit_iterations: outcome.fit_iterations,
-        chart_svg: req.svg.unwrap_or(false).then(|| chart(&outcome)),
-    };
-    Ok(Json(serde_json::to_value(out).map_err(|_| {
-        ApiError::field("", "the export produced a number that JSON cannot carry")
-    })?))
+        chart_svg: req.svg.unwrap_or(false).then(|| chart(outcome)),
+    }
 }
 
 /// Restitution against velocity: granulab's law and the code's model.

@@ -35,111 +35,156 @@ pub fn conventions(
             }]);
         }
     };
-    let run = |l: &PowerDashpot| collide(l, m, speed, deadline);
-    let code = run(&law)?;
-    let mut out = Vec::new();
-    out.push(tension(&law, &code, run)?);
-    match model {
-        Model::LammpsHertzTsuji | Model::LammpsHertzViscoelastic => {
-            let nu = setup.granule.poisson_ratio;
-            // Hertz: (4/3)·E/(2(1−ν²)) for two bodies of the same material
-            let textbook = PowerDashpot {
-                stiffness: law.stiffness / (1.0 + nu),
-                ..law
-            };
-            out.push(Convention {
-                name: "hertz_material_poisson",
-                description: format!(
-                    "hertz/material writes E/(2(1−ν)) where Hertz has E/(2(1−ν²)): with ν = {nu} the spring is {:.1} % stiffer than the modulus says, and the contact time changes by the amount given; the exported E makes up for it, so it is not the granule's Young's modulus",
-                    100.0 * nu
-                ),
-                relative_size: code.contact_time_s / run(&textbook)?.contact_time_s - 1.0,
-                compensated: true,
-            });
-            let e_eff_code = lammps::hertz_material_k(inputs.stiffness, nu) * 0.75 / (1.0 + nu);
-            let e_eff_wall = setup.effective_modulus(inputs.stiffness);
-            let real_wall = PowerDashpot {
-                stiffness: law.stiffness * e_eff_wall / e_eff_code,
-                ..law
-            };
-            out.push(Convention {
-                name: "wall_material",
-                description: "fix wall/gran gives the wall the granule's E and ν (it has no wall material), so the target's own stiffness does not enter; the contact time differs from a wall of the target's material by the amount given, which the exported E makes up for".into(),
-                relative_size: code.contact_time_s / run(&real_wall)?.contact_time_s - 1.0,
-                compensated: true,
-            });
-            if model == Model::LammpsHertzTsuji {
-                out.push(Convention {
-                    name: "tsuji_restitution",
-                    description: format!(
-                        "damping tsuji turns the e of the input into α(e) by Tsuji's polynomial fit; with this code's force law the restitution realised is not the e written: e = {:.4} in the input gives {:.4}; the exported e is chosen for the realised one",
-                        inputs.damping, code.restitution
-                    ),
-                    relative_size: code.restitution / inputs.damping - 1.0,
-                    compensated: true,
-                });
-            }
-        }
-        Model::LiggghtsHertz | Model::LiggghtsHooke => {
-            out.push(Convention {
-                name: "restitution_formula",
-                description: format!(
-                    "the damping is derived from coefficientRestitution; e = {:.6} in the input gives {:.6}",
-                    inputs.damping, code.restitution
-                ),
-                relative_size: code.restitution / inputs.damping - 1.0,
-                compensated: true,
-            });
-            if model == Model::LiggghtsHooke {
-                out.push(Convention {
-                    name: "characteristic_velocity",
-                    description: "model hooke sets one linear stiffness from characteristicVelocity (here the check velocity) for every impact: the contact time does not vary with the impact speed as a Hertzian contact's does; see the mismatch table".into(),
-                    relative_size: 0.0,
-                    compensated: true,
-                });
-            }
-        }
-        Model::YadeViscoelastic => {
-            out.push(Convention {
-                name: "wall_halves_stiffness_and_damping",
-                description: format!(
-                    "a wall contact computes both bodies' kn and cn with the sphere's mass and puts them in series, which halves them (\"m/2\"): ViscElMat(tc = {:.4e} s, en = {:.4}) gives t_c = {:.4e} s and e = {:.4} against a wall; the exported tc and en are chosen for what the wall contact realises",
-                    inputs.stiffness, inputs.damping, code.contact_time_s, code.restitution
-                ),
-                relative_size: code.contact_time_s / inputs.stiffness - 1.0,
-                compensated: true,
-            });
-            out.push(Convention {
-                name: "restitution_against_wall",
-                description: "the restitution a wall contact realises against the en of the material".into(),
-                relative_size: code.restitution / inputs.damping - 1.0,
-                compensated: true,
-            });
-        }
-        Model::YadeHertzMindlin => {
-            let full_radius = PowerDashpot {
-                stiffness: law.stiffness * 2.0_f64.sqrt(),
-                damping: law.damping * 2.0_f64.sqrt().sqrt(),
-                ..law
-            };
-            out.push(Convention {
-                name: "wall_radius",
-                description: "Ig2_Wall_Sphere_ScGeom gives the wall the sphere's radius, so the Hertz contact has R* = R/2 instead of a flat wall's R: the contact lasts longer by the amount given; the exported Young's modulus makes up for it".into(),
-                relative_size: code.contact_time_s / run(&full_radius)?.contact_time_s - 1.0,
-                compensated: true,
-            });
-            out.push(Convention {
-                name: "thornton_restitution",
-                description: format!(
-                    "β_n comes from Thornton et al.'s (2013) fit of the restitution: en = {:.6} gives {:.6}",
-                    inputs.damping, code.restitution
-                ),
-                relative_size: code.restitution / inputs.damping - 1.0,
-                compensated: true,
-            });
-        }
-        Model::LammpsHooke | Model::LiggghtsThorntonNing | Model::LiggghtsHysteresis => {}
+    let code = collide(&law, m, speed, deadline)?;
+    let c = Context {
+        model,
+        setup,
+        inputs,
+        law,
+        code,
+        speed,
+        deadline,
+    };
+    let mut out = vec![tension(&c.law, &c.code, |l| c.run(l))?];
+    out.extend(match model {
+        Model::LammpsHertzTsuji | Model::LammpsHertzViscoelastic => lammps_hertz(&c)?,
+        Model::LiggghtsHertz | Model::LiggghtsHooke => liggghts_dashpot(&c)?,
+        Model::YadeViscoelastic => yade_viscoelastic(&c)?,
+        Model::YadeHertzMindlin => yade_hertz_mindlin(&c)?,
+        Model::LammpsHooke | Model::LiggghtsThorntonNing | Model::LiggghtsHysteresis => Vec::new(),
+    });
+    Ok(out)
+}
+
+/// What each code's conventions are sized from.
+struct Context<'a> {
+    model: Model,
+    setup: &'a Setup,
+    inputs: Inputs,
+    law: PowerDashpot,
+    code: Collision,
+    speed: Real,
+    deadline: Option<Instant>,
+}
+
+impl Context<'_> {
+    /// The impact under another reading of the law.
+    fn run(&self, l: &PowerDashpot) -> Result<Collision, CollisionError> {
+        collide(l, self.setup.granule.mass, self.speed, self.deadline)
     }
+}
+
+/// LAMMPS' hertz/material: its (1−ν), the wall without a material, Tsuji's polynomial.
+fn lammps_hertz(c: &Context) -> Result<Vec<Convention>, CollisionError> {
+    let mut out = Vec::new();
+    let nu = c.setup.granule.poisson_ratio;
+    // Hertz: (4/3)·E/(2(1−ν²)) for two bodies of the same material
+    let textbook = PowerDashpot {
+        stiffness: c.law.stiffness / (1.0 + nu),
+        ..c.law
+    };
+    out.push(Convention {
+        name: "hertz_material_poisson",
+        description: format!(
+            "hertz/material writes E/(2(1−ν)) where Hertz has E/(2(1−ν²)): with ν = {nu} the spring is {:.1} % stiffer than the modulus says, and the contact time changes by the amount given; the exported E makes up for it, so it is not the granule's Young's modulus",
+            100.0 * nu
+        ),
+        relative_size: c.code.contact_time_s / c.run(&textbook)?.contact_time_s - 1.0,
+        compensated: true,
+    });
+    let e_eff_code = lammps::hertz_material_k(c.inputs.stiffness, nu) * 0.75 / (1.0 + nu);
+    let e_eff_wall = c.setup.effective_modulus(c.inputs.stiffness);
+    let real_wall = PowerDashpot {
+        stiffness: c.law.stiffness * e_eff_wall / e_eff_code,
+        ..c.law
+    };
+    out.push(Convention {
+        name: "wall_material",
+        description: "fix wall/gran gives the wall the granule's E and ν (it has no wall material), so the target's own stiffness does not enter; the contact time differs from a wall of the target's material by the amount given, which the exported E makes up for".into(),
+        relative_size: c.code.contact_time_s / c.run(&real_wall)?.contact_time_s - 1.0,
+        compensated: true,
+    });
+    if c.model == Model::LammpsHertzTsuji {
+        out.push(Convention {
+            name: "tsuji_restitution",
+            description: format!(
+                "damping tsuji turns the e of the input into α(e) by Tsuji's polynomial fit; with this code's force law the restitution realised is not the e written: e = {:.4} in the input gives {:.4}; the exported e is chosen for the realised one",
+                c.inputs.damping, c.code.restitution
+            ),
+            relative_size: c.code.restitution / c.inputs.damping - 1.0,
+            compensated: true,
+        });
+    }
+    Ok(out)
+}
+
+/// LIGGGHTS' hertz and hooke: the damping from e, hooke's characteristic velocity.
+fn liggghts_dashpot(c: &Context) -> Result<Vec<Convention>, CollisionError> {
+    let mut out = Vec::new();
+    out.push(Convention {
+        name: "restitution_formula",
+        description: format!(
+            "the damping is derived from coefficientRestitution; e = {:.6} in the input gives {:.6}",
+            c.inputs.damping, c.code.restitution
+        ),
+        relative_size: c.code.restitution / c.inputs.damping - 1.0,
+        compensated: true,
+    });
+    if c.model == Model::LiggghtsHooke {
+        out.push(Convention {
+            name: "characteristic_velocity",
+            description: "model hooke sets one linear stiffness from characteristicVelocity (here the check velocity) for every impact: the contact time does not vary with the impact speed as a Hertzian contact's does; see the mismatch table".into(),
+            relative_size: 0.0,
+            compensated: true,
+        });
+    }
+    Ok(out)
+}
+
+/// Yade's ViscElMat against a wall: halved kn and cn.
+fn yade_viscoelastic(c: &Context) -> Result<Vec<Convention>, CollisionError> {
+    let mut out = Vec::new();
+    out.push(Convention {
+        name: "wall_halves_stiffness_and_damping",
+        description: format!(
+            "a wall contact computes both bodies' kn and cn with the sphere's mass and puts them in series, which halves them (\"m/2\"): ViscElMat(tc = {:.4e} s, en = {:.4}) gives t_c = {:.4e} s and e = {:.4} against a wall; the exported tc and en are chosen for what the wall contact realises",
+            c.inputs.stiffness, c.inputs.damping, c.code.contact_time_s, c.code.restitution
+        ),
+        relative_size: c.code.contact_time_s / c.inputs.stiffness - 1.0,
+        compensated: true,
+    });
+    out.push(Convention {
+        name: "restitution_against_wall",
+        description: "the restitution a wall contact realises against the en of the material".into(),
+        relative_size: c.code.restitution / c.inputs.damping - 1.0,
+        compensated: true,
+    });
+    Ok(out)
+}
+
+/// Yade's Hertz–Mindlin against a wall: R* = R/2, Thornton's β_n.
+fn yade_hertz_mindlin(c: &Context) -> Result<Vec<Convention>, CollisionError> {
+    let mut out = Vec::new();
+    let full_radius = PowerDashpot {
+        stiffness: c.law.stiffness * 2.0_f64.sqrt(),
+        damping: c.law.damping * 2.0_f64.sqrt().sqrt(),
+        ..c.law
+    };
+    out.push(Convention {
+        name: "wall_radius",
+        description: "Ig2_Wall_Sphere_ScGeom gives the wall the sphere's radius, so the Hertz contact has R* = R/2 instead of a flat wall's R: the contact lasts longer by the amount given; the exported Young's modulus makes up for it".into(),
+        relative_size: c.code.contact_time_s / c.run(&full_radius)?.contact_time_s - 1.0,
+        compensated: true,
+    });
+    out.push(Convention {
+        name: "thornton_restitution",
+        description: format!(
+            "β_n comes from Thornton et al.'s (2013) fit of the restitution: en = {:.6} gives {:.6}",
+            c.inputs.damping, c.code.restitution
+        ),
+        relative_size: c.code.restitution / c.inputs.damping - 1.0,
+        compensated: true,
+    });
     Ok(out)
 }
 
