@@ -101,12 +101,55 @@ fn solve_damping(
     deadline: Option<Instant>,
 ) -> Result<Real, FitError> {
     let e_of = |d: Real| restitution(model, setup, Inputs { stiffness, damping: d }, aim.speed, deadline);
+    let (lo, hi, rising) = match bracket(model, setup, stiffness, aim, &e_of)? {
+        Bracket::At(d) => return Ok(d),
+        Bracket::Between(lo, hi, rising) => (lo, hi, rising),
+    };
     let mut failure = None;
-    let (lo, hi, rising) = match model.damping_range() {
+    let root = brent(
+        |d| match e_of(d) {
+            Ok(e) => {
+                if rising {
+                    e - aim.restitution
+                } else {
+                    aim.restitution - e
+                }
+            }
+            Err(err) => {
+                failure = Some(err);
+                0.0
+            }
+        },
+        lo,
+        hi,
+        1e-14 * hi,
+    );
+    if let Some(err) = failure {
+        return Err(err.into());
+    }
+    root.map(|r| r.x).ok_or(FitError::NoConvergence)
+}
+
+/// Where the damping input lies: at one end of its range, or between two values with the
+/// restitution rising or falling across them.
+enum Bracket {
+    At(Real),
+    Between(Real, Real, bool),
+}
+
+/// The damping input's bracket for the aim at this stiffness.
+fn bracket(
+    model: Model,
+    setup: &Setup,
+    stiffness: Real,
+    aim: Aim,
+    e_of: &dyn Fn(Real) -> Result<Real, CollisionError>,
+) -> Result<Bracket, FitError> {
+    Ok(match model.damping_range() {
         DampingRange::Restitution { lowest } => {
             let top = e_of(1.0)?;
             if aim.restitution >= top {
-                return Ok(1.0);
+                return Ok(Bracket::At(1.0));
             }
             let bottom = e_of(lowest)?;
             if aim.restitution < bottom {
@@ -115,11 +158,11 @@ fn solve_damping(
                     asked: aim.restitution,
                 });
             }
-            (lowest, 1.0, true)
+            Bracket::Between(lowest, 1.0, true)
         }
         DampingRange::Coefficient => {
             if aim.restitution >= e_of(0.0)? {
-                return Ok(0.0);
+                return Ok(Bracket::At(0.0));
             }
             // a start at a damping ratio of about 0.1 at the undamped maximum overlap
             let law1 = *model
@@ -149,11 +192,11 @@ fn solve_damping(
                     return Err(FitError::NoConvergence);
                 }
             }
-            (0.0, hi, false)
+            Bracket::Between(0.0, hi, false)
         }
         DampingRange::StiffnessRatio => {
             if aim.restitution >= 1.0 - 1e-12 {
-                return Ok(1.0);
+                return Ok(Bracket::At(1.0));
             }
             let mut hi = 2.0;
             let mut n = 0;
@@ -164,7 +207,7 @@ fn solve_damping(
                     return Err(FitError::NoConvergence);
                 }
             }
-            (1.0, hi, false)
+            Bracket::Between(1.0, hi, false)
         }
         DampingRange::YieldRatio => {
             // above the contact radius of the elastic impact nothing yields (e = 1)
@@ -173,7 +216,7 @@ fn solve_damping(
             let s_hertz = (15.0 * m * v * v / (16.0 * e1 * r.sqrt())).powf(0.4);
             let hi = 1.001 * (r * s_hertz).sqrt() / r;
             if aim.restitution >= 1.0 - 1e-12 {
-                return Ok(hi);
+                return Ok(Bracket::At(hi));
             }
             let lo = 1e-4 * hi;
             let bottom = e_of(lo)?;
@@ -183,29 +226,7 @@ fn solve_damping(
                     asked: aim.restitution,
                 });
             }
-            (lo, hi, true)
+            Bracket::Between(lo, hi, true)
         }
-    };
-    let root = brent(
-        |d| match e_of(d) {
-            Ok(e) => {
-                if rising {
-                    e - aim.restitution
-                } else {
-                    aim.restitution - e
-                }
-            }
-            Err(err) => {
-                failure = Some(err);
-                0.0
-            }
-        },
-        lo,
-        hi,
-        1e-14 * hi,
-    );
-    if let Some(err) = failure {
-        return Err(err.into());
-    }
-    root.map(|r| r.x).ok_or(FitError::NoConvergence)
+    })
 }
