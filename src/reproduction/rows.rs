@@ -255,6 +255,90 @@ fn simulated_curve(id: &str, f_b: f64) -> Value {
     json!({"displacement_m": thin(&r.curve.displacement_m), "force_n": thin(&r.curve.force_n)})
 }
 
+/// Eq. 63's yield velocity from an analysis answer by route A (Eq. 26's p_F), B (6F_F/(πds_F))
+/// or C (the Hertz impact force of Eq. 16 reaching F_F), for a granule of diameter `d` (m)
+/// and density `rho` (kg/m³) on the rig's steel plate.
+fn yield_velocity_by_route(a: &Value, route: char, d: f64, rho: f64) -> f64 {
+    let g = |p: &str| a.pointer(p).and_then(Value::as_f64).unwrap_or(f64::NAN);
+    let e_star = g("/effective_modulus_paper_pa/value");
+    let v_of = |p: f64| crate::closed_form::elastic_plastic_impact::yield_velocity(p, e_star, rho);
+    match route {
+        'A' => v_of(g("/yield_pressure_eq26_pa")),
+        'B' => v_of(g("/yield_pressure_route_b_pa")),
+        _ => {
+            let (r, m) = (0.5 * d, std::f64::consts::PI / 6.0 * d.powi(3) * rho);
+            let k = e_star * r.sqrt();
+            (8.0 * k / (15.0 * m) * (1.5 * g("/yield_force_n") / k).powf(5.0 / 3.0)).sqrt()
+        }
+    }
+}
+fn vf_gamma_a(_: f64, a: &Value) -> f64 {
+    yield_velocity_by_route(a, 'A', 1.8e-3, 1040.0)
+}
+fn vf_gamma_b(_: f64, a: &Value) -> f64 {
+    yield_velocity_by_route(a, 'B', 1.8e-3, 1040.0)
+}
+fn vf_gamma_c(_: f64, a: &Value) -> f64 {
+    yield_velocity_by_route(a, 'C', 1.8e-3, 1040.0)
+}
+fn vf_13x_a(_: f64, a: &Value) -> f64 {
+    yield_velocity_by_route(a, 'A', 1.4e-3, 1150.0)
+}
+fn vf_13x_b(_: f64, a: &Value) -> f64 {
+    yield_velocity_by_route(a, 'B', 1.4e-3, 1150.0)
+}
+fn vf_13x_c(_: f64, a: &Value) -> f64 {
+    yield_velocity_by_route(a, 'C', 1.4e-3, 1150.0)
+}
+
+/// p_F by each route, as the yield velocity it gives (Eq. 63), from the analysis of the
+/// rig's own curves: the paper quotes 3.6 m/s (γ-Al₂O₃) and 1.7 m/s (zeolite 13X) without
+/// saying which route.
+fn yield_pressure_routes() -> Vec<RowSpec> {
+    type Transform = fn(f64, &Value) -> f64;
+    let mut out = Vec::new();
+    for (id, name, fb, paper, routes) in [
+        (
+            "gamma-alumina",
+            "γ-Al₂O₃",
+            39.0,
+            3.6,
+            [('A', vf_gamma_a as Transform), ('B', vf_gamma_b), ('C', vf_gamma_c)],
+        ),
+        (
+            "zeolite-13x",
+            "zeolite 13X",
+            8.8,
+            1.7,
+            [('A', vf_13x_a as Transform), ('B', vf_13x_b), ('C', vf_13x_c)],
+        ),
+    ] {
+        let d = crate::materials::library().get(id).map_or(1e-3, |m| m.diameter.value);
+        let body = json!({"diameter_m": d, "poisson_ratio": 0.25, "curve": simulated_curve(id, fb)});
+        for (route, f) in routes {
+            let how = match route {
+                'A' => "p_F = (E*/π)√(s_F/d) (Eq. 26)",
+                'B' => "p_F = 6F_F/(π d s_F)",
+                _ => "the Hertz impact force (Eq. 16) reaching F_F (Eq. 28)",
+            };
+            out.push(row(
+                &format!("eq63-{id}-route-{}", route.to_ascii_lowercase()),
+                "Table 3",
+                "Table 3, Eqs. 26, 28, 63",
+                &format!("yield velocity of {name} on the steel plate by route {route}: {how}, from the analysis of the rig's curve"),
+                "m/s",
+                paper,
+                0.1,
+                Expect::Reproduced,
+                "E*, s_F and F_F as the analysis route finds them on the rig's own curve (ν1 = 0.25); the paper quotes one velocity without its route, and PHYSICS.md §2.8 finds the routes 2.8–3.9 m/s (γ-Al₂O₃) and 1.5–1.9 m/s (13X) apart",
+                ("POST", "/api/v1/compression/analysis", body.clone(), "/yield_force_n"),
+                f,
+            ));
+        }
+    }
+    out
+}
+
 /// Table 3 by the analysis route applied to the rig's own curves of the presets.
 fn table3_analysis() -> Vec<RowSpec> {
     fn giga(v: f64, _: &Value) -> f64 {
@@ -1213,6 +1297,7 @@ pub fn rows() -> Vec<RowSpec> {
     out.extend(table3());
     out.extend(table3_at_breakage());
     out.extend(table3_analysis());
+    out.extend(yield_pressure_routes());
     out.extend(table4());
     out.extend(breakage_strength());
     out.extend(table4_pressure());
