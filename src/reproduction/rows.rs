@@ -1073,7 +1073,7 @@ fn closed_forms() -> Vec<RowSpec> {
         row(
             "eq63-gamma-yield-velocity",
             "Closed forms",
-            "Eq. 63",
+            "Eq. 63, Fig. 34",
             "yield velocity of γ-Al₂O₃ on the steel plate",
             "m/s",
             3.6,
@@ -1091,7 +1091,7 @@ fn closed_forms() -> Vec<RowSpec> {
         row(
             "eq63-13x-yield-velocity",
             "Closed forms",
-            "Eq. 63",
+            "Eq. 63, Fig. 34",
             "yield velocity of zeolite 13X on the steel plate",
             "m/s",
             1.7,
