@@ -4,7 +4,7 @@
 //! force maximum and at the contact's end), and the same impact stepped the way a DEM
 //! code steps it (velocity Verlet at a fixed step, the end found at step ends).
 
-use super::dashpot::PowerDashpot;
+use super::dashpot::{PowerDashpot, power};
 use super::law::CodeLaw;
 use crate::math::Real;
 use crate::numerics::ode::{EventSystem, Limit, Method, OdeSystem, StepOutcome, Stepper, StepperConfig, Vector};
@@ -55,12 +55,12 @@ impl Ode {
         let (d, v) = (y[0].max(1e-300), y[1]);
         let l = &self.law;
         let acc = self.acceleration(y);
-        let spring = l.stiffness * l.exponent * d.powf(l.exponent - 1.0) * v;
+        let spring = l.stiffness * l.exponent * power(d, l.exponent - 1.0) * v;
         let q = l.damping_exponent;
         let dash = if q == 0.0 {
             l.damping * acc
         } else {
-            l.damping * (q * d.powf(q - 1.0) * v * v + d.powf(q) * acc)
+            l.damping * (q * power(d, q - 1.0) * v * v + power(d, q) * acc)
         };
         spring + dash
     }

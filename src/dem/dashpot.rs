@@ -33,14 +33,15 @@ impl PowerDashpot {
         if delta <= 0.0 {
             return 0.0;
         }
-        let f = self.stiffness * delta.powf(self.exponent) + self.damping * power(delta, self.damping_exponent) * rate;
+        let f =
+            self.stiffness * power(delta, self.exponent) + self.damping * power(delta, self.damping_exponent) * rate;
         if self.no_tension { f.max(0.0) } else { f }
     }
 
     /// Force without the clip (positive while the contact pushes), N.
     pub fn unclipped_force(&self, delta: Real, rate: Real) -> Real {
         let d = delta.max(0.0);
-        self.stiffness * d.powf(self.exponent) + self.damping * power(d, self.damping_exponent) * rate
+        self.stiffness * power(d, self.exponent) + self.damping * power(d, self.damping_exponent) * rate
     }
 
     /// Tangent stiffness of the spring dF/dδ at `delta`, N/m.
@@ -48,7 +49,7 @@ impl PowerDashpot {
         if delta <= 0.0 {
             return if self.exponent == 1.0 { self.stiffness } else { 0.0 };
         }
-        self.stiffness * self.exponent * delta.powf(self.exponent - 1.0)
+        self.stiffness * self.exponent * power(delta, self.exponent - 1.0)
     }
 
     /// The same law with the dashpot removed.
@@ -57,9 +58,26 @@ impl PowerDashpot {
     }
 }
 
-/// x^q for x ≥ 0 with 0^0 = 1.
-fn power(x: Real, q: Real) -> Real {
-    if q == 0.0 { 1.0 } else { x.powf(q) }
+/// x^q for x ≥ 0 with 0^0 = 1; the exponents of the codes' laws by square roots (a
+/// quarter of the time of `powf`), others by `powf`.
+pub fn power(x: Real, q: Real) -> Real {
+    if q == 0.0 {
+        1.0
+    } else if q == 1.0 {
+        x
+    } else if q == 0.5 {
+        x.sqrt()
+    } else if q == 1.5 {
+        x * x.sqrt()
+    } else if q == 0.25 {
+        x.sqrt().sqrt()
+    } else if q == -0.5 {
+        1.0 / x.sqrt()
+    } else if q == -0.75 {
+        1.0 / (x * x.sqrt()).sqrt()
+    } else {
+        x.powf(q)
+    }
 }
 
 #[cfg(test)]

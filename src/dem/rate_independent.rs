@@ -50,6 +50,7 @@ pub fn collide<L: RateIndependent>(
         law: *law,
         mass,
         unloading_from: None,
+        detach: 0.0,
     };
     let config = StepperConfig {
         method: Method::Dop853,
@@ -70,6 +71,7 @@ pub fn collide<L: RateIndependent>(
             StepOutcome::Event { event, .. } => match event {
                 Event::MaxOverlap => {
                     sys.unloading_from = Some(stepper.y[0]);
+                    sys.detach = law.detach_overlap(stepper.y[0]);
                     stepper.y[1] = 0.0;
                     stepper.restart(&sys);
                 }
@@ -145,6 +147,8 @@ struct Ode<L> {
     law: L,
     mass: Real,
     unloading_from: Option<Real>,
+    /// Where the unloading force vanishes (set with `unloading_from`), m.
+    detach: Real,
 }
 
 impl<L: RateIndependent> Ode<L> {
@@ -173,7 +177,7 @@ impl<L: RateIndependent> EventSystem<2> for Ode<L> {
     fn event_value(&self, event: Event, y: &Vector<2>) -> Real {
         match (event, self.unloading_from) {
             (Event::MaxOverlap, _) => y[1],
-            (Event::Detach, Some(dm)) => y[0] - self.law.detach_overlap(dm),
+            (Event::Detach, Some(_)) => y[0] - self.detach,
             (Event::Detach, None) => 1.0,
         }
     }

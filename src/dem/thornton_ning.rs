@@ -7,7 +7,7 @@
 //! is integrated step by step (f += k_n·Δδ), and the contact detaches where it reaches 0.
 
 use super::rate_independent::{RateIndependent, Stepped};
-use crate::math::Real;
+use crate::math::{Real, pow3_2, pow5_2};
 
 /// The law for a granule on a wall.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,49 +41,47 @@ impl ThorntonNing {
     pub fn loading_force(&self, d: Real) -> Real {
         let dy = self.yield_overlap();
         if d <= dy {
-            self.hertz_constant() * d.max(0.0).powf(1.5)
+            self.hertz_constant() * pow3_2(d)
         } else {
-            self.hertz_constant() * dy.powf(1.5) + self.plastic_slope() * (d - dy)
+            self.hertz_constant() * pow3_2(dy) + self.plastic_slope() * (d - dy)
         }
     }
     /// Work of virgin loading to `d`, J.
     pub fn loading_work(&self, d: Real) -> Real {
         let (k, dy) = (self.hertz_constant(), self.yield_overlap());
         if d <= dy {
-            0.4 * k * d.max(0.0).powf(2.5)
+            0.4 * k * pow5_2(d)
         } else {
-            0.4 * k * dy.powf(2.5) + k * dy.powf(1.5) * (d - dy) + 0.5 * self.plastic_slope() * (d - dy).powi(2)
+            0.4 * k * pow5_2(dy) + k * pow3_2(dy) * (d - dy) + 0.5 * self.plastic_slope() * (d - dy).powi(2)
         }
     }
     /// Largest overlap of an impact at `speed` (m/s) of mass `mass` (kg), m.
     pub fn max_overlap(&self, mass: Real, speed: Real) -> Real {
         let w = 0.5 * mass * speed * speed;
         let (k, dy) = (self.hertz_constant(), self.yield_overlap());
-        let wy = 0.4 * k * dy.powf(2.5);
+        let wy = 0.4 * k * pow5_2(dy);
         if w <= wy {
             return (w / (0.4 * k)).powf(0.4);
         }
-        let (fy, kp) = (k * dy.powf(1.5), self.plastic_slope());
+        let (fy, kp) = (k * pow3_2(dy), self.plastic_slope());
         dy + (-fy + (fy * fy + 2.0 * kp * (w - wy)).sqrt()) / kp
     }
     /// Force on unloading from `d_max` at overlap `d` (clipped at zero), N.
     pub fn unloading_force(&self, d_max: Real, d: Real) -> Real {
         let k = self.hertz_constant();
-        (self.loading_force(d_max) - k * (d_max.powf(1.5) - d.max(0.0).powf(1.5))).max(0.0)
+        (self.loading_force(d_max) - k * (pow3_2(d_max) - pow3_2(d))).max(0.0)
     }
     /// Overlap where the unloading force reaches zero, m.
     pub fn detach_overlap(&self, d_max: Real) -> Real {
         let k = self.hertz_constant();
-        (d_max.powf(1.5) - self.loading_force(d_max) / k)
-            .max(0.0)
-            .powf(2.0 / 3.0)
+        (pow3_2(d_max) - self.loading_force(d_max) / k).max(0.0).powf(2.0 / 3.0)
     }
     /// Restitution at `speed` from the works: e² = W_unloading/W_loading.
     pub fn restitution(&self, mass: Real, speed: Real) -> Real {
         let dm = self.max_overlap(mass, speed);
         let d0 = self.detach_overlap(dm);
         let (k, f) = (self.hertz_constant(), self.loading_force(dm));
-        let w_un = (f - k * dm.powf(1.5)) * (dm - d0) + 0.4 * k * (dm.powf(2.5) - d0.powf(2.5));
+        let w_un = (f - k * pow3_2(dm)) * (dm - d0) + 0.4 * k * (pow5_2(dm) - pow5_2(d0));
         (w_un / (0.5 * mass * speed * speed)).sqrt()
     }
     /// Largest tangent stiffness of an impact reaching `d_max`, N/m (unloading starts at
