@@ -696,7 +696,7 @@ components:
         calibration:
           type: object
           additionalProperties: false
-          required: [source, law, target, diameter_m, density_kg_m3, mass_kg, poisson_ratio, poisson_ratio_source, restitution_source]
+          required: [source, law, target, diameter_m, density_kg_m3, mass_kg, poisson_ratio, poisson_ratio_source, restitution_source, model_report]
           properties:
             source: { type: string }
             law: { type: object, description: "granulab's law with its effective constants" }
@@ -707,6 +707,7 @@ components:
             poisson_ratio: { type: number }
             poisson_ratio_source: { type: string }
             restitution_source: { type: string }
+            model_report: { $ref: "#/components/schemas/ModelReport" }
         parameters:
           type: array
           description: the code's inputs in its own names and SI units

@@ -74,6 +74,8 @@ async fn the_calibration_is_the_impact_routes_result_at_the_check_velocity() {
             ) < 1e-12
         );
         assert!(x["input"].as_str().unwrap().contains("granulab_check e="));
+        // the calibration says what its impact modelled, as the impact route does
+        assert_eq!(x["calibration"]["model_report"], imp["model_report"]);
     }
 }
 

@@ -117,6 +117,9 @@ struct CalibrationOut {
     poisson_ratio: f64,
     poisson_ratio_source: &'static str,
     restitution_source: &'static str,
+    /// The effects of the calibration's impact (at the check velocity) and whether the
+    /// engine modelled them.
+    model_report: Vec<crate::rigs::drop::effects::Effect>,
 }
 
 #[derive(Serialize)]
@@ -325,7 +328,8 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
             })
         })
         .await??;
-    let out = response(&req, &imp, &echo, &setup, poisson_ratio_source, &outcome);
+    let mut out = response(&req, &imp, &echo, &setup, poisson_ratio_source, &outcome);
+    out.calibration.model_report = jobs[0].report.clone();
     Ok(Json(serde_json::to_value(out).map_err(|_| {
         ApiError::field("", "the export produced a number that JSON cannot carry")
     })?))
@@ -434,6 +438,7 @@ fn response(
             } else {
                 "granulab's impact engine on the law at each velocity"
             },
+            model_report: Vec::new(),
         },
         parameters: outcome.parameters.iter().map(parameter_out).collect(),
         input: outcome.script.clone(),
