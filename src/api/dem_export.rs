@@ -193,7 +193,7 @@ fn parameter_out(p: &Parameter) -> ParameterOut {
 }
 
 /// Fields of the impact route that an export does not use, refused by name.
-const NOT_USED: [(&str, &str); 11] = [
+const NOT_USED: [(&str, &str); 10] = [
     ("velocity_m_per_s", "give the range as velocities_m_per_s"),
     ("angle_deg", "the export calibrates normal impacts"),
     ("spin_rad_per_s", "the export calibrates normal impacts"),
@@ -204,13 +204,12 @@ const NOT_USED: [(&str, &str); 11] = [
     ("gravity_m_per_s2", "the export neglects gravity during the contact"),
     ("record_flight", "the export records no flight"),
     ("solver", "the calibration runs the impact engine's auto method"),
-    ("svg", ""),
 ];
 
 /// Check the export's own fields.
 fn check(req: &DemRequest, body: &Value) -> Result<Model, ApiError> {
     let mut c = Checker::default();
-    for (field, why) in NOT_USED.iter().filter(|(f, _)| *f != "svg") {
+    for (field, why) in NOT_USED {
         if body.get(field).is_some() {
             c.push(&format!("/{field}"), format!("is not used by the DEM export: {why}"));
         }

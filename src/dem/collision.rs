@@ -122,6 +122,23 @@ pub fn collide_law_verlet(
     }
 }
 
+/// The stepper of one accurate impact: DOP853 to 1e-12 of the overlap scale `s_max` (m)
+/// and the impact speed (m/s), steps of at most 1/20 of the time scale s_max/speed.
+pub fn impact_config(s_max: Real, speed: Real, deadline: Option<Instant>) -> StepperConfig<2> {
+    let t_scale = s_max / speed;
+    StepperConfig {
+        method: Method::Dop853,
+        atol: Vector::<2>::new(1e-12 * s_max, 1e-12 * speed),
+        dt: 0.0,
+        events: true,
+        max_attempts: 200_000,
+        floor: 1e-16 * t_scale,
+        max_step: 0.05 * t_scale,
+        growth: 5.0,
+        deadline,
+    }
+}
+
 /// Largest overlap of the undamped spring at impact speed `speed` (energy balance), m.
 pub fn undamped_max_overlap(law: &PowerDashpot, mass: Real, speed: Real) -> Real {
     let n = law.exponent;
@@ -144,22 +161,11 @@ pub fn collide(
     };
     let y0 = Vector::<2>::new(0.0, speed);
     // the linear dashpot may start at its largest force (F(0+) = b·v, falling at once)
-    let f0 = law.force(0.0_f64.max(1e-300), speed);
+    let f0 = law.force(1e-300, speed);
     if law.damping_exponent == 0.0 && sys.force_rate(&Vector::<2>::new(1e-300, speed)) <= 0.0 {
         sys.rising = false;
     }
-    let config = StepperConfig {
-        method: Method::Dop853,
-        atol: Vector::<2>::new(1e-12 * s_max, 1e-12 * speed),
-        dt: 0.0,
-        events: true,
-        max_attempts: 200_000,
-        floor: 1e-16 * t_scale,
-        max_step: 0.05 * t_scale,
-        growth: 5.0,
-        deadline,
-    };
-    let mut stepper = Stepper::new(&sys, 0.0, y0, 1e-4 * t_scale, config);
+    let mut stepper = Stepper::new(&sys, 0.0, y0, 1e-4 * t_scale, impact_config(s_max, speed, deadline));
     let mut max_force: Real = if law.damping_exponent == 0.0 { f0 } else { 0.0 };
     loop {
         match stepper.step(&sys) {

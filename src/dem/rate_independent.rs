@@ -4,7 +4,7 @@
 
 use super::collision::{Collision, CollisionError};
 use crate::math::Real;
-use crate::numerics::ode::{EventSystem, Limit, Method, OdeSystem, StepOutcome, Stepper, StepperConfig, Vector};
+use crate::numerics::ode::{EventSystem, Limit, OdeSystem, StepOutcome, Stepper, Vector};
 use std::time::Instant;
 
 /// A law of loading, unloading and detachment.
@@ -52,17 +52,7 @@ pub fn collide<L: RateIndependent>(
         unloading_from: None,
         detach: 0.0,
     };
-    let config = StepperConfig {
-        method: Method::Dop853,
-        atol: Vector::<2>::new(1e-12 * d_max, 1e-12 * speed),
-        dt: 0.0,
-        events: true,
-        max_attempts: 200_000,
-        floor: 1e-16 * t_scale,
-        max_step: 0.05 * t_scale,
-        growth: 5.0,
-        deadline,
-    };
+    let config = super::collision::impact_config(d_max, speed, deadline);
     let mut stepper = Stepper::new(&sys, 0.0, Vector::<2>::new(0.0, speed), 1e-4 * t_scale, config);
     loop {
         match stepper.step(&sys) {

@@ -10,7 +10,7 @@
 //! * m is the granule's mass (a wall is immovable); the dashpot may pull before the
 //!   overlap closes (no `limit_damping` in this version).
 
-use super::{CheckRun, Inputs, Model, Parameter, Setup, num};
+use super::{CheckRun, Inputs, Model, Parameter, Setup, num, run_and_print};
 use crate::dem::dashpot::PowerDashpot;
 use crate::math::Real;
 
@@ -150,15 +150,7 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
          fix wall all wall/gran granular {normal} tangential linear_nohistory 0 0 zplane 0.0 NULL\n\
          fix integrate all nve/sphere\n\
          timestep {dt}\n\
-         # the contact time: the steps with a wall force (fz ≠ 0) times the step\n\
-         variable on equal \"fz[1] != 0.0\"\n\
-         fix contact all ave/time 1 {steps} {steps} v_on\n\
-         thermo {steps}\n\
-         run {steps}\n\
-         variable vz equal vz[1]\n\
-         variable tc equal f_contact*{steps}*dt\n\
-         variable e equal v_vz/v_v\n\
-         print \"granulab_check e=${{e}} tc=${{tc}}\"\n",
+         {check}",
         desc = model.description(),
         version = model.code().version(),
         run = model.code().run_command(model.code().input_file()),
@@ -172,6 +164,6 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
         cut = num(0.5 * d),
         skin = num(0.1 * d),
         dt = num(check.dt),
-        steps = check.steps,
+        check = run_and_print(check.steps),
     )
 }

@@ -9,7 +9,7 @@
 //!   `characteristicVelocity`, γ_n = √(4 m k_n/(1 + (π/ln e)²)).
 //! * The dashpot may pull before the overlap closes (`limitForce` is off by default).
 
-use super::{CheckRun, Inputs, Model, Parameter, Setup, num};
+use super::{CheckRun, Inputs, Model, Parameter, Setup, num, run_and_print};
 use crate::dem::dashpot::PowerDashpot;
 use crate::dem::hysteresis::Hysteresis;
 use crate::dem::law::CodeLaw;
@@ -247,15 +247,7 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
          set atom 1 diameter ${{d}} density {rho}\n\
          velocity all set 0 0 -${{v}}\n\
          fix integrate all nve/sphere\n\
-         # the contact time: the steps with a wall force (fz ≠ 0) times the step\n\
-         variable on equal \"fz[1] != 0.0\"\n\
-         fix contact all ave/time 1 {steps} {steps} v_on\n\
-         thermo {steps}\n\
-         run {steps}\n\
-         variable vz equal vz[1]\n\
-         variable tc equal f_contact*{steps}*dt\n\
-         variable e equal v_vz/v_v\n\
-         print \"granulab_check e=${{e}} tc=${{tc}}\"\n",
+         {check}",
         desc = model.description(),
         version = model.code().version(),
         run = model.code().run_command(model.code().input_file()),
@@ -268,7 +260,7 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
         zhi = num(3.0 * d),
         skin = num(0.1 * d),
         dt = num(check.dt),
-        steps = check.steps,
+        check = run_and_print(check.steps),
         y1 = num(inputs.stiffness),
         y2 = num(w.youngs_modulus),
         nu1 = num(g.poisson_ratio),

@@ -361,6 +361,22 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
     }
 }
 
+/// The end of a LAMMPS or LIGGGHTS check input: run `steps` steps counting those with a
+/// wall force, then print the restitution and that count times the step.
+pub fn run_and_print(steps: u64) -> String {
+    format!(
+        "# the contact time: the steps with a wall force (fz ≠ 0) times the step\n\
+         variable on equal \"fz[1] != 0.0\"\n\
+         fix contact all ave/time 1 {steps} {steps} v_on\n\
+         thermo {steps}\n\
+         run {steps}\n\
+         variable vz equal vz[1]\n\
+         variable tc equal f_contact*{steps}*dt\n\
+         variable e equal v_vz/v_v\n\
+         print \"granulab_check e=${{e}} tc=${{tc}}\"\n"
+    )
+}
+
 /// A number for an input file: 12 significant digits.
 pub fn num(x: Real) -> String {
     format!("{x:.11e}")
