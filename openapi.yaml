@@ -1,6 +1,6 @@
 openapi: 3.1.0
 info:
-  title: granulab
+  title: "granulab"
   version: 0.1.0
   description: |
     A virtual testing machine for single granules (Antonyuk et al., Granular Matter 12
@@ -31,60 +31,69 @@ servers:
 paths:
   /healthz:
     get:
-      summary: Liveness
+      summary: "Liveness"
       responses:
         "200":
-          description: The server is up.
+          description: "The server is up."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/Health" }
   /openapi.yaml:
     get:
-      summary: This document
+      summary: "This document"
       responses:
         "200":
-          description: OpenAPI 3.1 document.
+          description: "OpenAPI 3.1 document."
           content:
             application/yaml:
               schema: { type: string }
-  /:
+  /openapi.json:
     get:
-      summary: The web page
+      summary: "This document as JSON (converted from the YAML when the server starts)"
       responses:
         "200":
-          description: HTML page.
+          description: "OpenAPI 3.1 document."
+          content:
+            application/json:
+              schema: { type: object }
+  /:
+    get:
+      summary: "The web page"
+      responses:
+        "200":
+          description: "HTML page."
           content:
             text/html:
               schema: { type: string }
   /static/{file}:
     get:
-      summary: Files of the web page (app.js, style.css, index.html)
+      summary: "Files of the web page (app.js, style.css, index.html)"
       parameters:
         - { name: file, in: path, required: true, schema: { type: string } }
       responses:
         "200":
-          description: The file.
+          description: "The file."
           content:
             text/javascript: { schema: { type: string } }
             text/css: { schema: { type: string } }
             text/html: { schema: { type: string } }
         "404":
-          description: No such file.
+          description: "No such file."
           content:
             application/problem+json:
               schema: { $ref: "#/components/schemas/Problem" }
   /api/v1/materials:
     get:
-      summary: The material presets with values, standard deviations and sources
+      summary: "The material presets with values, standard deviations and sources"
       responses:
         "200":
-          description: Presets, the steel target and air.
+          description: "Presets, the steel target and air."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/MaterialList" }
   /api/v1/materials/{id}:
     get:
-      summary: One preset
+      summary: "One preset"
       parameters:
         - name: id
           in: path
@@ -94,27 +103,27 @@ paths:
             examples: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse]
       responses:
         "200":
-          description: The preset.
+          description: "The preset."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/Material" }
         "404":
-          description: Unknown id.
+          description: "Unknown id."
           content:
             application/problem+json:
               schema: { $ref: "#/components/schemas/Problem" }
   /api/v1/models:
     get:
-      summary: Every contact law (from the core's law table) and method with parameters, units, ranges, defaults and equation numbers
+      summary: "Every contact law (from the core's law table) and method with parameters, units, ranges, defaults and equation numbers"
       responses:
         "200":
-          description: The catalogue.
+          description: "The catalogue."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/Models" }
   /api/v1/reproduction:
     get:
-      summary: The paper reproduced number by number (docs/reproduction.json)
+      summary: "The paper reproduced number by number (docs/reproduction.json)"
       description: |
         Every number of the paper granulab computes, each with the request to this API that
         computes it (method, route, body, and the JSON pointer read), the tolerance stated
@@ -122,13 +131,13 @@ paths:
         reproduce`; a test fails when the committed report is stale.
       responses:
         "200":
-          description: The report.
+          description: "The report."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/Reproduction" }
   /api/v1/impact:
     post:
-      summary: One impact from the engine
+      summary: "One impact from the engine"
       description: |
         With `Accept: text/csv` the sampled curve (`time_s,overlap_m,force_n`, plus
         `tangential_force_n` for oblique impacts); with `Accept: image/svg+xml` a chart
@@ -145,7 +154,7 @@ paths:
             schema: { $ref: "#/components/schemas/ImpactRequest" }
       responses:
         "200":
-          description: The impact.
+          description: "The impact."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/ImpactResponse" }
@@ -161,7 +170,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/work-precision:
     post:
-      summary: A work-precision sweep (methods × tolerances or steps) on a chart scene
+      summary: "A work-precision sweep (methods × tolerances or steps) on a chart scene"
       description: "With `Accept: image/svg+xml` the chart itself; `svg: true` in the body adds it to the JSON."
       requestBody:
         required: true
@@ -170,7 +179,7 @@ paths:
             schema: { $ref: "#/components/schemas/WorkPrecisionRequest" }
       responses:
         "200":
-          description: The points of the chart.
+          description: "The points of the chart."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/WorkPrecisionResponse" }
@@ -184,7 +193,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/compression:
     post:
-      summary: One test on the compression rig (a program of load, hold, unload, cycle and rotate steps)
+      summary: "One test on the compression rig (a program of load, hold, unload, cycle and rotate steps)"
       description: |
         A punch presses one granule against a plate (two contacts in series, displacement
         the total of both, Eqs. 10–11) at the program's speeds; at 0.02 mm/s inertia is
@@ -205,7 +214,7 @@ paths:
             schema: { $ref: "#/components/schemas/CompressionRequest" }
       responses:
         "200":
-          description: The test.
+          description: "The test."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/CompressionResponse" }
@@ -221,7 +230,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/compression/series:
     post:
-      summary: A series of granules on the compression rig (mean ± std of every summary value, like Table 3)
+      summary: "A series of granules on the compression rig (mean ± std of every summary value, like Table 3)"
       description: |
         Each granule is drawn from the preset's variability (diameter uniform in its range;
         yield force and displacement, or plastic stiffness, and breakage force normal with
@@ -233,7 +242,7 @@ paths:
             schema: { $ref: "#/components/schemas/CompressionSeriesRequest" }
       responses:
         "200":
-          description: The statistics of the series.
+          description: "The statistics of the series."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/CompressionSeriesResponse" }
@@ -244,7 +253,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/compression/analysis:
     post:
-      summary: Analysis of a compression curve (a user's own or a simulated one)
+      summary: "Analysis of a compression curve (a user's own or a simulated one)"
       description: |
         E1 from the Hertz part (Eq. 10), the yield point where the curve leaves Hertz (the
         criteria are stated in the answer), p_F by Eq. 26 and route B, the stiffnesses and
@@ -258,7 +267,7 @@ paths:
             schema: { $ref: "#/components/schemas/CompressionAnalysisRequest" }
       responses:
         "200":
-          description: The analysis.
+          description: "The analysis."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/CompressionAnalysis" }
@@ -269,7 +278,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop:
     post:
-      summary: One drop on the free-fall rig (fall through air, impact, rebound, filmed)
+      summary: "One drop on the free-fall rig (fall through air, impact, rebound, filmed)"
       description: |
         A granule released at `height_m` (or arriving at `impact_velocity_m_per_s`: no fall
         is simulated) falls through air (drag with Kaskas' c_D and ½ρ_f v², buoyancy,
@@ -292,7 +301,7 @@ paths:
             schema: { $ref: "#/components/schemas/DropRequest" }
       responses:
         "200":
-          description: The drop.
+          description: "The drop."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/DropResponse" }
@@ -308,7 +317,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/series:
     post:
-      summary: A population of drops until enough valid rebounds (the paper's 50 per material)
+      summary: "A population of drops until enough valid rebounds (the paper's 50 per material)"
       description: |
         The drop of a mean granule plus the series' fields. Each granule's diameter is drawn
         within the fraction, its stiffness with Table 3's standard deviation, and the tilt
@@ -325,7 +334,7 @@ paths:
             schema: { $ref: "#/components/schemas/DropSeriesRequest" }
       responses:
         "200":
-          description: The series.
+          description: "The series."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/DropSeriesResponse" }
@@ -336,7 +345,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/dem-export:
     post:
-      summary: A calibration exported as a LAMMPS, LIGGGHTS or Yade contact model, with a runnable check input
+      summary: "A calibration exported as a LAMMPS, LIGGGHTS or Yade contact model, with a runnable check input"
       description: |
         The granule, law and target as for `/api/v1/impact` (a wall target only), plus the
         code, its model family and the velocity range of the user's simulation. granulab runs
@@ -358,7 +367,7 @@ paths:
             schema: { $ref: "#/components/schemas/DemExportRequest" }
       responses:
         "200":
-          description: The export.
+          description: "The export."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/DemExportResponse" }
@@ -369,7 +378,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/sweep:
     post:
-      summary: One drop swept over impact speeds (Fig. 31) or impact angles (Figs. 36–37)
+      summary: "One drop swept over impact speeds (Fig. 31) or impact angles (Figs. 36–37)"
       requestBody:
         required: true
         content:
@@ -377,7 +386,7 @@ paths:
             schema: { $ref: "#/components/schemas/DropSweepRequest" }
       responses:
         "200":
-          description: The sweep.
+          description: "The sweep."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/DropSweepResponse" }
@@ -388,7 +397,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/frames:
     post:
-      summary: The camera's frames of a drop as PNG (one frame, or a contact sheet around the impact)
+      summary: "The camera's frames of a drop as PNG (one frame, or a contact sheet around the impact)"
       description: |
         The drop request plus `frames_png`: `frame` (a frame number of the frame table) for
         that whole frame, else a contact sheet of the `around_impact` frames on each side of
@@ -401,7 +410,7 @@ paths:
             schema: { $ref: "#/components/schemas/DropFramesRequest" }
       responses:
         "200":
-          description: 8-bit grayscale PNG.
+          description: "8-bit grayscale PNG."
           content:
             image/png:
               schema: { type: string, contentMediaType: image/png }
@@ -412,7 +421,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/analysis:
     post:
-      summary: A user's own film measured like the simulated ones (frames as PNG, a ZIP, or a frame table)
+      summary: "A user's own film measured like the simulated ones (frames as PNG, a ZIP, or a frame table)"
       description: |
         `multipart/form-data` with the settings as text fields (`fps`, `pixel_size_m`,
         optional `inclination_deg`, `plate_row_px`, `diameter_m`, `fit_frames`) and the
@@ -431,7 +440,7 @@ paths:
             schema:
               type: object
               properties:
-                fps: { type: number, minimum: 1, maximum: 1.0e7 }
+                fps: { type: number, minimum: 1, maximum: 1.0e+7 }
                 pixel_size_m: { type: number, minimum: 1.0e-9, maximum: 1 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0 }
                 plate_row_px: { type: number }
@@ -444,7 +453,7 @@ paths:
             schema: { $ref: "#/components/schemas/FilmTableRequest" }
       responses:
         "200":
-          description: The tracked frames and the measurement.
+          description: "The tracked frames and the measurement."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/FilmAnalysis" }
@@ -456,7 +465,7 @@ paths:
 components:
   responses:
     Problem:
-      description: The request was refused; the body names the fields.
+      description: "The request was refused; the body names the fields."
       content:
         application/problem+json:
           schema: { $ref: "#/components/schemas/Problem" }
@@ -479,10 +488,10 @@ components:
               source: { type: string, description: "Table 3, Eq. 17, Fig. 14, …" }
               quantity: { type: string }
               unit: { type: string }
-              paper: { type: number, description: as printed }
+              paper: { type: number, description: "as printed" }
               granulab: { type: number }
               relative_difference: { type: number }
-              tolerance: { type: number, description: stated before computing }
+              tolerance: { type: number, description: "stated before computing" }
               status: { type: string, enum: [reproduced, paper_inconsistent, not_reproducible, assumption, not_reproduced] }
               note: { type: string }
               request:
@@ -504,7 +513,7 @@ components:
         field_of_view:
           type: object
           additionalProperties: false
-          description: where the impact point is in the frame (default the middle column, 85 % of the height)
+          description: "where the impact point is in the frame (default the middle column, 85 % of the height)"
           properties:
             target_column_px: { type: number, minimum: 0 }
             target_row_px: { type: number, minimum: 0 }
@@ -549,7 +558,7 @@ components:
                       additionalProperties: false
                       required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
                       properties:
-                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e13 }
+                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
                         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
                         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
@@ -614,7 +623,7 @@ components:
                       additionalProperties: false
                       required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
                       properties:
-                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e13 }
+                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
                         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
                         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
@@ -710,7 +719,7 @@ components:
             model_report: { $ref: "#/components/schemas/ModelReport" }
         parameters:
           type: array
-          description: the code's inputs in its own names and SI units
+          description: "the code's inputs in its own names and SI units"
           items:
             type: object
             additionalProperties: false
@@ -741,16 +750,16 @@ components:
             timestep_s: { type: number }
             critical_timestep_s: { type: number, description: "velocity Verlet's stability limit 2/ω at the stiffest point of the range" }
             stability_margin: { type: number }
-            restitution_error_at_timestep: { type: number, description: relative }
-            contact_time_error_at_timestep: { type: number, description: relative }
+            restitution_error_at_timestep: { type: number, description: "relative" }
+            contact_time_error_at_timestep: { type: number, description: "relative" }
             basis: { type: string }
         predicted:
           type: array
-          description: what the code will compute with the exported inputs at each velocity of the range (the first is the check)
+          description: "what the code will compute with the exported inputs at each velocity of the range (the first is the check)"
           items: { $ref: "#/components/schemas/DemPoint" }
         mismatch:
           type: array
-          description: the code's model against granulab's law at each velocity
+          description: "the code's model against granulab's law at each velocity"
           items:
             type: object
             additionalProperties: false
@@ -764,7 +773,7 @@ components:
               max_force_relative_difference: { type: number }
         conventions:
           type: array
-          description: each convention of the code that changes a number, with its relative size for this export (the code's value over the textbook reading's, minus 1)
+          description: "each convention of the code that changes a number, with its relative size for this export (the code's value over the textbook reading's, minus 1)"
           items:
             type: object
             additionalProperties: false
@@ -813,7 +822,7 @@ components:
                       additionalProperties: false
                       required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
                       properties:
-                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e13 }
+                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
                         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
                         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
@@ -843,7 +852,7 @@ components:
         sweep:
           type: object
           additionalProperties: false
-          description: one of the two, 1 to 200 values
+          description: "one of the two, 1 to 200 values"
           properties:
             velocities_m_per_s: { type: array, minItems: 1, maxItems: 200, items: { type: number, exclusiveMinimum: 0, maximum: 100 } }
             angles_deg: { type: array, minItems: 1, maxItems: 200, items: { type: number, minimum: 0, maximum: 80 } }
@@ -882,7 +891,7 @@ components:
                       additionalProperties: false
                       required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
                       properties:
-                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e13 }
+                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
                         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
                         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
@@ -921,7 +930,7 @@ components:
       required: [x_m_per_s, z_m_per_s]
       properties:
         x_m_per_s: { type: number }
-        z_m_per_s: { type: number, description: positive upwards }
+        z_m_per_s: { type: number, description: "positive upwards" }
     ModelReport:
       type: array
       items:
@@ -929,7 +938,7 @@ components:
         required: [effect, estimate, included, reason]
         properties:
           effect: { type: string }
-          estimate: { type: number, description: estimated relative size on the reported results }
+          estimate: { type: number, description: "estimated relative size on the reported results" }
           included: { type: boolean }
           reason: { type: string }
     FilmMeasurement:
@@ -937,7 +946,7 @@ components:
       required: [restitution, restitution_uncertainty, impact_velocity, rebound_velocity, rebound_angle_deg, rebound_angle_uncertainty_deg, evaluated_at_s, frames_fitted, rms_residual_m]
       properties:
         restitution: { type: number }
-        restitution_uncertainty: { type: number, description: standard error from the fits' covariances }
+        restitution_uncertainty: { type: number, description: "standard error from the fits' covariances" }
         tangential_restitution: { type: [number, "null"] }
         impact_velocity: { $ref: "#/components/schemas/Velocity" }
         rebound_velocity: { $ref: "#/components/schemas/Velocity" }
@@ -955,9 +964,9 @@ components:
         frame: { type: integer }
         time_s: { type: number }
         x_px: { type: number }
-        y_px: { type: number, description: rows grow downwards }
+        y_px: { type: number, description: "rows grow downwards" }
         x_m: { type: number }
-        z_m: { type: number, description: height of the centre, up }
+        z_m: { type: number, description: "height of the centre, up" }
         marker_angle_rad: { type: [number, "null"] }
     DropResponse:
       type: object
@@ -993,7 +1002,7 @@ components:
         frames: { type: [array, "null"], items: { $ref: "#/components/schemas/FrameRow" } }
         impact:
           type: object
-          description: the engine's result, as in ImpactResponse (without model)
+          description: "the engine's result, as in ImpactResponse (without model)"
           required: [restitution, contact_time_s, max_force_n, max_overlap_m, rebound_velocity_m_per_s, solver]
           properties:
             restitution: { type: number }
@@ -1015,7 +1024,7 @@ components:
         target:
           type: [object, "null"]
           properties:
-            longitudinal_wave_speed_m_per_s: { type: number, description: Eq. 52 }
+            longitudinal_wave_speed_m_per_s: { type: number, description: "Eq. 52" }
             transversal_wave_speed_m_per_s: { type: number }
             minimum_thickness_m: { type: number, description: "Eq. 51, δ > v_l t_c/2" }
             minimum_width_m: { type: number }
@@ -1086,7 +1095,7 @@ components:
               camera_uncertainty: { type: [number, "null"] }
               contact_time_s: { type: number }
               max_force_n: { type: number }
-        complete: { type: boolean, description: false when the time budget ended the sweep early }
+        complete: { type: boolean, description: "false when the time budget ended the sweep early" }
         model_report: { $ref: "#/components/schemas/ModelReport" }
         warnings: { type: array, items: { type: string } }
         model: { type: object }
@@ -1096,7 +1105,7 @@ components:
       additionalProperties: false
       required: [fps, pixel_size_m, frames]
       properties:
-        fps: { type: number, minimum: 1, maximum: 1.0e7 }
+        fps: { type: number, minimum: 1, maximum: 1.0e+7 }
         pixel_size_m: { type: number, minimum: 1.0e-9, maximum: 1 }
         inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0 }
         plate_row_px: { type: number, minimum: -1000000, maximum: 1000000 }
@@ -1143,7 +1152,7 @@ components:
             required: [field, message]
             properties:
               field: { type: string, description: "JSON pointer, e.g. /law/poisson_ratio ('' for the whole body)" }
-              message: { type: string, description: value and allowed range }
+              message: { type: string, description: "value and allowed range" }
     Health:
       type: object
       required: [status, version]
@@ -1152,7 +1161,7 @@ components:
         version: { type: string }
     Parameter:
       type: object
-      description: A value in SI units with its standard deviation and its source.
+      description: "A value in SI units with its standard deviation and its source."
       required: [value, unit, source]
       properties:
         value: { type: number }
@@ -1166,7 +1175,7 @@ components:
         parameter: { type: string }
         value: { type: number }
         unit: { type: string }
-        method: { type: string, description: how the value was obtained }
+        method: { type: string, description: "how the value was obtained" }
     Material:
       type: object
       required: [id, name, diameter, diameter_range_m, density, poisson_ratio, breakage_force, yield_pressure, calibrations, default_laws]
@@ -1182,7 +1191,7 @@ components:
         youngs_modulus: { oneOf: [{ $ref: "#/components/schemas/Parameter" }, { type: "null" }] }
         breakage_force: { $ref: "#/components/schemas/Parameter" }
         yield_force: { oneOf: [{ $ref: "#/components/schemas/Parameter" }, { type: "null" }] }
-        yield_displacement: { oneOf: [{ $ref: "#/components/schemas/Parameter" }, { type: "null" }], description: total of both contacts, m }
+        yield_displacement: { oneOf: [{ $ref: "#/components/schemas/Parameter" }, { type: "null" }], description: "total of both contacts, m" }
         stiffness_elastic: { oneOf: [{ $ref: "#/components/schemas/Parameter" }, { type: "null" }] }
         stiffness_elastic_plastic: { oneOf: [{ $ref: "#/components/schemas/Parameter" }, { type: "null" }] }
         stiffness_plastic: { oneOf: [{ $ref: "#/components/schemas/Parameter" }, { type: "null" }] }
@@ -1345,7 +1354,7 @@ components:
           type: number
       required:
       - type
-      title: Elastic-perfectly plastic (force-continuous)
+      title: "Elastic-perfectly plastic (force-continuous)"
       type: object
     LawElasticPlastic:
       additionalProperties: false
@@ -1382,7 +1391,7 @@ components:
           type: number
       required:
       - type
-      title: Antonyuk–Tomas elastic-plastic
+      title: "Antonyuk–Tomas elastic-plastic"
       type: object
     LawHertz:
       additionalProperties: false
@@ -1402,7 +1411,7 @@ components:
           type: number
       required:
       - type
-      title: Hertz (elastic)
+      title: "Hertz (elastic)"
       type: object
     LawHertzDamped:
       additionalProperties: false
@@ -1433,7 +1442,7 @@ components:
           type: number
       required:
       - type
-      title: Viscoelastic Hertz (Brilliantov et al. 1996)
+      title: "Viscoelastic Hertz (Brilliantov et al. 1996)"
       type: object
     LawKelvinVoigt:
       additionalProperties: false
@@ -1459,7 +1468,7 @@ components:
           const: kelvin-voigt
       required:
       - type
-      title: Kelvin–Voigt (linear spring-dashpot)
+      title: "Kelvin–Voigt (linear spring-dashpot)"
       type: object
     LawMaxwell:
       additionalProperties: false
@@ -1479,7 +1488,7 @@ components:
           const: maxwell
       required:
       - type
-      title: Maxwell (spring and dashpot in series)
+      title: "Maxwell (spring and dashpot in series)"
       type: object
     LawPlastic:
       additionalProperties: false
@@ -1505,7 +1514,7 @@ components:
           type: number
       required:
       - type
-      title: Perfectly plastic
+      title: "Perfectly plastic"
       type: object
     LawThornton:
       additionalProperties: false
@@ -1530,7 +1539,7 @@ components:
           type: number
       required:
       - type
-      title: Thornton (1997) elastic-perfectly plastic
+      title: "Thornton (1997) elastic-perfectly plastic"
       type: object
     LawWaltonBraun:
       additionalProperties: false
@@ -1555,11 +1564,11 @@ components:
           type: number
       required:
       - type
-      title: Walton–Braun (linear hysteresis)
+      title: "Walton–Braun (linear hysteresis)"
       type: object
     LawEcho:
       type: object
-      description: A law with the effective constants it was built with.
+      description: "A law with the effective constants it was built with."
       required: [type]
       properties:
         type: { type: string }
@@ -1569,7 +1578,7 @@ components:
         - type: object
           additionalProperties: false
           required: [youngs_modulus_pa, poisson_ratio]
-          description: An elastic wall, or a second granule when diameter_m and density_kg_m3 are given (Eqs. 5, 14); density_kg_m3 without diameter_m is refused (a wall's density does not enter).
+          description: "An elastic wall, or a second granule when diameter_m and density_kg_m3 are given (Eqs. 5, 14); density_kg_m3 without diameter_m is refused (a wall's density does not enter)."
           properties:
             youngs_modulus_pa: { type: number, exclusiveMinimum: 0 }
             poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
@@ -1584,7 +1593,7 @@ components:
           enum: [auto, energy-quadrature, euler, symplectic-euler, verlet, rk4, dopri5, dop853, implicit-midpoint]
           default: auto
           description: "auto: energy-quadrature for normal impacts of rate-independent laws, dop853 otherwise (solver.method and solver.method_reason say which ran). Options a method does not use are answered with a warning in solver.warnings."
-        rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8, description: target relative accuracy of e and t_c (adaptive methods and auto) }
+        rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8, description: "target relative accuracy of e and t_c (adaptive methods and auto)" }
         dt_s: { type: number, exclusiveMinimum: 0, maximum: 1, description: "fixed step, s (fixed-step methods; default: estimated contact time / 100); refused beyond the stability bound unless on_unstable = run, and beyond 2e6 steps" }
         events: { type: boolean, default: true, description: "fixed-step methods: locate events and restart the step there" }
         on_unstable: { type: string, enum: [refuse, run], default: refuse }
@@ -1592,14 +1601,14 @@ components:
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, description: preset id that fills defaults }
+        material: { type: string, description: "preset id that fills defaults" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
         target: { $ref: "#/components/schemas/Target" }
         velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, default: 2, description: "impact speed (magnitude), m/s" }
         angle_deg: { type: number, minimum: 0, maximum: 89.9, default: 0, description: "impact angle, degrees from the normal of the target (0: normal impact)" }
-        spin_rad_per_s: { type: number, minimum: -1.0e6, maximum: 1.0e6, default: 0, description: "spin at impact about the axis normal to the plane of impact, rad/s, positive in the rolling sense of the tangential motion (ω = v_t/R rolls without slip); needs tangential for friction" }
+        spin_rad_per_s: { type: number, minimum: -1.0e+6, maximum: 1.0e+6, default: 0, description: "spin at impact about the axis normal to the plane of impact, rad/s, positive in the rolling sense of the tangential motion (ω = v_t/R rolls without slip); needs tangential for friction" }
         prior_max_overlap_m: { type: number, minimum: 0, description: "largest overlap of an earlier load of the same contact (history in), m, at most the granule radius / 2: the contact reloads elastically up to it; rate-independent laws" }
         tangential:
           type: object
@@ -1617,13 +1626,13 @@ components:
           type: object
           additionalProperties: false
           required: [rebound_time_s]
-          description: record the free flight (no drag) before contact and for rebound_time_s after separation; times from t = 0 at the starting gap
+          description: "record the free flight (no drag) before contact and for rebound_time_s after separation; times from t = 0 at the starting gap"
           properties:
             rebound_time_s: { type: number, minimum: 0, maximum: 10 }
             points: { type: integer, minimum: 2, maximum: 10000, default: 50 }
     Trajectory:
       type: object
-      description: free flight along the normal; height from the target's surface (positive away), velocity positive away from the target
+      description: "free flight along the normal; height from the target's surface (positive away), velocity positive away from the target"
       required: [time_s, height_m, velocity_m_per_s]
       properties:
         time_s: { type: array, items: { type: number } }
@@ -1643,7 +1652,7 @@ components:
         steps: { type: array, items: { $ref: "#/components/schemas/CompressionStep" } }
         until:
           type: object
-          description: exactly one end criterion
+          description: "exactly one end criterion"
           minProperties: 1
           maxProperties: 1
           properties:
@@ -1655,7 +1664,7 @@ components:
       additionalProperties: false
       required: [program]
       properties:
-        material: { type: string, description: preset id (its compression law, d50, ρ and breakage force) }
+        material: { type: string, description: "preset id (its compression law, d50, ρ and breakage force)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1665,7 +1674,7 @@ components:
           additionalProperties: false
           properties:
             sampling_hz: { type: number, minimum: 1, maximum: 100000, default: 1000 }
-            frame_stiffness_n_per_m: { type: number, exclusiveMinimum: 0, maximum: 1.0e12 }
+            frame_stiffness_n_per_m: { type: number, exclusiveMinimum: 0, maximum: 1.0e+12 }
             force_noise_n: { type: number, minimum: 0, maximum: 100, default: 0 }
             force_resolution_n: { type: number, minimum: 0, maximum: 10, default: 0 }
             seed: { type: integer, minimum: 0, default: 1 }
@@ -1714,7 +1723,7 @@ components:
           properties:
             time_s: { type: array, items: { type: number } }
             displacement_m: { type: array, items: { type: number }, description: "punch displacement: granule (both contacts) and frame, m" }
-            force_n: { type: array, items: { type: number }, description: the sensor's reading }
+            force_n: { type: array, items: { type: number }, description: "the sensor's reading" }
         events:
           type: array
           items:
@@ -1819,7 +1828,7 @@ components:
       type: object
       additionalProperties: false
       required: [diameter_m, poisson_ratio]
-      description: the curve once, as arrays (curve) or as CSV text (csv, with columns displacement_m and force_n and an optional units row)
+      description: "the curve once, as arrays (curve) or as CSV text (csv, with columns displacement_m and force_n and an optional units row)"
       properties:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
@@ -1927,7 +1936,7 @@ components:
             rebound: { $ref: "#/components/schemas/Trajectory" }
         history_after:
           type: object
-          description: the contact's history after the impact (rate-independent laws), for a later load (prior_max_overlap_m)
+          description: "the contact's history after the impact (rate-independent laws), for a later load (prior_max_overlap_m)"
           required: [max_overlap_m, max_force_n, permanent_overlap_m]
           properties:
             max_overlap_m: { type: number }

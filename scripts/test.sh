@@ -44,6 +44,18 @@ target/release/granulab --addr "127.0.0.1:$PORT" >target/schemathesis-server.log
 SERVER=$!
 trap 'kill $SERVER 2>/dev/null || true' EXIT
 for _ in $(seq 50); do curl -sf "http://127.0.0.1:$PORT/healthz" >/dev/null && break; sleep 0.1; done
+
+# ---- issue 26: the document as other tools read it (openapi-spec-validator, PyYAML's
+# YAML 1.1 against the server's YAML 1.2 at /openapi.json, every free text quoted) ----
+echo "== openapi document: openapi-spec-validator, YAML 1.1 and 1.2 readings"
+OAVENV=target/openapi-venv
+if [ ! -x "$OAVENV/bin/openapi-python-client" ]; then
+  python3 -m venv "$OAVENV"
+  "$OAVENV/bin/pip" install -q --disable-pip-version-check \
+    "openapi-spec-validator==0.9.0" "PyYAML==6.0.3" "openapi-python-client==0.29.1"
+fi
+"$OAVENV/bin/python" scripts/check_openapi.py "http://127.0.0.1:$PORT"
+# ---- end issue 26 document block ----
 timeout 600 "$VENV/bin/schemathesis" run "http://127.0.0.1:$PORT/openapi.yaml" \
   --checks not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance \
   --max-examples 100 --seed 1 --request-timeout 15 --no-color

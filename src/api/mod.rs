@@ -46,6 +46,7 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
     vec![
         ("get", "/healthz", get(static_files::healthz)),
         ("get", "/openapi.yaml", get(static_files::openapi)),
+        ("get", "/openapi.json", get(static_files::openapi_json)),
         ("get", "/", get(static_files::index)),
         ("get", "/static/{file}", get(static_files::file)),
         ("get", "/api/v1/materials", get(materials::list)),
@@ -80,6 +81,7 @@ pub fn app() -> Router {
 pub fn app_with(pool: ComputePool) -> Router {
     // the presets' fitted friction and tilt, computed once before any request needs them
     crate::rigs::drop::presets::warm();
+    static_files::warm_openapi_json();
     let mut router = Router::new();
     for (_, path, handler) in routes() {
         router = router.route(path, handler);

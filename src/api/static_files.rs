@@ -4,9 +4,21 @@ use super::error::ApiError;
 use axum::extract::Path;
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
+use std::sync::LazyLock;
 
-/// The OpenAPI 3.1 document.
+/// The OpenAPI 3.1 document, the one source of truth of the spec.
 pub const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
+
+/// The same document as JSON, converted once from the YAML (a YAML 1.2 parser).
+static OPENAPI_JSON: LazyLock<String> = LazyLock::new(|| {
+    let doc: serde_json::Value = serde_yaml_ng::from_str(OPENAPI_YAML).expect("openapi.yaml is valid YAML");
+    serde_json::to_string_pretty(&doc).expect("a JSON value serializes")
+});
+
+/// Converts the document now, so that a broken openapi.yaml stops the start, not a request.
+pub fn warm_openapi_json() {
+    LazyLock::force(&OPENAPI_JSON);
+}
 
 const FILES: [(&str, &str, &str); 3] = [
     (
@@ -50,6 +62,14 @@ pub async fn openapi() -> Response {
     let mut r = OPENAPI_YAML.into_response();
     r.headers_mut()
         .insert(header::CONTENT_TYPE, HeaderValue::from_static("application/yaml"));
+    r
+}
+
+/// `GET /openapi.json`: the document as JSON.
+pub async fn openapi_json() -> Response {
+    let mut r = OPENAPI_JSON.as_str().into_response();
+    r.headers_mut()
+        .insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
     r
 }
 
