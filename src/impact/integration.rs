@@ -64,7 +64,36 @@ struct Track {
     f_max: Real,
     /// Whether the contact slipped throughout (oblique impacts).
     sliding_throughout: bool,
+    /// Time and normal velocity at the start of the current stick phase (NaN while
+    /// slipping).
+    stick_since: (Real, Real),
+    /// Normal impulse per unit mass carried in stick so far, m/s.
+    stick_impulse: Real,
 }
+
+impl Track {
+    /// A stick phase starts (or the contact starts in stick) at `t` with normal velocity `v`.
+    fn stick_at(&mut self, t: Real, v: Real) {
+        if self.stick_since.0.is_nan() {
+            self.stick_since = (t, v);
+        }
+    }
+
+    /// A stick phase ends at `t` with normal velocity `v` (gravity `g` acting).
+    fn slip_at(&mut self, t: Real, v: Real, g: Real) {
+        let (t0, v0) = self.stick_since;
+        if !t0.is_nan() {
+            self.stick_impulse += v0 - v + g * (t - t0);
+            self.stick_since = (Real::NAN, Real::NAN);
+        }
+    }
+}
+
+/// Stick phases that carry less than this fraction of the normal impulse count as
+/// sliding throughout: the instant of stick at contact start where a damped law's force
+/// jumps to c·v_n before the spring has built any force. The friction they withhold
+/// changes e_t by less than this fraction of μ(1 + e_n)v_n/v_t.
+const NEGLIGIBLE_STICK: Real = 1e-6;
 
 /// One integration of an impact in time: set up, driven step by step, assembled.
 struct Run<'a, const D: usize> {
@@ -147,10 +176,15 @@ impl<'a, const D: usize> Run<'a, D> {
             s_max: 0.0,
             f_max: 0.0,
             sliding_throughout: false,
+            stick_since: (Real::NAN, Real::NAN),
+            stick_impulse: 0.0,
         };
         if D == 6 && start_phase == Phase::Loading {
             sys.slip = sys.initial_slip_state(&y);
             track.sliding_throughout = matches!(sys.slip, SlipState::Slip(_));
+            if sys.slip == SlipState::Stick {
+                track.stick_at(0.0, vn0);
+            }
         }
         // Analytic ends for rate-independent normal impacts, with or without gravity, a
         // starting gap and an earlier load (see `analytic_ends`).
@@ -311,7 +345,6 @@ impl<'a, const D: usize> Run<'a, D> {
         let (scene, law) = (self.scene, self.scene.law);
         let mut y = self.stepper.y;
         let t = self.stepper.t;
-        let friction = scene.tangential.map_or(0.0, |t| t.friction);
         match ev {
             Event::ContactStart => {
                 self.sys.phase = Phase::Loading;
@@ -322,6 +355,9 @@ impl<'a, const D: usize> Run<'a, D> {
                 if D == 6 {
                     self.sys.slip = self.sys.initial_slip_state(&y);
                     self.track.sliding_throughout = matches!(self.sys.slip, SlipState::Slip(_));
+                    if self.sys.slip == SlipState::Stick {
+                        self.track.stick_at(t, y[V]);
+                    }
                 }
             }
             Event::MaxOverlap => {
@@ -373,13 +409,16 @@ impl<'a, const D: usize> Run<'a, D> {
                 self.stepper.y = y;
                 return Some(EndReason::Separated);
             }
-            Event::StickToSlip => self.sys.slip = SlipState::Slip(y[TAU].signum()),
+            Event::StickToSlip => {
+                self.sys.slip = SlipState::Slip(y[TAU].signum());
+                self.track.slip_at(t, y[V], scene.normal_gravity);
+            }
             Event::SlipToStick => {
                 if let SlipState::Slip(sigma) = self.sys.slip {
-                    y[TAU] = sigma * friction * self.sys.normal_force(&y);
+                    y[TAU] = sigma * self.sys.friction_limit(self.sys.contact_force(&y));
                 }
                 self.sys.slip = SlipState::Stick;
-                self.track.sliding_throughout = false;
+                self.track.stick_at(t, y[V]);
             }
         }
         self.stepper.y = y;
@@ -415,6 +454,11 @@ impl<'a, const D: usize> Run<'a, D> {
         let tr = &mut self.track;
         let t_contact = if tr.t_contact.is_nan() { t } else { tr.t_contact };
         let contact_time = t - t_contact;
+        if D == 6 && self.stepper.config.events && self.scene.tangential.is_some() {
+            tr.slip_at(t, y[V], scene.normal_gravity);
+            let normal_impulse = tr.v_contact - y[V] + scene.normal_gravity * contact_time;
+            tr.sliding_throughout = tr.stick_impulse <= NEGLIGIBLE_STICK * normal_impulse.abs();
+        }
         let separated = end_reason == EndReason::Separated;
         let vn_end = y[V];
         let v_contact = if tr.v_contact.is_nan() { vn0 } else { tr.v_contact };
@@ -708,7 +752,7 @@ fn bridge<const D: usize>(sys: &ImpactSystem<'_, D>, t0: Real, h: Real, a: [Real
 /// Coulomb clip of the tangential spring.
 fn step_end_switch<const D: usize>(sys: &mut ImpactSystem<'_, D>, y: &mut Vector<D>, friction: Real) -> Option<Event> {
     if D == 6 && sys.phase != Phase::Approach {
-        let cap = friction * sys.normal_force(y);
+        let cap = friction * sys.normal_force(y).max(0.0);
         if y[TAU].abs() > cap {
             y[TAU] = y[TAU].signum() * cap;
         }

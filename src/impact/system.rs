@@ -102,6 +102,25 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
         }
     }
 
+    /// The normal force the equations of motion use: the law's formula continued past
+    /// the ends of the contact where it continues smoothly (see `rhs`), N.
+    #[inline]
+    pub fn contact_force(&self, y: &Vector<D>) -> Real {
+        if self.phase != Phase::Approach && self.scene.law.continues_past_separation() {
+            self.scene.law.raw_force(&Self::kinematics(y), &self.history)
+        } else {
+            self.normal_force(y)
+        }
+    }
+
+    /// Coulomb's limit μ·max(F_n, 0) of the tangential force, N: F_n is the whole force
+    /// the law produces at that instant (its damping included), and a contact that pulls
+    /// or carries no force carries no friction.
+    #[inline]
+    pub fn friction_limit(&self, fn_: Real) -> Real {
+        self.friction() * fn_.max(0.0)
+    }
+
     /// Tangential stiffness κ·k_n(s) of the current branch, N/m.
     fn tangential_stiffness(&self, s: Real) -> Real {
         let kappa = self.scene.tangential.map_or(0.0, |t| t.stiffness_ratio);
@@ -133,7 +152,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
     pub fn tangential_force(&self, y: &Vector<D>, fn_: Real) -> Real {
         match self.slip {
             SlipState::Stick => -y[TAU],
-            SlipState::Slip(sigma) => -sigma * self.friction() * fn_,
+            SlipState::Slip(sigma) => -sigma * self.friction_limit(fn_),
         }
     }
 
@@ -178,10 +197,23 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
             Event::MaxOverlap => y[V],
             Event::Separation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history),
             Event::NearSeparation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history) - self.end_gap,
-            Event::StickToSlip => self.friction() * self.normal_force(y) - y[TAU].abs(),
+            Event::StickToSlip => {
+                let margin = self.friction_limit(self.contact_force(y)) - y[TAU].abs();
+                // At contact start both are zero: positive, so that the first step that
+                // builds a spring force beyond the limit is an event.
+                if margin == 0.0 && y[TAU] == 0.0 {
+                    Real::MIN_POSITIVE
+                } else {
+                    margin
+                }
+            }
             Event::SlipToStick => {
                 let SlipState::Slip(sigma) = self.slip else { return 1.0 };
-                let tau = sigma * self.friction() * self.normal_force(y);
+                let fn_ = self.contact_force(y);
+                if fn_ <= 0.0 {
+                    return 1.0;
+                }
+                let tau = sigma * self.friction_limit(fn_);
                 sigma * self.stick_force_rate(y, tau) - self.friction() * self.normal_force_rate(y)
             }
         }
@@ -236,11 +268,7 @@ impl<const D: usize> OdeSystem<D> for ImpactSystem<'_, D> {
         // is integrated with it, so that the steps at contact start and across the end stay
         // smooth and the separation event is found on the dense output (no kink to reject
         // steps on).
-        let fn_ = if self.phase != Phase::Approach && self.scene.law.continues_past_separation() {
-            self.scene.law.raw_force(&Self::kinematics(y), &self.history)
-        } else {
-            self.normal_force(y)
-        };
+        let fn_ = self.contact_force(y);
         let mut d = Vector::<D>::zeros();
         d[S] = y[V];
         d[V] = self.normal_gravity - fn_ * self.inverse_mass;
