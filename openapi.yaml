@@ -660,7 +660,7 @@ components:
       required: [code, model, velocities_m_per_s]
       properties:
         material: { type: string, description: "preset id (its d50, ρ, drop-rig law and assumed ν1)" }
-        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
         target: { $ref: "#/components/schemas/Target" }
@@ -1248,12 +1248,13 @@ components:
           type: array
           items:
             type: object
-            required: [type, title, equations, validity, parameters]
+            required: [type, title, equations, validity, friction_normal_force, parameters]
             properties:
               type: { type: string }
               title: { type: string }
               equations: { type: string }
               validity: { type: string }
+              friction_normal_force: { type: string, description: "the normal force F_n of Coulomb's limit |F_t| ≤ μF_n in an oblique impact, and why" }
               parameters:
                 type: array
                 items:
@@ -1574,7 +1575,7 @@ components:
             youngs_modulus_pa: { type: number, exclusiveMinimum: 0 }
             poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
             density_kg_m3: { type: number, exclusiveMinimum: 1 }
-            diameter_m: { type: number, exclusiveMinimum: 0, maximum: 0.1 }
+            diameter_m: { type: number, exclusiveMinimum: 0, maximum: 10 }
     Solver:
       type: object
       additionalProperties: false
@@ -1593,7 +1594,7 @@ components:
       additionalProperties: false
       properties:
         material: { type: string, description: preset id that fills defaults }
-        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
+        diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10, description: "granule diameter, m: any size the laws hold for (their validity is the strain s_max/R, checked for each impact); 10 m only keeps the numbers in range" }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
         target: { $ref: "#/components/schemas/Target" }

@@ -17,6 +17,10 @@ use serde_json::Value;
 
 /// Largest number of curve points.
 pub const MAX_CURVE_POINTS: usize = 10_000;
+/// Largest granule diameter, m. The laws hold at any size (their validity is the strain
+/// s_max/R, checked for each impact); this bound only keeps the numbers in range, and
+/// takes a DEM code's test spheres (LAMMPS' 0.2 m spinning sphere) and boulders alike.
+pub const MAX_DIAMETER_M: f64 = 10.0;
 /// Largest number of fixed steps one request may ask for.
 pub const MAX_STEPS: f64 = 2.0e6;
 
@@ -191,7 +195,7 @@ pub fn target(v: Option<&Value>, c: &mut Checker) -> (Partner, String) {
             };
             let e = num("youngs_modulus_pa", 0.0, 1e13, true, true);
             let nu = num("poisson_ratio", 0.0, 0.4999, false, true);
-            let d = num("diameter_m", 1e-6, 0.1, true, false);
+            let d = num("diameter_m", 1e-6, MAX_DIAMETER_M, true, false);
             let rho = num("density_kg_m3", 1.0, 30_000.0, true, false);
             let body = ElasticBody {
                 youngs_modulus: e.unwrap_or(1.0),
@@ -316,7 +320,9 @@ pub fn prepare(req: &ImpactRequest) -> Result<ImpactJob, ApiError> {
     if rho.is_none() {
         c.push("/density_kg_m3", "is required without a material preset");
     }
-    let d = d.map(|d| c.range("/diameter_m", d, 1e-6, 0.1, true)).unwrap_or(1e-3);
+    let d = d
+        .map(|d| c.range("/diameter_m", d, 1e-6, MAX_DIAMETER_M, true))
+        .unwrap_or(1e-3);
     let rho = rho
         .map(|r| c.range("/density_kg_m3", r, 1.0, 30_000.0, true))
         .unwrap_or(1000.0);

@@ -50,6 +50,7 @@ pub fn laws_json() -> Value {
                     "title": l.title,
                     "equations": l.equations,
                     "validity": l.validity,
+                    "friction_normal_force": l.friction_normal_force,
                     "parameters": l.params.iter().map(param_json).collect::<Vec<_>>(),
                 })
             })

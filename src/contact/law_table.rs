@@ -50,6 +50,8 @@ pub struct LawEntry {
     pub params: &'static [ParamSpec],
     /// Validity domain in words.
     pub validity: &'static str,
+    /// The normal force F_n of Coulomb's limit |F_t| ≤ μF_n of an oblique impact, and why.
+    pub friction_normal_force: &'static str,
 }
 
 impl LawEntry {
@@ -158,6 +160,12 @@ const CONTACT_END: ParamSpec = choice(
     "zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (PHYSICS.md §5.8)",
 );
 
+/// Coulomb's normal force of a law without damping.
+const FRICTION_WHOLE: &str = "the law's force (it has no viscous part), never negative";
+
+/// Coulomb's normal force of a damped law.
+const FRICTION_DAMPED: &str = "the whole force the law produces at that instant, its viscous part included, and none while it is zero or tensile: friction is limited by the traction the contact carries; the elastic part alone would let friction exceed μ times that traction while the dashpot unloads (LAMMPS' granular styles also take the whole force, as |F_n|, so a pulling contact keeps friction there)";
+
 const SMALL_STRAIN: &str = "small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5)";
 
 /// Every law of the core.
@@ -168,6 +176,7 @@ pub const LAWS: &[LawEntry] = &[
         equations: "Eqs. 6, 8, 10–12",
         params: &[E1, NU1],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
         name: "elastic-plastic",
@@ -175,6 +184,7 @@ pub const LAWS: &[LawEntry] = &[
         equations: "Eqs. 22–32 (Hertz below s_F, Eq. 25 above)",
         params: &[E1, NU1, P_F, UNLOADING, K_U],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
         name: "plastic",
@@ -199,6 +209,7 @@ pub const LAWS: &[LawEntry] = &[
             K_U,
         ],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
         name: "elastic-perfectly-plastic",
@@ -218,6 +229,7 @@ pub const LAWS: &[LawEntry] = &[
             ),
         ],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
         name: "walton-braun",
@@ -253,6 +265,7 @@ pub const LAWS: &[LawEntry] = &[
             ),
         ],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
         name: "thornton",
@@ -272,6 +285,7 @@ pub const LAWS: &[LawEntry] = &[
             ),
         ],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
         name: "kelvin-voigt",
@@ -291,6 +305,7 @@ pub const LAWS: &[LawEntry] = &[
             CONTACT_END,
         ],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_DAMPED,
     },
     LawEntry {
         name: "maxwell",
@@ -309,6 +324,7 @@ pub const LAWS: &[LawEntry] = &[
             ),
         ],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_DAMPED,
     },
     LawEntry {
         name: "hertz-damped",
@@ -329,6 +345,7 @@ pub const LAWS: &[LawEntry] = &[
             CONTACT_END,
         ],
         validity: SMALL_STRAIN,
+        friction_normal_force: FRICTION_DAMPED,
     },
 ];
 
