@@ -13,6 +13,7 @@
 //! * [`dem`] — calibrations exported to LAMMPS, LIGGGHTS and Yade, driving the core;
 //! * [`charts`] — SVG charts of results;
 //! * [`api`] — the HTTP service: parse, call, serialize, map errors to JSON pointers;
+//! * [`serve`] — the server around the router: connection limits, timeouts, shutdown;
 //! * [`reproduction`] — the paper reproduced number by number, each row a request to the
 //!   API.
 
@@ -29,3 +30,4 @@ pub mod math;
 pub mod numerics;
 pub mod reproduction;
 pub mod rigs;
+pub mod serve;

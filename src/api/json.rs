@@ -95,13 +95,9 @@ impl<S: Send + Sync, T: DeserializeOwned, const LIMIT: usize> FromRequest<S> for
                 format!("send the body as application/json (got {ct:?})"),
             ));
         }
-        let bytes = axum::body::to_bytes(req.into_body(), LIMIT).await.map_err(|_| {
-            ApiError::new(
-                StatusCode::PAYLOAD_TOO_LARGE,
-                "Body too large",
-                format!("the request body exceeds {LIMIT} bytes ({} KiB)", LIMIT / 1024),
-            )
-        })?;
+        let bytes = axum::body::to_bytes(req.into_body(), LIMIT)
+            .await
+            .map_err(|e| super::http_limits::body_error(&e, LIMIT))?;
         // A number beyond the range of doubles (1e999): name its field.
         if let Err(e) = serde_json::from_slice::<Value>(&bytes)
             && e.to_string().starts_with("number out of range")

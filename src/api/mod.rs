@@ -9,6 +9,7 @@ pub mod drop_analysis;
 pub mod drop_request;
 pub mod drop_series;
 pub mod error;
+pub mod http_limits;
 pub mod impact;
 pub mod impact_request;
 pub mod json;
@@ -94,6 +95,7 @@ pub fn app_with(pool: ComputePool) -> Router {
             )
         })
         .with_state(AppState { pool })
+        .layer(axum::middleware::from_fn(http_limits::check))
         .layer(PropagateRequestIdLayer::x_request_id())
         .layer(
             TraceLayer::new_for_http()

@@ -15,6 +15,7 @@ use granulab::contact::yield_point::YieldPoint;
 use granulab::contact::{AnyLaw, ContactEnd};
 
 /// γ-Al2O3 of the issue: R = 0.9 mm, paper E* for E = 14.5 GPa, ν = 0.25, rigid wall.
+pub mod binary;
 pub mod http;
 
 pub const R: f64 = 0.9e-3;
