@@ -16,8 +16,9 @@ use crate::materials::library;
 use crate::math::{Real, readable};
 use crate::rigs::compression::machine::draw_breakage_force;
 use crate::rigs::compression::program::{ExecutedStep, ProgramError};
+use crate::rigs::compression::run::{estimate_pretest_steps, estimate_samples_breaking};
 use crate::rigs::compression::{
-    Breakage, CompressionResult, Control, Machine, Pretest, Program, Specimen, Step, Until, estimate_samples, run,
+    Breakage, CompressionResult, Control, Machine, Pretest, Program, Specimen, Step, Until, run,
 };
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, header};
@@ -542,7 +543,29 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
         mass: sphere_mass(d, rho),
         hardening,
     };
-    let samples = estimate_samples(&spec, &steps, &machine);
+    let breakage = Breakage {
+        force: breakage_force,
+        drop_percent_of_peak: drop,
+        activation_force: activation,
+    };
+    // the pretest's approach is computed at the sampling rate too (not recorded)
+    if let Some(p) = &program.pretest {
+        let n = estimate_pretest_steps(&spec, p, &machine);
+        if n > crate::rigs::compression::run::MAX_SAMPLES {
+            return Err(ApiError::field(
+                "/program/pretest/speed_m_per_s",
+                format!(
+                    "a pretest at {} m/s to {} N would take about {} machine steps at {} Hz; one test may take at most {} (a faster approach, a lower trigger force or a lower sampling rate)",
+                    readable(p.speed),
+                    readable(p.trigger_force),
+                    readable(n),
+                    readable(machine.sampling_hz),
+                    readable(crate::rigs::compression::run::MAX_SAMPLES)
+                ),
+            ));
+        }
+    }
+    let samples = estimate_samples_breaking(&spec, &steps, &machine, &breakage);
     if samples > crate::rigs::compression::run::MAX_SAMPLES {
         return Err(ApiError::field(
             "/program",
@@ -601,11 +624,7 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
         program,
         steps,
         machine,
-        breakage: Breakage {
-            force: breakage_force,
-            drop_percent_of_peak: drop,
-            activation_force: activation,
-        },
+        breakage,
         model,
         report,
     })
@@ -833,10 +852,17 @@ pub async fn post(
         model,
         report,
     } = job;
-    let result = state
+    let (result, late) = state
         .pool
-        .run(move |deadline| run(&spec, program.pretest, &steps, &machine, &breakage, Some(deadline)))
+        .run(move |deadline| {
+            let r = run(&spec, program.pretest, &steps, &machine, &breakage, Some(deadline));
+            (r, std::time::Instant::now() >= deadline)
+        })
         .await?;
+    // within the estimate but out of wall time: the server's limit, not a result
+    if late && result.end_reason == crate::rigs::compression::EndReason::Aborted {
+        return Err(super::compute::over_budget(state.pool.budget));
+    }
     match format {
         Format::Csv => {
             let mut w = csv::Writer::from_writer(Vec::new());
@@ -934,9 +960,20 @@ pub async fn post_series(
     let (drop, activation) = detection(&req.break_detection.unwrap_or_default(), &mut c);
     let (_, steps) = parse_program(&req.program, false, &mut c);
     c.finish().map_err(ApiError::invalid)?;
-    // refused before computing beyond the samples of one request
-    let (spec0, _) = crate::rigs::compression::series::draw(material, req.seed.unwrap_or(1), 0, false);
-    let samples = estimate_samples(&spec0, &steps, &machine) * repeats as f64;
+    // refused before computing beyond the samples of one request: each granule as drawn,
+    // to its own breakage force
+    let breakage = req.breakage.and_then(|b| b.enabled).unwrap_or(true);
+    let samples: f64 = (0..repeats)
+        .map(|i| {
+            let (spec, fb) = crate::rigs::compression::series::draw(material, req.seed.unwrap_or(1), i, breakage);
+            let b = Breakage {
+                force: fb,
+                drop_percent_of_peak: drop,
+                activation_force: activation,
+            };
+            estimate_samples_breaking(&spec, &steps, &machine, &b)
+        })
+        .sum();
     if samples > 2.0 * crate::rigs::compression::run::MAX_SAMPLES {
         return Err(ApiError::field(
             "/repeats",
@@ -947,7 +984,6 @@ pub async fn post_series(
             ),
         ));
     }
-    let breakage = req.breakage.and_then(|b| b.enabled).unwrap_or(true);
     let detection = Breakage {
         force: None,
         drop_percent_of_peak: drop,

@@ -11,11 +11,13 @@ use super::validate::Checker;
 use crate::charts::{Series, line_chart_svg};
 use crate::contact::assembly::Partner;
 use crate::dem::codes::{Code, Convention, Model, Parameter};
+use crate::dem::collision::CollisionError;
 use crate::dem::export::{Mismatch, Reference, Timestep};
 use crate::dem::fit::FitError;
 use crate::dem::{Export, ExportError, GranuleData, Setup, export};
 use crate::impact::{EndReason, SolverOptions, simulate};
 use crate::math::PI;
+use crate::numerics::ode::Limit;
 use axum::Json;
 use axum::extract::State;
 use serde::{Deserialize, Serialize};
@@ -275,7 +277,7 @@ fn wall(imp: &ImpactRequest) -> Result<Option<crate::contact::geometry::ElasticB
     }
 }
 
-fn export_error(e: ExportError, model: Model) -> ApiError {
+fn export_error(e: ExportError, model: Model, cause: &str, aim: &Reference, budget: std::time::Duration) -> ApiError {
     match e {
         ExportError::Fit(FitError::TooLow { lowest, asked }) => ApiError::field(
             "/model",
@@ -289,10 +291,44 @@ fn export_error(e: ExportError, model: Model) -> ApiError {
             "/velocities_m_per_s/0",
             "the code's inputs could not be fitted to the calibration at this velocity",
         ),
-        ExportError::Fit(FitError::Budget(_)) | ExportError::Budget(_) => {
-            super::compute::over_budget(std::time::Duration::from_secs(0))
-        }
+        // the wall-clock budget: the server's limit; the shutdown: its own answer
+        ExportError::Fit(FitError::Budget(CollisionError::Budget(Limit::Time)))
+        | ExportError::Budget(CollisionError::Budget(Limit::Time)) => super::compute::over_budget(budget),
+        // a step limit, a vanishing step or a blow-up: the same on every retry
+        ExportError::Fit(FitError::Budget(CollisionError::Budget(limit)))
+        | ExportError::Budget(CollisionError::Budget(limit)) => unfittable(cause, model, aim, limit),
     }
+}
+
+/// Where a calibration the code's model cannot follow comes from: the measured
+/// restitution if given, else the law, else the preset.
+fn cause_of(req: &DemRequest, imp: &ImpactRequest) -> &'static str {
+    match (req.measured_restitution, &imp.law) {
+        (Some(_), _) => "/measured_restitution",
+        (None, Some(_)) => "/law",
+        (None, None) => "/material",
+    }
+}
+
+/// 422 for a fit whose trial collisions of the code's model never end: deterministic.
+fn unfittable(cause: &str, model: Model, aim: &Reference, limit: Limit) -> ApiError {
+    let why = match limit {
+        Limit::Steps => "did not end within its step limit",
+        Limit::StepTooSmall => "needed ever smaller steps",
+        Limit::BlowUp => "blew up",
+        Limit::Time => "ran out of time",
+    };
+    ApiError::field(
+        cause,
+        format!(
+            "{} {} cannot be fitted to this calibration (restitution {:.4}, contact time {:.3e} s at {} m/s): a collision of the code's force law at a trial input {why}, so the model cannot reproduce a restitution this low or a contact this short; the same request fails the same way on every retry: give a higher restitution, another law or another model",
+            model.code().name(),
+            model.name(),
+            aim.restitution,
+            aim.contact_time_s,
+            aim.speed
+        ),
+    )
 }
 
 /// The handler.
@@ -317,14 +353,12 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
     let measured = req.measured_restitution;
     let budget = state.pool.budget;
     let scenes: Vec<_> = jobs.iter().map(|j| (j.scene, j.options)).collect();
+    let cause = cause_of(&req, &imp);
     let outcome = state
         .pool
         .run(move |deadline| -> Result<Export, ApiError> {
             let refs = calibrate(&scenes, measured, deadline, budget)?;
-            export(model, &setup, &refs, Some(deadline)).map_err(|e| match e {
-                ExportError::Fit(FitError::Budget(_)) | ExportError::Budget(_) => super::compute::over_budget(budget),
-                other => export_error(other, model),
-            })
+            export(model, &setup, &refs, Some(deadline)).map_err(|e| export_error(e, model, cause, &refs[0], budget))
         })
         .await??;
     let mut out = response(&req, &imp, &echo, &setup, poisson_ratio_source, &outcome);

@@ -693,45 +693,115 @@ impl Rig<'_> {
     }
 }
 
-/// Upper bound of the samples a program takes on a specimen (refused before computing
-/// beyond [`MAX_SAMPLES`]).
+/// Upper bound of the samples a program takes on a specimen that does not break (refused
+/// before computing beyond [`MAX_SAMPLES`]).
 pub fn estimate_samples(spec: &Specimen, steps: &[ExecutedStep], machine: &Machine) -> Real {
+    estimate_samples_breaking(spec, steps, machine, &Breakage::default())
+}
+
+/// The punch displacement, m, at which the virgin loading reaches `f` (with the frame's
+/// compliance), at most half the diameter.
+fn virgin_displacement(spec: &Specimen, machine: &Machine, f: Real) -> Real {
     let law = Compressed(spec.law);
     let x_max = 0.5 * spec.diameter;
-    let c = machine.frame_stiffness.map_or(0.0, |k| 1.0 / k);
-    let virgin = |f: Real| {
-        let g = |s: Real| law.force(&Kinematics::at(s), &History::default()) - f;
-        brent(g, 0.0, x_max, 1e-12 * x_max).map_or(x_max, |r| r.x)
-    };
+    let g = |s: Real| law.force(&Kinematics::at(s), &History::default()) - f;
+    let s = brent(g, 0.0, x_max, 1e-12 * x_max).map_or(x_max, |r| r.x);
+    (s + f * machine.frame_stiffness.map_or(0.0, |k| 1.0 / k)).min(x_max)
+}
+
+/// Upper bound of the machine steps of a pretest (not recorded, but computed at the
+/// sampling rate): the approach to the trigger force at the pretest's speed.
+pub fn estimate_pretest_steps(spec: &Specimen, pretest: &Pretest, machine: &Machine) -> Real {
+    virgin_displacement(spec, machine, pretest.trigger_force) / pretest.speed * machine.sampling_hz + 1.0
+}
+
+/// Upper bound of the samples a program takes on a specimen that breaks as `breakage`
+/// says, following the real path: a loading step whose target lies beyond the breakage
+/// force (or that runs until breakage) ends at the breakage force, and where the machine's
+/// detection is armed by then (F_B above its activation force) the test ends there.
+pub fn estimate_samples_breaking(
+    spec: &Specimen,
+    steps: &[ExecutedStep],
+    machine: &Machine,
+    breakage: &Breakage,
+) -> Real {
+    let x_max = 0.5 * spec.diameter;
+    let virgin = |f: Real| virgin_displacement(spec, machine, f);
+    let fb = breakage.force.filter(|f| f.is_finite() && *f > 0.0);
+    let ends = fb.is_some_and(|f| f > breakage.activation_force);
     let hz = machine.sampling_hz;
-    steps
-        .iter()
-        .map(|es| match es.step {
-            Step::Load {
-                control: Control::Position,
-                speed,
-                until,
-                ..
-            } => {
-                let x = match until {
-                    Until::Force(f) => (virgin(f) + f * c).min(x_max),
-                    Until::Displacement(d) => d.min(x_max),
-                    Until::Break => x_max,
-                };
-                x / speed * hz + 1.0
-            }
-            Step::Load {
-                control: Control::Force,
-                force_rate,
-                until,
-                ..
-            } => match until {
-                Until::Force(f) => f / force_rate * hz + 1.0,
-                _ => 1e4 / force_rate * hz,
-            },
-            Step::Unload { speed, .. } => x_max.min(virgin(1e4)) / speed * hz + 1.0,
-            Step::Hold { duration, .. } => duration * hz + 1.0,
-            _ => 1.0,
-        })
-        .sum()
+    // the first sample, at contact
+    let mut total = 1.0;
+    for es in steps {
+        // the force this loading step reaches, if it reaches the breakage force
+        let broken = match (&es.step, fb) {
+            (
+                Step::Load {
+                    until: Until::Break, ..
+                },
+                Some(f),
+            ) => Some(f),
+            (
+                Step::Load {
+                    until: Until::Force(t), ..
+                },
+                Some(f),
+            ) if *t >= f => Some(f),
+            _ => None,
+        };
+        total += match (&es.step, broken) {
+            (
+                Step::Load {
+                    control: Control::Position,
+                    speed,
+                    ..
+                },
+                Some(f),
+            ) => virgin(f) / speed * hz + 2.0,
+            (
+                Step::Load {
+                    control: Control::Force,
+                    force_rate,
+                    ..
+                },
+                Some(f),
+            ) => f / force_rate * hz + 2.0,
+            _ => step_samples(&es.step, x_max, hz, &virgin),
+        };
+        if broken.is_some() && ends {
+            break;
+        }
+    }
+    total
+}
+
+/// Upper bound of the samples of one step on an unbroken specimen.
+fn step_samples(step: &Step, x_max: Real, hz: Real, virgin: &dyn Fn(Real) -> Real) -> Real {
+    match *step {
+        Step::Load {
+            control: Control::Position,
+            speed,
+            until,
+            ..
+        } => {
+            let x = match until {
+                Until::Force(f) => virgin(f),
+                Until::Displacement(d) => d.min(x_max),
+                Until::Break => x_max,
+            };
+            x / speed * hz + 1.0
+        }
+        Step::Load {
+            control: Control::Force,
+            force_rate,
+            until,
+            ..
+        } => match until {
+            Until::Force(f) => f / force_rate * hz + 1.0,
+            _ => 1e4 / force_rate * hz,
+        },
+        Step::Unload { speed, .. } => x_max.min(virgin(1e4)) / speed * hz + 1.0,
+        Step::Hold { duration, .. } => duration * hz + 1.0,
+        _ => 1.0,
+    }
 }
