@@ -23,9 +23,32 @@ info:
     impact velocity (negative: it opposes it); `spin_rad_per_s` is positive in the rolling
     sense of the tangential motion.
 
-    Every computation runs under a wall-time budget (10 s) on a pool of slots: a request
-    too large for one computation is refused before computing with a 422 that names the
-    estimate; a full queue answers 503 `Busy` with `Retry-After`.
+    Every computation runs under a wall-time budget (10 s) on a pool of slots (two per
+    core): a request too large for one computation is refused before computing with a 422
+    that names the estimate (all of its work: pretests, series members, fits). Load is
+    shed at once: when every slot is busy and the expected wait — the computations ahead
+    at the pool's measured drain rate (slots ÷ the mean run time of the recent
+    computations) — exceeds 1 s, or 64 already wait, the answer is 503 `Busy` within
+    milliseconds, with `Retry-After` set to that expected wait (rounded up, at least 1 s);
+    a queued request that has not started within 2 s gets the same answer. A computation
+    whose estimate was within the limit but that ran out of wall time is 503 `Computation
+    budget exceeded` (the server's limit: it is loaded); a request that asks for too much,
+    or a fit that fails the same way on every retry, is 422 at the field that causes it.
+    At shutdown (SIGTERM/SIGINT) running computations are cancelled and answered 503
+    `Shutting down` with `Retry-After: 5`, never with partial results.
+
+    Connections (HTTP/1.1): the request line and headers must arrive within 10 s of the
+    connection waiting for them, which is also the idle keep-alive timeout (the
+    connection is closed without an answer); a body must arrive within 30 s of the end of
+    its headers (408 `Request timeout`, then the connection is closed). At most 512
+    connections are open at once; one more is answered 503 `Busy` with `Retry-After: 1`
+    and closed at once, with a line in the server's log. A URL (path and query) over 8 KiB
+    is 414, headers over 32 KiB or more than 100 header lines are 431, both
+    problem+json; far beyond (a URL over 64 KiB, headers over about 400 KiB or more than
+    200 lines) the HTTP layer answers the bare status without a body. The binary's
+    `--max-connections`, `--header-timeout-s` and `--body-timeout-s` change these limits.
+    SIGTERM/SIGINT stop the server within a second: the listener closes, idle and
+    half-sent connections are closed, busy ones get 0.6 s to send their answer.
 servers:
   - url: http://127.0.0.1:8080
 paths:
