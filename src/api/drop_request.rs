@@ -413,7 +413,7 @@ fn camera(v: Option<&Value>, c: &mut Checker) -> Option<(Filming, Value)> {
                 let at = obj.pointer(&path);
                 c.push(
                     &format!("/camera{path}"),
-                    super::json::plain(&e.inner().to_string(), at),
+                    super::json::plain(&e.inner().to_string(), at.map(super::law_parse::describe)),
                 );
                 return None;
             }

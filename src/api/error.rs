@@ -72,8 +72,106 @@ impl ApiError {
     }
 }
 
+/// Most characters of the user's input an answer repeats, per quoted value or name.
+pub const EXCERPT_CHARS: usize = 80;
+
+/// Longest message of an answer, characters (a guard: messages are far shorter).
+const MESSAGE_CHARS: usize = 2000;
+
+/// A user's text as a short, escaped excerpt: the text quoted if it is short, else its
+/// first 80 characters and its length.
+pub fn excerpt(s: &str) -> String {
+    let n = s.chars().count();
+    if n <= EXCERPT_CHARS {
+        return format!("{s:?}");
+    }
+    let head: String = s.chars().take(EXCERPT_CHARS).collect();
+    format!("{head:?}… ({n} characters)")
+}
+
+/// Every quoted value of a message (`"…"`, escaped) and every word longer than 80
+/// characters cut to an excerpt, and the message itself to 2000 characters: no answer echoes a large input.
+pub fn shorten(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(4 * MESSAGE_CHARS));
+    let mut chars = message.chars();
+    while let Some(c) = chars.next() {
+        out.push(c);
+        if c != '"' {
+            continue;
+        }
+        let (mut inner, mut escaped, mut closed) = (Vec::new(), false, false);
+        for d in chars.by_ref() {
+            if d == '"' && !escaped {
+                closed = true;
+                break;
+            }
+            escaped = d == '\\' && !escaped;
+            inner.push(d);
+        }
+        if inner.len() > EXCERPT_CHARS {
+            let mut head: Vec<char> = inner[..EXCERPT_CHARS].to_vec();
+            // never end inside an escape
+            while head.iter().rev().take_while(|c| **c == '\\').count() % 2 == 1 {
+                head.pop();
+            }
+            out.extend(head);
+            out.push_str(&format!("…\" ({} characters)", inner.len()));
+        } else {
+            out.extend(inner);
+            if closed {
+                out.push('"');
+            }
+        }
+    }
+    // a long unquoted word (a field name in a pointer) likewise
+    if out.split(' ').any(|w| w.chars().count() > EXCERPT_CHARS + 30) {
+        out = out.split(' ').map(cut_word).collect::<Vec<_>>().join(" ");
+    }
+    if out.chars().count() > MESSAGE_CHARS {
+        out = out.chars().take(MESSAGE_CHARS).collect::<String>() + "… (message shortened)";
+    }
+    out
+}
+
+/// A word over 80 characters cut (quoted excerpts, at most 80 characters and their
+/// length, pass).
+fn cut_word(w: &str) -> String {
+    let n = w.chars().count();
+    if n <= EXCERPT_CHARS + 30 {
+        return w.to_string();
+    }
+    format!("{}…({n} characters)", w.chars().take(EXCERPT_CHARS).collect::<String>())
+}
+
+/// A JSON pointer with each segment longer than 80 characters cut (a pointer names a
+/// field; it never repeats a megabyte of field name).
+fn shorten_pointer(p: &str) -> String {
+    if p.len() <= EXCERPT_CHARS {
+        return p.to_string();
+    }
+    p.split('/')
+        .map(|seg| {
+            let n = seg.chars().count();
+            if n > EXCERPT_CHARS {
+                format!(
+                    "{}…({n} characters)",
+                    seg.chars().take(EXCERPT_CHARS).collect::<String>()
+                )
+            } else {
+                seg.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
 impl IntoResponse for ApiError {
-    fn into_response(self) -> Response {
+    fn into_response(mut self) -> Response {
+        self.detail = shorten(&self.detail);
+        for e in &mut self.errors {
+            e.field = shorten_pointer(&e.field);
+            e.message = shorten(&e.message);
+        }
         let status = StatusCode::from_u16(self.status).unwrap_or(StatusCode::INTERNAL_SERVER_ERROR);
         let body = serde_json::to_vec(&self).unwrap_or_else(|_| b"{\"status\":500}".to_vec());
         let mut r = (status, body).into_response();

@@ -1,12 +1,15 @@
-//! The JSON body extractor: the body must be one JSON object (nothing after it, no
-//! explicit `null`), and malformed JSON, wrong types and unknown fields get the same
+//! The JSON body extractor: the body must be sent as `application/json` (or `+json`),
+//! without a `Content-Encoding`, within the route's limit (checked while it streams); it
+//! must be one JSON object (nothing after it, no key twice, no explicit `null`) and is
+//! deserialized straight into the route's request type. Malformed JSON, wrong types and unknown fields get the same
 //! problem format as invalid values, with the field as a JSON pointer and a message in
 //! words (never a Rust type name).
 
+use super::body::{essence, identity_encoding, is_json, read_limited, unsupported};
 use super::error::{ApiError, FieldError, pointer};
+use super::json_check::{Shape, check, segment};
 use super::law_parse::describe;
 use axum::extract::{FromRequest, FromRequestParts, Request};
-use axum::http::StatusCode;
 use axum::http::request::Parts;
 use serde::de::DeserializeOwned;
 use serde_json::Value;
@@ -20,27 +23,43 @@ pub const CURVE_BODY_LIMIT: usize = 8 * 1024 * 1024;
 /// `Json<T>` with the app's own rejection, bodies up to `LIMIT` bytes.
 pub struct ApiJson<T, const LIMIT: usize = BODY_LIMIT>(pub T);
 
-/// JSON pointers of every explicit `null` in `v`.
-fn nulls(v: &Value, at: &str, out: &mut Vec<String>) {
-    match v {
-        Value::Null => out.push(at.to_string()),
-        Value::Array(a) => a
-            .iter()
-            .enumerate()
-            .for_each(|(i, x)| nulls(x, &format!("{at}/{i}"), out)),
-        Value::Object(o) => o.iter().for_each(|(k, x)| nulls(x, &format!("{at}/{k}"), out)),
-        _ => {}
-    }
-}
-
 /// The value at a JSON pointer, for messages.
 fn at<'a>(v: &'a Value, ptr: &str) -> Option<&'a Value> {
     if ptr.is_empty() { Some(v) } else { v.pointer(ptr) }
 }
 
-/// serde's message about `value` rewritten for people.
-pub fn plain(message: &str, value: Option<&Value>) -> String {
-    let got = value.map(describe).unwrap_or_else(|| "something else".into());
+/// The value serde found instead of the expected one, in words, from its message
+/// (`invalid type: string "fast", expected f64`).
+fn unexpected_in(message: &str) -> Option<String> {
+    let rest = message
+        .strip_prefix("invalid type: ")
+        .or_else(|| message.strip_prefix("invalid value: "))?;
+    let (found, _) = rest.rsplit_once(", expected ")?;
+    let bare = |s: &str| s.trim_matches('`').to_string();
+    Some(if let Some(s) = found.strip_prefix("string ") {
+        format!("the string {s}")
+    } else if let Some(n) = found
+        .strip_prefix("integer ")
+        .or_else(|| found.strip_prefix("floating point "))
+    {
+        format!("the number {}", bare(n))
+    } else if let Some(b) = found.strip_prefix("boolean ") {
+        format!("the boolean {}", bare(b))
+    } else {
+        match found {
+            "sequence" => "a list".into(),
+            "map" => "an object".into(),
+            "null" | "unit value" | "unit" => "null".into(),
+            _ => "something else".into(),
+        }
+    })
+}
+
+/// serde's message rewritten for people; `got` is the value found, in words.
+pub fn plain(message: &str, got: Option<String>) -> String {
+    let got = got
+        .or_else(|| unexpected_in(message))
+        .unwrap_or_else(|| "something else".into());
     if let Some(rest) = message.strip_prefix("unknown field `") {
         let (_, expected) = rest.split_once("expected ").unwrap_or(("", ""));
         let expected = expected.replace("one of ", "").replace('`', "");
@@ -83,124 +102,102 @@ impl<S: Send + Sync, T: DeserializeOwned, const LIMIT: usize> FromRequest<S> for
     type Rejection = ApiError;
 
     async fn from_request(req: Request, _state: &S) -> Result<Self, ApiError> {
-        let ct = req
-            .headers()
-            .get(axum::http::header::CONTENT_TYPE)
-            .and_then(|v| v.to_str().ok())
-            .unwrap_or("");
-        if !ct.starts_with("application/json") {
-            return Err(ApiError::new(
-                StatusCode::UNSUPPORTED_MEDIA_TYPE,
-                "Unsupported media type",
-                format!("send the body as application/json (got {ct:?})"),
-            ));
+        let (parts, body) = req.into_parts();
+        identity_encoding(&parts.headers)?;
+        if !is_json(&essence(&parts.headers)) {
+            return Err(unsupported(&parts.headers, "application/json"));
         }
-        let bytes = axum::body::to_bytes(req.into_body(), LIMIT).await.map_err(|_| {
-            ApiError::new(
-                StatusCode::PAYLOAD_TOO_LARGE,
-                "Body too large",
-                format!("the request body exceeds {LIMIT} bytes ({} KiB)", LIMIT / 1024),
-            )
-        })?;
-        // A number beyond the range of doubles (1e999): name its field.
-        if let Err(e) = serde_json::from_slice::<Value>(&bytes)
-            && e.to_string().starts_with("number out of range")
-        {
-            let de = &mut serde_json::Deserializer::from_slice(&bytes);
-            let path = match serde_path_to_error::deserialize::<_, T>(de) {
-                Err(e) => pointer(&e.path().to_string()),
-                Ok(_) => String::new(),
-            };
-            return Err(ApiError::field(
-                path,
-                format!(
-                    "is not a finite number (line {}, column {}); allowed: finite numbers",
-                    e.line(),
-                    e.column()
-                ),
-            ));
-        }
-        // One JSON value and nothing after it.
-        let value: Value = serde_json::from_slice(&bytes).map_err(|e| {
-            let message = if e.is_eof() {
-                "the body ends before the JSON is complete".to_string()
-            } else if e.to_string().starts_with("trailing characters") {
-                format!(
-                    "there is more after the JSON object (line {}, column {}); send one object",
-                    e.line(),
-                    e.column()
-                )
-            } else if e.to_string().starts_with("number out of range") {
-                format!("a number is not finite (line {}, column {})", e.line(), e.column())
-            } else {
-                format!(
-                    "the body is not valid JSON: {} (line {}, column {})",
-                    e.to_string().split(" at line").next().unwrap_or(""),
-                    e.line(),
-                    e.column()
-                )
-            };
-            ApiError {
-                status: 400,
-                title: "Malformed JSON".into(),
-                detail: message.clone(),
-                errors: vec![FieldError {
-                    field: String::new(),
-                    message,
-                }],
-                retry_after: None,
-            }
-        })?;
-        if !value.is_object() {
-            return Err(ApiError::field(
-                "",
-                format!("the body must be a JSON object, got {}", describe(&value)),
-            ));
-        }
-        let mut null_fields = Vec::new();
-        nulls(&value, "", &mut null_fields);
-        if !null_fields.is_empty() {
-            return Err(ApiError::invalid(
-                null_fields
-                    .into_iter()
-                    .map(|field| FieldError {
-                        field,
-                        message: "null is not a value; leave the field out to use its default".into(),
-                    })
-                    .collect(),
-            ));
-        }
-        typed(&value).map(ApiJson)
+        let bytes = read_limited(&parts.headers, body, LIMIT).await?;
+        parse(&bytes).map(ApiJson)
     }
+}
+
+/// A JSON body read strictly (see `json_check`) and deserialized straight into `T`.
+pub fn parse<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
+    check(bytes).map_err(shape_problem)?;
+    let de = &mut serde_json::Deserializer::from_slice(bytes);
+    serde_path_to_error::deserialize::<_, T>(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner().to_string();
+        let inner = inner.split(" at line ").next().unwrap_or("").to_string();
+        field_problem(&path, &inner, |_| None)
+    })
+}
+
+/// 400 for a body that is not JSON.
+fn malformed(message: String) -> ApiError {
+    ApiError {
+        status: 400,
+        title: "Malformed JSON".into(),
+        detail: message.clone(),
+        errors: vec![FieldError {
+            field: String::new(),
+            message,
+        }],
+        retry_after: None,
+    }
+}
+
+/// The problem answer of a body's JSON shape.
+fn shape_problem(shape: Shape) -> ApiError {
+    match shape {
+        Shape::Truncated => malformed("the body ends before the JSON is complete".into()),
+        Shape::Trailing(l, c) => malformed(format!(
+            "there is more after the JSON object (line {l}, column {c}); send one object"
+        )),
+        Shape::Malformed(m, l, c) => malformed(format!(
+            "the body is not valid JSON: {} (line {l}, column {c})",
+            m.replace('`', "\"")
+        )),
+        Shape::NotObject(kind) => ApiError::field("", format!("the body must be a JSON object, got {kind}")),
+        Shape::Duplicate(p) => ApiError::field(
+            p,
+            "is given twice in the same object; give each field once (JSON keys must be unique)",
+        ),
+        Shape::Nulls(ps) => ApiError::invalid(
+            ps.into_iter()
+                .map(|field| FieldError {
+                    field,
+                    message: "null is not a value; leave the field out to use its default".into(),
+                })
+                .collect(),
+        ),
+        Shape::NotFinite(p, l, c) => ApiError::field(
+            p,
+            format!("is not a finite number (line {l}, column {c}); allowed: finite numbers"),
+        ),
+    }
+}
+
+/// A deserialization error at serde path `path` as a field problem; `shown` gives the
+/// value at a pointer in words where it is known.
+fn field_problem(path: &str, inner: &str, shown: impl Fn(&str) -> Option<String>) -> ApiError {
+    // serde reports an unknown or missing field at its parent: point at the field.
+    let named = inner
+        .strip_prefix("unknown field `")
+        .or_else(|| inner.strip_prefix("missing field `"))
+        .and_then(|r| r.split_once('`'))
+        .map(|(name, _)| name.to_string());
+    let field = match &named {
+        Some(name) if path.ends_with(name.as_str()) => pointer(path),
+        Some(name) => format!("{}/{}", pointer(path), segment(name)),
+        None => pointer(path),
+    };
+    let message = if inner.starts_with("missing field") {
+        "is required".to_string()
+    } else {
+        plain(inner, shown(&field))
+    };
+    ApiError::field(field, message)
 }
 
 /// Deserialize a checked JSON object into `T`, the first problem as a field error.
 pub fn typed<T: DeserializeOwned>(value: &Value) -> Result<T, ApiError> {
-    match serde_path_to_error::deserialize::<_, T>(value) {
-        Ok(v) => Ok(v),
-        Err(e) => {
-            let path = e.path().to_string();
-            let inner = e.into_inner().to_string();
-            // serde reports an unknown or missing field at its parent: point at the field.
-            let named = inner
-                .strip_prefix("unknown field `")
-                .or_else(|| inner.strip_prefix("missing field `"))
-                .and_then(|r| r.split_once('`'))
-                .map(|(name, _)| name.to_string());
-            let field = match &named {
-                Some(name) if path.ends_with(name.as_str()) => pointer(&path),
-                Some(name) => format!("{}/{name}", pointer(&path)),
-                None => pointer(&path),
-            };
-            let shown = at(value, &field);
-            let message = if inner.starts_with("missing field") {
-                "is required".to_string()
-            } else {
-                plain(&inner, shown)
-            };
-            Err(ApiError::field(field, message))
-        }
-    }
+    serde_path_to_error::deserialize::<_, T>(value).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner().to_string();
+        field_problem(&path, &inner, |field| at(value, field).map(describe))
+    })
 }
 
 /// A body that extends another route's request: the keys `own` go to `A`, the rest to

@@ -1,6 +1,7 @@
 //! The HTTP service: thin handlers that parse, call the core or the engine, and
 //! serialize. One `app()` is shared by the binary and the tests.
 
+pub mod body;
 pub mod compression;
 pub mod compute;
 pub mod dem_export;
@@ -12,6 +13,7 @@ pub mod error;
 pub mod impact;
 pub mod impact_request;
 pub mod json;
+pub mod json_check;
 pub mod law_echo;
 pub mod law_parse;
 pub mod law_schema;
