@@ -59,19 +59,11 @@ pub fn is_body_timeout(e: &(dyn std::error::Error + 'static)) -> bool {
     false
 }
 
-/// The problem for a body that could not be read up to `limit` bytes: 408 when the
-/// server's body-read deadline passed, 413 otherwise (over the limit).
-pub fn body_error(e: &axum::Error, limit: usize) -> ApiError {
-    if is_body_timeout(e) {
-        return ApiError::new(
-            StatusCode::REQUEST_TIMEOUT,
-            "Request timeout",
-            "the request body did not arrive within the server's body-read time (30 s from the end of the headers by default): send it again, faster",
-        );
-    }
+/// 408: the server's body-read deadline passed before the body was complete.
+pub fn body_timeout() -> ApiError {
     ApiError::new(
-        StatusCode::PAYLOAD_TOO_LARGE,
-        "Body too large",
-        format!("the request body exceeds {limit} bytes ({} KiB)", limit / 1024),
+        StatusCode::REQUEST_TIMEOUT,
+        "Request timeout",
+        "the request body did not arrive within the server's body-read time (30 s from the end of the headers by default): send it again, faster",
     )
 }
