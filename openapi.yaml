@@ -31,6 +31,7 @@ servers:
 paths:
   /healthz:
     get:
+      operationId: health
       summary: "Liveness"
       responses:
         "200":
@@ -40,6 +41,7 @@ paths:
               schema: { $ref: "#/components/schemas/Health" }
   /openapi.yaml:
     get:
+      operationId: openapi_yaml
       summary: "This document"
       responses:
         "200":
@@ -49,6 +51,7 @@ paths:
               schema: { type: string }
   /openapi.json:
     get:
+      operationId: openapi_json
       summary: "This document as JSON (converted from the YAML when the server starts)"
       responses:
         "200":
@@ -58,6 +61,7 @@ paths:
               schema: { type: object }
   /:
     get:
+      operationId: web_page
       summary: "The web page"
       responses:
         "200":
@@ -67,6 +71,7 @@ paths:
               schema: { type: string }
   /static/{file}:
     get:
+      operationId: static_file
       summary: "Files of the web page (app.js, style.css, index.html)"
       parameters:
         - { name: file, in: path, required: true, schema: { type: string } }
@@ -84,6 +89,7 @@ paths:
               schema: { $ref: "#/components/schemas/Problem" }
   /api/v1/materials:
     get:
+      operationId: list_materials
       summary: "The material presets with values, standard deviations and sources"
       responses:
         "200":
@@ -93,6 +99,7 @@ paths:
               schema: { $ref: "#/components/schemas/MaterialList" }
   /api/v1/materials/{id}:
     get:
+      operationId: get_material
       summary: "One preset"
       parameters:
         - name: id
@@ -114,6 +121,7 @@ paths:
               schema: { $ref: "#/components/schemas/Problem" }
   /api/v1/models:
     get:
+      operationId: list_models
       summary: "Every contact law (from the core's law table) and method with parameters, units, ranges, defaults and equation numbers"
       responses:
         "200":
@@ -123,6 +131,7 @@ paths:
               schema: { $ref: "#/components/schemas/Models" }
   /api/v1/reproduction:
     get:
+      operationId: reproduction
       summary: "The paper reproduced number by number (docs/reproduction.json)"
       description: |
         Every number of the paper granulab computes, each with the request to this API that
@@ -137,6 +146,7 @@ paths:
               schema: { $ref: "#/components/schemas/Reproduction" }
   /api/v1/impact:
     post:
+      operationId: impact
       summary: "One impact from the engine"
       description: |
         With `Accept: text/csv` the sampled curve (`time_s,overlap_m,force_n`, plus
@@ -170,6 +180,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/work-precision:
     post:
+      operationId: work_precision
       summary: "A work-precision sweep (methods × tolerances or steps) on a chart scene"
       description: "With `Accept: image/svg+xml` the chart itself; `svg: true` in the body adds it to the JSON."
       requestBody:
@@ -193,6 +204,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/compression:
     post:
+      operationId: compression_test
       summary: "One test on the compression rig (a program of load, hold, unload, cycle and rotate steps)"
       description: |
         A punch presses one granule against a plate (two contacts in series, displacement
@@ -230,6 +242,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/compression/series:
     post:
+      operationId: compression_series
       summary: "A series of granules on the compression rig (mean ± std of every summary value, like Table 3)"
       description: |
         Each granule is drawn from the preset's variability (diameter uniform in its range;
@@ -253,6 +266,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/compression/analysis:
     post:
+      operationId: compression_analysis
       summary: "Analysis of a compression curve (a user's own or a simulated one)"
       description: |
         E1 from the Hertz part (Eq. 10), the yield point where the curve leaves Hertz (the
@@ -278,6 +292,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop:
     post:
+      operationId: drop
       summary: "One drop on the free-fall rig (fall through air, impact, rebound, filmed)"
       description: |
         A granule released at `height_m` (or arriving at `impact_velocity_m_per_s`: no fall
@@ -317,6 +332,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/series:
     post:
+      operationId: drop_series
       summary: "A population of drops until enough valid rebounds (the paper's 50 per material)"
       description: |
         The drop of a mean granule plus the series' fields. Each granule's diameter is drawn
@@ -345,6 +361,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/dem-export:
     post:
+      operationId: dem_export
       summary: "A calibration exported as a LAMMPS, LIGGGHTS or Yade contact model, with a runnable check input"
       description: |
         The granule, law and target as for `/api/v1/impact` (a wall target only), plus the
@@ -378,6 +395,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/sweep:
     post:
+      operationId: drop_sweep
       summary: "One drop swept over impact speeds (Fig. 31) or impact angles (Figs. 36–37)"
       requestBody:
         required: true
@@ -397,6 +415,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/frames:
     post:
+      operationId: drop_frames
       summary: "The camera's frames of a drop as PNG (one frame, or a contact sheet around the impact)"
       description: |
         The drop request plus `frames_png`: `frame` (a frame number of the frame table) for
@@ -421,6 +440,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop/analysis:
     post:
+      operationId: drop_analysis
       summary: "A user's own film measured like the simulated ones (frames as PNG, a ZIP, or a frame table)"
       description: |
         `multipart/form-data` with the settings as text fields (`fps`, `pixel_size_m`,
@@ -439,14 +459,23 @@ paths:
           multipart/form-data:
             schema:
               type: object
+              additionalProperties: false
+              required: [fps, pixel_size_m]
+              description: "the film once: PNG frame parts, one frames_zip or one frame_table"
+              examples:
+                - { fps: 4000, pixel_size_m: 6.0e-05, frame_table: "frame,x_px,y_px\n0,100.0,77.0417\n1,100.0,83.0926\n2,100.0,89.1537\n3,100.0,95.2251\n4,100.0,101.3067\n5,100.0,107.3984\n6,100.0,113.5004\n7,100.0,119.6126\n8,100.0,125.735\n9,100.0,131.8676\n10,100.0,138.0104\n11,100.0,144.1634\n12,100.0,150.3267\n13,100.0,156.5001\n14,100.0,162.6838\n15,100.0,168.8776\n16,100.0,175.0817\n17,100.0,181.2959\n18,100.0,187.5204\n19,100.0,193.7551\n20,100.0,200.0\n21,100.0,195.6301\n22,100.0,191.2704\n23,100.0,186.9209\n24,100.0,182.5817\n25,100.0,178.2526\n26,100.0,173.9338\n27,100.0,169.6251\n28,100.0,165.3267\n29,100.0,161.0384\n30,100.0,156.7604\n31,100.0,152.4926\n32,100.0,148.235\n33,100.0,143.9876\n34,100.0,139.7504\n35,100.0,135.5234\n36,100.0,131.3067\n37,100.0,127.1001\n38,100.0,122.9038\n39,100.0,118.7176\n" }
+              oneOf:
+                - { required: [frame] }
+                - { required: [frames_zip] }
+                - { required: [frame_table] }
               properties:
                 fps: { type: number, minimum: 1, maximum: 1.0e+7 }
                 pixel_size_m: { type: number, minimum: 1.0e-9, maximum: 1 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0 }
-                plate_row_px: { type: number }
+                plate_row_px: { type: number, minimum: -1000000, maximum: 1000000 }
                 diameter_m: { type: number, minimum: 1.0e-7, maximum: 1 }
                 fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
-                frame: { type: array, items: { type: string, contentMediaType: image/png } }
+                frame: { type: array, minItems: 1, maxItems: 4000, items: { type: string, contentMediaType: image/png } }
                 frames_zip: { type: string, contentMediaType: application/zip }
                 frame_table: { type: string, contentMediaType: text/csv }
           application/json:
@@ -524,10 +553,12 @@ components:
         fit_frames: { type: integer, minimum: 4, maximum: 1000, description: "frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at 4000 fps)" }
         frames_around_impact: { type: integer, minimum: 4, maximum: 2500, description: "film only this many frames on each side of the impact (default: every frame in the field of view)" }
     DropRequest:
+      examples:
+        - { material: "gamma-alumina", height_m: 0.3 }
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -589,10 +620,12 @@ components:
         frames: { type: boolean, default: true, description: "include the frame table" }
         svg: { type: boolean, default: false, description: "add both charts (trajectory, restitution) to the JSON" }
     DropSeriesRequest:
+      examples:
+        - { material: "gamma-alumina", height_m: 0.3, valid_drops: 50 }
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -664,11 +697,21 @@ components:
             tilt_std_deg: { type: number, minimum: 0, maximum: 45 }
             restitution_std: { type: number, minimum: 0, maximum: 0.5, description: "relative spread of a Walton–Braun granule's e (default: Table 7's std over its mean)" }
     DemExportRequest:
+      examples:
+        - { material: "gamma-alumina", law: { type: "elastic-plastic" }, code: "yade", model: "hertz_mindlin", velocities_m_per_s: [4, 1, 2, 3, 5] }
       type: object
       additionalProperties: false
       required: [code, model, velocities_m_per_s]
+      description: "the model must be one of its code's (see model)"
+      allOf:
+        - if: { properties: { code: { const: lammps } } }
+          then: { properties: { model: { enum: [hertz_tsuji, hertz_viscoelastic, hooke] } } }
+        - if: { properties: { code: { const: liggghts } } }
+          then: { properties: { model: { enum: [hertz, hooke, thornton_ning, hooke_hysteresis] } } }
+        - if: { properties: { code: { const: yade } } }
+          then: { properties: { model: { enum: [viscoelastic, hertz_mindlin] } } }
       properties:
-        material: { type: string, description: "preset id (its d50, ρ, drop-rig law and assumed ν1)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law and assumed ν1)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -787,11 +830,13 @@ components:
         fit_iterations: { type: integer }
         chart_svg: { type: string, description: "with svg: true" }
     DropSweepRequest:
+      examples:
+        - { material: "gamma-alumina", camera: false, sweep: { angles_deg: [0, 20, 40, 60] } }
       type: object
       additionalProperties: false
       required: [sweep]
       properties:
-        material: { type: string, description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -853,14 +898,19 @@ components:
           type: object
           additionalProperties: false
           description: "one of the two, 1 to 200 values"
+          oneOf:
+            - { required: [velocities_m_per_s] }
+            - { required: [angles_deg] }
           properties:
             velocities_m_per_s: { type: array, minItems: 1, maxItems: 200, items: { type: number, exclusiveMinimum: 0, maximum: 100 } }
             angles_deg: { type: array, minItems: 1, maxItems: 200, items: { type: number, minimum: 0, maximum: 80 } }
     DropFramesRequest:
+      examples:
+        - { material: "gamma-alumina", height_m: 0.3, frames_png: { around_impact: 2, tile_px: 64 } }
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1101,6 +1151,8 @@ components:
         model: { type: object }
         solver: { type: object }
     FilmTableRequest:
+      examples:
+        - { fps: 4000, pixel_size_m: 6.0e-05, frames: [{ frame: 0, x_px: 100.0, y_px: 77.0417 }, { frame: 1, x_px: 100.0, y_px: 83.0926 }, { frame: 2, x_px: 100.0, y_px: 89.1537 }, { frame: 3, x_px: 100.0, y_px: 95.2251 }, { frame: 4, x_px: 100.0, y_px: 101.3067 }, { frame: 5, x_px: 100.0, y_px: 107.3984 }, { frame: 6, x_px: 100.0, y_px: 113.5004 }, { frame: 7, x_px: 100.0, y_px: 119.6126 }, { frame: 8, x_px: 100.0, y_px: 125.735 }, { frame: 9, x_px: 100.0, y_px: 131.8676 }, { frame: 10, x_px: 100.0, y_px: 138.0104 }, { frame: 11, x_px: 100.0, y_px: 144.1634 }, { frame: 12, x_px: 100.0, y_px: 150.3267 }, { frame: 13, x_px: 100.0, y_px: 156.5001 }, { frame: 14, x_px: 100.0, y_px: 162.6838 }, { frame: 15, x_px: 100.0, y_px: 168.8776 }, { frame: 16, x_px: 100.0, y_px: 175.0817 }, { frame: 17, x_px: 100.0, y_px: 181.2959 }, { frame: 18, x_px: 100.0, y_px: 187.5204 }, { frame: 19, x_px: 100.0, y_px: 193.7551 }, { frame: 20, x_px: 100.0, y_px: 200.0 }, { frame: 21, x_px: 100.0, y_px: 195.6301 }, { frame: 22, x_px: 100.0, y_px: 191.2704 }, { frame: 23, x_px: 100.0, y_px: 186.9209 }, { frame: 24, x_px: 100.0, y_px: 182.5817 }, { frame: 25, x_px: 100.0, y_px: 178.2526 }, { frame: 26, x_px: 100.0, y_px: 173.9338 }, { frame: 27, x_px: 100.0, y_px: 169.6251 }, { frame: 28, x_px: 100.0, y_px: 165.3267 }, { frame: 29, x_px: 100.0, y_px: 161.0384 }, { frame: 30, x_px: 100.0, y_px: 156.7604 }, { frame: 31, x_px: 100.0, y_px: 152.4926 }, { frame: 32, x_px: 100.0, y_px: 148.235 }, { frame: 33, x_px: 100.0, y_px: 143.9876 }, { frame: 34, x_px: 100.0, y_px: 139.7504 }, { frame: 35, x_px: 100.0, y_px: 135.5234 }, { frame: 36, x_px: 100.0, y_px: 131.3067 }, { frame: 37, x_px: 100.0, y_px: 127.1001 }, { frame: 38, x_px: 100.0, y_px: 122.9038 }, { frame: 39, x_px: 100.0, y_px: 118.7176 }] }
       type: object
       additionalProperties: false
       required: [fps, pixel_size_m, frames]
@@ -1598,10 +1650,12 @@ components:
         events: { type: boolean, default: true, description: "fixed-step methods: locate events and restart the step there" }
         on_unstable: { type: string, enum: [refuse, run], default: refuse }
     ImpactRequest:
+      examples:
+        - { material: "gamma-alumina", law: { type: "elastic-plastic" }, velocity_m_per_s: 5 }
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, description: "preset id that fills defaults" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id that fills defaults" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1639,45 +1693,108 @@ components:
         height_m: { type: array, items: { type: number } }
         velocity_m_per_s: { type: array, items: { type: number } }
     CompressionStep:
+      description: "one step of a program, chosen by `type`: load, unload, hold, cycle (count repetitions of its own steps; cycles nest at most 3 deep) or rotate (the granule turned between tests)"
+      oneOf:
+        - $ref: "#/components/schemas/LoadStep"
+        - $ref: "#/components/schemas/UnloadStep"
+        - $ref: "#/components/schemas/HoldStep"
+        - $ref: "#/components/schemas/CycleStep"
+        - $ref: "#/components/schemas/RotateStep"
+      discriminator:
+        propertyName: type
+        mapping:
+          load: "#/components/schemas/LoadStep"
+          unload: "#/components/schemas/UnloadStep"
+          hold: "#/components/schemas/HoldStep"
+          cycle: "#/components/schemas/CycleStep"
+          rotate: "#/components/schemas/RotateStep"
+    LoadStep:
       type: object
-      description: "one step: load (control position|force, speed_m_per_s or force_rate_n_per_s, until), unload (speed_m_per_s, until, default force 0), hold (duration_s, control), cycle (count, steps), rotate"
-      required: [type]
+      additionalProperties: false
+      required: [type, until]
+      description: "press at speed_m_per_s (control position) or at force_rate_n_per_s (control force) until the end criterion"
       properties:
-        type: { type: string, enum: [load, unload, hold, cycle, rotate] }
+        type: { type: string, const: load }
         control: { type: string, enum: [position, force], default: position }
         speed_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 0.01, default: 2.0e-5 }
         force_rate_n_per_s: { type: number, exclusiveMinimum: 0, maximum: 10000, default: 1 }
+        until: { $ref: "#/components/schemas/LoadEnd" }
+    UnloadStep:
+      type: object
+      additionalProperties: false
+      required: [type]
+      description: "withdraw the punch at speed_m_per_s until the end criterion (default: the force is 0)"
+      properties:
+        type: { type: string, const: unload }
+        speed_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 0.01, default: 2.0e-5 }
+        until: { $ref: "#/components/schemas/UnloadEnd" }
+    HoldStep:
+      type: object
+      additionalProperties: false
+      required: [type, duration_s]
+      description: "hold the position (control position) or the force (control force) for duration_s; creep as the route says"
+      properties:
+        type: { type: string, const: hold }
         duration_s: { type: number, exclusiveMinimum: 0, maximum: 3600 }
+        control: { type: string, enum: [position, force], default: position }
+    CycleStep:
+      type: object
+      additionalProperties: false
+      required: [type, count, steps]
+      description: "repeat steps count times (cycles nest at most 3 deep)"
+      properties:
+        type: { type: string, const: cycle }
         count: { type: integer, minimum: 1, maximum: 10000 }
-        steps: { type: array, items: { $ref: "#/components/schemas/CompressionStep" } }
-        until:
-          type: object
-          description: "exactly one end criterion"
-          minProperties: 1
-          maxProperties: 1
-          properties:
-            force_n: { type: number, minimum: 0, maximum: 10000 }
-            displacement_m: { type: number, minimum: 0, maximum: 0.05 }
-            break: { type: boolean, const: true }
+        steps: { type: array, minItems: 1, items: { $ref: "#/components/schemas/CompressionStep" } }
+    RotateStep:
+      type: object
+      additionalProperties: false
+      required: [type]
+      description: "turn the granule between tests (a fresh contact on the next load)"
+      properties:
+        type: { type: string, const: rotate }
+    ForceEnd:
+      type: object
+      additionalProperties: false
+      required: [force_n]
+      properties:
+        force_n: { type: number, minimum: 0, maximum: 10000 }
+    DisplacementEnd:
+      type: object
+      additionalProperties: false
+      required: [displacement_m]
+      properties:
+        displacement_m: { type: number, minimum: 0, maximum: 0.05, description: "punch displacement, m" }
+    BreakEnd:
+      type: object
+      additionalProperties: false
+      required: [break]
+      properties:
+        break: { type: boolean, const: true, description: "until the break detection fires" }
+    LoadEnd:
+      description: "the end criterion of a load: a force, a displacement or the break"
+      oneOf:
+        - $ref: "#/components/schemas/ForceEnd"
+        - $ref: "#/components/schemas/DisplacementEnd"
+        - $ref: "#/components/schemas/BreakEnd"
+    UnloadEnd:
+      description: "the end criterion of an unload: a force or a displacement (never the break)"
+      oneOf:
+        - $ref: "#/components/schemas/ForceEnd"
+        - $ref: "#/components/schemas/DisplacementEnd"
     CompressionRequest:
+      examples:
+        - { material: "zeolite-13x", diameter_m: 0.00168, breakage: { enabled: false }, program: { steps: [{ type: "cycle", count: 20, steps: [{ type: "load", speed_m_per_s: 2.0e-05, until: { force_n: 7 } }, { type: "unload", speed_m_per_s: 2.0e-05, until: { force_n: 0 } }] }] } }
       type: object
       additionalProperties: false
       required: [program]
       properties:
-        material: { type: string, description: "preset id (its compression law, d50, ρ and breakage force)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its compression law, d50, ρ and breakage force)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
         plates: { type: string, enum: [steel, rigid], default: steel }
-        machine:
-          type: object
-          additionalProperties: false
-          properties:
-            sampling_hz: { type: number, minimum: 1, maximum: 100000, default: 1000 }
-            frame_stiffness_n_per_m: { type: number, exclusiveMinimum: 0, maximum: 1.0e+12 }
-            force_noise_n: { type: number, minimum: 0, maximum: 100, default: 0 }
-            force_resolution_n: { type: number, minimum: 0, maximum: 10, default: 0 }
-            seed: { type: integer, minimum: 0, default: 1 }
+        machine: { $ref: "#/components/schemas/Machine" }
         breakage:
           type: object
           additionalProperties: false
@@ -1685,12 +1802,7 @@ components:
             enabled: { type: boolean, description: "default: true with a preset or a force_n" }
             force_n: { type: number, exclusiveMinimum: 0, maximum: 10000, description: "default: drawn from the preset's mean and std (Table 3), seeded" }
             seed: { type: integer, minimum: 0, default: 1 }
-        break_detection:
-          type: object
-          additionalProperties: false
-          properties:
-            drop_percent_of_peak: { type: number, exclusiveMinimum: 0, maximum: 100, default: 80 }
-            activation_force_n: { type: number, minimum: 0, maximum: 10000, default: 0.1 }
+        break_detection: { $ref: "#/components/schemas/BreakDetection" }
         program:
           type: object
           additionalProperties: false
@@ -1711,6 +1823,23 @@ components:
           properties:
             enabled: { type: boolean }
             alpha: { type: number, minimum: 0.1, maximum: 10 }
+    Machine:
+      description: "the compression machine: sampling, the frame's stiffness in series with the granule, the force sensor's noise and resolution (seeded)"
+      type: object
+      additionalProperties: false
+      properties:
+        sampling_hz: { type: number, minimum: 1, maximum: 100000, default: 1000 }
+        frame_stiffness_n_per_m: { type: number, exclusiveMinimum: 0, maximum: 1.0e+12 }
+        force_noise_n: { type: number, minimum: 0, maximum: 100, default: 0 }
+        force_resolution_n: { type: number, minimum: 0, maximum: 10, default: 0 }
+        seed: { type: integer, minimum: 0, default: 1 }
+    BreakDetection:
+      description: "breakage is detected when the force falls by drop_percent_of_peak % of its peak, once it has exceeded activation_force_n"
+      type: object
+      additionalProperties: false
+      properties:
+        drop_percent_of_peak: { type: number, exclusiveMinimum: 0, maximum: 100, default: 80 }
+        activation_force_n: { type: number, minimum: 0, maximum: 10000, default: 0.1 }
     CompressionResponse:
       type: object
       required: [end_reason, end_detail, curve, events, cycles, summary, model_report, model, solver]
@@ -1783,6 +1912,8 @@ components:
             method: { type: string }
         svg: { type: object }
     CompressionSeriesRequest:
+      examples:
+        - { material: "gamma-alumina", repeats: 10, program: { steps: [{ type: "load", until: { break: true } }] }, include_granules: true }
       type: object
       additionalProperties: false
       required: [material, program]
@@ -1790,13 +1921,13 @@ components:
         material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse] }
         repeats: { type: integer, minimum: 1, maximum: 1000, default: 100 }
         seed: { type: integer, minimum: 0, default: 1 }
-        machine: { $ref: "#/components/schemas/CompressionRequest/properties/machine" }
+        machine: { $ref: "#/components/schemas/Machine" }
         breakage:
           type: object
           additionalProperties: false
           properties:
             enabled: { type: boolean, default: true }
-        break_detection: { $ref: "#/components/schemas/CompressionRequest/properties/break_detection" }
+        break_detection: { $ref: "#/components/schemas/BreakDetection" }
         program:
           type: object
           additionalProperties: false
@@ -1825,10 +1956,15 @@ components:
         solver: { type: object }
         granules: { type: array, items: { type: object } }
     CompressionAnalysisRequest:
+      examples:
+        - { diameter_m: 0.0018, poisson_ratio: 0.25, curve: { displacement_m: [0.0, 1.0e-07, 2.0e-07, 3.0e-07, 4.0e-07, 5.0e-07, 6.0e-07, 7.0e-07, 8.0e-07, 9.0e-07, 1.0e-06, 1.1e-06, 1.2e-06, 1.3e-06, 1.4e-06, 1.5e-06, 1.6e-06, 1.7e-06, 1.8e-06, 1.9e-06, 2.0e-06, 2.1e-06, 2.2e-06, 2.3e-06, 2.4e-06, 2.5e-06, 2.6e-06, 2.7e-06, 2.8e-06, 2.9e-06, 3.0e-06, 3.1e-06, 3.2e-06, 3.3e-06, 3.4e-06, 3.5e-06, 3.6e-06, 3.7e-06, 3.8e-06, 3.9e-06, 4.0e-06, 4.1e-06, 4.2e-06, 4.3e-06, 4.4e-06, 4.5e-06, 4.6e-06, 4.7e-06, 4.8e-06, 4.9e-06], force_n: [0.0, 0.0316228, 0.0894427, 0.164317, 0.252982, 0.353553, 0.464758, 0.585662, 0.715542, 0.853815, 1.0, 1.15369, 1.31453, 1.48223, 1.6565, 1.83712, 2.02386, 2.21653, 2.41495, 2.61897, 2.82843, 3.04319, 3.26313, 3.48812, 3.71806, 3.95285, 4.19237, 4.43655, 4.6853, 4.93852, 5.19615, 5.45811, 5.72433, 5.99475, 6.26929, 6.5479, 6.83052, 7.11709, 7.40756, 7.70188, 8.0, 8.30187, 8.60744, 8.91667, 9.22952, 9.54594, 9.8659, 10.1894, 10.5163, 10.8466] } }
       type: object
       additionalProperties: false
       required: [diameter_m, poisson_ratio]
       description: "the curve once, as arrays (curve) or as CSV text (csv, with columns displacement_m and force_n and an optional units row)"
+      oneOf:
+        - { required: [curve] }
+        - { required: [csv] }
       properties:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
@@ -1837,11 +1973,12 @@ components:
           type: object
           additionalProperties: false
           required: [displacement_m, force_n]
+          description: "samples of one test, in order; the three arrays of equal length, at least 10 samples"
           properties:
-            time_s: { type: array, items: { type: number } }
-            displacement_m: { type: array, items: { type: number } }
-            force_n: { type: array, items: { type: number } }
-        csv: { type: string }
+            time_s: { type: array, minItems: 10, maxItems: 2000000, items: { type: number } }
+            displacement_m: { type: array, minItems: 10, maxItems: 2000000, items: { type: number } }
+            force_n: { type: array, minItems: 10, maxItems: 2000000, items: { type: number } }
+        csv: { type: string, minLength: 1, description: "columns displacement_m and force_n (time_s optional), an optional units row" }
     Fitted:
       type: [object, "null"]
       required: [value, uncertainty]
@@ -1967,6 +2104,8 @@ components:
             velocity_m_per_s: { type: number }
             angle_deg: { type: number }
     WorkPrecisionRequest:
+      examples:
+        - { scene: "hertz", methods: ["dop853", "rk4"], tolerances: [1.0e-06], steps_per_contact: [200], repeats: 1 }
       type: object
       additionalProperties: false
       required: [scene]

@@ -55,6 +55,8 @@ if [ ! -x "$OAVENV/bin/openapi-python-client" ]; then
     "openapi-spec-validator==0.9.0" "PyYAML==6.0.3" "openapi-python-client==0.29.1"
 fi
 "$OAVENV/bin/python" scripts/check_openapi.py "http://127.0.0.1:$PORT"
+echo "== every example of the document against the same server, responses validated"
+"$OAVENV/bin/python" scripts/run_examples.py "http://127.0.0.1:$PORT"
 # ---- end issue 26 document block ----
 timeout 600 "$VENV/bin/schemathesis" run "http://127.0.0.1:$PORT/openapi.yaml" \
   --checks not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance \

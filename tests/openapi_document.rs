@@ -48,6 +48,9 @@ const KEYWORDS: &[&str] = &[
     "readOnly",
     "writeOnly",
     "discriminator",
+    "if",
+    "then",
+    "else",
     "patternProperties",
 ];
 const NUMERIC: &[&str] = &[
@@ -94,7 +97,7 @@ fn check_schema(s: &Value, at: &str, problems: &mut Vec<String>) {
                     check_schema(sub, &format!("{here}/{name}"), problems);
                 }
             }
-            "items" | "additionalProperties" | "not" => check_schema(v, &here, problems),
+            "items" | "additionalProperties" | "not" | "if" | "then" | "else" => check_schema(v, &here, problems),
             "oneOf" | "anyOf" | "allOf" | "prefixItems" => {
                 for (i, sub) in v.as_array().into_iter().flatten().enumerate() {
                     check_schema(sub, &format!("{here}/{i}"), problems);

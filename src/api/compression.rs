@@ -214,13 +214,8 @@ fn steps(v: &Value, at: &str, depth: usize, errors: &mut Vec<FieldError>) -> Vec
         };
         let speed = number("speed_m_per_s", 2e-5);
         let rate = number("force_rate_n_per_s", 1.0);
+        // a hold without duration_s is refused as "required" by the program's check
         let duration = number("duration_s", Real::NAN);
-        if ty == "hold" && o.get("duration_s").is_none() {
-            errors.push(FieldError {
-                field: format!("{p}/duration_s"),
-                message: "is required for a hold".into(),
-            });
-        }
         let control = match o.get("control").map(|c| c.as_str()) {
             None | Some(Some("position")) => Control::Position,
             Some(Some("force")) => Control::Force,

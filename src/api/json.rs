@@ -170,7 +170,32 @@ impl<S: Send + Sync, T: DeserializeOwned, const LIMIT: usize> FromRequest<S> for
                     .collect(),
             ));
         }
+        let mut value = value;
+        whole_numbers(&mut value);
         typed(&value).map(ApiJson)
+    }
+}
+
+/// Writes every number with a zero fraction (`5.0`, `1e3`) as the whole number it is, so
+/// that a count sent as `5.0` counts 5: JSON (and JSON Schema's `integer`) make no
+/// difference between them. Magnitudes beyond 2^53 stay as they are.
+pub fn whole_numbers(v: &mut Value) {
+    match v {
+        Value::Number(n) if !n.is_i64() && !n.is_u64() => {
+            if let Some(x) = n.as_f64()
+                && x.fract() == 0.0
+                && x.abs() <= 9_007_199_254_740_992.0
+            {
+                *v = if x < 0.0 {
+                    Value::from(x as i64)
+                } else {
+                    Value::from(x as u64)
+                };
+            }
+        }
+        Value::Array(a) => a.iter_mut().for_each(whole_numbers),
+        Value::Object(o) => o.values_mut().for_each(whole_numbers),
+        _ => {}
     }
 }
 

@@ -185,7 +185,13 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                 check_until(until, i, &err, errors);
             }
             Step::Hold { duration, .. } => {
-                if !(*duration > 0.0 && *duration <= 3600.0) {
+                if duration.is_nan() {
+                    errors.push(err(
+                        i,
+                        "duration_s",
+                        "is required for a hold: a duration in (0, 3600] s".into(),
+                    ));
+                } else if !(*duration > 0.0 && *duration <= 3600.0) {
                     errors.push(err(
                         i,
                         "duration_s",
