@@ -1954,7 +1954,19 @@ components:
           additionalProperties: { $ref: "#/components/schemas/Statistic" }
         variability: { type: string }
         solver: { type: object }
-        granules: { type: array, items: { type: object } }
+        granules: { type: array, items: { $ref: "#/components/schemas/SeriesGranule" }, description: "each granule's own results (include_granules)" }
+    SeriesGranule:
+      type: object
+      required: [index, diameter_m, breakage_force_n, end_reason, max_force_n, first_cycle_equivalent_restitution, first_cycle_plastic_displacement_m, work_to_breakage_j]
+      properties:
+        index: { type: integer, description: "1-based" }
+        diameter_m: { type: number, description: "its diameter as drawn, m" }
+        breakage_force_n: { type: [number, "null"], description: "its breakage force as drawn, N (null: breakage off)" }
+        end_reason: { type: string, enum: [program_complete, break_detected, position_limit, aborted] }
+        max_force_n: { type: number, description: "its largest force, N" }
+        first_cycle_equivalent_restitution: { type: [number, "null"], description: "e_eq of its first cycle (Eq. 61)" }
+        first_cycle_plastic_displacement_m: { type: [number, "null"], description: "plastic displacement of its first cycle, m" }
+        work_to_breakage_j: { type: [number, "null"], description: "its work to breakage, J" }
     CompressionAnalysisRequest:
       examples:
         - { diameter_m: 0.0018, poisson_ratio: 0.25, curve: { displacement_m: [0.0, 1.0e-07, 2.0e-07, 3.0e-07, 4.0e-07, 5.0e-07, 6.0e-07, 7.0e-07, 8.0e-07, 9.0e-07, 1.0e-06, 1.1e-06, 1.2e-06, 1.3e-06, 1.4e-06, 1.5e-06, 1.6e-06, 1.7e-06, 1.8e-06, 1.9e-06, 2.0e-06, 2.1e-06, 2.2e-06, 2.3e-06, 2.4e-06, 2.5e-06, 2.6e-06, 2.7e-06, 2.8e-06, 2.9e-06, 3.0e-06, 3.1e-06, 3.2e-06, 3.3e-06, 3.4e-06, 3.5e-06, 3.6e-06, 3.7e-06, 3.8e-06, 3.9e-06, 4.0e-06, 4.1e-06, 4.2e-06, 4.3e-06, 4.4e-06, 4.5e-06, 4.6e-06, 4.7e-06, 4.8e-06, 4.9e-06], force_n: [0.0, 0.0316228, 0.0894427, 0.164317, 0.252982, 0.353553, 0.464758, 0.585662, 0.715542, 0.853815, 1.0, 1.15369, 1.31453, 1.48223, 1.6565, 1.83712, 2.02386, 2.21653, 2.41495, 2.61897, 2.82843, 3.04319, 3.26313, 3.48812, 3.71806, 3.95285, 4.19237, 4.43655, 4.6853, 4.93852, 5.19615, 5.45811, 5.72433, 5.99475, 6.26929, 6.5479, 6.83052, 7.11709, 7.40756, 7.70188, 8.0, 8.30187, 8.60744, 8.91667, 9.22952, 9.54594, 9.8659, 10.1894, 10.5163, 10.8466] } }

@@ -57,7 +57,14 @@ fi
 "$OAVENV/bin/python" scripts/check_openapi.py "http://127.0.0.1:$PORT"
 echo "== every example of the document against the same server, responses validated"
 "$OAVENV/bin/python" scripts/run_examples.py "http://127.0.0.1:$PORT"
-# ---- end issue 26 document block ----
+echo "== the Python client generated from /openapi.json (openapi-python-client), examples/client_quickstart.py"
+rm -rf target/python-client && mkdir -p target/python-client
+(cd target/python-client && "../openapi-venv/bin/openapi-python-client" generate \
+  --url "http://127.0.0.1:$PORT/openapi.json" --meta setup >/dev/null)
+"$OAVENV/bin/pip" uninstall -y -q granulab-client >/dev/null 2>&1 || true
+"$OAVENV/bin/pip" install -q --disable-pip-version-check target/python-client/granulab-client
+"$OAVENV/bin/python" examples/client_quickstart.py "http://127.0.0.1:$PORT"
+# ---- end issue 26 block ----
 timeout 600 "$VENV/bin/schemathesis" run "http://127.0.0.1:$PORT/openapi.yaml" \
   --checks not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance \
   --max-examples 100 --seed 1 --request-timeout 15 --no-color
