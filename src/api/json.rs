@@ -116,11 +116,19 @@ impl<S: Send + Sync, T: DeserializeOwned, const LIMIT: usize> FromRequest<S> for
 pub fn parse<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
     check(bytes).map_err(shape_problem)?;
     let de = &mut serde_json::Deserializer::from_slice(bytes);
-    serde_path_to_error::deserialize::<_, T>(de).map_err(|e| {
+    serde_path_to_error::deserialize::<_, T>(de).or_else(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner().to_string();
+        // A count sent as `5.0` is the whole number 5 in JSON (and JSON Schema's
+        // `integer`): read such a body again with its whole numbers written as integers.
+        // Only small bodies take this second pass, so no upload builds a tree.
+        if inner.starts_with("invalid type: floating point") && bytes.len() <= BODY_LIMIT {
+            let mut value: Value = serde_json::from_slice(bytes).map_err(|_| malformed(inner.clone()))?;
+            whole_numbers(&mut value);
+            return typed(&value);
+        }
         let inner = inner.split(" at line ").next().unwrap_or("").to_string();
-        field_problem(&path, &inner, |_| None)
+        Err(field_problem(&path, &inner, |_| None))
     })
 }
 
@@ -189,6 +197,29 @@ fn field_problem(path: &str, inner: &str, shown: impl Fn(&str) -> Option<String>
         plain(inner, shown(&field))
     };
     ApiError::field(field, message)
+}
+
+/// Writes every number with a zero fraction (`5.0`, `1e3`) as the whole number it is, so
+/// that a count sent as `5.0` counts 5: JSON (and JSON Schema's `integer`) make no
+/// difference between them. Magnitudes beyond 2^53 stay as they are.
+pub fn whole_numbers(v: &mut Value) {
+    match v {
+        Value::Number(n) if !n.is_i64() && !n.is_u64() => {
+            if let Some(x) = n.as_f64()
+                && x.fract() == 0.0
+                && x.abs() <= 9_007_199_254_740_992.0
+            {
+                *v = if x < 0.0 {
+                    Value::from(x as i64)
+                } else {
+                    Value::from(x as u64)
+                };
+            }
+        }
+        Value::Array(a) => a.iter_mut().for_each(whole_numbers),
+        Value::Object(o) => o.values_mut().for_each(whole_numbers),
+        _ => {}
+    }
 }
 
 /// Deserialize a checked JSON object into `T`, the first problem as a field error.
