@@ -1698,10 +1698,14 @@ components:
         cyclic_hardening:
           type: object
           additionalProperties: false
-          description: "Eqs. 54–60: each reload after a full unload adds s_pl,1/z^α and stiffens the elastic branch (default: on when the preset gives α)"
+          description: "Eqs. 54–60: each reload after a full unload is elastic (Eq. 54, stiffness Eq. 55/60) up to the granule's yield force, then flows plastically so that cycle z adds s_pl,1/z^α at the amplitude; above every earlier maximum the virgin curve resumes (default: on when the preset gives α). model.cyclic_hardening reports α and s_pl,1 with their sources."
           properties:
             enabled: { type: boolean }
-            alpha: { type: number, minimum: 0.1, maximum: 10 }
+            alpha: { type: number, minimum: 0.1, maximum: 10, description: "saturation exponent of Eq. 57 (default: the preset's, 2.0 for the zeolites, 1.66 for sodium benzoate)" }
+            first_cycle_plastic_displacement_m:
+              type: number
+              exclusiveMinimum: 0
+              description: "s_pl,1, both contacts, m; below half the diameter. The first unloading of a fresh contact then ends at it (a straight line from the top). Default: the preset's (zeolite 13X: 22 µm, Fig. 27) when the diameter and the first force criterion are within 5 % of the paper's test (1.68 mm, 7 N), else the law's own first cycle."
     CompressionResponse:
       type: object
       required: [end_reason, end_detail, curve, events, cycles, summary, model_report, model, solver]
@@ -1742,6 +1746,8 @@ components:
               equivalent_restitution: { type: number, description: "Eq. (61)" }
               plastic_displacement_m: { type: number }
               accumulated_plastic_displacement_m: { type: number }
+              reload_stiffness_n_per_m: { type: [number, "null"], description: "Eqs. 55/60: the elastic stiffness at the start of a hardening reload, ¼E*√(d Σ_{i<z} s_pl,i) (N/m); null for first cycles" }
+        warnings: { type: array, items: { type: string }, description: "how the result may be wrong (absent when there is nothing to say)" }
         summary:
           type: object
           required: [max_force_n]

@@ -123,30 +123,41 @@ async fn table4_contact_diameters_through_the_rig() {
     assert!(v["summary"]["max_contact_diameter_m"].is_null());
 }
 
+/// Route B at d (Table 3's F_F, s_F), written out: E* = π p_F √(d/s_F), p_F = 6F_F/(π d s_F).
+fn route_b_e_star(d: f64) -> (f64, f64) {
+    let m = granulab::materials::library().get("zeolite-13x").unwrap();
+    let (ff, sf) = (
+        m.yield_force.as_ref().unwrap().value,
+        m.yield_displacement.as_ref().unwrap().value,
+    );
+    let p_f = 6.0 * ff / (std::f64::consts::PI * d * sf);
+    (std::f64::consts::PI * p_f * (d / sf).sqrt(), ff)
+}
+
 #[tokio::test]
 async fn fig27_granule_sheds_s_pl1_over_z_squared() {
-    // Fig. 21/27: zeolite 13X, d = 1.68 mm, 20 cycles at 7 N, s_pl,1 = 22 µm, α = 2.
-    // Table 3's means (route B at 1.68 mm, the preset's k_U = 950.5 kN/m) leave 42.6 µm
-    // after the first cycle: Fig. 21's granule recovers more. Its linear unloading stiffness is
-    // calibrated here to s_pl,1 = 22 µm (a calibration round trip for cycle 1: per
-    // contact s_c,p = s_c,max − F/k_U, so k_U = 2F/(s_max − s_pl,1)); cycles 2–20 are
-    // then Eq. 57's prediction, not calibrated.
+    // Fig. 21/27: zeolite 13X, d = 1.68 mm, 20 cycles at 7 N, s_pl,1 = 22 µm, α = 2: the
+    // preset's values, used because the test is the paper's (d and amplitude within 5 %)
     let program = json!({"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]});
     let body =
         json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "program": program});
-    let (_, v) = json_of(body).await;
-    let s_pl1_means = v["cycles"][0]["plastic_displacement_m"].as_f64().unwrap();
-    assert!((s_pl1_means - 42.6e-6).abs() < 0.1e-6, "{s_pl1_means}");
-    let s_max = v["cycles"][0]["max_displacement_m"].as_f64().unwrap();
-    let k_u = 2.0 * 7.0 / (s_max - 22e-6);
-    let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false},
-        "law": {"type": "elastic-plastic", "unloading_stiffness_n_per_m": k_u}, "program": program});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
+    let h = &v["model"]["cyclic_hardening"];
+    assert_eq!(h["first_cycle_plastic_displacement_m"]["value"], 22e-6, "{h}");
+    assert!(
+        h["first_cycle_plastic_displacement_m"]["source"]
+            .as_str()
+            .unwrap()
+            .contains("Fig. 27"),
+        "{h}"
+    );
+    assert!(h["alpha"]["source"].as_str().unwrap().contains("zeolite-13x"), "{h}");
     let cycles = v["cycles"].as_array().unwrap();
     let pl = |i: usize| cycles[i]["plastic_displacement_m"].as_f64().unwrap();
-    assert!((pl(0) - 22e-6).abs() < 1e-9, "round trip: {}", pl(0));
+    assert!((pl(0) - 22e-6).abs() < 1e-12, "cycle 1: {}", pl(0));
     for z in 2..=20 {
+        // Eq. 57: s_pl,z = 22 µm/z²
         assert!(
             (pl(z - 1) / (22e-6 / (z * z) as f64) - 1.0).abs() < 1e-6,
             "cycle {z}: {}",
@@ -158,12 +169,93 @@ async fn fig27_granule_sheds_s_pl1_over_z_squared() {
     let total = cycles[19]["accumulated_plastic_displacement_m"].as_f64().unwrap();
     let sum: f64 = (1..=20).map(|z| 1.0 / (z * z) as f64).sum();
     assert!((total / (22e-6 * sum) - 1.0).abs() < 1e-6 && (sum - 1.596163).abs() < 1e-6);
+    // Eq. 60: the reload tangent of cycle z at O_z is ¼E*√(d Σ_{i<z} s_pl,1/i²); cycle 2's,
+    // the one Fig. 27 plots from O_2, is ¼E*√(d·22 µm)
+    let d = 1.68e-3;
+    let (e_star, _) = route_b_e_star(d);
+    assert!(cycles[0]["reload_stiffness_n_per_m"].is_null());
+    for z in 2..=20usize {
+        let prior: f64 = (1..z).map(|i| 22e-6 / (i * i) as f64).sum();
+        let k60 = 0.25 * e_star * (d * prior).sqrt();
+        let k = cycles[z - 1]["reload_stiffness_n_per_m"].as_f64().unwrap();
+        assert!((k / k60 - 1.0).abs() < 1e-6, "cycle {z}: {k} against Eq. 60's {k60}");
+    }
+    // cycle 2 from O_2: 222.5 N/mm with Table 3's E* by route B at 1.68 mm; Fig. 27 reads
+    // about 310 N/mm, which needs an E* 1.39 times Table 3's (the figure's granule is stiffer)
+    let k2 = cycles[1]["reload_stiffness_n_per_m"].as_f64().unwrap();
+    assert!((k2 / 222.5e3 - 1.0).abs() < 0.001, "{k2}");
     // e_eq rises from cycle to cycle and saturates (Fig. 28)
     let e: Vec<f64> = cycles
         .iter()
         .map(|c| c["equivalent_restitution"].as_f64().unwrap())
         .collect();
     assert!(e.windows(2).all(|w| w[1] > w[0]) && e[19] > 0.99, "{e:?}");
+    // an s_pl,1 in the request is used as given, and refused beyond half the diameter
+    let body = json!({"material": "zeolite-13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false},
+        "cyclic_hardening": {"first_cycle_plastic_displacement_m": 10e-6}, "program": program});
+    let (_, v) = json_of(body).await;
+    assert!((v["cycles"][0]["plastic_displacement_m"].as_f64().unwrap() - 10e-6).abs() < 1e-12);
+    assert!((v["cycles"][2]["plastic_displacement_m"].as_f64().unwrap() - 10e-6 / 9.0).abs() < 1e-12);
+    assert_eq!(
+        v["model"]["cyclic_hardening"]["first_cycle_plastic_displacement_m"]["source"],
+        "request"
+    );
+    let body = json!({"material": "zeolite-13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false},
+        "cyclic_hardening": {"first_cycle_plastic_displacement_m": 1e-3}, "program": program});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert!(
+        v.to_string()
+            .contains("/cyclic_hardening/first_cycle_plastic_displacement_m"),
+        "{v}"
+    );
+    // at another diameter the preset's 22 µm does not apply: the law's first cycle, said so
+    let body =
+        json!({"material": "zeolite-13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false}, "program": program});
+    let (_, v) = json_of(body).await;
+    let h = &v["model"]["cyclic_hardening"]["first_cycle_plastic_displacement_m"];
+    assert!(
+        h["value"].is_null() && h["source"].as_str().unwrap().contains("1.68 mm"),
+        "{h}"
+    );
+}
+
+#[tokio::test]
+async fn sodium_benzoate_hardens_to_saturation_after_about_25_cycles() {
+    // Figs. 23, 24b, 26: sodium benzoate, d = 1.76 mm, 16 N, α = 1.66 (the preset's);
+    // the plastic law reloads on its straight unloading line (yield at F = 0) and flows
+    let program = json!({"steps": [{"type": "cycle", "count": 30, "steps": load_unload(16.0)}]});
+    let body = json!({"material": "sodium-benzoate-coarse", "diameter_m": 1.76e-3, "breakage": {"enabled": false}, "program": program});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let line = v["model_report"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|l| l["effect"] == "cyclic_hardening")
+        .unwrap();
+    assert_eq!(line["included"], true, "{line}");
+    let cycles = v["cycles"].as_array().unwrap();
+    let pl = |i: usize| cycles[i]["plastic_displacement_m"].as_f64().unwrap();
+    assert!(pl(0) > 10e-6, "{}", pl(0));
+    for z in 2..=30usize {
+        let expect = pl(0) / (z as f64).powf(1.66);
+        assert!(
+            (pl(z - 1) / expect - 1.0).abs() < 1e-6,
+            "cycle {z}: {} against {expect}",
+            pl(z - 1)
+        );
+    }
+    // Eq. 57: after 25 cycles s_pl,25/s_pl,1 = 25^−1.66 = 0.004780 — saturated (Fig. 26)
+    assert!((pl(24) / pl(0) - 0.004780).abs() < 2e-6, "{}", pl(24) / pl(0));
+    let e: Vec<f64> = cycles
+        .iter()
+        .map(|c| c["equivalent_restitution"].as_f64().unwrap())
+        .collect();
+    assert!(e[0] < 0.2 && e.windows(2).all(|w| w[1] > w[0]), "{e:?}");
+    // cycle 25 adds 0.31 µm to an elastic 0.79 µm (s_el = e_eq,1² s_max of the straight
+    // unloading): e_eq² = 0.79/(0.79 + 0.31), e_eq ≈ 0.85, from 0.11 in cycle 1
+    assert!((e[24] - 0.848).abs() < 0.01 && e[1] < 0.25, "{e:?}");
 }
 
 #[tokio::test]
@@ -341,10 +433,11 @@ async fn cyclic_hardening_follows_eqs_54_to_60() {
             "cycle {z}"
         );
         // Eq. 54: the elastic work of the cycle on a contact flattened by P, and the
-        // loading work W_el + ½ F_amp s_pl,z of the plastic increment taken up with the force
+        // loading work W_el + ½(F_amp + F_F) s_pl,z of the plastic increment taken up
+        // linearly between the yield force and the amplitude
         let s_el = (7.0 / c + prior.powf(1.5)).powf(2.0 / 3.0) - prior;
         let w_el = c * (0.4 * ((s_el + prior).powf(2.5) - prior.powf(2.5)) - prior.powf(1.5) * s_el);
-        let w_l = w_el + 0.5 * 7.0 * s_pl;
+        let w_l = w_el + 0.5 * (7.0 + ff) * s_pl;
         assert!(
             (get(cy, "elastic_work_j") / w_el - 1.0).abs() < 1e-4,
             "cycle {z}: {} vs {w_el}",

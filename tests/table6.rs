@@ -123,7 +123,7 @@ fn first_cycles(ff: f64, sf: f64, unloading: Unloading, program: &[ExecutedStep]
     let y = YieldPoint::from_compression_yield(ff, sf, D).ok()?;
     let law = AnyLaw::ElasticPlastic(ElasticPlastic::new(y, unloading).ok()?);
     let spec = Specimen {
-        hardening: Hardening::of(&law, D, 2.0),
+        hardening: Hardening::of(&law, D, 2.0, None),
         law,
         diameter: D,
         mass: mass(),

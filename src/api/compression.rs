@@ -91,15 +91,7 @@ pub struct CompressionRequest {
     pub cyclic_hardening: Option<HardeningSpec>,
 }
 
-/// Cyclic hardening of a request.
-#[derive(Clone, Copy, Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct HardeningSpec {
-    /// Whether the granule hardens (default: when the preset gives α).
-    pub enabled: Option<bool>,
-    /// Saturation exponent α of Eq. 57 (default: the preset's).
-    pub alpha: Option<f64>,
-}
+pub use super::compression_hardening::HardeningSpec;
 
 use crate::rigs::model_report::Effect as ModelLine;
 
@@ -508,34 +500,9 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
             "is required for breakage without a material preset",
         ));
     }
-    let hspec = req.cyclic_hardening.unwrap_or_default();
-    let alpha = hspec
-        .alpha
-        .or(preset.and_then(|m| m.cyclic_alpha.as_ref().map(|a| a.value)));
-    let hardening = match (hspec.enabled.unwrap_or(alpha.is_some()), alpha) {
-        (false, _) => None,
-        (true, Some(a)) if (0.1..=10.0).contains(&a) => {
-            crate::rigs::compression::hardening::Hardening::of(&contact.law, d, a)
-        }
-        (true, Some(a)) => {
-            return Err(ApiError::field(
-                "/cyclic_hardening/alpha",
-                format!("{} is out of range: allowed [0.1, 10]", readable(a)),
-            ));
-        }
-        (true, None) => {
-            return Err(ApiError::field(
-                "/cyclic_hardening/alpha",
-                "is required: this material has no saturation exponent α (Eq. 57, Fig. 26)",
-            ));
-        }
-    };
-    if hspec.enabled == Some(true) && hardening.is_none() {
-        return Err(ApiError::field(
-            "/cyclic_hardening/enabled",
-            "Eq. 54 needs a law with an elastic modulus E* (elastic-plastic, elastic-perfectly-plastic, thornton, hertz)",
-        ));
-    }
+    let first_force = force_criteria(&program.steps, "").first().map(|c| c.1);
+    let (hardening, hardening_report) =
+        super::compression_hardening::resolve(req.cyclic_hardening, preset, &contact.law, d, first_force)?;
     let spec = Specimen {
         law: contact.law,
         diameter: d,
@@ -595,6 +562,7 @@ fn prepare(req: &CompressionRequest) -> Result<Job, ApiError> {
         "force_resolution_n": machine.force_resolution,
         "seed": machine.seed,
         "break_detection": {"drop_percent_of_peak": drop, "activation_force_n": activation},
+        "cyclic_hardening": hardening_report,
     });
     Ok(Job {
         spec,

@@ -2,6 +2,7 @@
 //! serialize. One `app()` is shared by the binary and the tests.
 
 pub mod compression;
+pub mod compression_hardening;
 pub mod compute;
 pub mod dem_export;
 pub mod drop;

@@ -75,6 +75,9 @@ pub struct Material {
     pub cyclic_alpha: Option<Parameter>,
     /// Cyclic hardening: first-cycle plastic displacement s_pl,1, m.
     pub cyclic_first_plastic_displacement: Option<Parameter>,
+    /// The cyclic test α and s_pl,1 were measured in: (diameter m, load amplitude N).
+    #[serde(skip)]
+    pub cyclic_test: Option<(Real, Real)>,
     /// Fraction of the drops whose rebound was valid (§3.2: 80 / 30 / 30 / 20 %).
     pub valid_drop_fraction: Option<Real>,
     /// Impact angle of the minimum of e_t in Fig. 36, degrees.
@@ -368,7 +371,16 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
             energies_j: energies,
         }
     });
-    let cyclic_alpha = num(c, &["cyclic", "saturation_alpha"]).map(|a| Parameter::new(a, None, "1", "Eq. 57, Fig. 26"));
+    let cyclic_alpha = num(c, &["cyclic", "saturation_alpha"]).map(|a| {
+        let at = match (
+            num(c, &["cyclic", "diameter_mm"]),
+            num(c, &["cyclic", "load_amplitude_N"]),
+        ) {
+            (Some(d), Some(f)) => format!(" (measured at d = {d} mm, {f} N)"),
+            _ => String::new(),
+        };
+        Parameter::new(a, None, "1", format!("Eq. 57, Fig. 26{at}"))
+    });
     let cyclic_spl = num(c, &["cyclic", "first_cycle_plastic_displacement_um"])
         .map(|s| Parameter::new(s / 1e6, None, "m", "Fig. 27 (d = 1.68 mm, F_cyc = 7 N)"));
     let mut calibrations = Vec::new();
@@ -508,6 +520,9 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
         table5,
         cyclic_alpha,
         cyclic_first_plastic_displacement: cyclic_spl,
+        cyclic_test: num(c, &["cyclic", "diameter_mm"])
+            .zip(num(c, &["cyclic", "load_amplitude_N"]))
+            .map(|(d, f)| (d / 1e3, f)),
         valid_drop_fraction: num(imp, &["valid_drop_fraction"]),
         tangential_restitution_minimum_deg: num(imp, &["tangential_restitution_minimum_deg"]),
         drop_law,

@@ -1,35 +1,74 @@
 //! Cyclic hardening tied to the history (Eqs. 54–60), in total displacement.
 //!
-//! Cycle 1 at an amplitude is the contact law's own loading and unloading. Each later
-//! cycle z reloads a contact flattened by the plastic displacement P accumulated so far:
-//! * its elastic branch is Eq. 54, F = c[(s_el + P)^{3/2} − P^{3/2}] with c = E*√d/6
-//!   (the paper's E*), whose stiffness (Eq. 55/60) rises with P;
-//! * it adds the plastic displacement s_pl,z = s_pl,1/z^α of Eq. 57 (s_pl,1 the first
-//!   cycle's, α the preset's saturation exponent), taken up in proportion to the force
-//!   up to the cycle's amplitude (a choice: the paper gives only the total per cycle), so
-//!   that the loading work is W_el + ½ F_amp s_pl,z and e_eq (Eq. 61) rises to 1 as the
-//!   plastic increments vanish (Fig. 28);
-//! * it unloads elastically along Eq. 54 to the new permanent displacement P + s_pl,z.
+//! Cycle 1 at an amplitude is the contact law's own loading and unloading, except that a
+//! given first-cycle plastic displacement s_pl,1 sets where the first unloading of a fresh
+//! contact ends (a straight unloading from the top to s_pl,1). Each later cycle z reloads
+//! a contact flattened by the plastic displacement P accumulated so far:
+//! * elastically up to the granule's yield force F_F, which stays the same in every cycle
+//!   (§4.3: "at the beginning of each cycle the granule behaves elastic only until the
+//!   yield point"): for the Hertz-type laws Eq. 54, F = c[(s_el + P)^{3/2} − P^{3/2}] with
+//!   c = E*√d/6 (the paper's E*), whose stiffness (Eq. 55/60) at the start of the reload
+//!   is ¼E*√(dP); for the plastic law the straight line of its unloading stiffness;
+//! * above F_F it flows plastically, the plastic displacement of the cycle
+//!   s_pl,z = s_pl,1/z^α (Eq. 57) taken up in proportion to F − F_F up to the cycle's
+//!   amplitude (a choice: the paper gives only the total per cycle). The plastic branch
+//!   is then steeper than in cycle 1 (Fig. 27) and steepens as s_pl,z shrinks;
+//! * it unloads elastically along the same elastic curve to the new permanent
+//!   displacement P + s_pl,z.
 //!
 //! A load beyond the largest force of the contact leaves the cycles: plastic flow resumes
-//! on the law's loading curve (Figs. 29–30), and the next unloading starts a new first
-//! cycle at the new amplitude.
+//! on the law's loading curve at the previous maximum (Figs. 29–30), and the next unloading
+//! starts a new first cycle at the new amplitude.
 
+use crate::contact::AnyLaw;
 use crate::math::Real;
+
+/// The elastic curve of the reloads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ElasticBranch {
+    /// Eq. 54 with c = E*√d/6, N/m^{3/2}.
+    Hertz {
+        /// c of Eq. 54, N/m^{3/2}.
+        coefficient: Real,
+    },
+    /// A straight line of this stiffness (the plastic law's unloading, both contacts in
+    /// series), N/m.
+    Linear {
+        /// Stiffness, N/m.
+        stiffness: Real,
+    },
+}
 
 /// The parameters of the hardening.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Hardening {
-    /// c = E*√d/6 of Eq. 54 (paper E*), N/m^{3/2}.
-    pub coefficient: Real,
+    /// The elastic curve of the reloads.
+    pub elastic: ElasticBranch,
     /// Saturation exponent α (Eq. 57).
     pub alpha: Real,
+    /// The granule's yield force F_F, N: the reloads are elastic up to it.
+    pub yield_force: Real,
+    /// The first cycle's plastic displacement s_pl,1 when given (m); `None`: the law's own.
+    pub first_plastic: Option<Real>,
 }
 
-/// One cycle z ≥ 2 under way.
+/// The top of a cycle, where it was reversed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Top {
+    /// Displacement at the top, m.
+    pub s: Real,
+    /// Force at the top, N.
+    pub f: Real,
+    /// The permanent displacement the unloading ends at, m.
+    pub permanent: Real,
+    /// A straight unloading of this stiffness (the first cycle with s_pl,1 given), N/m.
+    pub linear: Option<Real>,
+}
+
+/// One cycle z ≥ 2 under way (or a first cycle unloading to a given s_pl,1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cycle {
-    /// Cycle number at this amplitude (≥ 2).
+    /// Cycle number at this amplitude.
     pub z: u32,
     /// Permanent displacement at the start of the cycle, m.
     pub prior: Real,
@@ -37,9 +76,10 @@ pub struct Cycle {
     pub amplitude: Real,
     /// Plastic displacement of this cycle, s_pl,1/z^α, m.
     pub plastic: Real,
-    /// After the reversal: (displacement, force) at the top and the new permanent
-    /// displacement.
-    pub top: Option<(Real, Real, Real)>,
+    /// The force up to which the reload is elastic, min(F_F, amplitude), N.
+    pub yield_force: Real,
+    /// After the reversal.
+    pub top: Option<Top>,
 }
 
 impl Hardening {
@@ -50,8 +90,13 @@ impl Hardening {
 
     /// Eq. 54 inverted: the elastic displacement at force f on a contact flattened by P.
     pub fn elastic_displacement(&self, f: Real, prior: Real) -> Real {
-        let p32 = prior.max(0.0).powf(1.5);
-        (f.max(0.0) / self.coefficient + p32).powf(2.0 / 3.0) - prior.max(0.0)
+        match self.elastic {
+            ElasticBranch::Hertz { coefficient } => {
+                let p32 = prior.max(0.0).powf(1.5);
+                (f.max(0.0) / coefficient + p32).powf(2.0 / 3.0) - prior.max(0.0)
+            }
+            ElasticBranch::Linear { stiffness } => f.max(0.0) / stiffness,
+        }
     }
 
     /// Eq. 54: the elastic force at elastic displacement s_el, N.
@@ -59,20 +104,47 @@ impl Hardening {
         if s_el <= 0.0 {
             return 0.0;
         }
-        let p = prior.max(0.0);
-        self.coefficient * ((s_el + p).powf(1.5) - p.powf(1.5))
+        match self.elastic {
+            ElasticBranch::Hertz { coefficient } => {
+                let p = prior.max(0.0);
+                coefficient * ((s_el + p).powf(1.5) - p.powf(1.5))
+            }
+            ElasticBranch::Linear { stiffness } => stiffness * s_el,
+        }
+    }
+
+    /// Eqs. 55/60: the elastic stiffness at elastic displacement s_el on a contact
+    /// flattened by P, ¼E*√(d(s_el + P)) = (3/2)c√(s_el + P), N/m.
+    pub fn elastic_stiffness(&self, s_el: Real, prior: Real) -> Real {
+        match self.elastic {
+            ElasticBranch::Hertz { coefficient } => 1.5 * coefficient * (s_el.max(0.0) + prior.max(0.0)).sqrt(),
+            ElasticBranch::Linear { stiffness } => stiffness,
+        }
+    }
+
+    /// The share of the cycle's plastic displacement taken up at force f (0 below the
+    /// yield force, 1 at the amplitude; a step at the amplitude when F_F reaches it).
+    fn plastic_fraction(c: &Cycle, f: Real) -> Real {
+        let span = c.amplitude - c.yield_force;
+        if span <= 1e-12 * c.amplitude {
+            return if f >= c.amplitude { 1.0 } else { 0.0 };
+        }
+        ((f - c.yield_force) / span).clamp(0.0, 1.0)
     }
 
     /// Displacement on the loading branch of a cycle at force f, m.
     pub fn loading_displacement(&self, c: &Cycle, f: Real) -> Real {
-        c.prior + self.elastic_displacement(f, c.prior) + c.plastic * (f / c.amplitude).clamp(0.0, 1.0)
+        c.prior + self.elastic_displacement(f, c.prior) + c.plastic * Self::plastic_fraction(c, f)
     }
 
     /// Force of a cycle at displacement s (loading branch before the top, the elastic
-    /// branch of Eq. 54 after it), N.
+    /// branch after it), N.
     pub fn force(&self, c: &Cycle, s: Real) -> Real {
         match c.top {
-            Some((s_top, _, permanent)) if s <= s_top => self.elastic_force(s - permanent, c.prior),
+            Some(t) if s <= t.s => match t.linear {
+                Some(k) => (k * (s - t.permanent)).max(0.0),
+                None => self.elastic_force(s - t.permanent, c.prior),
+            },
             _ => {
                 // invert the increasing s(F) of the loading branch
                 if s <= c.prior {
@@ -92,31 +164,75 @@ impl Hardening {
 
     /// The permanent displacement of a cycle (after its top, or before it), m.
     pub fn permanent(c: &Cycle) -> Real {
-        c.top.map_or(c.prior, |t| t.2)
+        c.top.map_or(c.prior, |t| t.permanent)
     }
 
     /// The top of a cycle at the reversal from (s, f).
     pub fn reverse(&self, c: &mut Cycle, s: Real, f: Real) {
         let permanent = s - self.elastic_displacement(f, c.prior);
-        c.top = Some((s, f, permanent));
+        c.top = Some(Top {
+            s,
+            f,
+            permanent,
+            linear: None,
+        });
+    }
+
+    /// The first cycle of a fresh contact reversed at (s, f) on a permanent displacement
+    /// `base`, unloading straight to base + s_pl,1; `None` when no s_pl,1 is given or it
+    /// is not below the displacement reached.
+    pub fn first_cycle_top(&self, base: Real, s: Real, f: Real) -> Option<Cycle> {
+        let first = self.first_plastic?;
+        let elastic = s - base - first;
+        (elastic > 0.0 && f > 0.0).then(|| Cycle {
+            z: 1,
+            prior: base,
+            amplitude: f,
+            plastic: first,
+            yield_force: self.yield_force.min(f),
+            top: Some(Top {
+                s,
+                f,
+                permanent: base + first,
+                linear: Some(f / elastic),
+            }),
+        })
     }
 }
 
 impl Hardening {
-    /// The hardening of a granule of diameter `d` (m) with a law that has the paper's E*
-    /// (elastic-plastic, elastic-perfectly plastic, Thornton, Hertz) and exponent α.
-    pub fn of(law: &crate::contact::AnyLaw, d: Real, alpha: Real) -> Option<Hardening> {
-        use crate::contact::AnyLaw;
-        let e_star = match law {
-            AnyLaw::ElasticPlastic(l) => l.yield_point.e_star,
-            AnyLaw::ElasticPerfectlyPlastic(l) => l.yield_point.e_star,
-            AnyLaw::Thornton(l) => 2.0 * l.e_usual,
-            AnyLaw::Hertz(l) => l.e_star,
+    /// The hardening of a granule of diameter `d` (m) with exponent α and, when given, the
+    /// first cycle's plastic displacement (m): Eq. 54 for the laws with the paper's E*
+    /// (elastic-plastic, elastic-perfectly plastic, Thornton, Hertz), the straight
+    /// unloading line for the plastic law (yield at F = 0). `None` for other laws.
+    pub fn of(law: &AnyLaw, d: Real, alpha: Real, first_plastic: Option<Real>) -> Option<Hardening> {
+        let hertz = |e_star: Real| ElasticBranch::Hertz {
+            coefficient: e_star * d.sqrt() / 6.0,
+        };
+        let (elastic, yield_force) = match law {
+            AnyLaw::ElasticPlastic(l) => (hertz(l.yield_point.e_star), l.yield_point.yield_force()),
+            AnyLaw::ElasticPerfectlyPlastic(l) => (hertz(l.yield_point.e_star), l.yield_point.yield_force()),
+            AnyLaw::Thornton(l) => (
+                hertz(2.0 * l.e_usual),
+                l.as_elastic_perfectly_plastic().yield_point.yield_force(),
+            ),
+            AnyLaw::Hertz(l) => (hertz(l.e_star), Real::INFINITY),
+            AnyLaw::Plastic(l) => match l.unloading {
+                crate::contact::unloading::Unloading::Linear { stiffness } => (
+                    ElasticBranch::Linear {
+                        stiffness: 0.5 * stiffness,
+                    },
+                    0.0,
+                ),
+                _ => return None,
+            },
             _ => return None,
         };
-        (alpha > 0.0).then(|| Hardening {
-            coefficient: e_star * d.sqrt() / 6.0,
+        (alpha > 0.0).then_some(Hardening {
+            elastic,
             alpha,
+            yield_force,
+            first_plastic,
         })
     }
 }

@@ -91,6 +91,10 @@ pub struct CycleRow {
     pub plastic_displacement_m: Real,
     /// Permanent displacement after it, m.
     pub accumulated_plastic_displacement_m: Real,
+    /// Eqs. 55/60: the elastic stiffness at the start of a hardening reload (cycle z ≥ 2 at
+    /// an amplitude), ¼E*√(d Σ_{i<z} s_pl,i) for the Hertz-type laws, N/m; `None` for a
+    /// first cycle.
+    pub reload_stiffness_n_per_m: Option<Real>,
 }
 
 /// The specimen's summary.
@@ -129,6 +133,9 @@ pub struct CompressionResult {
     pub cycles: Vec<CycleRow>,
     /// The summary.
     pub summary: Summary,
+    /// How the result may be wrong, in words (empty: nothing to say).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
     /// Samples recorded.
     #[serde(skip)]
     pub samples: u64,

@@ -87,6 +87,8 @@ struct Rig<'a> {
     z: u32,
     /// A full unload just ended: the next load starts a hardening cycle.
     reload_pending: bool,
+    /// How the result may be wrong.
+    warnings: Vec<String>,
 
     deadline: Option<std::time::Instant>,
 }
@@ -140,6 +142,7 @@ pub fn run(
         s_pl1: 0.0,
         z: 0,
         reload_pending: false,
+        warnings: Vec::new(),
         deadline,
     };
     if pretest.is_none() {
@@ -179,6 +182,7 @@ pub fn run(
         events: rig.events,
         cycles: rig.cycles,
         summary: rig.summary,
+        warnings: rig.warnings,
         samples: rig.samples,
         wall_time_s: clock.elapsed().as_secs_f64(),
     }
@@ -246,7 +250,7 @@ impl Rig<'_> {
         let mut f = self.force_at(s, rate);
         if let (Some(h), Some(c)) = (self.hardening, self.cycle)
             && c.top.is_none()
-            && f > self.f_hist
+            && f > self.f_hist * (1.0 + 1e-9)
         {
             // beyond the contact's largest force: plastic flow resumes on the law's
             // loading curve, shifted by the plastic displacement of the cycles
@@ -415,8 +419,8 @@ impl Rig<'_> {
             Some(c) => {
                 c.prior += delta;
                 if let Some(top) = c.top.as_mut() {
-                    top.0 += delta;
-                    top.2 += delta;
+                    top.s += delta;
+                    top.permanent += delta;
                 }
             }
             None => self.shift += delta,
@@ -455,8 +459,29 @@ impl Rig<'_> {
             prior: self.permanent(),
             amplitude,
             plastic: h.plastic_displacement(self.s_pl1, z),
+            yield_force: h.yield_force.min(amplitude),
             top: None,
         });
+        let prior = self.permanent();
+        if let Some(row) = self.open_cycle.as_mut() {
+            row.reload_stiffness_n_per_m = Some(h.elastic_stiffness(0.0, prior));
+        }
+    }
+
+    /// At the first reversal of a fresh contact with s_pl,1 given: the unloading ends at it.
+    fn reverse_first_cycle(&mut self, h: Hardening) {
+        let Some(first) = h.first_plastic else { return };
+        match h.first_cycle_top(self.shift, self.st.s, self.st.f) {
+            Some(c) => {
+                self.cycle = Some(c);
+                self.s_pl1 = first;
+            }
+            None => self.warnings.push(format!(
+                "the given first-cycle plastic displacement {} m is not below the displacement reached in the first cycle, {} m: the first unloading follows the law instead",
+                crate::math::readable(first),
+                crate::math::readable(self.st.s - self.shift)
+            )),
+        }
     }
 
     fn execute(&mut self, step: &Step) -> StepEnd {
@@ -483,6 +508,12 @@ impl Rig<'_> {
                     && c.top.is_none()
                 {
                     h.reverse(c, self.st.s, self.st.f);
+                } else if let Some(h) = self.hardening
+                    && self.cycle.is_none()
+                    && self.z == 0
+                    && self.st.f > 0.0
+                {
+                    self.reverse_first_cycle(h);
                 }
                 self.unload(speed, until)
             }

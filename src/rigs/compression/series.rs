@@ -101,7 +101,7 @@ pub fn draw(material: &Material, seed: u64, i: usize, breakage: bool) -> (Specim
             hardening: material
                 .cyclic_alpha
                 .as_ref()
-                .and_then(|a| super::hardening::Hardening::of(&law, d, a.value)),
+                .and_then(|a| super::hardening::Hardening::of(&law, d, a.value, None)),
         },
         fb,
     )
