@@ -3,6 +3,7 @@
 
 pub mod body;
 pub mod compression;
+pub mod compression_hardening;
 pub mod compute;
 pub mod dem_export;
 pub mod drop;
