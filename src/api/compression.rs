@@ -1053,6 +1053,7 @@ fn csv_curve(text: &str) -> Result<(Vec<f64>, Vec<f64>), String> {
 /// `POST /api/v1/compression/analysis`.
 pub async fn post_analysis(
     State(state): State<AppState>,
+    _upload: super::uploads::Upload<super::uploads::Curve>,
     ApiJson(req): ApiJson<AnalysisRequest, { super::json::CURVE_BODY_LIMIT }>,
 ) -> Result<Response, ApiError> {
     let mut c = Checker::default();

@@ -1,33 +1,30 @@
 //! `POST /api/v1/drop/analysis`: a user's own film. Either `multipart/form-data` with the
-//! settings as text fields and the frames as PNG files (in order), one ZIP of PNGs
-//! (sorted by name) or a frame table CSV (`frame,x_px,y_px`); or JSON with the settings
-//! and a frame table. The route takes bodies up to 64 MiB.
+//! settings as text fields and the frames as PNG files (in order), ZIPs of PNGs (sorted
+//! by name) or a frame table CSV (`frame,x_px,y_px`); or JSON with the settings and a
+//! frame table. Multipart bodies up to 64 MiB, JSON up to 1 MiB; each request holds a
+//! share of the uploads' memory budget (`uploads`), and its parsing, unzipping, decoding
+//! and tracking run in the computation pool under its deadline (`film_frames`).
 
 use super::AppState;
+use super::body::{declared_within, essence, identity_encoding, is_json, read_limited, unsupported};
 use super::drop::{Measurement, json_response};
-use super::error::ApiError;
+use super::error::{ApiError, excerpt};
+use super::film_frames::{FilePart, MAX_FILM_FRAMES, track_parts};
 use super::json::typed;
+use super::uploads::{Film as FilmUpload, Upload, UploadKind};
 use super::validate::Checker;
 use crate::math::Real;
-use crate::rigs::drop::camera::{GrayImage, decode_png};
-use crate::rigs::drop::film::{FilmGeometry, Tracked, analyse, from_table, track_images};
-use axum::extract::{FromRequest, Multipart, Request, State};
-use axum::http::{StatusCode, header};
+use crate::rigs::drop::film::{FilmGeometry, Tracked, analyse, from_table};
+use axum::body::Bytes;
+use axum::extract::{Request, State};
 use axum::response::Response;
 use serde::Deserialize;
 use serde_json::{Value, json};
 
-/// Largest body of this route, bytes.
-pub const FILM_BODY_LIMIT: usize = 64 * 1024 * 1024;
-/// Most frames of a film.
-pub const MAX_FILM_FRAMES: usize = 4000;
-/// Largest frame, pixels.
-pub const MAX_FILM_FRAME_PIXELS: u64 = 4_194_304;
-/// Most pixels of a whole film once decoded (a PNG compresses black frames a thousandfold:
-/// the body limit alone does not bound the work).
-pub const MAX_FILM_PIXELS: u64 = 268_435_456;
-/// Most bytes unpacked from a ZIP.
-pub const MAX_UNZIPPED_BYTES: u64 = 268_435_456;
+/// Largest multipart body of this route, bytes (64 MiB).
+pub const FILM_BODY_LIMIT: usize = FilmUpload::LIMIT;
+/// Largest JSON body of this route, bytes (1 MiB: 4000 rows need about 250 KiB).
+pub const FILM_JSON_LIMIT: usize = 1024 * 1024;
 
 /// The settings of a film.
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -96,26 +93,34 @@ fn geometry(s: &FilmSettings, c: &mut Checker) -> FilmGeometry {
 }
 
 /// Parse a CSV frame table `frame,x_px,y_px` (a header row; a units row is skipped).
-fn parse_table(text: &str) -> Result<Vec<(u64, Real, Real)>, ApiError> {
-    let mut rdr = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
+fn parse_table(text: &[u8]) -> Result<Vec<(u64, Real, Real)>, ApiError> {
+    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text);
     let headers = rdr
         .headers()
-        .map_err(|e| ApiError::field("/frame_table", format!("is not a readable CSV: {e}")))?
+        .map_err(|_| {
+            ApiError::field(
+                "/frame_table",
+                "is not a readable CSV: its header row frame,x_px,y_px is missing or not text",
+            )
+        })?
         .clone();
     let col = |name: &str| {
         headers.iter().position(|h| h == name).ok_or_else(|| {
             ApiError::field(
                 "/frame_table",
-                format!("has no column {name:?}; the columns are frame,x_px,y_px"),
+                format!("has no column {}; the columns are frame,x_px,y_px", excerpt(name)),
             )
         })
     };
     let (cf, cx, cy) = (col("frame")?, col("x_px")?, col("y_px")?);
     let mut rows = Vec::new();
     for (i, rec) in rdr.records().enumerate() {
-        let rec = rec.map_err(|e| ApiError::field("/frame_table", format!("row {}: {e}", i + 2)))?;
+        let rec = rec.map_err(|_| {
+            ApiError::field(
+                "/frame_table",
+                format!("row {} is not a CSV row of the header's three columns", i + 2),
+            )
+        })?;
         let get = |k: usize| rec.get(k).unwrap_or("").parse::<f64>();
         match (get(cf), get(cx), get(cy)) {
             (Ok(f), Ok(x), Ok(y)) if f >= 0.0 && f.fract() == 0.0 && x.is_finite() && y.is_finite() => {
@@ -126,9 +131,9 @@ fn parse_table(text: &str) -> Result<Vec<(u64, Real, Real)>, ApiError> {
                 return Err(ApiError::field(
                     "/frame_table",
                     format!(
-                        "row {} is not a frame number and two finite pixel coordinates: {:?}",
+                        "row {} is not a frame number and two finite pixel coordinates: {}",
                         i + 2,
-                        rec.iter().collect::<Vec<_>>()
+                        excerpt(&rec.iter().collect::<Vec<_>>().join(","))
                     ),
                 ));
             }
@@ -143,139 +148,23 @@ fn parse_table(text: &str) -> Result<Vec<(u64, Real, Real)>, ApiError> {
     Ok(rows)
 }
 
-/// The PNG files of a ZIP, sorted by name, unpacked up to MAX_UNZIPPED_BYTES in all.
-fn unzip(bytes: &[u8]) -> Result<Vec<Vec<u8>>, ApiError> {
-    let bad = |m: String| ApiError::field("/frames_zip", m);
-    let mut archive =
-        zip::ZipArchive::new(std::io::Cursor::new(bytes)).map_err(|e| bad(format!("is not a readable ZIP: {e}")))?;
-    let mut names: Vec<String> = archive
-        .file_names()
-        .filter_map(|n| n.ok().map(|n| n.to_string()))
-        .filter(|n| n.to_lowercase().ends_with(".png"))
-        .collect();
-    names.sort();
-    if names.len() > MAX_FILM_FRAMES {
-        return Err(bad(format!(
-            "holds {} PNG frames; at most {MAX_FILM_FRAMES}",
-            names.len()
-        )));
-    }
-    let mut left = MAX_UNZIPPED_BYTES;
-    let mut files = Vec::with_capacity(names.len());
-    for n in names {
-        let f = archive.by_name(&n).map_err(|e| bad(format!("{n}: {e}")))?;
-        let mut buf = Vec::new();
-        // read at most what is left of the budget, whatever the entry declares
-        let read = std::io::Read::read_to_end(&mut std::io::Read::take(f, left + 1), &mut buf)
-            .map_err(|e| bad(format!("{n}: {e}")))? as u64;
-        if read > left {
-            return Err(bad(format!(
-                "unpacks to more than {} MiB of PNG",
-                MAX_UNZIPPED_BYTES / (1024 * 1024)
-            )));
-        }
-        left -= read;
-        files.push(buf);
-    }
-    Ok(files)
-}
-
-/// Decode the frames (under the deadline and a budget of MAX_FILM_PIXELS decoded pixels).
-fn decode_all(pngs: &[Vec<u8>], zipped: bool, deadline: std::time::Instant) -> Result<Vec<GrayImage>, ApiError> {
-    let field = |k: usize| {
-        if zipped {
-            "/frames_zip".to_string()
-        } else {
-            format!("/frame/{k}")
-        }
-    };
-    let mut left = MAX_FILM_PIXELS;
-    let mut images = Vec::with_capacity(pngs.len());
-    for (k, png) in pngs.iter().enumerate() {
-        if std::time::Instant::now() >= deadline || crate::numerics::budget::cancelled() {
-            return Err(ApiError::new(
-                StatusCode::UNPROCESSABLE_ENTITY,
-                "Too large",
-                format!("decoding the film ran out of the time budget after {k} frames"),
-            ));
-        }
-        let img = decode_png(png, MAX_FILM_FRAME_PIXELS.min(left)).map_err(|e| {
-            ApiError::field(
-                field(k),
-                format!("frame {k}: {e} (a film may have {MAX_FILM_PIXELS} px in all)"),
-            )
-        })?;
-        left -= img.pixels.len() as u64;
-        images.push(img);
-    }
-    Ok(images)
-}
-
 /// What the body held.
 enum Film {
-    /// PNG files, in order; `true` when they came from a ZIP.
-    Pngs(Vec<Vec<u8>>, bool),
+    /// PNG frames and ZIPs of them, in order.
+    Files(Vec<FilePart>),
+    /// A frame table CSV, not yet parsed.
+    Csv(Bytes),
+    /// A frame table of a JSON body.
     Table(Vec<(u64, Real, Real)>),
 }
 
-async fn read_multipart(req: Request, state: &AppState) -> Result<(FilmSettings, Film), ApiError> {
-    let mut mp = Multipart::from_request(req, state)
-        .await
-        .map_err(|e| ApiError::new(StatusCode::BAD_REQUEST, "Malformed multipart body", e.body_text()))?;
-    let mut settings = serde_json::Map::new();
-    let mut pngs: Vec<Vec<u8>> = Vec::new();
-    let mut zipped = false;
-    let mut table = None;
-    let too_large = |e: axum::extract::multipart::MultipartError| {
-        ApiError::new(
-            StatusCode::from_u16(e.status().as_u16()).unwrap_or(StatusCode::BAD_REQUEST),
-            "Unreadable part",
-            format!(
-                "{} (this route takes bodies up to {} MiB)",
-                e.body_text(),
-                FILM_BODY_LIMIT / (1024 * 1024)
-            ),
-        )
-    };
-    while let Some(field) = mp.next_field().await.map_err(too_large)? {
-        let name = field.name().unwrap_or("").to_string();
-        let is_file = field.file_name().is_some();
-        let bytes = field.bytes().await.map_err(too_large)?;
-        match name.as_str() {
-            "frame" | "frames" => {
-                if pngs.len() >= MAX_FILM_FRAMES {
-                    return Err(ApiError::field("/frame", format!("at most {MAX_FILM_FRAMES} frames")));
-                }
-                pngs.push(bytes.to_vec());
-            }
-            "frames_zip" => {
-                pngs.extend(unzip(&bytes)?);
-                zipped = true;
-            }
-            "frame_table" => table = Some(parse_table(&String::from_utf8_lossy(&bytes))?),
-            _ if is_file => {
-                return Err(ApiError::field(
-                    format!("/{name}"),
-                    "is not a file part of this route: frame (PNG, repeated), frames_zip (ZIP of PNGs) or frame_table (CSV)",
-                ));
-            }
-            _ => {
-                let text = String::from_utf8_lossy(&bytes).trim().to_string();
-                let v = match name.as_str() {
-                    "fit_frames" => text.parse::<u64>().map(Value::from).ok(),
-                    _ => text
-                        .parse::<f64>()
-                        .ok()
-                        .and_then(|x| serde_json::Number::from_f64(x).map(Value::Number)),
-                };
-                settings.insert(name.clone(), v.unwrap_or(Value::String(text)));
-            }
-        }
-    }
-    let settings: FilmSettings = typed(&Value::Object(settings))?;
-    let film = match (pngs.is_empty(), table) {
-        (false, None) => Film::Pngs(pngs, zipped),
-        (true, Some(t)) => Film::Table(t),
+/// The settings and the film of a multipart body.
+async fn from_multipart(req: Request) -> Result<(FilmSettings, Film), ApiError> {
+    let parts = super::film_upload::read(req, FILM_BODY_LIMIT).await?;
+    let settings: FilmSettings = typed(&Value::Object(parts.settings))?;
+    let film = match (parts.files.is_empty(), parts.table) {
+        (false, None) => Film::Files(parts.files),
+        (true, Some(t)) => Film::Csv(t),
         (true, None) => {
             return Err(ApiError::field(
                 "/frame",
@@ -292,66 +181,70 @@ async fn read_multipart(req: Request, state: &AppState) -> Result<(FilmSettings,
     Ok((settings, film))
 }
 
+/// The settings and the frame table of a JSON body.
+fn from_json(bytes: &[u8]) -> Result<(FilmSettings, Film), ApiError> {
+    let s: FilmSettings = super::json::parse(bytes)?;
+    let rows = s
+        .frames
+        .as_ref()
+        .ok_or_else(|| ApiError::field("/frames", "is required: the frame table [{frame, x_px, y_px}]"))?;
+    if rows.len() > MAX_FILM_FRAMES {
+        return Err(ApiError::field(
+            "/frames",
+            format!("has {} rows; at most {MAX_FILM_FRAMES}", rows.len()),
+        ));
+    }
+    let table = rows.iter().map(|r| (r.frame, r.x_px, r.y_px)).collect();
+    Ok((s, Film::Table(table)))
+}
+
+/// Track the film (in the pool, under `deadline`).
+fn track(film: Film, g: &FilmGeometry, deadline: std::time::Instant) -> Result<(Tracked, String), ApiError> {
+    let table = |rows: Vec<(u64, Real, Real)>| {
+        let n = rows.len();
+        (
+            Tracked {
+                frames: from_table(&rows, g),
+                frames_without: 0,
+                frames_with_other_objects: 0,
+                radius_px: None,
+            },
+            format!("a frame table of {n} rows"),
+        )
+    };
+    match film {
+        Film::Files(files) => track_parts(&files, g, deadline),
+        Film::Csv(text) => Ok(table(parse_table(&text)?)),
+        Film::Table(rows) => Ok(table(rows)),
+    }
+}
+
 /// `POST /api/v1/drop/analysis`.
-pub async fn post(State(state): State<AppState>, req: Request) -> Result<Response, ApiError> {
-    let ct = req
-        .headers()
-        .get(header::CONTENT_TYPE)
-        .and_then(|v| v.to_str().ok())
-        .unwrap_or("")
-        .to_string();
-    let (settings, film) = if ct.starts_with("multipart/form-data") {
-        read_multipart(req, &state).await?
-    } else if ct.starts_with("application/json") {
-        let super::json::ApiJson(v): super::json::ApiJson<Value, FILM_BODY_LIMIT> =
-            super::json::ApiJson::from_request(req, &state).await?;
-        let s: FilmSettings = typed(&v)?;
-        let rows = s
-            .frames
-            .clone()
-            .ok_or_else(|| ApiError::field("/frames", "is required: the frame table [{frame, x_px, y_px}]"))?;
-        if rows.len() > MAX_FILM_FRAMES {
-            return Err(ApiError::field(
-                "/frames",
-                format!("has {} rows; at most {MAX_FILM_FRAMES}", rows.len()),
-            ));
-        }
-        (s, Film::Table(rows.iter().map(|r| (r.frame, r.x_px, r.y_px)).collect()))
+pub async fn post(
+    State(state): State<AppState>,
+    _upload: Upload<FilmUpload>,
+    req: Request,
+) -> Result<Response, ApiError> {
+    identity_encoding(req.headers())?;
+    let ct = essence(req.headers());
+    let started = std::time::Instant::now();
+    let (settings, film) = if ct == "multipart/form-data" {
+        declared_within(req.headers(), FILM_BODY_LIMIT)?;
+        from_multipart(req).await?
+    } else if is_json(&ct) {
+        let (parts, body) = req.into_parts();
+        let bytes = read_limited(&parts.headers, body, FILM_JSON_LIMIT).await?;
+        state.pool.run(move |_| from_json(&bytes)).await??
     } else {
-        return Err(ApiError::new(
-            StatusCode::UNSUPPORTED_MEDIA_TYPE,
-            "Unsupported media type",
-            format!(
-                "send multipart/form-data (PNG frames, a ZIP or a frame table CSV) or application/json (a frame table); got {ct:?}"
-            ),
+        return Err(unsupported(
+            req.headers(),
+            "multipart/form-data (PNG frames, ZIPs of them or a frame table CSV) or application/json (a frame table)",
         ));
     };
     let mut c = Checker::default();
     let g = geometry(&settings, &mut c);
     c.finish().map_err(ApiError::invalid)?;
-    let started = std::time::Instant::now();
-    let (tracked, source) = state
-        .pool
-        .run(move |deadline| match film {
-            Film::Pngs(pngs, zipped) => {
-                let images = decode_all(&pngs, zipped, deadline)?;
-                let n = images.len();
-                Ok((track_images(&images, &g, Some(deadline)), format!("{n} PNG frames")))
-            }
-            Film::Table(rows) => {
-                let n = rows.len();
-                Ok((
-                    Tracked {
-                        frames: from_table(&rows, &g),
-                        frames_without: 0,
-                        frames_with_other_objects: 0,
-                        radius_px: None,
-                    },
-                    format!("a frame table of {n} rows"),
-                ))
-            }
-        })
-        .await??;
+    let (tracked, source) = state.pool.run(move |deadline| track(film, &g, deadline)).await??;
     let measured = analyse(&tracked.frames, &g, tracked.radius_px);
     let mut warnings = Vec::new();
     if tracked.frames_with_other_objects > 0 {

@@ -173,7 +173,7 @@ mod tests {
         );
         assert_eq!(
             check(br#"{"a": [1, 1e999]}"#),
-            Err(Shape::NotFinite("/a/1".into(), 1, 16))
+            Err(Shape::NotFinite("/a/1".into(), 1, 15))
         );
         assert_eq!(check(br#"{"a": 1} x"#), Err(Shape::Trailing(1, 10)));
         assert_eq!(check(br#"{"a": "#), Err(Shape::Truncated));

@@ -10,6 +10,8 @@ pub mod drop_analysis;
 pub mod drop_request;
 pub mod drop_series;
 pub mod error;
+pub mod film_frames;
+pub mod film_upload;
 pub mod impact;
 pub mod impact_request;
 pub mod json;
@@ -21,6 +23,7 @@ pub mod materials;
 pub mod models;
 pub mod negotiate;
 pub mod static_files;
+pub mod uploads;
 pub mod validate;
 pub mod work_precision;
 

@@ -110,6 +110,30 @@ fn line(x: &[Real], y: &[Real]) -> (Real, Real, Real, Real) {
     (a, b, (s2 / sxx).sqrt(), (s2 * (1.0 / n + mx * mx / sxx)).sqrt())
 }
 
+/// Whether E1 can be told from the fitted E*: the granule's share 2/E* − (1 − ν2²)/E2 of
+/// the contact's compliance must be positive and larger than twice its standard error
+/// (2 σ(E*)/E*²), else E1 would come out negative or without bound.
+fn resolvable(e_star: Real, se_e: Real, plate_compliance: Real) -> Result<(), String> {
+    let granule = 2.0 / e_star - plate_compliance;
+    let se = 2.0 * se_e / (e_star * e_star);
+    if granule > 2.0 * se && granule.is_finite() {
+        return Ok(());
+    }
+    let plates_alone = if plate_compliance > 0.0 {
+        format!(
+            ", while these plates allow at most {} Pa for a rigid granule",
+            crate::math::readable(2.0 / plate_compliance)
+        )
+    } else {
+        String::new()
+    };
+    Err(format!(
+        "the Hertz fit of the initial loading gives E* = {} Pa (± {}){plates_alone}: the granule's Young's modulus would come out negative or without bound. Check the units of displacement_m (m, the total of both contacts) and force_n (N), and the plates (\"rigid\" for a rigid rig)",
+        crate::math::readable(e_star),
+        crate::math::readable(se_e),
+    ))
+}
+
 /// Analyse a curve of displacements (m, total of both contacts) and forces (N) of a
 /// granule of diameter `d` (m), Poisson ratio `nu`, pressed between plates of compliance
 /// `plate_compliance` ((1 − ν2²)/E2, 1/Pa; 0 for rigid plates).
@@ -142,7 +166,10 @@ pub fn analyse(s: &[Real], f: &[Real], d: Real, nu: Real, plate_compliance: Real
     let (sl, fl) = (&s[..end], &f[..end]);
     let f_top = fl.iter().cloned().fold(0.0, Real::max);
     if f_top <= 0.0 {
-        return Err(err("curve", "the force never rises above zero"));
+        return Err(err(
+            "curve",
+            "no contact found: the force of the first loading never rises above zero",
+        ));
     }
     // Hertz fit on the initial part: F = c s^{3/2}, c = E*√d/6 (Eq. 10)
     let (mut x, mut y) = (Vec::new(), Vec::new());
@@ -163,6 +190,7 @@ pub fn analyse(s: &[Real], f: &[Real], d: Real, nu: Real, plate_compliance: Real
     let se_e = 6.0 * se_c / d.sqrt();
     // E1 from E* = 2/((1−ν1²)/E1 + plate compliance)
     let granule = 2.0 / e_star - plate_compliance;
+    resolvable(e_star, se_e, plate_compliance).map_err(|m| err("curve", &m))?;
     let e1 = (1.0 - nu * nu) / granule;
     let se_e1 = e1 * (se_e / e_star) * (2.0 / e_star) / granule;
     // yield: the first sample beyond the fitted range that falls YIELD_DEVIATION below Hertz

@@ -290,35 +290,87 @@ pub fn encode_png(img: &GrayImage) -> Vec<u8> {
 /// Why a PNG could not be read.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PngError {
-    /// Not a PNG, or a damaged one.
-    #[error("not a readable PNG image: {0}")]
+    /// Not a PNG, or a damaged one: what is wrong, in words.
+    #[error("{0}")]
     Unreadable(String),
     /// Larger than allowed.
     #[error("{0} × {1} px is larger than the {2} pixels allowed per frame")]
     TooLarge(u32, u32, u64),
 }
 
+/// A PNG decoding error in words (the decoder's own messages name its Rust types).
+fn in_words(e: png::DecodingError) -> PngError {
+    use png::DecodingError as D;
+    let text = match e {
+        D::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
+            "the PNG is cut short: its data ends before the image is complete".to_string()
+        }
+        D::IoError(_) => "the PNG could not be read".to_string(),
+        D::Format(f) => {
+            let m = f.to_string();
+            // the chunk's four letters from "ChunkType { type: IHDR, critical: true, … }"
+            let chunk = m
+                .split("type: ")
+                .nth(1)
+                .map(|r| r.chars().take_while(|c| c.is_ascii_alphabetic()).collect::<String>());
+            if m.starts_with("CRC error") {
+                format!(
+                    "the PNG is damaged: bad checksum in chunk {}",
+                    chunk.unwrap_or_else(|| "?".into())
+                )
+            } else if m.starts_with("Invalid PNG signature") {
+                "is not a PNG image (it does not begin with the PNG signature)".to_string()
+            } else if m.starts_with("Corrupt deflate stream") {
+                "the PNG is damaged: its compressed image data is corrupt".to_string()
+            } else {
+                // drop any "{ … }" of the decoder's types
+                let mut plain = String::new();
+                let mut depth = 0usize;
+                for c in m.chars() {
+                    match c {
+                        '{' => depth += 1,
+                        '}' => depth = depth.saturating_sub(1),
+                        _ if depth == 0 => plain.push(c),
+                        _ => {}
+                    }
+                }
+                let plain = plain.replace("ChunkType", "chunk").replace("  ", " ");
+                format!(
+                    "the PNG is damaged: {}",
+                    plain.trim().trim_end_matches('.').to_lowercase()
+                )
+            }
+        }
+        D::Parameter(_) => "the PNG could not be decoded".to_string(),
+        D::LimitsExceeded => "the PNG needs more memory to decode than a frame may take".to_string(),
+    };
+    PngError::Unreadable(text)
+}
+
+/// Width and height of a PNG from its header (nothing decoded).
+pub fn png_size(bytes: &[u8]) -> Result<(u32, u32), PngError> {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    let header = decoder.read_header_info().map_err(in_words)?;
+    Ok((header.width, header.height))
+}
+
 /// Read a PNG as 8-bit grayscale (colour is converted by its luma, 16 bits are scaled).
 pub fn decode_png(bytes: &[u8], max_pixels: u64) -> Result<GrayImage, PngError> {
     let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
-    let header = decoder
-        .read_header_info()
-        .map_err(|e| PngError::Unreadable(e.to_string()))?;
+    let header = decoder.read_header_info().map_err(in_words)?;
     let (w, h) = (header.width, header.height);
     if w as u64 * h as u64 > max_pixels {
         return Err(PngError::TooLarge(w, h, max_pixels));
     }
-    let mut reader = decoder.read_info().map_err(|e| PngError::Unreadable(e.to_string()))?;
+    let mut reader = decoder.read_info().map_err(in_words)?;
     let mut buf = vec![
         0;
         reader
             .output_buffer_size()
-            .ok_or_else(|| PngError::Unreadable("size".into()))?
+            .ok_or_else(|| PngError::Unreadable("the PNG's image is too large to decode".into()))?
     ];
-    let info = reader
-        .next_frame(&mut buf)
-        .map_err(|e| PngError::Unreadable(e.to_string()))?;
+    let info = reader.next_frame(&mut buf).map_err(in_words)?;
     let channels = info.color_type.samples();
     let data = &buf[..info.buffer_size()];
     let pixels: Vec<u8> = data

@@ -51,40 +51,68 @@ impl FilmGeometry {
     }
 }
 
-/// Track the granule in each image (frame k at time k/fps), up to the deadline (the
-/// frames after it count as without granule).
-pub fn track_images(images: &[GrayImage], g: &FilmGeometry, deadline: Option<std::time::Instant>) -> Tracked {
-    let mut frames = Vec::new();
-    let mut history: Vec<[Real; 2]> = Vec::new();
-    let (mut without, mut others) = (0, 0);
-    let mut radius_sum = 0.0;
-    for (k, img) in images.iter().enumerate() {
-        if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
-            without += images.len() - k;
-            break;
-        }
+/// Tracking frame by frame, so that a film need not be held decoded: only the centres
+/// found so far are kept (the prediction of the next position follows them).
+#[derive(Clone, Debug, Default)]
+pub struct Tracker {
+    frames: Vec<TrackedFrame>,
+    history: Vec<[Real; 2]>,
+    without: usize,
+    others: usize,
+    radius_sum: Real,
+    next: u64,
+}
+
+impl Tracker {
+    /// Track the granule in the next image (frame k at time k/fps).
+    pub fn push(&mut self, img: &GrayImage, g: &FilmGeometry) {
+        let k = self.next;
+        self.next += 1;
         // specks below 12 px are noise, not a granule
-        match locate(img, predict(&history), 12.0) {
+        match locate(img, predict(&self.history), 12.0) {
             Some(spot) => {
-                others += (spot.regions > 1) as usize;
-                history.push(spot.centre);
-                radius_sum += (spot.area / PI).sqrt();
-                frames.push(TrackedFrame::from_spot(
+                self.others += (spot.regions > 1) as usize;
+                self.history.push(spot.centre);
+                self.radius_sum += (spot.area / PI).sqrt();
+                self.frames.push(TrackedFrame::from_spot(
                     &spot,
-                    k as u64,
+                    k,
                     k as Real / g.fps,
                     g.to_lab(spot.centre),
                 ));
             }
-            None => without += 1,
+            None => self.without += 1,
         }
     }
-    Tracked {
-        radius_px: (!frames.is_empty()).then(|| radius_sum / frames.len() as Real),
-        frames,
-        frames_without: without,
-        frames_with_other_objects: others,
+
+    /// Frames pushed so far.
+    pub fn pushed(&self) -> u64 {
+        self.next
     }
+
+    /// What tracking found; `untracked` frames after the last push count as without
+    /// granule.
+    pub fn finish(self, untracked: usize) -> Tracked {
+        Tracked {
+            radius_px: (!self.frames.is_empty()).then(|| self.radius_sum / self.frames.len() as Real),
+            frames: self.frames,
+            frames_without: self.without + untracked,
+            frames_with_other_objects: self.others,
+        }
+    }
+}
+
+/// Track the granule in each image (frame k at time k/fps), up to the deadline (the
+/// frames after it count as without granule).
+pub fn track_images(images: &[GrayImage], g: &FilmGeometry, deadline: Option<std::time::Instant>) -> Tracked {
+    let mut tracker = Tracker::default();
+    for (k, img) in images.iter().enumerate() {
+        if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+            return tracker.finish(images.len() - k);
+        }
+        tracker.push(img, g);
+    }
+    tracker.finish(0)
 }
 
 /// A frame table (frame number, column, row) as tracked frames.
