@@ -164,3 +164,173 @@ async fn a_body_over_the_limit_is_refused_before_it_is_read() {
     );
     assert!(v["detail"].as_str().unwrap().contains("65536 bytes (64 KiB)"), "{v}");
 }
+
+#[path = "common/upload.rs"]
+mod upload;
+
+const FILM: &str = "/api/v1/drop/analysis";
+const SETTINGS: [(&str, &str); 2] = [("fps", "4000"), ("pixel_size_m", "6e-5")];
+
+#[tokio::test]
+async fn a_damaged_png_is_named_in_words() {
+    let mut png = upload::png(16, 16, |x, y| upload::noise(x, y, 1));
+    png[30] ^= 0xff; // a byte of IHDR's checksum
+    let (ct, body) = upload::multipart(&SETTINGS, &[("frame", "0.png", png)]);
+    let (s, _, v, _) = post(FILM, &ct, None, body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), ["/frame/0"]);
+    assert_eq!(
+        v["errors"][0]["message"], "frame 0: the PNG is damaged: bad checksum in chunk IHDR",
+        "{v}"
+    );
+    let (ct, body) = upload::multipart(&SETTINGS, &[("frame", "0.png", b"GIF89a....".to_vec())]);
+    let (_, _, v, _) = post(FILM, &ct, None, body).await;
+    assert!(
+        v["errors"][0]["message"]
+            .as_str()
+            .unwrap()
+            .contains("is not a PNG image"),
+        "{v}"
+    );
+    assert!(
+        !v.to_string().contains("ChunkType") && !v.to_string().contains("Format"),
+        "{v}"
+    );
+}
+
+#[tokio::test]
+async fn the_spent_pixel_budget_is_said_as_it_is() {
+    // 65 black frames of 4 Mpx: the 65th would pass the 256 Mpx a request may decode
+    let black = upload::png(2048, 2048, |_, _| 0);
+    let files: Vec<_> = (0..65).map(|k| ("frame", format!("{k}.png"), black.clone())).collect();
+    let files: Vec<_> = files.iter().map(|(n, f, b)| (*n, f.as_str(), b.clone())).collect();
+    let (ct, body) = upload::multipart(&SETTINGS, &files);
+    let (s, _, v, _) = post(FILM, &ct, None, body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), ["/frame/64"], "{v}");
+    let m = v["errors"][0]["message"].as_str().unwrap();
+    assert!(
+        m.contains("frame 64 (2048 × 2048 px)") && m.contains("268435456 decoded pixels"),
+        "{m}"
+    );
+    assert!(!m.contains(" 0 pixels"), "{m}");
+}
+
+#[tokio::test]
+async fn the_zip_budget_is_per_request_not_per_part() {
+    // four ZIPs, each a 100 MiB entry of zeros (a few hundred KiB deflated): each is
+    // refused at the 32 MiB an entry may unpack to, and together at no more than 256 MiB
+    let zeros = vec![0u8; 100 << 20];
+    let z = upload::zip_of(&[("a.png".to_string(), zeros)]);
+    assert!(z.len() < 1 << 20);
+    let files: Vec<_> = (0..4).map(|_| ("frames_zip", "f.zip", z.clone())).collect();
+    let (ct, body) = upload::multipart(&SETTINGS, &files);
+    let (s, _, v, _) = post(FILM, &ct, None, body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert!(
+        v["errors"][0]["message"].as_str().unwrap().contains("more than 32 MiB"),
+        "{v}"
+    );
+    // nine ZIPs of one valid PNG frame each, padded by a 30 MiB ancillary chunk the
+    // decoder skips: each part is within every limit, together they unpack to 270 MiB
+    let z = upload::zip_of(&[("a.png".to_string(), padded_png(30 << 20))]);
+    let files: Vec<_> = (0..9).map(|_| ("frames_zip", "f.zip", z.clone())).collect();
+    let (ct, body) = upload::multipart(&SETTINGS, &files);
+    let (s, _, v, _) = post(FILM, &ct, None, body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    let m = v["errors"][0]["message"].as_str().unwrap();
+    assert!(m.contains("256 MiB in all"), "{m}");
+    // eight of them are a film (black frames: no granule)
+    let files: Vec<_> = (0..8).map(|_| ("frames_zip", "f.zip", z.clone())).collect();
+    let (ct, body) = upload::multipart(&SETTINGS, &files);
+    let (s, _, v, _) = post(FILM, &ct, None, body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["frames_without_granule"], 8, "{v}");
+}
+
+/// CRC-32 of PNG chunks (ISO 3309), bit by bit.
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut c = 0xffff_ffffu32;
+    for b in bytes {
+        c ^= *b as u32;
+        for _ in 0..8 {
+            c = if c & 1 == 1 { 0xedb8_8320 ^ (c >> 1) } else { c >> 1 };
+        }
+    }
+    !c
+}
+
+/// A black 16 × 16 PNG with a private ancillary chunk of `pad` zero bytes after IHDR.
+fn padded_png(pad: usize) -> Vec<u8> {
+    let png = upload::png(16, 16, |_, _| 0);
+    let mut chunk = b"prIv".to_vec();
+    chunk.resize(4 + pad, 0);
+    let mut out = png[..33].to_vec(); // signature and IHDR
+    out.extend((pad as u32).to_be_bytes());
+    out.extend(&chunk);
+    out.extend(crc32(&chunk).to_be_bytes());
+    out.extend(&png[33..]);
+    out
+}
+
+#[tokio::test]
+async fn a_form_echoes_an_excerpt_and_takes_each_setting_once() {
+    let name = "n".repeat(1 << 20);
+    let (ct, body) = upload::multipart(&[("fps", "4000"), (name.as_str(), "1")], &[]);
+    let (s, _, v, len) = post(FILM, &ct, None, body).await;
+    assert!(s.is_client_error(), "{s}");
+    brief(&v, len, &name);
+    let value = "v".repeat(8 << 20);
+    let (ct, body) = upload::multipart(&[("fps", value.as_str())], &[]);
+    let (s, _, v, len) = post(FILM, &ct, None, body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert!(len < 8 * 1024 && !v.to_string().contains(&value[..81]), "{len}");
+    assert_eq!(error_fields(&v), ["/fps"]);
+    let (ct, body) = upload::multipart(&[("fps", "4000"), ("fps", "2000")], &[]);
+    let (s, _, v, _) = post(FILM, &ct, None, body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), ["/fps"]);
+    assert!(v.to_string().contains("given twice"), "{v}");
+}
+
+/// Points of a Hertz loading F = (E*√d/6) s^{3/2} (Eq. 10) up to `s_max`.
+fn hertz_curve(e_star: f64, d: f64, s_max: f64) -> Value {
+    let c = e_star * d.sqrt() / 6.0;
+    let s: Vec<f64> = (0..200).map(|i| s_max * i as f64 / 199.0).collect();
+    let f: Vec<f64> = s.iter().map(|s| c * s.powf(1.5)).collect();
+    serde_json::json!({"displacement_m": s, "force_n": f})
+}
+
+#[tokio::test]
+async fn the_analysis_never_answers_a_negative_modulus() {
+    let analysis = |curve: Value, plates: &str| {
+        let body = serde_json::json!({"diameter_m": 1e-3, "poisson_ratio": 0.25, "plates": plates, "curve": curve});
+        post(
+            "/api/v1/compression/analysis",
+            "application/json",
+            None,
+            body.to_string().into_bytes(),
+        )
+    };
+    // E* = 6e11 Pa is stiffer than steel plates (2/((1 − 0.3²)/210 GPa) = 4.6e11 Pa) allow
+    let (s, _, v, _) = analysis(hertz_curve(6e11, 1e-3, 2e-6), "steel").await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), ["/curve"]);
+    assert!(v["errors"][0]["message"].as_str().unwrap().contains("negative"), "{v}");
+    // against rigid plates the same curve gives E1 = (1 − ν²) E*/2 exactly
+    let (s, _, v, _) = analysis(hertz_curve(6e11, 1e-3, 2e-6), "rigid").await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let e1 = v["youngs_modulus_pa"]["value"].as_f64().unwrap();
+    assert!((e1 / (0.9375 * 3e11) - 1.0).abs() < 1e-9, "{e1}");
+    // no force: no contact
+    let flat = serde_json::json!({"displacement_m": vec![1e-6; 20], "force_n": vec![0.0; 20]});
+    let (s, _, v, _) = analysis(flat, "steel").await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert!(
+        v["errors"][0]["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("no contact found"),
+        "{v}"
+    );
+}
