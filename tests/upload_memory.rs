@@ -78,8 +78,11 @@ fn post(addr: &str, path: &str, ct: &str, body: &[u8]) -> u16 {
 const FILM: &str = "/api/v1/drop/analysis";
 const SETTINGS: [(&str, &str); 2] = [("fps", "4000"), ("pixel_size_m", "6e-5")];
 
-/// The largest allowed body of each kind: (what, path, content type, body, statuses).
-fn bodies() -> Vec<(&'static str, &'static str, String, Vec<u8>, Vec<u16>)> {
+/// An upload: what it is, its path, content type, body and the statuses it may get.
+type Body = (&'static str, &'static str, String, Vec<u8>, Vec<u16>);
+
+/// The largest allowed body of each kind.
+fn bodies() -> Vec<Body> {
     let mut out = Vec::new();
     // a JSON frame table just under the route's 1 MiB
     let row = r#"{"frame": 1234, "x_px": 123.45678901234567, "y_px": 234.5678901234567},"#;
