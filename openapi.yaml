@@ -12,8 +12,23 @@ info:
     Every error is `application/problem+json` (`Problem`) with the offending fields as
     JSON pointers and messages that name the value and the allowed range; every problem
     of a request is reported at once. Bodies are JSON objects of at most 64 KiB (65536
-    bytes; 413 beyond); trailing characters after the object are refused (400), and an
-    explicit `null` is refused (422): leave a field out to use its default.
+    bytes; 413 beyond, at once from `Content-Length` or as soon as a chunked body passes
+    it); trailing characters after the object are refused (400), a key given twice in
+    one object is refused at its pointer (422), and an explicit `null` is refused (422):
+    leave a field out to use its default. JSON is `application/json` or
+    `application/*+json` (anything else, `application/jsonx` too, is 415); no
+    `Content-Encoding` is decoded (`gzip`, `br`, … are 415: send the body as it is). An
+    error repeats at most 80 characters of any value, name or header it quotes (and
+    their length), never the input whole.
+
+    Memory is bounded by design: a body is checked against its route's limit while it
+    streams and deserialized straight into the route's request; the two upload routes
+    (`/api/v1/drop/analysis`, `/api/v1/compression/analysis`) each hold a share of one
+    upload budget of 512 MiB from before their body is read until the answer (a film:
+    twice its body plus 96 MiB; a curve: twelve times its body plus 16 MiB); when it is
+    spent an upload waits up to 2 s, then 503 `Busy` with `Retry-After`. The process's
+    resident memory stays within its idle size plus 512 MiB plus 64 MiB for the small
+    routes.
 
     Conventions a user could guess wrong: angles are in degrees, measured from the
     normal of the target (`angle_deg` in, `rebound_angle_deg` out); the default target
@@ -250,7 +265,11 @@ paths:
         criteria are stated in the answer), p_F by Eq. 26 and route B, the stiffnesses and
         κ_A of Table 3, the works and e_eq of every cycle, α and s_pl,1 of a cyclic test
         (Eq. 57) and breakage, each fitted value with its standard error. The body may be
-        up to 8 MiB (8388608 bytes) on this route.
+        up to 8 MiB (8388608 bytes) on this route (one upload share: twelve times the body
+        plus 16 MiB). Refused with 422 at `/curve`: a curve whose force never rises
+        above zero ("no contact found"), and a Hertz part stiffer than the plates allow
+        (E* above 2/((1 − ν2²)/E2), or not resolvably below it: E1 would be negative or
+        without bound; check the units, or `plates: rigid`).
       requestBody:
         required: true
         content:
@@ -422,8 +441,16 @@ paths:
         granule is tracked by its intensity-weighted centroid (other bright regions, such
         as a reflection, are ignored), quadratic fits over `fit_frames` frames on each side
         are evaluated where they touch the plate row (a horizontal plate with
-        `plate_row_px`) or where they meet. This route takes bodies up to 64 MiB
-        (67108864 bytes), at most 4000 frames of at most 4194304 px each.
+        `plate_row_px`) or where they meet. Limits: multipart bodies up to 64 MiB
+        (67108864 bytes), JSON bodies up to 1 MiB (1048576 bytes); a setting at most 256
+        bytes and given once; one `frame_table` of at most 1 MiB; `frame` parts and any
+        number of `frames_zip` parts (taken in order) with at most 4000 frames of at most
+        4194304 px each; per request (over all parts) at most 268435456 decoded pixels
+        and 256 MiB unzipped, one ZIP entry at most 32 MiB, a ZIP at most 8000 entries.
+        The frames are unzipped, decoded and tracked one at a time in the computation
+        pool under the request's 10 s budget (422 when it runs out), so one request's
+        peak memory is at most twice its body plus 96 MiB; it holds that share of the
+        512 MiB upload budget (see the API's description; 503 `Busy` when spent).
       requestBody:
         required: true
         content:
