@@ -11,6 +11,8 @@ pub mod drop_analysis;
 pub mod drop_request;
 pub mod drop_series;
 pub mod error;
+pub mod film_frames;
+pub mod film_upload;
 pub mod http_limits;
 pub mod impact;
 pub mod impact_request;
@@ -23,6 +25,7 @@ pub mod materials;
 pub mod models;
 pub mod negotiate;
 pub mod static_files;
+pub mod uploads;
 pub mod validate;
 pub mod work_precision;
 
