@@ -120,4 +120,28 @@ mod tests {
         assert_eq!(share_mib::<Film>(1000), 97);
         assert_eq!(share_mib::<Curve>(Curve::LIMIT as u64), 12 * 8 + 16);
     }
+
+    async fn admit(bytes: u64) -> Result<Upload<Film>, ApiError> {
+        let req = axum::http::Request::post("/")
+            .header(header::CONTENT_LENGTH, bytes)
+            .body(())
+            .unwrap();
+        let (mut parts, _) = req.into_parts();
+        Upload::<Film>::from_request_parts(&mut parts, &()).await
+    }
+
+    #[tokio::test]
+    async fn a_third_largest_film_is_busy_until_one_ends() {
+        let first = admit(Film::LIMIT as u64).await.unwrap();
+        let _second = admit(Film::LIMIT as u64).await.unwrap();
+        let started = std::time::Instant::now();
+        let third = admit(Film::LIMIT as u64).await;
+        let e = third.err().expect("the budget is spent");
+        assert_eq!((e.status, e.retry_after), (503, Some(2)));
+        assert!(started.elapsed() >= GATE_WAIT);
+        // nor does a small one (98 MiB) beside them
+        assert!(admit(1 << 20).await.is_err());
+        drop(first);
+        assert_eq!(admit(Film::LIMIT as u64).await.unwrap().mib, 224);
+    }
 }
