@@ -1610,7 +1610,7 @@ components:
             friction_coefficient: { type: number, minimum: 0, maximum: 2 }
             stiffness_ratio: { type: number, exclusiveMinimum: 0, maximum: 10 }
         solver: { $ref: "#/components/schemas/Solver" }
-        curve_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
+        curve_points: { type: integer, minimum: 0, maximum: 10000, default: 200, description: "points of the sampled curve, from contact start (t = 0) to separation. The integrators sample at equal times; energy-quadrature at equal steps of its variable φ (s = s_max sin²φ) on each branch, about half on each, with the maximum overlap a point: unequal times, each within 1e-11 of the contact time" }
         svg: { type: boolean, default: false, description: "add both charts (force against overlap and against time, SVG) to the JSON response as svg.force_overlap and svg.force_time" }
         initial_gap_m: { type: number, minimum: 0, maximum: 10, default: 0, description: "distance to the target at t = 0, m; the approach is free flight (exact), the contact curve starts at contact" }
         gravity_m_per_s2: { type: number, minimum: 0, maximum: 10000, default: 0, description: "body-force acceleration towards the target, m/s² (0: neglected; 9.81 for a drop); kept exactly by energy-quadrature and by the integrators' analytic ends" }
@@ -1874,7 +1874,7 @@ components:
       type: object
       required: [time_s, overlap_m, force_n]
       properties:
-        time_s: { type: array, items: { type: number } }
+        time_s: { type: array, items: { type: number }, description: "time since contact start, s; increasing, equally spaced for the integrators, not for energy-quadrature (see curve_points)" }
         overlap_m: { type: array, items: { type: number } }
         force_n: { type: array, items: { type: number } }
         tangential_force_n: { type: array, items: { type: number }, description: "force on the granule along the tangential impact velocity, N (negative: opposing it)" }

@@ -6,4 +6,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), rustc $(rustc --version | cut -d' ' -f2)"
 cargo bench --bench impact -- --warm-up-time 2 --measurement-time 5 2>&1 | grep -E "granulab |ode_solvers |time:|^hertz"
+cargo bench --bench impact_answer -- --warm-up-time 1 --measurement-time 3 whole_answer/hertz 2>&1 | grep -E "curve points|time:|^whole"
 python3 benches/scipy_impact.py 300

@@ -64,6 +64,23 @@ def impact(rtol):
     return -v2 / V0, t2, a.nfev + b.nfev
 
 
+def impact_curve(rtol, n=200):
+    """The same impact with dense output, and the 200-point curve (t, s, F) of the
+    response at equal times from contact to separation."""
+    atol = [rtol * S_MAX, rtol * V0]
+    a = solve_ivp(rhs, (0.0, 2.0 * T_C), [0.0, V0], method="DOP853", rtol=rtol, atol=atol,
+                  events=max_overlap, dense_output=True)
+    t1 = a.t_events[0][0]
+    b = solve_ivp(rhs, (t1, 3.0 * T_C), a.y_events[0][0], method="DOP853", rtol=rtol, atol=atol,
+                  events=separation, dense_output=True)
+    t2 = b.t_events[0][0]
+    t = np.linspace(0.0, t2, n)
+    load = t <= t1
+    s = np.concatenate([a.sol(t[load])[0], b.sol(t[~load])[0]])
+    force = C * np.clip(s, 0.0, None) ** 1.5
+    return -b.y_events[0][0][1] / V0, t2, t, s, force
+
+
 def main():
     repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 200
     for rtol in [1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 3e-10, 1e-10, 1e-11]:
@@ -79,6 +96,14 @@ def main():
     med = statistics.median(times)
     print(f"scipy {__import__('scipy').__version__} solve_ivp DOP853 rtol {rtol:.0e}: |de| {de:.2e}, |dtc| {dtc:.2e}, "
           f"{nfev} RHS evaluations, median {med * 1e3:.3f} ms per impact over {repeats} runs")
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        impact_curve(rtol)
+        times.append(time.perf_counter() - t0)
+    med = statistics.median(times)
+    print(f"scipy solve_ivp DOP853 rtol {rtol:.0e} with dense output and the 200-point curve (t, s, F): "
+          f"median {med * 1e3:.3f} ms per impact over {repeats} runs")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
-//! Runs the benchmark impact N times with a method (for profiling with callgrind):
-//!     cargo run --release --example bench_loop -- 100000 energy-quadrature
+//! Runs the benchmark impact N times with a method and a number of curve points (for
+//! profiling with callgrind or perf):
+//!     cargo run --release --example bench_loop -- 100000 energy-quadrature 200
 use granulab::closed_form::hertz_impact::HertzImpact;
 use granulab::contact::AnyLaw;
 use granulab::contact::geometry::sphere_mass;
@@ -15,6 +16,7 @@ fn main() {
     let opts = SolverOptions {
         method: MethodChoice::from_name(&method).expect("method"),
         rtol: 1e-7,
+        curve_points: std::env::args().nth(3).map_or(0, |s| s.parse().unwrap()),
         ..Default::default()
     };
     let exact = HertzImpact {

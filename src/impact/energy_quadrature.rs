@@ -24,6 +24,7 @@ use super::result::{ContactHistory, Curves, EndReason, ImpactResult, Outcome, So
 use super::scene::ImpactScene;
 use crate::contact::{History, Kinematics, NormalLaw};
 use crate::math::{PI, Real};
+use crate::numerics::cumulative::cumulative_table;
 use crate::numerics::gauss_legendre::{quarter_circle, rule};
 use crate::numerics::roots::bracket_increasing;
 use std::cell::Cell;
@@ -32,6 +33,10 @@ use std::time::Instant;
 /// Below this fraction of the travel from the maximum, the loading potential difference is
 /// integrated from the force directly (no cancellation of two nearly equal works).
 const NEAR_MAX: Real = 0.05;
+
+/// Gauss nodes per piece when a curve is asked for (its running times within 1e-11 of the
+/// contact time on the Hertz impact, where 12 nodes leave 2e-8; tests/impact_curves.rs).
+const CURVE_NODES: usize = 24;
 
 /// Why a scene cannot be solved from its energy balance, or None when it can.
 pub fn not_applicable(scene: &ImpactScene) -> Option<&'static str> {
@@ -83,22 +88,40 @@ impl Branch<'_> {
         }
     }
 
-    /// Travel time over [φ_a, φ_b] with an n-point rule, s.
-    fn time_with(&self, a: Real, b: Real, mass: Real, n: usize) -> Real {
-        rule(n).integrate(|phi| self.rate(phi, mass), a, b)
-    }
-
-    /// Travel time over [φ_a, φ_b], s.
-    fn time(&self, a: Real, b: Real, mass: Real) -> Real {
-        if a == 0.0 && b == 0.5 * PI {
+    /// dt/dφ at the Gauss nodes of [φ_a, φ_b] (the quadrature's own evaluations, kept
+    /// for the curve), and the travel time over the piece, s.
+    fn piece(&self, a: Real, b: Real, mass: Real) -> Piece {
+        let rates: Vec<Real> = if a == 0.0 && b == 0.5 * PI {
             // The whole branch: nodes and their sines cached.
-            return quarter_circle(self.points)
+            quarter_circle(self.points)
                 .iter()
-                .map(|&(sin, cos, w)| w * self.rate_at(sin, cos, mass))
-                .sum();
-        }
-        rule(self.points).integrate(|phi| self.rate(phi, mass), a, b)
+                .map(|&(sin, cos, _)| self.rate_at(sin, cos, mass))
+                .collect()
+        } else {
+            let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
+            rule(self.points)
+                .nodes
+                .iter()
+                .map(|x| self.rate(c + h * x, mass))
+                .collect()
+        };
+        let h = 0.5 * (b - a);
+        let time = h * rule(self.points)
+            .weights
+            .iter()
+            .zip(&rates)
+            .map(|(w, r)| w * r)
+            .sum::<Real>();
+        Piece { a, b, rates, time }
     }
+}
+
+/// One piece [φ_a, φ_b] of a branch between kinks: dt/dφ at its Gauss nodes and its time.
+struct Piece {
+    a: Real,
+    b: Real,
+    rates: Vec<Real>,
+    time: Real,
 }
 
 /// Solve one impact from its energy balance.
@@ -110,6 +133,13 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         });
     }
     let clock = Instant::now();
+    // A curve's times come from the polynomial through the nodes' values: enough nodes
+    // that it is as accurate as the contact time.
+    let nodes = if opts.curve_points > 0 {
+        opts.quadrature_points.max(CURVE_NODES)
+    } else {
+        opts.quadrature_points
+    };
     let law = scene.law;
     let m = scene.mass;
     let g = scene.normal_gravity;
@@ -193,7 +223,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         s0,
         extent: x_max,
         kinetic: &loading_kinetic,
-        points: opts.quadrature_points,
+        points: nodes,
     };
     let mut kinks: Vec<Real> = [Some(s_prev), law.kink_overlap()]
         .into_iter()
@@ -205,7 +235,8 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     let mut phis: Vec<Real> = vec![0.0];
     phis.extend(kinks.iter().map(|k| ((k - s0) / x_max).sqrt().asin()));
     phis.push(0.5 * PI);
-    let t_load: Real = phis.windows(2).map(|w| loading.time(w[0], w[1], m)).sum();
+    let load_pieces: Vec<Piece> = phis.windows(2).map(|w| loading.piece(w[0], w[1], m)).collect();
+    let t_load: Real = load_pieces.iter().map(|p| p.time).sum();
 
     // Unloading from the maximum: a power law c x^n of x = s − s_p.
     let mut history = h0;
@@ -213,6 +244,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     let s_p = history.plastic_overlap.clamp(0.0, s_max);
     let x_m = s_max - s_p;
     let unloading = unloading_power_law(&law, &history, s_max, x_m);
+    let mut unload_piece = None;
     let (t_unload, v_sep, w_el, captured) = match unloading {
         None if x_m > 0.0 => {
             return Err(ImpactError::NotApplicable {
@@ -241,9 +273,12 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
                     s0: s_p,
                     extent: x_m,
                     kinetic: &kinetic,
-                    points: opts.quadrature_points,
+                    points: nodes,
                 };
-                (branch.time(0.0, 0.5 * PI, m), (2.0 * ke_sep / m).sqrt(), w_el, false)
+                let piece = branch.piece(0.0, 0.5 * PI, m);
+                let time = piece.time;
+                unload_piece = Some(piece);
+                (time, (2.0 * ke_sep / m).sqrt(), w_el, false)
             }
         }
     };
@@ -259,21 +294,14 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         EndReason::Separated
     };
     let curve = (opts.curve_points > 0).then(|| {
-        sample_curves(
-            scene,
-            &loading,
-            &phis,
-            &Unloaded {
-                history,
-                s_p,
-                x_m,
-                power: unloading,
-                v_sep,
-                time: t_unload,
-            },
+        let branches = Branches {
+            loading: (s0, x_max, &load_pieces),
+            unloading: unload_piece.as_ref().map(|p| (s_p, x_m, p)),
+            unload_history: history,
             t_load,
-            opts.curve_points,
-        )
+            contact_time: t_load + t_unload,
+        };
+        sample_curves(scene, &branches, opts.curve_points)
     });
     let wall_time_s = clock.elapsed().as_secs_f64();
     Ok(ImpactResult {
@@ -359,124 +387,88 @@ fn released_kinetic(w_el: Real, n: Real, x_m: Real, weight: Real) -> impl Fn(Rea
     move |_s: Real, gap: Real| w_el * -((n + 1.0) * (-gap / x_m).ln_1p()).exp_m1() - weight * gap
 }
 
-/// The unloading branch of a solved impact, for the curves.
-struct Unloaded {
-    /// History after the maximum.
-    history: History,
-    /// Permanent overlap, m.
-    s_p: Real,
-    /// Elastic recovery s_max − s_p, m.
-    x_m: Real,
-    /// The power law (n, c), if any (None: rigid).
-    power: Option<(Real, Real)>,
-    /// Separation speed, m/s.
-    v_sep: Real,
-    /// Time on the branch, s.
-    time: Real,
+/// The solved branches, for the curves: (start overlap, extent, pieces) of each.
+struct Branches<'a> {
+    loading: (Real, Real, &'a [Piece]),
+    unloading: Option<(Real, Real, &'a Piece)>,
+    unload_history: History,
+    t_load: Real,
+    contact_time: Real,
 }
 
-/// Intervals of φ per branch for the tabulated curves.
-const CURVE_INTERVALS: usize = 32;
-
-/// Gauss points per interval of the curve table (each interval is 1/32 of the branch).
-const CURVE_POINTS_PER_INTERVAL: usize = 6;
-
-/// Curves at `n` uniform times from a table of (t, s, v) along both branches (cumulative
-/// 12-point quadrature per φ interval), interpolated by cubic Hermite in t.
-fn sample_curves(
-    scene: &ImpactScene,
-    loading: &Branch<'_>,
-    breaks: &[Real],
-    unloaded: &Unloaded,
-    t_load: Real,
-    n: usize,
-) -> Curves {
-    let m = scene.mass;
-    let g = scene.normal_gravity;
-    let (s_p, x_m, power, v_sep, t_unload) = (
-        unloaded.s_p,
-        unloaded.x_m,
-        unloaded.power,
-        unloaded.v_sep,
-        unloaded.time,
-    );
-    // (t, s, ds/dt) nodes.
-    let mut table: Vec<(Real, Real, Real)> = Vec::with_capacity(2 * CURVE_INTERVALS + 4);
-    let speed = |ke: Real| (2.0 * ke.max(0.0) / m).sqrt();
-    let mut phis: Vec<Real> = (0..=CURVE_INTERVALS)
-        .map(|i| 0.5 * PI * i as Real / CURVE_INTERVALS as Real)
-        .chain(breaks.iter().copied())
-        .collect();
-    phis.sort_by(|a, b| a.total_cmp(b));
-    phis.dedup();
-    let mut t = 0.0;
-    for (i, &phi) in phis.iter().enumerate() {
-        if i > 0 {
-            t += loading.time_with(phis[i - 1], phi, m, CURVE_POINTS_PER_INTERVAL);
-        }
-        let (sin, cos) = phi.sin_cos();
-        let s = loading.s0 + loading.extent * sin * sin;
-        table.push((t, s, speed((loading.kinetic)(s, loading.extent * cos * cos))));
-    }
-    let t_load = t_load.max(t);
-    if let Some((nn, c)) = power {
-        let w_el = c * x_m.powf(nn + 1.0) / (nn + 1.0);
-        let kinetic = released_kinetic(w_el, nn, x_m, m * g);
-        let branch = Branch {
-            s0: s_p,
-            extent: x_m,
-            kinetic: &kinetic,
-            points: loading.points,
-        };
-        let mut t = t_load;
-        let phis: Vec<Real> = (0..=CURVE_INTERVALS)
-            .rev()
-            .map(|i| 0.5 * PI * i as Real / CURVE_INTERVALS as Real)
-            .collect();
-        for (i, &phi) in phis.iter().enumerate() {
-            if i > 0 {
-                t += branch.time_with(phi, phis[i - 1], m, CURVE_POINTS_PER_INTERVAL);
-            }
-            let (sin, cos) = phi.sin_cos();
-            let s = s_p + x_m * sin * sin;
-            let v = if i + 1 == phis.len() {
-                v_sep
-            } else {
-                speed(kinetic(s, x_m * cos * cos))
-            };
-            table.push((t, s, -v));
-        }
-    }
-    let tc = t_load + t_unload;
+/// The curves at `n` points equally spaced in the quadrature's variable φ on each branch
+/// (s = s_0 + extent·sin²φ), about half on each: the overlap and the force exactly on the
+/// branch, the time by integrating the polynomial through the quadrature's own values of
+/// dt/dφ (`numerics::cumulative`; CURVE_NODES make it as accurate as the contact time);
+/// nothing is solved again. The times are not equally spaced: dense where the overlap
+/// changes fastest relative to its size (the contact start) and at the maximum.
+fn sample_curves(scene: &ImpactScene, b: &Branches<'_>, n: usize) -> Curves {
     let law = scene.law;
-    let unload_history = unloaded.history;
-    let mut c = Curves::default();
-    for i in 0..n {
-        let t = if n > 1 { tc * i as Real / (n - 1) as Real } else { 0.0 };
-        let k = table.partition_point(|r| r.0 <= t).clamp(1, table.len() - 1);
-        let (t0, s0, v0) = table[k - 1];
-        let (t1, s1, v1) = table[k];
-        let h = t1 - t0;
-        let s = if h > 0.0 {
-            let u = ((t - t0) / h).clamp(0.0, 1.0);
-            let (h00, h10, h01, h11) = (
-                (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u),
-                u * (1.0 - u) * (1.0 - u),
-                u * u * (3.0 - 2.0 * u),
-                u * u * (u - 1.0),
-            );
-            h00 * s0 + h10 * h * v0 + h01 * s1 + h11 * h * v1
-        } else {
-            s1
-        };
-        let force = if t <= t_load {
-            law.force(&Kinematics::at(s), &scene.initial_history)
-        } else {
-            law.force(&Kinematics::moving(s, -1.0), &unload_history)
-        };
-        c.time_s.push(t);
-        c.overlap_m.push(s);
-        c.force_n.push(force);
+    let (s0, x_max, pieces) = b.loading;
+    let mut c = Curves {
+        time_s: Vec::with_capacity(n),
+        overlap_m: Vec::with_capacity(n),
+        force_n: Vec::with_capacity(n),
+        tangential_force_n: None,
+    };
+    let n_load = match b.unloading {
+        Some(_) if n >= 3 => n.div_ceil(2),
+        Some(_) => 1,
+        None => n,
+    };
+    // times and overlaps first (arithmetic only), then the forces in one pass
+    if n_load == 1 {
+        push(&mut c, 0.0, s0);
+    } else {
+        let span = 0.5 * PI;
+        let mut t0 = 0.0;
+        let mut left = n_load - 1;
+        for (i, p) in pieces.iter().enumerate() {
+            // intervals of this piece in proportion to its φ-extent, at least one
+            let m = if i + 1 == pieces.len() {
+                left
+            } else {
+                let share = ((p.b - p.a) / span * (n_load - 1) as Real).round() as usize;
+                share.clamp(1, left.saturating_sub(pieces.len() - i - 1).max(1))
+            };
+            left -= m.min(left);
+            let table = cumulative_table(p.rates.len(), m + 1);
+            let (whole, h) = (p.a == 0.0 && p.b == span, 0.5 * (p.b - p.a));
+            for j in (if i == 0 { 0 } else { 1 })..=m {
+                let sin2 = if whole {
+                    table.sin2[j]
+                } else {
+                    (p.a + (p.b - p.a) * j as Real / m as Real).sin().powi(2)
+                };
+                push(&mut c, t0 + h * table.integral(j, &p.rates), s0 + x_max * sin2);
+            }
+            t0 += p.time;
+        }
     }
+    if let Some((s_p, x_m, p)) = b.unloading {
+        let m = n - n_load;
+        let table = cumulative_table(p.rates.len(), m + 1);
+        // from the maximum (j = m, the loading's last point) down to separation (j = 0)
+        for j in (0..m).rev() {
+            let t = b.contact_time - 0.25 * PI * table.integral(j, &p.rates);
+            push(&mut c, t.max(b.t_load), s_p + x_m * table.sin2[j]);
+        }
+    }
+    let (load, unload) = c.overlap_m.split_at(n_load.min(c.overlap_m.len()));
+    let loading = Kinematics::at(0.0);
+    c.force_n.extend(
+        load.iter()
+            .map(|&s| law.force(&Kinematics { overlap: s, ..loading }, &scene.initial_history)),
+    );
+    c.force_n.extend(
+        unload
+            .iter()
+            .map(|&s| law.force(&Kinematics::moving(s, -1.0), &b.unload_history)),
+    );
     c
+}
+
+fn push(c: &mut Curves, t: Real, s: Real) {
+    c.time_s.push(t);
+    c.overlap_m.push(s);
 }

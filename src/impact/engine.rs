@@ -58,6 +58,9 @@ pub enum ImpactError {
 /// applies, DOP853 otherwise; the result's `solver.method` and `solver.method_reason` say
 /// which ran and why).
 pub fn simulate(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
+    // the reported wall time is the whole of this work: checks, method choice, the
+    // impact, its curve and the result
+    let clock = std::time::Instant::now();
     super::validity::check_energy(scene).map_err(ImpactError::OutOfValidity)?;
     let (method, reason) = match opts.method {
         MethodChoice::Auto => match energy_quadrature::not_applicable(scene) {
@@ -90,6 +93,7 @@ pub fn simulate(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResul
     result.solver.method_reason = reason;
     let validity = super::validity::check_strain(scene, result.max_overlap_m).unwrap_or_default();
     result.solver.warnings.extend(validity);
+    result.solver.wall_time_s = clock.elapsed().as_secs_f64();
     Ok(result)
 }
 

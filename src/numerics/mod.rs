@@ -2,6 +2,7 @@
 //! The impact engine adds its integrators and event location here.
 
 pub mod budget;
+pub mod cumulative;
 pub mod gauss_legendre;
 pub mod least_squares;
 pub mod ode;

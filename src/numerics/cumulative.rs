@@ -1,0 +1,138 @@
+//! Running integrals from the values of one Gauss–Legendre rule: ∫_{−1}^{u} f for u on a
+//! uniform grid, from f at the rule's n nodes, by integrating the polynomial through them
+//! exactly. Where the rule integrates f to ε, the running integrals are as accurate (the
+//! same interpolant); no further evaluation of f is needed.
+//!
+//! With ℓ_k the Lagrange basis on the nodes x_k and w_k the weights,
+//! ℓ_k(u) = w_k Σ_{i<n} (2i+1)/2 P_i(x_k) P_i(u) (discrete orthogonality), and
+//! ∫_{−1}^{u} P_0 = u + 1, ∫_{−1}^{u} P_i = (P_{i+1}(u) − P_{i−1}(u))/(2i + 1), so
+//! W_jk = ∫_{−1}^{u_j} ℓ_k = (w_k/2)[u_j + 1 + Σ_{1≤i<n} P_i(x_k)(P_{i+1}(u_j) − P_{i−1}(u_j))].
+
+use super::gauss_legendre::rule;
+use crate::math::{PI, Real};
+use std::sync::{Arc, Mutex};
+
+/// Running-integral weights of the n-point rule on m uniform points u_j = −1 + 2j/(m − 1).
+#[derive(Debug)]
+pub struct CumulativeTable {
+    /// Nodes of the rule.
+    pub n: usize,
+    /// sin²((u_j + 1)π/4): the overlap fraction s/s_max at u_j when [−1, 1] is mapped to
+    /// φ ∈ [0, π/2] (the energy-quadrature substitution s = s_max sin²φ).
+    pub sin2: Vec<Real>,
+    /// W_jk, row j = grid point, column k = node.
+    pub weights: Vec<Real>,
+}
+
+impl CumulativeTable {
+    /// Build the table (m ≥ 2 points, n ≥ 1 nodes).
+    pub fn new(n: usize, m: usize) -> Self {
+        let r = rule(n);
+        let m = m.max(2);
+        // P_i(x_k) for i < n + 1
+        let p_nodes: Vec<Vec<Real>> = r.nodes.iter().map(|&x| legendre_all(n, x)).collect();
+        let mut weights = Vec::with_capacity(m * n);
+        let mut sin2 = Vec::with_capacity(m);
+        for j in 0..m {
+            let u = -1.0 + 2.0 * j as Real / (m - 1) as Real;
+            let pu = legendre_all(n, u);
+            for (k, pk) in p_nodes.iter().enumerate() {
+                let mut sum = u + 1.0;
+                for i in 1..n {
+                    sum += pk[i] * (pu[i + 1] - pu[i - 1]);
+                }
+                weights.push(0.5 * r.weights[k] * sum);
+            }
+            sin2.push((0.25 * PI * (u + 1.0)).sin().powi(2));
+        }
+        CumulativeTable { n, sin2, weights }
+    }
+
+    /// Grid points.
+    pub fn points(&self) -> usize {
+        self.sin2.len()
+    }
+
+    /// ∫_{−1}^{u_j} f from the values f(x_k) at the rule's nodes.
+    #[inline]
+    pub fn integral(&self, j: usize, values: &[Real]) -> Real {
+        let row = &self.weights[j * self.n..(j + 1) * self.n];
+        // four independent sums: no chain of dependent additions (and room for SIMD)
+        let mut acc = [0.0; 4];
+        let (rows, values4) = (row.chunks_exact(4), values.chunks_exact(4));
+        let tail: Real = rows
+            .remainder()
+            .iter()
+            .zip(values4.remainder())
+            .map(|(w, f)| w * f)
+            .sum();
+        for (w, f) in rows.zip(values4) {
+            for l in 0..4 {
+                acc[l] += w[l] * f[l];
+            }
+        }
+        (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+    }
+}
+
+/// P_0(x) … P_n(x).
+fn legendre_all(n: usize, x: Real) -> Vec<Real> {
+    let mut p = Vec::with_capacity(n + 1);
+    p.push(1.0);
+    p.push(x);
+    for i in 2..=n {
+        let k = i as Real;
+        p.push(((2.0 * k - 1.0) * x * p[i - 1] - (k - 1.0) * p[i - 2]) / k);
+    }
+    p.truncate(n + 1);
+    p
+}
+
+/// Tables kept for reuse (the last few sizes asked for).
+const KEPT: usize = 16;
+
+/// Grids larger than this are built for the call and not kept.
+const LARGEST_KEPT: usize = 2048;
+
+/// The kept tables by (nodes, points).
+type Kept = Vec<((usize, usize), Arc<CumulativeTable>)>;
+
+/// The table for (n, m), built once per size and shared.
+pub fn cumulative_table(n: usize, m: usize) -> Arc<CumulativeTable> {
+    static CACHE: Mutex<Kept> = Mutex::new(Vec::new());
+    let key = (n, m.max(2));
+    if m > LARGEST_KEPT {
+        return Arc::new(CumulativeTable::new(n, m));
+    }
+    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, t)) = cache.iter().find(|(k, _)| *k == key) {
+        return t.clone();
+    }
+    let table = Arc::new(CumulativeTable::new(n, m));
+    if cache.len() >= KEPT {
+        cache.remove(0);
+    }
+    cache.push((key, table.clone()));
+    table
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn running_integrals_of_smooth_functions_are_exact_to_the_rule() {
+        // ∫_{−1}^{u} cos(x) dx = sin u + sin 1, from 12 values of cos at the nodes
+        let t = CumulativeTable::new(12, 9);
+        let values: Vec<Real> = rule(12).nodes.iter().map(|x| x.cos()).collect();
+        for j in 0..t.points() {
+            let u = -1.0 + 2.0 * j as Real / 8.0;
+            let exact = u.sin() + 1f64.sin();
+            assert!((t.integral(j, &values) - exact).abs() < 1e-14, "{u}");
+        }
+        // a polynomial of degree n − 1 exactly
+        let values: Vec<Real> = rule(12).nodes.iter().map(|x| x.powi(11)).collect();
+        assert!((t.integral(6, &values) - (0.5f64.powi(12) - 1.0) / 12.0).abs() < 1e-15);
+        assert!((t.sin2[8] - 1.0).abs() < 1e-15 && t.sin2[0] == 0.0);
+    }
+}
