@@ -122,13 +122,14 @@ mod tests {
 
     #[test]
     fn running_integrals_of_smooth_functions_are_exact_to_the_rule() {
-        // ∫_{−1}^{u} cos(x) dx = sin u + sin 1, from 12 values of cos at the nodes
+        // ∫_{−1}^{u} cos(x) dx = sin u + sin 1, from 12 values of cos at the nodes (the
+        // interpolant of cos on 12 nodes is within ~1e-13)
         let t = CumulativeTable::new(12, 9);
         let values: Vec<Real> = rule(12).nodes.iter().map(|x| x.cos()).collect();
         for j in 0..t.points() {
             let u = -1.0 + 2.0 * j as Real / 8.0;
             let exact = u.sin() + 1f64.sin();
-            assert!((t.integral(j, &values) - exact).abs() < 1e-14, "{u}");
+            assert!((t.integral(j, &values) - exact).abs() < 1e-12, "{u}");
         }
         // a polynomial of degree n − 1 exactly
         let values: Vec<Real> = rule(12).nodes.iter().map(|x| x.powi(11)).collect();
