@@ -464,10 +464,13 @@ paths:
               description: "the film once: PNG frame parts, one frames_zip or one frame_table"
               examples:
                 - { fps: 4000, pixel_size_m: 6.0e-05, frame_table: "frame,x_px,y_px\n0,100.0,77.0417\n1,100.0,83.0926\n2,100.0,89.1537\n3,100.0,95.2251\n4,100.0,101.3067\n5,100.0,107.3984\n6,100.0,113.5004\n7,100.0,119.6126\n8,100.0,125.735\n9,100.0,131.8676\n10,100.0,138.0104\n11,100.0,144.1634\n12,100.0,150.3267\n13,100.0,156.5001\n14,100.0,162.6838\n15,100.0,168.8776\n16,100.0,175.0817\n17,100.0,181.2959\n18,100.0,187.5204\n19,100.0,193.7551\n20,100.0,200.0\n21,100.0,195.6301\n22,100.0,191.2704\n23,100.0,186.9209\n24,100.0,182.5817\n25,100.0,178.2526\n26,100.0,173.9338\n27,100.0,169.6251\n28,100.0,165.3267\n29,100.0,161.0384\n30,100.0,156.7604\n31,100.0,152.4926\n32,100.0,148.235\n33,100.0,143.9876\n34,100.0,139.7504\n35,100.0,135.5234\n36,100.0,131.3067\n37,100.0,127.1001\n38,100.0,122.9038\n39,100.0,118.7176\n" }
-              oneOf:
-                - { required: [frame] }
-                - { required: [frames_zip] }
-                - { required: [frame_table] }
+              allOf:
+                - if: { required: [frame] }
+                  then: { not: { anyOf: [{ required: [frames_zip] }, { required: [frame_table] }] } }
+                  else:
+                    if: { required: [frames_zip] }
+                    then: { not: { required: [frame_table] } }
+                    else: { required: [frame_table] }
               properties:
                 fps: { type: number, minimum: 1, maximum: 1.0e+7 }
                 pixel_size_m: { type: number, minimum: 1.0e-9, maximum: 1 }
@@ -494,7 +497,18 @@ paths:
 components:
   responses:
     Problem:
-      description: "The request was refused; the body names the fields."
+      description: |
+        The request was refused; the body names the fields. Beyond its schema, a request is
+        refused (422) by the rules that compare values with each other, with the
+        computation's budget or with the content of a measured curve or film:
+        a request too large for one computation (the estimate is named; the work
+        precision sweep takes at most 5e6 fixed steps); max_drops below valid_drops; a
+        scene outside the laws' small-strain validity (s_max/R above 0.5); a curve whose
+        arrays differ in length, or whose content is not a compression test (too few
+        samples, no Hertz part); a film that is not a readable PNG, ZIP or frame table, or
+        shows no granule to track over enough frames.
+        Without a material preset a granule needs its diameter, density and law, and what
+        the preset would give: a breakage force for breakage, the variability of a series.
       content:
         application/problem+json:
           schema: { $ref: "#/components/schemas/Problem" }
@@ -555,6 +569,11 @@ components:
     DropRequest:
       examples:
         - { material: "gamma-alumina", height_m: 0.3 }
+      allOf:
+        - if: { not: { required: [material] } }
+          then: { required: [diameter_m, density_kg_m3, law] }
+        - if: { required: [height_m] }
+          then: { not: { required: [impact_velocity_m_per_s] } }
       type: object
       additionalProperties: false
       properties:
@@ -622,6 +641,11 @@ components:
     DropSeriesRequest:
       examples:
         - { material: "gamma-alumina", height_m: 0.3, valid_drops: 50 }
+      allOf:
+        - if: { not: { required: [material] } }
+          then: { required: [diameter_m, density_kg_m3, law] }
+        - if: { required: [height_m] }
+          then: { not: { required: [impact_velocity_m_per_s] } }
       type: object
       additionalProperties: false
       properties:
@@ -704,6 +728,8 @@ components:
       required: [code, model, velocities_m_per_s]
       description: "the model must be one of its code's (see model)"
       allOf:
+        - if: { not: { required: [material] } }
+          then: { required: [diameter_m, density_kg_m3, law] }
         - if: { properties: { code: { const: lammps } } }
           then: { properties: { model: { enum: [hertz_tsuji, hertz_viscoelastic, hooke] } } }
         - if: { properties: { code: { const: liggghts } } }
@@ -832,6 +858,11 @@ components:
     DropSweepRequest:
       examples:
         - { material: "gamma-alumina", camera: false, sweep: { angles_deg: [0, 20, 40, 60] } }
+      allOf:
+        - if: { not: { required: [material] } }
+          then: { required: [diameter_m, density_kg_m3, law] }
+        - if: { required: [height_m] }
+          then: { not: { required: [impact_velocity_m_per_s] } }
       type: object
       additionalProperties: false
       required: [sweep]
@@ -898,15 +929,21 @@ components:
           type: object
           additionalProperties: false
           description: "one of the two, 1 to 200 values"
-          oneOf:
-            - { required: [velocities_m_per_s] }
-            - { required: [angles_deg] }
+          allOf:
+            - if: { required: [velocities_m_per_s] }
+              then: { not: { required: [angles_deg] } }
+              else: { required: [angles_deg] }
           properties:
             velocities_m_per_s: { type: array, minItems: 1, maxItems: 200, items: { type: number, exclusiveMinimum: 0, maximum: 100 } }
             angles_deg: { type: array, minItems: 1, maxItems: 200, items: { type: number, minimum: 0, maximum: 80 } }
     DropFramesRequest:
       examples:
         - { material: "gamma-alumina", height_m: 0.3, frames_png: { around_impact: 2, tile_px: 64 } }
+      allOf:
+        - if: { not: { required: [material] } }
+          then: { required: [diameter_m, density_kg_m3, law] }
+        - if: { required: [height_m] }
+          then: { not: { required: [impact_velocity_m_per_s] } }
       type: object
       additionalProperties: false
       properties:
@@ -1652,6 +1689,9 @@ components:
     ImpactRequest:
       examples:
         - { material: "gamma-alumina", law: { type: "elastic-plastic" }, velocity_m_per_s: 5 }
+      allOf:
+        - if: { not: { required: [material] } }
+          then: { required: [diameter_m, density_kg_m3, law] }
       type: object
       additionalProperties: false
       properties:
@@ -1785,6 +1825,9 @@ components:
     CompressionRequest:
       examples:
         - { material: "zeolite-13x", diameter_m: 0.00168, breakage: { enabled: false }, program: { steps: [{ type: "cycle", count: 20, steps: [{ type: "load", speed_m_per_s: 2.0e-05, until: { force_n: 7 } }, { type: "unload", speed_m_per_s: 2.0e-05, until: { force_n: 0 } }] }] } }
+      allOf:
+        - if: { not: { required: [material] } }
+          then: { required: [diameter_m, law] }
       type: object
       additionalProperties: false
       required: [program]
@@ -1974,9 +2017,10 @@ components:
       additionalProperties: false
       required: [diameter_m, poisson_ratio]
       description: "the curve once, as arrays (curve) or as CSV text (csv, with columns displacement_m and force_n and an optional units row)"
-      oneOf:
-        - { required: [curve] }
-        - { required: [csv] }
+      allOf:
+        - if: { required: [curve] }
+          then: { not: { required: [csv] } }
+          else: { required: [csv] }
       properties:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }

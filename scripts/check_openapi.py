@@ -6,7 +6,7 @@
 2. PyYAML (a YAML 1.1 parser, as openapi-generator's SnakeYAML) reads /openapi.yaml to
    the same data as the server's YAML 1.2 reading served at /openapi.json;
 3. every free text (description, summary, title) is quoted or block style, so that no
-   parser can split it into keys.
+   parser can split it into keys, and no mapping has a key twice.
 Exits non-zero naming every difference.
 """
 
@@ -45,8 +45,12 @@ def differences(a, b, at=""):
 
 
 def plain_texts(node, at=""):
-    """Free texts written as plain scalars (a ':' or ',' in them can split them)."""
+    """Free texts written as plain scalars (a ':' or ',' in them can split them), and keys
+    written twice in one mapping."""
     if isinstance(node, yaml.MappingNode):
+        keys = [k.value for k, _ in node.value]
+        for k in sorted({k for k in keys if keys.count(k) > 1}):
+            yield f"{at}/{k} (line {node.start_mark.line + 1}): the key appears twice; parsers keep different ones"
         for k, v in node.value:
             here = f"{at}/{k.value}"
             if k.value in TEXT_KEYS and isinstance(v, yaml.ScalarNode) and v.style is None:

@@ -65,9 +65,16 @@ rm -rf target/python-client && mkdir -p target/python-client
 "$OAVENV/bin/pip" install -q --disable-pip-version-check target/python-client/granulab-client
 "$OAVENV/bin/python" examples/client_quickstart.py "http://127.0.0.1:$PORT"
 # ---- end issue 26 block ----
-timeout 600 "$VENV/bin/schemathesis" run "http://127.0.0.1:$PORT/openapi.yaml" \
-  --checks not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance \
-  --max-examples 100 --seed 1 --request-timeout 15 --no-color
+# ---- service issue, defect 7: every check schemathesis has, two seeds, 0 failures;
+# positive_data_acceptance replaced by the hooks' check that also admits the refusals the
+# spec states in words (scripts/schemathesis_hooks.py); settings in schemathesis.toml ----
+for SEED in 1 2; do
+  echo "== schemathesis --checks all, seed $SEED"
+  SCHEMATHESIS_HOOKS=scripts.schemathesis_hooks PYTHONPATH=. timeout 600 "$VENV/bin/schemathesis" \
+    run "http://127.0.0.1:$PORT/openapi.yaml" --checks all --exclude-checks positive_data_acceptance \
+    --max-examples 100 --seed "$SEED" --request-timeout 15 --no-color --workers 1
+done
+# ---- end defect 7 block ----
 echo "== examples/compression_cycles.sh against the same server"
 bash examples/compression_cycles.sh "http://127.0.0.1:$PORT"
 echo "== examples/drop_series.sh against the same server"

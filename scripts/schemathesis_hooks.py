@@ -1,0 +1,64 @@
+"""schemathesis hooks of the test command (service issue, defect 7).
+
+Every request the spec allows must be served, or refused by a rule the spec states in
+words where JSON Schema cannot say it: rules that compare values with each other or
+with the computation's budget, or that read the content of a measured curve or film.
+`positive_data_served_or_refused_by_a_stated_rule` replaces schemathesis's
+`positive_data_acceptance` with exactly that: a schema-valid request answered other
+than 2xx, or 422 for a reason not in STATED_RULES, fails. 503 `Busy` (a full queue,
+`Retry-After`) is load, not a refusal.
+
+    SCHEMATHESIS_HOOKS=scripts.schemathesis_hooks schemathesis run … \
+      --checks all --exclude-checks positive_data_acceptance
+"""
+
+import re
+
+import schemathesis
+from schemathesis.specs.openapi.checks import requires_case_meta, skips_on_unexpected_http_status
+
+# Each: (the rule as the spec states it, a pattern of the server's message for it).
+STATED_RULES = [
+    ("a request too large for one computation is refused before computing, naming the estimate",
+     r"would (record|take) about .*(may|can) (record|take) at most|fixed steps in all .*at most .* per sweep"
+     r"|points requested; at most .* per sweep"),
+    ("max_drops below valid_drops", r"is fewer than valid_drops"),
+    ("a scene outside the laws' small-strain validity (s_max/R above 0.5)", r"s_max/R"),
+    ("without a material preset: diameter, density and law, a breakage force, a series' variability",
+     r"without a material preset"),
+]
+# Routes whose refusals read the content of a measured curve or film (stated in the spec:
+# a curve that is not a compression test, a film that is not readable or shows no granule).
+CONTENT_ROUTES = {"/api/v1/compression/analysis", "/api/v1/drop/analysis"}
+_PATTERNS = [re.compile(p) for _, p in STATED_RULES]
+
+
+def _unstated(problem):
+    errors = problem.get("errors") or [{"field": "", "message": problem.get("detail", "")}]
+    return [e for e in errors if not any(p.search(str(e.get("message", ""))) for p in _PATTERNS)]
+
+
+@schemathesis.check
+@skips_on_unexpected_http_status
+@requires_case_meta
+def positive_data_served_or_refused_by_a_stated_rule(ctx, response, case):
+    if not case.meta.generation.mode.is_positive:
+        return None
+    status = response.status_code
+    if 200 <= status < 300 or status == 503:
+        return None
+    if status == 422:
+        try:
+            problem = response.json()
+        except ValueError:
+            problem = {"detail": response.text}
+        if case.operation.path in CONTENT_ROUTES:
+            return None
+        unstated = _unstated(problem)
+        if not unstated:
+            return None
+        raise AssertionError(
+            "A schema-valid request was refused for a reason the spec does not state: "
+            + "; ".join(f"{e.get('field')}: {e.get('message')}" for e in unstated)
+        )
+    raise AssertionError(f"A schema-valid request was answered {status}: {response.text[:300]}")
