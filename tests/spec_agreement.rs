@@ -62,6 +62,12 @@ async fn requests_the_server_refuses_the_spec_refuses_too() {
             "/sweep",
         ),
         (
+            "/api/v1/drop",
+            json!({"material": "gamma-alumina", "height_m": 0.1, "impact_velocity_m_per_s": 1}),
+            "/impact_velocity_m_per_s",
+        ),
+        ("/api/v1/impact", json!({"law": {"type": "hertz"}}), "/diameter_m"),
+        (
             "/api/v1/dem-export",
             json!({"material": "gamma-alumina", "code": "yade", "model": "hertz", "velocities_m_per_s": [2]}),
             "/model",
