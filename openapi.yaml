@@ -74,7 +74,7 @@ paths:
       operationId: static_file
       summary: "Files of the web page (app.js, style.css, index.html)"
       parameters:
-        - { name: file, in: path, required: true, schema: { type: string } }
+        - { name: file, in: path, required: true, schema: { type: string, enum: [app.js, style.css, index.html] } }
       responses:
         "200":
           description: "The file."
@@ -107,7 +107,7 @@ paths:
           required: true
           schema:
             type: string
-            examples: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse]
+            enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse]
       responses:
         "200":
           description: "The preset."
@@ -508,7 +508,8 @@ components:
         samples, no Hertz part); a film that is not a readable PNG, ZIP or frame table, or
         shows no granule to track over enough frames.
         Without a material preset a granule needs its diameter, density and law, and what
-        the preset would give: a breakage force for breakage, the variability of a series.
+        the preset would give: a breakage force for breakage, the variability of a series,
+        and every parameter of its law the preset has no value for.
       content:
         application/problem+json:
           schema: { $ref: "#/components/schemas/Problem" }

@@ -26,6 +26,8 @@ STATED_RULES = [
     ("a scene outside the laws' small-strain validity (s_max/R above 0.5)", r"s_max/R"),
     ("without a material preset: diameter, density and law, a breakage force, a series' variability",
      r"without a material preset"),
+    ("a law's parameter the preset has no value for is required",
+     r"is required for this law \(the preset has no value for it\)"),
 ]
 # Routes whose refusals read the content of a measured curve or film (stated in the spec:
 # a curve that is not a compression test, a film that is not readable or shows no granule).
