@@ -1928,7 +1928,7 @@ components:
       additionalProperties: false
       properties:
         sampling_hz: { type: number, minimum: 1, maximum: 100000, default: 1000 }
-        frame_stiffness_n_per_m: { type: number, exclusiveMinimum: 0, maximum: 1.0e+12 }
+        frame_stiffness_n_per_m: { type: number, minimum: 1, maximum: 1.0e+12, description: "the load frame's stiffness in series with the granule, N/m (testing machines: about 1e5 to 1e9)" }
         force_noise_n: { type: number, minimum: 0, maximum: 100, default: 0 }
         force_resolution_n: { type: number, minimum: 0, maximum: 10, default: 0 }
         seed: { type: integer, minimum: 0, default: 1 }

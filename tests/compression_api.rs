@@ -583,3 +583,24 @@ async fn table7_equivalent_restitution_on_the_rig_calibration_round_trip() {
         assert!((e - e_eq).abs() < 0.02, "{id}: e_eq = {e}");
     }
 }
+
+/// A frame far softer than any testing machine (schemathesis found 5e-324 N/m, whose
+/// compliance overflows) is refused at its field; the softest allowed frame, 1 N/m, ends
+/// every step at the rig's position limit (the punch travels F/k_frame before the granule
+/// carries F) instead of running past it and filling the memory.
+#[tokio::test]
+async fn a_frame_softer_than_any_machine_is_refused_and_the_softest_allowed_ends_at_the_position_limit() {
+    let program = json!({"steps": [{"type": "cycle", "count": 3, "steps": load_unload(5.0)}]});
+    let body = json!({"material": "zeolite-13x", "program": program, "machine": {"frame_stiffness_n_per_m": 5e-324}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), vec!["/machine/frame_stiffness_n_per_m"], "{v}");
+    let body = json!({"material": "zeolite-13x", "program": program, "machine": {"frame_stiffness_n_per_m": 1.0}, "breakage": {"enabled": false}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["end_reason"], "position_limit", "{v}");
+    // with 1 N/m in series the punch reaches half the diameter, 0.84 mm, at about 0.84 mN:
+    // the granule never carries more than that
+    let f_max = v["summary"]["max_force_n"].as_f64().unwrap();
+    assert!(f_max < 1e-3 * 1.01, "{f_max}");
+}

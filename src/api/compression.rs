@@ -314,7 +314,7 @@ fn machine(m: &MachineSpec, c: &mut Checker) -> Machine {
         sampling_hz: c.range("/machine/sampling_hz", m.sampling_hz.unwrap_or(1000.0), 1.0, 1e5, false),
         frame_stiffness: m
             .frame_stiffness_n_per_m
-            .map(|k| c.range("/machine/frame_stiffness_n_per_m", k, 0.0, 1e12, true)),
+            .map(|k| c.range("/machine/frame_stiffness_n_per_m", k, 1.0, 1e12, false)),
         force_noise: c.range(
             "/machine/force_noise_n",
             m.force_noise_n.unwrap_or(0.0),

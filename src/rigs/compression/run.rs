@@ -661,7 +661,11 @@ impl Rig<'_> {
                 self.event(EventKind::BreakDetected, self.st.t, self.st.s, self.st.f);
                 return StepEnd::Test(self.detected());
             }
-            let Some(s) = self.solve_force(f, 1.0).filter(|s| *s <= self.x_max) else {
+            let c = self.compliance();
+            let Some(s) = self
+                .solve_force(f, 1.0)
+                .filter(|s| *s <= self.x_max && s + f * c <= self.x_max)
+            else {
                 let s = self.solve_position(self.x_max, 1.0);
                 self.move_to(self.st.t + dt, self.x_max, s, 1.0);
                 return StepEnd::Test(self.position_limit());
@@ -675,6 +679,9 @@ impl Rig<'_> {
             }
             if f >= target {
                 return StepEnd::Done;
+            }
+            if let Some(end) = self.over_budget() {
+                return StepEnd::Test(end);
             }
         }
     }
@@ -719,6 +726,9 @@ impl Rig<'_> {
                     self.fully_unloaded();
                 }
                 return StepEnd::Done;
+            }
+            if let Some(end) = self.over_budget() {
+                return StepEnd::Test(end);
             }
         }
     }
