@@ -1304,6 +1304,7 @@ components:
       - $ref: '#/components/schemas/LawKelvinVoigt'
       - $ref: '#/components/schemas/LawMaxwell'
       - $ref: '#/components/schemas/LawHertzDamped'
+      - $ref: '#/components/schemas/LawPowerLawPlastic'
     LawElasticPerfectlyPlastic:
       additionalProperties: false
       description: 'Elastic-perfectly plastic (force-continuous). Equations: Eq. 41 made force-continuous, corrected Eq. 42 (PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart. Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
@@ -1434,6 +1435,52 @@ components:
       required:
       - type
       title: Viscoelastic Hertz (Brilliantov et al. 1996)
+      type: object
+    LawPowerLawPlastic:
+      additionalProperties: false
+      description: 'Power-law plastic (beyond the paper; Edinburgh-type loading and unloading). Equations: not the paper''s: F = k₁δⁿ per contact, k₁ = 2πR p_F δ_ref^{1−n}, δ_ref = R/100 (mean pressure p_F(δ/δ_ref)^{n−1} on the truncated contact of Eq. 33; n = 1 is Eq. 35); unloading F = k₁/λ_P (δⁿ − δ_pⁿ), δ_pⁿ = (1 − λ_P)δ_maxⁿ (Thakur et al. 2014 without adhesion). Validity: small strain (as the plastic law); fitted to Table 6 for zeolite 13X between 2.2 and 11.2 N: outside the fitted force range the rise of the flow pressure is an extrapolation.'
+      properties:
+        flow_exponent:
+          description: 'exponent n of the loading branch F ∝ δⁿ: 1 constant flow pressure (Eq. 35), above 1 a pressure rising with the contact size; default: the preset''s'
+          maximum: 3.0
+          minimum: 1.0
+          type: number
+        flow_pressure_pa:
+          description: 'flow pressure p_F at the reference overlap δ_ref = R/100, Pa; default: the preset''s (zeolite-13x-table6: fitted to Table 6)'
+          exclusiveMinimum: 0.0
+          maximum: 100000000000.0
+          type: number
+        modulus_exponent:
+          description: 'hertzian unloading: β of the unloading modulus E*(a_max/(R/10))^β, rising with the contact size (0: constant E*); default: the preset''s, else 0'
+          maximum: 2.0
+          minimum: 0.0
+          type: number
+        plasticity_ratio:
+          description: 'power unloading: λ_P = k₁/k₂, 1 nonlinear elastic, towards 0 rigid-plastic; default: the preset''s'
+          exclusiveMinimum: 0.0
+          maximum: 1.0
+          type: number
+        poisson_ratio:
+          description: 'granule Poisson ratio ν1; default: the preset''s ν1 (0.25, assumed: the paper gives none)'
+          exclusiveMaximum: 0.5
+          minimum: 0.0
+          type: number
+        type:
+          const: power-law-plastic
+        unloading:
+          description: 'power: F = k₁/λ_P (δⁿ − δ_pⁿ) (Edinburgh); hertzian: Hertz with E* from the flattened contact of radius a_max (R_p = 4E* a_max³/(3F_max)); default: power when plasticity_ratio is given, else the preset''s'
+          enum:
+          - power
+          - hertzian
+          type: string
+        youngs_modulus_pa:
+          description: 'granule Young''s modulus E1; E* follows Eq. (4) with the target, Pa; default: the preset''s E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)'
+          exclusiveMinimum: 0.0
+          maximum: 10000000000000.0
+          type: number
+      required:
+      - type
+      title: Power-law plastic (beyond the paper; Edinburgh-type loading and unloading)
       type: object
     LawKelvinVoigt:
       additionalProperties: false

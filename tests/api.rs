@@ -173,7 +173,7 @@ async fn read_routes_match_their_schemas() {
     let (_, _, b) = get("/api/v1/models").await;
     let models: Value = serde_json::from_slice(&b).unwrap();
     assert_schema("Models", &models);
-    assert_eq!(models["laws"].as_array().unwrap().len(), 9);
+    assert_eq!(models["laws"].as_array().unwrap().len(), 10);
     assert_eq!(models["integrators"].as_array().unwrap().len(), 7);
     let verlet = models["integrators"]
         .as_array()

@@ -104,7 +104,7 @@ pub fn resolve(
         }
         return Err(ApiError::field(
             "/cyclic_hardening/enabled",
-            "Eq. 54 needs a law with an elastic modulus E* (elastic-plastic, elastic-perfectly-plastic, thornton, hertz) or the plastic law with a linear unloading",
+            "Eq. 54 needs a law with an elastic modulus E* (elastic-plastic, elastic-perfectly-plastic, thornton, hertz) the plastic law with a linear unloading, or power-law-plastic",
         ));
     };
     let report = json!({

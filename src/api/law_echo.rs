@@ -1,6 +1,7 @@
 //! The law of a response: the core law with the effective constants it was built with.
 
 use crate::contact::elastic_perfectly_plastic::PlasticGeometry;
+use crate::contact::power_law_plastic::PowerUnloading;
 use crate::contact::unloading::Unloading;
 use crate::contact::walton_braun::WaltonBraunUnloading;
 use crate::contact::{AnyLaw, ContactEnd};
@@ -61,6 +62,18 @@ pub fn law_json(law: &AnyLaw) -> Value {
         AnyLaw::Maxwell(m) => {
             json!({"type": "maxwell", "stiffness_n_per_m": m.stiffness, "damping_n_s_per_m": m.damping})
         }
+        AnyLaw::PowerLawPlastic(l) => json!({
+            "type": "power-law-plastic",
+            "effective_radius_m": l.radius,
+            "flow_pressure_pa": l.flow_pressure,
+            "flow_exponent": l.exponent,
+            "unloading": match l.unloading {
+                PowerUnloading::Power { plasticity_ratio } => json!({"type": "power", "plasticity_ratio": plasticity_ratio}),
+                PowerUnloading::Hertzian { e_star, modulus_exponent } => json!({"type": "hertzian", "effective_modulus_paper_pa": e_star, "modulus_exponent": modulus_exponent}),
+            },
+            "loading_coefficient_n_per_m_pow_n": l.loading_coefficient(),
+            "beyond_the_paper": true,
+        }),
         AnyLaw::HertzDamped(h) => {
             json!({"type": "hertz-damped", "effective_modulus_paper_pa": h.e_star, "effective_radius_m": h.radius, "dissipation_time_s": h.dissipation_time, "contact_end": end_name(h.end)})
         }

@@ -8,6 +8,7 @@ use super::hertz_damped::HertzDamped;
 use super::kelvin_voigt::KelvinVoigt;
 use super::maxwell::Maxwell;
 use super::plastic::Plastic;
+use super::power_law_plastic::PowerLawPlastic;
 use super::thornton::Thornton;
 use super::walton_braun::WaltonBraun;
 use super::{ContactEnd, History, Kinematics, NormalLaw};
@@ -34,6 +35,8 @@ pub enum AnyLaw {
     Maxwell(Maxwell),
     /// Brilliantov viscoelastic Hertz.
     HertzDamped(HertzDamped),
+    /// Beyond the paper: flow pressure rising with the contact size (Edinburgh-type).
+    PowerLawPlastic(PowerLawPlastic),
 }
 
 impl AnyLaw {
@@ -76,6 +79,7 @@ impl AnyLaw {
             AnyLaw::KelvinVoigt(l) => AnyLaw::KelvinVoigt(KelvinVoigt::new(f * l.stiffness, l.damping, l.end)?),
             AnyLaw::Maxwell(l) => AnyLaw::Maxwell(Maxwell::new(f * l.stiffness, l.damping)?),
             AnyLaw::Plastic(l) => AnyLaw::Plastic(l),
+            AnyLaw::PowerLawPlastic(l) => AnyLaw::PowerLawPlastic(l),
         })
     }
 
@@ -89,6 +93,7 @@ impl AnyLaw {
             AnyLaw::HertzDamped(l) => l.radius * s.max(0.0),
             AnyLaw::ElasticPlastic(l) => l.contact_radius_sq(s),
             AnyLaw::Plastic(l) => l.contact_radius_sq(s),
+            AnyLaw::PowerLawPlastic(l) => l.contact_radius_sq(s),
             AnyLaw::ElasticPerfectlyPlastic(l) => l.contact_radius_sq(s),
             AnyLaw::Thornton(l) => l.as_elastic_perfectly_plastic().contact_radius_sq(s),
             AnyLaw::WaltonBraun(_) | AnyLaw::KelvinVoigt(_) | AnyLaw::Maxwell(_) => return None,
@@ -108,6 +113,7 @@ impl AnyLaw {
             AnyLaw::KelvinVoigt(_) => "kelvin-voigt",
             AnyLaw::Maxwell(_) => "maxwell",
             AnyLaw::HertzDamped(_) => "hertz-damped",
+            AnyLaw::PowerLawPlastic(_) => "power-law-plastic",
         }
     }
 
@@ -120,6 +126,7 @@ impl AnyLaw {
             | AnyLaw::ElasticPerfectlyPlastic(_)
             | AnyLaw::Thornton(_)
             | AnyLaw::Plastic(_) => "yield_pressure_pa",
+            AnyLaw::PowerLawPlastic(_) => "flow_pressure_pa",
             AnyLaw::WaltonBraun(_) => "loading_stiffness_n_per_m",
             AnyLaw::KelvinVoigt(_) | AnyLaw::Maxwell(_) => "stiffness_n_per_m",
         }
@@ -138,6 +145,7 @@ macro_rules! dispatch {
             AnyLaw::KelvinVoigt($l) => $e,
             AnyLaw::Maxwell($l) => $e,
             AnyLaw::HertzDamped($l) => $e,
+            AnyLaw::PowerLawPlastic($l) => $e,
         }
     };
 }

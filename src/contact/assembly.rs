@@ -13,6 +13,7 @@ use super::kelvin_voigt::KelvinVoigt;
 use super::law_table::LawParams;
 use super::maxwell::Maxwell;
 use super::plastic::Plastic;
+use super::power_law_plastic::{PowerLawPlastic, PowerUnloading};
 use super::thornton::Thornton;
 use super::unloading::Unloading;
 use super::walton_braun::WaltonBraun;
@@ -173,7 +174,11 @@ pub fn assemble(
 pub fn uses_modulus(law: &AnyLaw) -> bool {
     !matches!(
         law,
-        AnyLaw::WaltonBraun(_) | AnyLaw::KelvinVoigt(_) | AnyLaw::Maxwell(_) | AnyLaw::Plastic(_)
+        AnyLaw::WaltonBraun(_)
+            | AnyLaw::KelvinVoigt(_)
+            | AnyLaw::Maxwell(_)
+            | AnyLaw::Plastic(_)
+            | AnyLaw::PowerLawPlastic(_)
     )
 }
 
@@ -315,6 +320,7 @@ impl Builder<'_> {
                 )
             }
             "walton-braun" => self.walton_braun(),
+            "power-law-plastic" => self.power_law_plastic(),
             "kelvin-voigt" => {
                 let (k, c) = self.pair("stiffness_n_per_m", "damping_n_s_per_m")?;
                 wrap(
@@ -340,6 +346,71 @@ impl Builder<'_> {
             }
             other => unreachable!("law {other} is in the table but not built"),
         }
+    }
+
+    /// The power-law plastic law: each parameter as given or the preset's default law's;
+    /// `hertzian` unloading takes E* from E1, ν1 (given or the preset's) and the partner.
+    fn power_law_plastic(&self) -> Built {
+        let preset = match self.preset.default_law {
+            Some(AnyLaw::PowerLawPlastic(l)) => Some(l),
+            _ => None,
+        };
+        let p = self.need("flow_pressure_pa", preset.map(|l| l.flow_pressure));
+        let n = self.need("flow_exponent", preset.map(|l| l.exponent));
+        let (p, n) = match (p, n) {
+            (Ok(p), Ok(n)) => (p, n),
+            (p, n) => return Err([p.err(), n.err()].into_iter().flatten().flatten().collect()),
+        };
+        let lambda = self.params.number("plasticity_ratio");
+        let hertzian_default = preset.is_some_and(|l| l.plasticity_ratio().is_none()) && lambda.is_none();
+        let kind = self
+            .params
+            .choice("unloading")
+            .unwrap_or(if hertzian_default { "hertzian" } else { "power" });
+        let unloading = match kind {
+            "hertzian" => {
+                if lambda.is_some() {
+                    return Err(vec![ParameterProblem {
+                        parameter: "plasticity_ratio",
+                        message: "applies to the power unloading only; this law unloads hertzian (set \"unloading\": \"power\" or leave the ratio out)".into(),
+                    }]);
+                }
+                let given =
+                    self.params.number("youngs_modulus_pa").is_some() || self.params.number("poisson_ratio").is_some();
+                let fitted = preset.and_then(|l| match l.unloading {
+                    PowerUnloading::Hertzian {
+                        e_star,
+                        modulus_exponent,
+                    } => Some((e_star, modulus_exponent)),
+                    PowerUnloading::Power { .. } => None,
+                });
+                let e_star = match fitted {
+                    Some((e, _)) if !given => e,
+                    _ => self.e_star()?,
+                };
+                let modulus_exponent = self
+                    .params
+                    .number("modulus_exponent")
+                    .or(fitted.map(|f| f.1))
+                    .unwrap_or(0.0);
+                PowerUnloading::Hertzian {
+                    e_star,
+                    modulus_exponent,
+                }
+            }
+            _ => PowerUnloading::Power {
+                plasticity_ratio: self
+                    .need("plasticity_ratio", lambda.or(preset.and_then(|l| l.plasticity_ratio())))?,
+            },
+        };
+        PowerLawPlastic::new(self.radius, p, n, unloading)
+            .map(|l| {
+                (
+                    AnyLaw::PowerLawPlastic(l),
+                    "p_F, n and the unloading as given or from the preset's fit (not the paper's law)",
+                )
+            })
+            .map_err(|e| vec![e.into()])
     }
 
     /// Two required parameters, both reported when missing.

@@ -330,6 +330,58 @@ pub const LAWS: &[LawEntry] = &[
         ],
         validity: SMALL_STRAIN,
     },
+    LawEntry {
+        name: "power-law-plastic",
+        title: "Power-law plastic (beyond the paper; Edinburgh-type loading and unloading)",
+        equations: "not the paper's: F = k₁δⁿ per contact, k₁ = 2πR p_F δ_ref^{1−n}, δ_ref = R/100 (mean pressure p_F(δ/δ_ref)^{n−1} on the truncated contact of Eq. 33; n = 1 is Eq. 35); unloading F = k₁/λ_P (δⁿ − δ_pⁿ), δ_pⁿ = (1 − λ_P)δ_maxⁿ (Thakur et al. 2014 without adhesion)",
+        params: &[
+            number(
+                "flow_pressure_pa",
+                "Pa",
+                0.0,
+                1e11,
+                true,
+                "the preset's (zeolite-13x-table6: fitted to Table 6)",
+                "flow pressure p_F at the reference overlap δ_ref = R/100",
+            ),
+            number(
+                "flow_exponent",
+                "1",
+                1.0,
+                3.0,
+                false,
+                "the preset's",
+                "exponent n of the loading branch F ∝ δⁿ: 1 constant flow pressure (Eq. 35), above 1 a pressure rising with the contact size",
+            ),
+            number(
+                "plasticity_ratio",
+                "1",
+                0.0,
+                1.0,
+                true,
+                "the preset's",
+                "power unloading: λ_P = k₁/k₂, 1 nonlinear elastic, towards 0 rigid-plastic",
+            ),
+            choice(
+                "unloading",
+                &["power", "hertzian"],
+                "power when plasticity_ratio is given, else the preset's",
+                "power: F = k₁/λ_P (δⁿ − δ_pⁿ) (Edinburgh); hertzian: Hertz with E* from the flattened contact of radius a_max (R_p = 4E* a_max³/(3F_max))",
+            ),
+            E1,
+            NU1,
+            number(
+                "modulus_exponent",
+                "1",
+                0.0,
+                2.0,
+                false,
+                "the preset's, else 0",
+                "hertzian unloading: β of the unloading modulus E*(a_max/(R/10))^β, rising with the contact size (0: constant E*)",
+            ),
+        ],
+        validity: "small strain (as the plastic law); fitted to Table 6 for zeolite 13X between 2.2 and 11.2 N: outside the fitted force range the rise of the flow pressure is an extrapolation",
+    },
 ];
 
 /// The law of this name.

@@ -21,6 +21,7 @@ pub mod law_table;
 pub mod maxwell;
 pub mod path_work;
 pub mod plastic;
+pub mod power_law_plastic;
 pub mod tangential;
 pub mod thornton;
 pub mod unloading;

@@ -26,10 +26,14 @@ use crate::math::Real;
 /// The elastic curve of the reloads.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ElasticBranch {
-    /// Eq. 54 with c = E*√d/6, N/m^{3/2}.
-    Hertz {
-        /// c of Eq. 54, N/m^{3/2}.
+    /// Eq. 54, F = c[(s_el + P)^e − P^e]: e = 3/2 and c = E*√d/6 (N/m^{3/2}) for the
+    /// Hertz-type laws; e = n and c = k₂/2ⁿ for the power-law plastic law (its unloading
+    /// branch in total displacement).
+    Power {
+        /// c, N/m^e.
         coefficient: Real,
+        /// e.
+        exponent: Real,
     },
     /// A straight line of this stiffness (the plastic law's unloading, both contacts in
     /// series), N/m.
@@ -91,9 +95,9 @@ impl Hardening {
     /// Eq. 54 inverted: the elastic displacement at force f on a contact flattened by P.
     pub fn elastic_displacement(&self, f: Real, prior: Real) -> Real {
         match self.elastic {
-            ElasticBranch::Hertz { coefficient } => {
-                let p32 = prior.max(0.0).powf(1.5);
-                (f.max(0.0) / coefficient + p32).powf(2.0 / 3.0) - prior.max(0.0)
+            ElasticBranch::Power { coefficient, exponent } => {
+                let pe = prior.max(0.0).powf(exponent);
+                (f.max(0.0) / coefficient + pe).powf(1.0 / exponent) - prior.max(0.0)
             }
             ElasticBranch::Linear { stiffness } => f.max(0.0) / stiffness,
         }
@@ -105,9 +109,9 @@ impl Hardening {
             return 0.0;
         }
         match self.elastic {
-            ElasticBranch::Hertz { coefficient } => {
+            ElasticBranch::Power { coefficient, exponent } => {
                 let p = prior.max(0.0);
-                coefficient * ((s_el + p).powf(1.5) - p.powf(1.5))
+                coefficient * ((s_el + p).powf(exponent) - p.powf(exponent))
             }
             ElasticBranch::Linear { stiffness } => stiffness * s_el,
         }
@@ -117,7 +121,9 @@ impl Hardening {
     /// flattened by P, ¼E*√(d(s_el + P)) = (3/2)c√(s_el + P), N/m.
     pub fn elastic_stiffness(&self, s_el: Real, prior: Real) -> Real {
         match self.elastic {
-            ElasticBranch::Hertz { coefficient } => 1.5 * coefficient * (s_el.max(0.0) + prior.max(0.0)).sqrt(),
+            ElasticBranch::Power { coefficient, exponent } => {
+                exponent * coefficient * (s_el.max(0.0) + prior.max(0.0)).powf(exponent - 1.0)
+            }
             ElasticBranch::Linear { stiffness } => stiffness,
         }
     }
@@ -204,10 +210,12 @@ impl Hardening {
     /// The hardening of a granule of diameter `d` (m) with exponent α and, when given, the
     /// first cycle's plastic displacement (m): Eq. 54 for the laws with the paper's E*
     /// (elastic-plastic, elastic-perfectly plastic, Thornton, Hertz), the straight
-    /// unloading line for the plastic law (yield at F = 0). `None` for other laws.
+    /// unloading line for the plastic law and the unloading branch for the power-law
+    /// plastic law (both yield at F = 0). `None` for other laws.
     pub fn of(law: &AnyLaw, d: Real, alpha: Real, first_plastic: Option<Real>) -> Option<Hardening> {
-        let hertz = |e_star: Real| ElasticBranch::Hertz {
+        let hertz = |e_star: Real| ElasticBranch::Power {
             coefficient: e_star * d.sqrt() / 6.0,
+            exponent: 1.5,
         };
         let (elastic, yield_force) = match law {
             AnyLaw::ElasticPlastic(l) => (hertz(l.yield_point.e_star), l.yield_point.yield_force()),
@@ -226,6 +234,13 @@ impl Hardening {
                 ),
                 _ => return None,
             },
+            AnyLaw::PowerLawPlastic(l) => (
+                ElasticBranch::Power {
+                    coefficient: l.unloading_coefficient() / 2f64.powf(l.exponent),
+                    exponent: l.exponent,
+                },
+                0.0,
+            ),
             _ => return None,
         };
         (alpha > 0.0).then_some(Hardening {

@@ -12,6 +12,7 @@
 
 pub mod analysis;
 pub mod creep;
+pub mod fit;
 pub mod hardening;
 pub mod machine;
 pub mod program;
