@@ -267,6 +267,35 @@ paths:
         "415": { $ref: "#/components/responses/Problem" }
         "422": { $ref: "#/components/responses/Problem" }
         "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/compression/fit:
+    post:
+      summary: A granule's law fitted to a user's cyclic compression test
+      description: |
+        Per-cycle rows (amplitude, cycles at it, the first cycle's W_L, W_el, e_eq or plastic
+        displacement, any of them) and a law family; the rig runs the rows' program
+        (0.02 mm/s, 200 Hz, stiff frame, hardening of the repeats by Eq. 57 when
+        saturation_alpha is given) and Nelder–Mead fits the family's parameters (at most 800
+        rig runs). Returns the fitted law as a `law` object ready for /impact, /drop,
+        /compression and /dem-export, each parameter with its standard uncertainty
+        (s²(JᵀJ)⁻¹), the model and residuals per row and the fit's quality. Families:
+        power-law-plastic (power unloading: p_F, n, λ_P) and power-law-plastic-hertzian
+        (Hertzian unloading: p_F, n, E*, β); neither is a law of the paper.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/CompressionFitRequest" }
+      responses:
+        "200":
+          description: The fit.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/CompressionFit" }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop:
     post:
       summary: One drop on the free-fall rig (fall through air, impact, rebound, filmed)
@@ -1753,6 +1782,61 @@ components:
               type: number
               exclusiveMinimum: 0
               description: "s_pl,1, both contacts, m; below half the diameter. The first unloading of a fresh contact then ends at it (a straight line from the top). Default: the preset's (zeolite 13X: 22 µm, Fig. 27) when the diameter and the first force criterion are within 5 % of the paper's test (1.68 mm, 7 N), else the law's own first cycle."
+    CompressionFitRequest:
+      type: object
+      additionalProperties: false
+      required: [diameter_m, family, rows]
+      properties:
+        diameter_m: { type: number, exclusiveMinimum: 0.000001, maximum: 0.1 }
+        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000, default: 1000, description: "for the mass only" }
+        family: { type: string, enum: [power-law-plastic, power-law-plastic-hertzian] }
+        saturation_alpha: { type: number, minimum: 0.1, maximum: 10, description: "α of Eq. 57 for the repeats at an amplitude; absent: the repeats do not harden" }
+        relative_uncertainty: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "of the works and displacements (residuals are log ratios over it)" }
+        restitution_uncertainty: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01 }
+        rows:
+          type: array
+          minItems: 1
+          maxItems: 50
+          description: "in the order run, at most 200 cycles in all and at least 4 measured values"
+          items:
+            type: object
+            additionalProperties: false
+            required: [amplitude_n]
+            properties:
+              amplitude_n: { type: number, exclusiveMinimum: 0, maximum: 10000 }
+              repeats: { type: integer, minimum: 1, maximum: 50, default: 1 }
+              loading_work_j: { type: number, exclusiveMinimum: 0, maximum: 1000 }
+              elastic_work_j: { type: number, exclusiveMinimum: 0, maximum: 1000 }
+              equivalent_restitution: { type: number, minimum: 0, maximum: 1 }
+              plastic_displacement_m: { type: number, exclusiveMinimum: 0, maximum: 1000 }
+    CompressionFit:
+      type: object
+      required: [law, parameters, residuals, quality, method, warnings]
+      properties:
+        law: { $ref: "#/components/schemas/Law" }
+        parameters:
+          type: array
+          items:
+            type: object
+            required: [name, value, std]
+            properties:
+              name: { type: string }
+              value: { type: number }
+              std: { type: number }
+        residuals: { type: array, items: { type: object } }
+        quality:
+          type: object
+          required: [chi_square, observations, degrees_of_freedom, evaluations, max_evaluations, converged]
+          properties:
+            chi_square: { type: number }
+            observations: { type: integer }
+            degrees_of_freedom: { type: integer }
+            reduced_chi_square: { type: [number, "null"] }
+            evaluations: { type: integer }
+            max_evaluations: { type: integer }
+            converged: { type: boolean }
+        method: { type: string }
+        warnings: { type: array, items: { type: string } }
     CompressionResponse:
       type: object
       required: [end_reason, end_detail, curve, events, cycles, summary, model_report, model, solver]

@@ -112,6 +112,10 @@ async fn every_documented_route_answers() {
                 json!({"material": "gamma-alumina", "height_m": 0.05})
             } else if path.ends_with("impact") {
                 json!({"material": "gamma-alumina"})
+            } else if path.ends_with("compression/fit") {
+                json!({"diameter_m": 1.6e-3, "family": "power-law-plastic", "rows": [
+                    {"amplitude_n": 2, "loading_work_j": 1.5e-5, "elastic_work_j": 5e-6},
+                    {"amplitude_n": 5, "loading_work_j": 5e-5, "elastic_work_j": 1.7e-5}]})
             } else if path.ends_with("analysis") {
                 let s: Vec<f64> = (0..50).map(|i| i as f64 * 1e-7).collect();
                 let f: Vec<f64> = s.iter().map(|x| 1e9 * x * x.sqrt()).collect();

@@ -2,6 +2,7 @@
 //! serialize. One `app()` is shared by the binary and the tests.
 
 pub mod compression;
+pub mod compression_fit;
 pub mod compression_hardening;
 pub mod compute;
 pub mod dem_export;
@@ -58,6 +59,7 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("post", "/api/v1/compression", post(compression::post)),
         ("post", "/api/v1/compression/series", post(compression::post_series)),
         ("post", "/api/v1/compression/analysis", post(compression::post_analysis)),
+        ("post", "/api/v1/compression/fit", post(compression_fit::post)),
         ("post", "/api/v1/drop", post(drop::post)),
         ("post", "/api/v1/dem-export", post(dem_export::post)),
         ("post", "/api/v1/drop/series", post(drop_series::post_series)),

@@ -1,0 +1,224 @@
+//! `POST /api/v1/compression/fit`: a law fitted to a user's cyclic test given as per-cycle
+//! rows (the core's `rigs::compression::fit`).
+
+use super::AppState;
+use super::error::ApiError;
+use super::json::ApiJson;
+use super::validate::Checker;
+use crate::contact::AnyLaw;
+use crate::contact::geometry::sphere_mass;
+use crate::contact::power_law_plastic::PowerUnloading;
+use crate::materials::library;
+use crate::rigs::compression::fit::{Family, Problem, Row, Scales, fit};
+use axum::extract::State;
+use axum::response::{IntoResponse, Response};
+use serde::Deserialize;
+use serde_json::{Value, json};
+
+/// One row: an amplitude, its cycles, the first cycle's measurements.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RowSpec {
+    /// N.
+    pub amplitude_n: f64,
+    /// Cycles at the amplitude (default 1).
+    pub repeats: Option<u32>,
+    /// J.
+    pub loading_work_j: Option<f64>,
+    /// J.
+    pub elastic_work_j: Option<f64>,
+    /// Eq. 61.
+    pub equivalent_restitution: Option<f64>,
+    /// m.
+    pub plastic_displacement_m: Option<f64>,
+}
+
+/// The request.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitRequest {
+    /// Granule diameter, m.
+    pub diameter_m: f64,
+    /// Density, kg/m³ (for W/m only; default 1000).
+    pub density_kg_m3: Option<f64>,
+    /// `power-law-plastic` (power unloading) or `power-law-plastic-hertzian`.
+    pub family: String,
+    /// α of the repeats' hardening (Eq. 57); absent: the repeats do not harden.
+    pub saturation_alpha: Option<f64>,
+    /// Relative uncertainty of the works and displacements (default 0.05).
+    pub relative_uncertainty: Option<f64>,
+    /// Uncertainty of e_eq (default 0.01).
+    pub restitution_uncertainty: Option<f64>,
+    /// The rows, in the order run.
+    pub rows: Vec<RowSpec>,
+}
+
+/// Largest number of rows, and of cycles in all.
+const MAX_ROWS: usize = 50;
+const MAX_CYCLES: u32 = 200;
+/// Rig runs of one fit.
+const MAX_EVALUATIONS: usize = 800;
+
+fn rows(req: &FitRequest, c: &mut Checker) -> Vec<Row> {
+    if req.rows.is_empty() || req.rows.len() > MAX_ROWS {
+        c.push("/rows", format!("{} rows; give 1 to {MAX_ROWS}", req.rows.len()));
+    }
+    let total: u32 = req.rows.iter().map(|r| r.repeats.unwrap_or(1)).sum();
+    if total > MAX_CYCLES {
+        c.push("/rows", format!("{total} cycles in all; at most {MAX_CYCLES}"));
+    }
+    let mut measured = 0;
+    let out = req
+        .rows
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let at = |k: &str| format!("/rows/{i}/{k}");
+            let amplitude = c.range(&at("amplitude_n"), r.amplitude_n, 0.0, 1e4, true);
+            let repeats = r.repeats.unwrap_or(1);
+            if !(1..=50).contains(&repeats) {
+                c.push(&at("repeats"), format!("{repeats} is out of range: allowed [1, 50]"));
+            }
+            let pos = |c: &mut Checker, k: &str, v: Option<f64>| v.map(|x| c.range(&at(k), x, 0.0, 1e3, true));
+            let row = Row {
+                amplitude,
+                repeats,
+                loading_work: pos(c, "loading_work_j", r.loading_work_j),
+                elastic_work: pos(c, "elastic_work_j", r.elastic_work_j),
+                restitution: r
+                    .equivalent_restitution
+                    .map(|e| c.range(&at("equivalent_restitution"), e, 0.0, 1.0, false)),
+                plastic_displacement: pos(c, "plastic_displacement_m", r.plastic_displacement_m),
+            };
+            measured += [
+                row.loading_work,
+                row.elastic_work,
+                row.restitution,
+                row.plastic_displacement,
+            ]
+            .iter()
+            .filter(|x| x.is_some())
+            .count();
+            row
+        })
+        .collect();
+    if measured < 4 && !req.rows.is_empty() {
+        c.push(
+            "/rows",
+            format!("{measured} measured values; the fit needs at least 4 (it has up to 4 parameters)"),
+        );
+    }
+    out
+}
+
+/// The fitted law as a `law` object for /impact, /drop, /compression and /dem-export:
+/// E* (granule against the rig's steel plate) as E1 with ν1 = 0.25.
+fn law_request(law: &AnyLaw) -> Value {
+    let AnyLaw::PowerLawPlastic(l) = law else {
+        return Value::Null;
+    };
+    let base = json!({"type": "power-law-plastic", "flow_pressure_pa": l.flow_pressure, "flow_exponent": l.exponent});
+    let mut m = base.as_object().cloned().unwrap_or_default();
+    match l.unloading {
+        PowerUnloading::Power { plasticity_ratio } => {
+            m.insert("unloading".into(), json!("power"));
+            m.insert("plasticity_ratio".into(), json!(plasticity_ratio));
+        }
+        PowerUnloading::Hertzian {
+            e_star,
+            modulus_exponent,
+        } => {
+            let plate = library().target.elastic_body().compliance();
+            let c1 = 2.0 / e_star - plate;
+            m.insert("unloading".into(), json!("hertzian"));
+            m.insert("youngs_modulus_pa".into(), json!((1.0 - 0.0625) / c1));
+            m.insert("poisson_ratio".into(), json!(0.25));
+            m.insert("modulus_exponent".into(), json!(modulus_exponent));
+        }
+    }
+    Value::Object(m)
+}
+
+/// `POST /api/v1/compression/fit`.
+pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitRequest>) -> Result<Response, ApiError> {
+    let mut c = Checker::default();
+    let d = c.range("/diameter_m", req.diameter_m, 1e-6, 0.1, true);
+    let rho = c.range(
+        "/density_kg_m3",
+        req.density_kg_m3.unwrap_or(1000.0),
+        1.0,
+        30_000.0,
+        true,
+    );
+    let family = match req.family.as_str() {
+        "power-law-plastic" => Family::PowerLawPlastic,
+        "power-law-plastic-hertzian" => Family::PowerLawPlasticHertzian,
+        other => {
+            c.push(
+                "/family",
+                format!("{other:?} is not a law family the fit knows: power-law-plastic, power-law-plastic-hertzian"),
+            );
+            Family::PowerLawPlastic
+        }
+    };
+    let alpha = req
+        .saturation_alpha
+        .map(|a| c.range("/saturation_alpha", a, 0.1, 10.0, false));
+    let relative = c.range(
+        "/relative_uncertainty",
+        req.relative_uncertainty.unwrap_or(0.05),
+        0.0,
+        1.0,
+        true,
+    );
+    let restitution = c.range(
+        "/restitution_uncertainty",
+        req.restitution_uncertainty.unwrap_or(0.01),
+        0.0,
+        1.0,
+        true,
+    );
+    let rows = rows(&req, &mut c);
+    c.finish().map_err(ApiError::invalid)?;
+    let problem = Problem {
+        rows,
+        diameter: d,
+        mass: sphere_mass(d, rho),
+        family,
+        alpha,
+        scales: Scales { relative, restitution },
+        max_evaluations: MAX_EVALUATIONS,
+    };
+    let p = problem.clone();
+    let result = state.pool.run(move |_| fit(&p)).await?.ok_or_else(|| {
+        ApiError::field(
+            "/rows",
+            "the rig could not run the rows' program with any law of the family (an amplitude beyond the granule?)",
+        )
+    })?;
+    let residuals: Vec<Value> = problem
+        .rows
+        .iter()
+        .zip(&result.rows)
+        .enumerate()
+        .map(|(i, (row, m))| {
+            let rel = |meas: Option<f64>, model: f64| meas.map(|x| model / x - 1.0);
+            json!({"row": i, "amplitude_n": row.amplitude,
+                "model": {"loading_work_j": m.loading_work, "elastic_work_j": m.elastic_work, "equivalent_restitution": m.restitution, "plastic_displacement_m": m.plastic_displacement},
+                "relative_residual": {"loading_work_j": rel(row.loading_work, m.loading_work), "elastic_work_j": rel(row.elastic_work, m.elastic_work), "plastic_displacement_m": rel(row.plastic_displacement, m.plastic_displacement)},
+                "restitution_residual": row.restitution.map(|e| m.restitution - e)})
+        })
+        .collect();
+    let dof = result.observations.saturating_sub(result.parameters.len());
+    Ok(axum::Json(json!({
+        "law": law_request(&result.law),
+        "parameters": result.parameters.iter().map(|p| json!({"name": p.name, "value": p.value, "std": p.std})).collect::<Vec<_>>(),
+        "residuals": residuals,
+        "quality": {"chi_square": result.chi_square, "observations": result.observations, "degrees_of_freedom": dof,
+            "reduced_chi_square": if dof > 0 { Some(result.chi_square / dof as f64) } else { None },
+            "evaluations": result.evaluations, "max_evaluations": MAX_EVALUATIONS, "converged": result.converged},
+        "method": "Nelder–Mead over the rig's own quasi-static cycles (200 Hz, 0.02 mm/s, stiff frame), residuals as log ratios over relative_uncertainty and e_eq differences over restitution_uncertainty; std from s²(JᵀJ)⁻¹",
+        "warnings": if result.converged { Vec::<String>::new() } else { vec![format!("the fit stopped at its budget of {MAX_EVALUATIONS} rig runs before the simplex converged")] },
+    }))
+    .into_response())
+}
