@@ -332,6 +332,35 @@ paths:
         "415": { $ref: "#/components/responses/Problem" }
         "422": { $ref: "#/components/responses/Problem" }
         "503": { $ref: "#/components/responses/Problem" }
+  /api/v1/compression/fit:
+    post:
+      summary: A granule's law fitted to a user's cyclic compression test
+      description: |
+        Per-cycle rows (amplitude, cycles at it, the first cycle's W_L, W_el, e_eq or plastic
+        displacement, any of them) and a law family; the rig runs the rows' program
+        (0.02 mm/s, 200 Hz, stiff frame, hardening of the repeats by Eq. 57 when
+        saturation_alpha is given) and Nelder–Mead fits the family's parameters (at most 800
+        rig runs). Returns the fitted law as a `law` object ready for /impact, /drop,
+        /compression and /dem-export, each parameter with its standard uncertainty
+        (s²(JᵀJ)⁻¹), the model and residuals per row and the fit's quality. Families:
+        power-law-plastic (power unloading: p_F, n, λ_P) and power-law-plastic-hertzian
+        (Hertzian unloading: p_F, n, E*, β); neither is a law of the paper.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/CompressionFitRequest" }
+      responses:
+        "200":
+          description: The fit.
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/CompressionFit" }
+        "400": { $ref: "#/components/responses/Problem" }
+        "413": { $ref: "#/components/responses/Problem" }
+        "415": { $ref: "#/components/responses/Problem" }
+        "422": { $ref: "#/components/responses/Problem" }
+        "503": { $ref: "#/components/responses/Problem" }
   /api/v1/drop:
     post:
       operationId: drop
@@ -1454,6 +1483,7 @@ components:
       - $ref: '#/components/schemas/LawKelvinVoigt'
       - $ref: '#/components/schemas/LawMaxwell'
       - $ref: '#/components/schemas/LawHertzDamped'
+      - $ref: '#/components/schemas/LawPowerLawPlastic'
     LawElasticPerfectlyPlastic:
       additionalProperties: false
       description: 'Elastic-perfectly plastic (force-continuous). Equations: Eq. 41 made force-continuous, corrected Eq. 42 (PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart. Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
@@ -1584,6 +1614,52 @@ components:
       required:
       - type
       title: "Viscoelastic Hertz (Brilliantov et al. 1996)"
+      type: object
+    LawPowerLawPlastic:
+      additionalProperties: false
+      description: 'Power-law plastic (beyond the paper; Edinburgh-type loading and unloading). Equations: not the paper''s: F = k₁δⁿ per contact, k₁ = 2πR p_F δ_ref^{1−n}, δ_ref = R/100 (mean pressure p_F(δ/δ_ref)^{n−1} on the truncated contact of Eq. 33; n = 1 is Eq. 35); unloading F = k₁/λ_P (δⁿ − δ_pⁿ), δ_pⁿ = (1 − λ_P)δ_maxⁿ (Thakur et al. 2014 without adhesion). Validity: small strain (as the plastic law); fitted to Table 6 for zeolite 13X between 2.2 and 11.2 N: outside the fitted force range the rise of the flow pressure is an extrapolation.'
+      properties:
+        flow_exponent:
+          description: 'exponent n of the loading branch F ∝ δⁿ: 1 constant flow pressure (Eq. 35), above 1 a pressure rising with the contact size; default: the preset''s'
+          maximum: 3.0
+          minimum: 1.0
+          type: number
+        flow_pressure_pa:
+          description: 'flow pressure p_F at the reference overlap δ_ref = R/100, Pa; default: the preset''s (zeolite-13x-table6: fitted to Table 6)'
+          exclusiveMinimum: 0.0
+          maximum: 100000000000.0
+          type: number
+        modulus_exponent:
+          description: 'hertzian unloading: β of the unloading modulus E*(a_max/(R/10))^β, rising with the contact size (0: constant E*); default: the preset''s, else 0'
+          maximum: 2.0
+          minimum: 0.0
+          type: number
+        plasticity_ratio:
+          description: 'power unloading: λ_P = k₁/k₂, 1 nonlinear elastic, towards 0 rigid-plastic; default: the preset''s'
+          exclusiveMinimum: 0.0
+          maximum: 1.0
+          type: number
+        poisson_ratio:
+          description: 'granule Poisson ratio ν1; default: the preset''s ν1 (0.25, assumed: the paper gives none)'
+          exclusiveMaximum: 0.5
+          minimum: 0.0
+          type: number
+        type:
+          const: power-law-plastic
+        unloading:
+          description: 'power: F = k₁/λ_P (δⁿ − δ_pⁿ) (Edinburgh); hertzian: Hertz with E* from the flattened contact of radius a_max (R_p = 4E* a_max³/(3F_max)); default: power when plasticity_ratio is given, else the preset''s'
+          enum:
+          - power
+          - hertzian
+          type: string
+        youngs_modulus_pa:
+          description: 'granule Young''s modulus E1; E* follows Eq. (4) with the target, Pa; default: the preset''s E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)'
+          exclusiveMinimum: 0.0
+          maximum: 10000000000000.0
+          type: number
+      required:
+      - type
+      title: Power-law plastic (beyond the paper; Edinburgh-type loading and unloading)
       type: object
     LawKelvinVoigt:
       additionalProperties: false
@@ -1939,6 +2015,61 @@ components:
       properties:
         drop_percent_of_peak: { type: number, exclusiveMinimum: 0, maximum: 100, default: 80 }
         activation_force_n: { type: number, minimum: 0, maximum: 10000, default: 0.1 }
+    CompressionFitRequest:
+      type: object
+      additionalProperties: false
+      required: [diameter_m, family, rows]
+      properties:
+        diameter_m: { type: number, exclusiveMinimum: 0.000001, maximum: 0.1 }
+        density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000, default: 1000, description: "for the mass only" }
+        family: { type: string, enum: [power-law-plastic, power-law-plastic-hertzian] }
+        saturation_alpha: { type: number, minimum: 0.1, maximum: 10, description: "α of Eq. 57 for the repeats at an amplitude; absent: the repeats do not harden" }
+        relative_uncertainty: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "of the works and displacements (residuals are log ratios over it)" }
+        restitution_uncertainty: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01 }
+        rows:
+          type: array
+          minItems: 1
+          maxItems: 50
+          description: "in the order run, at most 200 cycles in all and at least 4 measured values"
+          items:
+            type: object
+            additionalProperties: false
+            required: [amplitude_n]
+            properties:
+              amplitude_n: { type: number, exclusiveMinimum: 0, maximum: 10000 }
+              repeats: { type: integer, minimum: 1, maximum: 50, default: 1 }
+              loading_work_j: { type: number, exclusiveMinimum: 0, maximum: 1000 }
+              elastic_work_j: { type: number, exclusiveMinimum: 0, maximum: 1000 }
+              equivalent_restitution: { type: number, minimum: 0, maximum: 1 }
+              plastic_displacement_m: { type: number, exclusiveMinimum: 0, maximum: 1000 }
+    CompressionFit:
+      type: object
+      required: [law, parameters, residuals, quality, method, warnings]
+      properties:
+        law: { $ref: "#/components/schemas/Law" }
+        parameters:
+          type: array
+          items:
+            type: object
+            required: [name, value, std]
+            properties:
+              name: { type: string }
+              value: { type: number }
+              std: { type: number }
+        residuals: { type: array, items: { type: object } }
+        quality:
+          type: object
+          required: [chi_square, observations, degrees_of_freedom, evaluations, max_evaluations, converged]
+          properties:
+            chi_square: { type: number }
+            observations: { type: integer }
+            degrees_of_freedom: { type: integer }
+            reduced_chi_square: { type: [number, "null"] }
+            evaluations: { type: integer }
+            max_evaluations: { type: integer }
+            converged: { type: boolean }
+        method: { type: string }
+        warnings: { type: array, items: { type: string } }
     CompressionResponse:
       type: object
       required: [end_reason, end_detail, curve, events, cycles, summary, model_report, model, solver]
