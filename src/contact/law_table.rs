@@ -397,6 +397,7 @@ pub const LAWS: &[LawEntry] = &[
                 "hertzian unloading: β of the unloading modulus E*(a_max/(R/10))^β, rising with the contact size (0: constant E*)",
             ),
         ],
+        friction_normal_force: FRICTION_WHOLE,
         validity: "small strain (as the plastic law); fitted to Table 6 for zeolite 13X between 2.2 and 11.2 N: outside the fitted force range the rise of the flow pressure is an extrapolation",
     },
 ];
