@@ -1486,7 +1486,7 @@ components:
       - $ref: '#/components/schemas/LawPowerLawPlastic'
     LawElasticPerfectlyPlastic:
       additionalProperties: false
-      description: 'Elastic-perfectly plastic (force-continuous). Equations: Eq. 41 made force-continuous, corrected Eq. 42 (PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart. Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      description: 'Elastic-perfectly plastic (force-continuous). Equations: Eq. 41 made force-continuous, corrected Eq. 42 (docs/PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart. Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
       properties:
         plastic_geometry:
           description: 'truncation: a² ≈ 2R s, plastic stiffness 2πR p_F per contact (Eqs. 33–36, 41; F_max = F_F√((12/5)(v/v_F)² − 7/5)); hertz: a² = R s, πR p_F (Thornton; Eq. 64); default: truncation'
@@ -1502,7 +1502,7 @@ components:
         type:
           const: elastic-perfectly-plastic
         unloading:
-          description: 'hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery; default: linear when unloading_stiffness_n_per_m is given, else hertzian'
+          description: 'hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, docs/PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery; default: linear when unloading_stiffness_n_per_m is given, else hertzian'
           enum:
           - hertzian
           - linear
@@ -1539,7 +1539,7 @@ components:
         type:
           const: elastic-plastic
         unloading:
-          description: 'hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery; default: linear when unloading_stiffness_n_per_m is given, else hertzian'
+          description: 'hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, docs/PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery; default: linear when unloading_stiffness_n_per_m is given, else hertzian'
           enum:
           - hertzian
           - linear
@@ -1586,10 +1586,10 @@ components:
       type: object
     LawHertzDamped:
       additionalProperties: false
-      description: 'Viscoelastic Hertz (Brilliantov et al. 1996). Equations: Table 1 (Brilliantov et al. 1996; PHYSICS.md §4). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
+      description: 'Viscoelastic Hertz (Brilliantov et al. 1996). Equations: Table 1 (Brilliantov et al. 1996; docs/PHYSICS.md §4). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
       properties:
         contact_end:
-          description: 'zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (PHYSICS.md §5.8); default: zero-force'
+          description: 'zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8); default: zero-force'
           enum:
           - zero-force
           - zero-overlap
@@ -1666,7 +1666,7 @@ components:
       description: 'Kelvin–Voigt (linear spring-dashpot). Equations: Table 1 (Schäfer et al. 1996). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
       properties:
         contact_end:
-          description: 'zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (PHYSICS.md §5.8); default: zero-force'
+          description: 'zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8); default: zero-force'
           enum:
           - zero-force
           - zero-overlap
@@ -1763,14 +1763,14 @@ components:
       description: 'Walton–Braun (linear hysteresis). Equations: Eq. 46 (e = √(k_L/k_U)). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
       properties:
         loading_stiffness_n_per_m:
-          description: 'loading stiffness k_L, N/m; default: the preset''s k_n,el-pl,g (Table 3; PHYSICS.md §2.7)'
+          description: 'loading stiffness k_L, N/m; default: the preset''s k_n,el-pl,g (Table 3; docs/PHYSICS.md §2.7)'
           exclusiveMinimum: 0.0
           maximum: 1000000000000.0
           type: number
         type:
           const: walton-braun
         unloading_slope_per_m:
-          description: 'S of k_U = k_L + S F_max, instead of a constant k_U (PHYSICS.md §4), 1/m; default: none (use a constant k_U)'
+          description: 'S of k_U = k_L + S F_max, instead of a constant k_U (docs/PHYSICS.md §4), 1/m; default: none (use a constant k_U)'
           maximum: 1000000000.0
           minimum: 0.0
           type: number
@@ -2339,7 +2339,7 @@ components:
           properties:
             material: { type: [string, "null"] }
             law: { $ref: "#/components/schemas/LawEcho" }
-            parameter_route: { type: string, description: "where the law's parameters came from (route B/C of PHYSICS.md §2, given, preset)" }
+            parameter_route: { type: string, description: "where the law's parameters came from (route B/C of docs/PHYSICS.md §2, given, preset)" }
             target: { type: string }
             target_compliance: { type: string, description: "whether the target's compliance entered E* (laws with direct stiffnesses ignore it)" }
             spin_rad_per_s: { type: number }

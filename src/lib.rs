@@ -1,7 +1,7 @@
 //! granulab: a virtual testing machine for single granules.
 //!
 //! Physics after Antonyuk et al., Granular Matter 12 (2010) 15–47, with the corrections
-//! of PHYSICS.md.
+//! of docs/PHYSICS.md.
 //!
 //! Dependency rule (each layer uses only those below it; nothing below [`api`] knows
 //! HTTP or JSON):

@@ -6,7 +6,7 @@ pub type Real = f64;
 /// π, re-exported for the formulas.
 pub const PI: Real = std::f64::consts::PI;
 
-/// Standard gravity used by the rigs, m/s² (PHYSICS.md §0.10: the paper gives none).
+/// Standard gravity used by the rigs, m/s² (docs/PHYSICS.md §0.10: the paper gives none).
 pub const GRAVITY: Real = 9.81;
 
 /// `x^(3/2)` for `x >= 0`, 0 for negative `x`.

@@ -206,7 +206,7 @@ async fn impact_numbers_against_closed_forms() {
     assert!((v["restitution"].as_f64().unwrap() - 1.0).abs() < 3e-10);
     assert!((v["contact_time_s"].as_f64().unwrap() / tc - 1.0).abs() < 3e-10);
     assert!((v["model"]["law"]["effective_modulus_paper_pa"].as_f64().unwrap() / e_star - 1.0).abs() < 1e-12);
-    // The steel target lowers E* by 6.46 % (PHYSICS.md §0.3).
+    // The steel target lowers E* by 6.46 % (docs/PHYSICS.md §0.3).
     let (_, st) = impact(json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "target": "steel"})).await;
     let e_steel = st["model"]["law"]["effective_modulus_paper_pa"].as_f64().unwrap();
     assert!((1.0 - e_steel / e_star - 0.0646).abs() < 5e-4);

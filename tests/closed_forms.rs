@@ -1,5 +1,5 @@
 //! Closed forms of the paper checked against independent computations: quadrature of
-//! their defining integrals, energy balances, and the numbers of PHYSICS.md.
+//! their defining integrals, energy balances, and the numbers of docs/PHYSICS.md.
 
 use granulab::closed_form::{drag, elastic_plastic_impact, hertz_impact, restitution, waves};
 use granulab::contact::elastic_perfectly_plastic::{ElasticPerfectlyPlastic, PlasticGeometry};
@@ -55,7 +55,7 @@ fn hertz_impact_energy_balance_and_eq62() {
     let ratio = hertz_impact::critical_time_ratio(imp.contact_time(), 0.9e-3, 1040.0, 14.5e9);
     let closed = hertz_impact::critical_time_ratio_closed_form(m, 14.5e9, 0.25, 2.0, 0.9e-3, 1040.0);
     assert!(rel_diff(ratio, closed) < 1e-12);
-    // t_crit = 1 only at ~3.4e5 m/s (PHYSICS.md §1, Eq. 62)
+    // t_crit = 1 only at ~3.4e5 m/s (docs/PHYSICS.md §1, Eq. 62)
     let v1 = solve_increasing(
         |lv: f64| 1.0 - hertz_impact::critical_time_ratio_closed_form(m, 14.5e9, 0.25, lv.exp(), 0.9e-3, 1040.0),
         0.0,
@@ -66,7 +66,7 @@ fn hertz_impact_energy_balance_and_eq62() {
     .x
     .exp();
     assert!((v1 / 3.4e5 - 1.0).abs() < 0.05, "{v1}");
-    // PHYSICS.md §0.3: the steel wall lowers E* by 6.46 %, F_max by 2.6 %, lengthens t_el by 2.7 %
+    // docs/PHYSICS.md §0.3: the steel wall lowers E* by 6.46 %, F_max by 2.6 %, lengthens t_el by 2.7 %
     let e_steel = effective_modulus_paper(GAMMA, STEEL);
     assert!((1.0 - e_steel / e_star - 0.0646).abs() < 0.0005);
     let steel = hertz_impact::HertzImpact { e_star: e_steel, ..imp };
@@ -83,7 +83,7 @@ fn yield_velocity_eq63_and_max_force_eq64() {
     // Eq. 63 written out with the numbers: (π·795e6/E*)²·√(2·795e6/(5·1040))
     let independent = (PI * 795e6 / (2.0 * 14.5e9 / 0.9375)).powi(2) * (2.0 * 795e6 / (5.0 * 1040.0f64)).sqrt();
     assert!(rel_diff(v_f, independent) < 1e-14);
-    // Eq. 16 at v_F gives exactly F_F (PHYSICS.md Eq. 63)
+    // Eq. 16 at v_F gives exactly F_F (docs/PHYSICS.md Eq. 63)
     let m = sphere_mass(1.8e-3, rho);
     let hz = hertz_impact::HertzImpact {
         mass: m,
@@ -92,7 +92,7 @@ fn yield_velocity_eq63_and_max_force_eq64() {
         radius: 0.9e-3,
     };
     assert!(rel_diff(hz.max_force(), y.yield_force()) < 1e-12);
-    // PHYSICS.md §2.8: 795 MPa reproduces the quoted 3.6 m/s for γ at ν = 0.25
+    // docs/PHYSICS.md §2.8: 795 MPa reproduces the quoted 3.6 m/s for γ at ν = 0.25
     assert!((v_f - 3.6).abs() < 0.05, "{v_f}");
     // Eq. 64 against the energy balance of F = F_F + πRp_F(s − s_F)
     let law = ElasticPerfectlyPlastic::with_geometry(y, PlasticGeometry::Hertz, Unloading::Hertzian).unwrap();
@@ -132,7 +132,7 @@ fn yield_velocity_eq63_and_max_force_eq64() {
         let f = ff + kp * (0.5 * (lo + hi) - sf);
         assert!(rel_diff(elastic_plastic_impact::max_force_truncation(&y, rho, v), f) < 1e-12);
     }
-    // Eq. 66 for the single contact (PHYSICS.md row 66): the energy lost (1 − e²)mv²/2
+    // Eq. 66 for the single contact (docs/PHYSICS.md row 66): the energy lost (1 − e²)mv²/2
     // equals the work ½πR p_F s_max² of F = πR p_F s; the printed form is √2 larger
     let e = 0.735;
     let s = elastic_plastic_impact::max_overlap_from_restitution(0.9e-3, 4.0, rho, e, y.yield_pressure);
@@ -161,7 +161,7 @@ fn wave_speeds_eq52_and_minimum_thickness_eq51() {
     assert!((vl - 5665.85).abs() < 0.01, "{vl}");
     assert!((vt - 3271.18).abs() < 0.01, "{vt}");
     assert!((vt / vl - 0.577).abs() < 0.001);
-    // PHYSICS.md §2.6: γ at 0.5 m/s, 3.78 constant, steel-wall E*, d50 → 20.7 mm (formula v_l)
+    // docs/PHYSICS.md §2.6: γ at 0.5 m/s, 3.78 constant, steel-wall E*, d50 → 20.7 mm (formula v_l)
     let m = sphere_mass(1.8e-3, 1040.0);
     let e_star = effective_modulus_paper(GAMMA, STEEL);
     let t = hertz_impact::HertzImpact {
@@ -228,7 +228,7 @@ fn kaskas_drag_reproduces_fall_speeds_of_physics_md() {
             4.0 * 1.8e-3 * 1.19 / 1.8e-5
         ) < 1e-15
     );
-    // v(1.5 m) = 4.38 / 4.68 / 4.18 m/s (γ / 4A / 13X at d50), PHYSICS.md Eq. 48
+    // v(1.5 m) = 4.38 / 4.68 / 4.18 m/s (γ / 4A / 13X at d50), docs/PHYSICS.md Eq. 48
     for (d, rho, v) in [(1.8e-3, 1040.0, 4.38), (2.3e-3, 1140.0, 4.68), (1.4e-3, 1150.0, 4.18)] {
         let got = fall_speed(d, rho, 1.5);
         assert!((got - v).abs() < 0.006, "{d}: {got}");
@@ -249,7 +249,7 @@ fn restitution_closed_forms_constants() {
     assert!((restitution::thornton(1.0 + 1e-12, 1.0) - 1.0).abs() < 1e-5);
     let v = 1e8;
     assert!(rel_diff(restitution::thornton(v, 1.0), restitution::thornton_asymptote(v, 1.0)) < 1e-6);
-    // Kelvin–Voigt reference case of PHYSICS.md §4: 0.73112 (zero overlap) vs 0.74574 (zero force)
+    // Kelvin–Voigt reference case of docs/PHYSICS.md §4: 0.73112 (zero overlap) vs 0.74574 (zero force)
     let (m, k) = (1.0, 1.0 + 0.099687f64.powi(2));
     let eta = 2.0 * 0.099687;
     assert!((restitution::kelvin_voigt_zero_overlap(m, k, eta) - 0.73112).abs() < 2e-5);

@@ -123,7 +123,7 @@ fn unloading_released_work_equals_quadrature() {
             + quad(|x| law.loading_force(x), law.yield_overlap(), s_max);
         assert!(rel_diff(law.loading_work(s_max), ql) < 1e-9);
     }
-    // Hertzian unloading radius R_p = (2/3)E* a³/F (PHYSICS.md §5.7a), a² = R s_max
+    // Hertzian unloading radius R_p = (2/3)E* a³/F (docs/PHYSICS.md §5.7a), a² = R s_max
     let law = ElasticPlastic::new(y, Unloading::Hertzian).unwrap();
     let mut h = History::default();
     let s_max = 5.0 * law.yield_overlap();

@@ -630,7 +630,7 @@ async fn the_marker_measures_the_spin_and_the_fits_the_rebound_angle() {
 
 #[tokio::test]
 async fn the_impact_route_reports_its_effects_too() {
-    // γ-Al₂O₃ with Hertz on the steel plate: PHYSICS.md §0.3, the plate lowers F_max by 2.6 %
+    // γ-Al₂O₃ with Hertz on the steel plate: docs/PHYSICS.md §0.3, the plate lowers F_max by 2.6 %
     let (s, v) = post(
         "/api/v1/impact",
         &json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "velocity_m_per_s": 5}),
@@ -663,7 +663,7 @@ async fn the_impact_route_reports_its_effects_too() {
 
 #[tokio::test]
 async fn the_papers_plate_is_too_thin_for_zeolites_at_half_a_metre_per_second() {
-    // PHYSICS.md §2.6: with the Hertz contact time (Eq. 17, ν1 = 0.25, steel wall) zeolite
+    // docs/PHYSICS.md §2.6: with the Hertz contact time (Eq. 17, ν1 = 0.25, steel wall) zeolite
     // 4A at 0.5 m/s needs δ > v_l t/2 = 52.5 mm (v_l by Eq. 52); the paper's plate is 30 mm
     let (s, v) = post(
         "/api/v1/drop",

@@ -137,7 +137,7 @@ fn true_restitution_of_the_walton_braun_presets_is_table7() {
 
 #[test]
 fn e_from_heights_is_biased_low_by_drag() {
-    // PHYSICS.md §2.9: √(h_R/h) with e = 0.735 is 1 / 2 / 5 % low at h = 0.019 / 0.048 /
+    // docs/PHYSICS.md §2.9: √(h_R/h) with e = 0.735 is 1 / 2 / 5 % low at h = 0.019 / 0.048 /
     // 0.159 m for γ-Al₂O₃ (d = 1.8 mm, ρ = 1040 kg/m³)
     for (h, low) in [(0.019, 0.01), (0.048, 0.02), (0.159, 0.05)] {
         let mut d = preset_drop("gamma-alumina", Release::Height(h), full_air(9.81));

@@ -473,7 +473,7 @@ fn energy_quadrature_meets_the_closed_forms_to_1e_10() {
     }
 }
 
-/// Eq. 25 with Hertzian unloading (PHYSICS.md §5.7a), written out here, integrated by
+/// Eq. 25 with Hertzian unloading (docs/PHYSICS.md §5.7a), written out here, integrated by
 /// RK4 in time with the maximum and the separation located by cubic interpolation.
 fn independent_eq25_impact(e_star: f64, r: f64, p_f: f64, m: f64, v0: f64) -> (f64, f64) {
     let s_f = PI * PI * r * p_f * p_f / (e_star * e_star);

@@ -1,4 +1,4 @@
-//! The material library against the paper's Tables 3–7 (tolerances as PHYSICS.md §2–3
+//! The material library against the paper's Tables 3–7 (tolerances as docs/PHYSICS.md §2–3
 //! says they can be met; the values that cannot match are printed, not asserted).
 
 use granulab::closed_form::restitution;
@@ -62,7 +62,7 @@ fn table3_elastic_stiffness_at_yield_within_4_percent() {
         let ff = m.yield_force.as_ref().unwrap().value;
         let sf = m.yield_displacement.as_ref().unwrap().value;
         let law = m.compression_contact();
-        // granule stiffness = 2 × rig stiffness (PHYSICS.md §0.6), on the elastic side of s_F
+        // granule stiffness = 2 × rig stiffness (docs/PHYSICS.md §0.6), on the elastic side of s_F
         let k_g = 2.0 * law.stiffness(&Kinematics::moving(sf * (1.0 - 1e-12), 1.0), &History::default());
         assert!(rel_diff(k_g, 3.0 * ff / sf) < 1e-9, "{id}: Hertz gives 3F_F/s_F");
         assert!(rel_diff(k_g, table) < 0.04, "{id}: {k_g} vs Table 3 {table}");
@@ -72,7 +72,7 @@ fn table3_elastic_stiffness_at_yield_within_4_percent() {
 #[test]
 fn table3_kappa_and_elastic_plastic_stiffness_at_098_fb_route_b() {
     // (id, κ_A table, k_el-pl,g table N/m, tolerance on k): 4A's k_el-pl,g is 11 % off by
-    // route B (792 against 893 N/mm, PHYSICS.md §2.1) and cannot meet 5 %.
+    // route B (792 against 893 N/mm, docs/PHYSICS.md §2.1) and cannot meet 5 %.
     for (id, kappa_t, k_t, k_tol) in [
         ("gamma-alumina", 0.79, 1819e3, 0.05),
         ("zeolite-4a", 0.70, 893e3, 0.12),
@@ -94,7 +94,7 @@ fn table3_kappa_and_elastic_plastic_stiffness_at_098_fb_route_b() {
         assert!(rel_diff(kappa, kappa_t) < 0.05, "{id} kappa {kappa}");
         assert!(rel_diff(k_g, k_t) < k_tol, "{id} k {k_g}");
     }
-    // PHYSICS.md §2.1 values: 0.787 / 0.707 / 0.825 and 1750 / 792 / 265 N/mm
+    // docs/PHYSICS.md §2.1 values: 0.787 / 0.707 / 0.825 and 1750 / 792 / 265 N/mm
     for (id, kappa_p, k_p) in [
         ("gamma-alumina", 0.787, 1750e3),
         ("zeolite-4a", 0.707, 792e3),
@@ -130,7 +130,7 @@ fn table4_contact_diameters_eq34_and_strength_eq53() {
         let f_b = m.compression_contact().force(&Kinematics::at(s_b), &History::default());
         println!("{id}: F(s_B) = {f_b:.2} N, Table 3 F_B = {}", m.breakage_force.value);
     }
-    // Table 4's 114 MPa for the fine fraction gives 11.27 MPa in Eq. 53 (PHYSICS.md §2.2)
+    // Table 4's 114 MPa for the fine fraction gives 11.27 MPa in Eq. 53 (docs/PHYSICS.md §2.2)
     assert!((breakage_strength(0.435e-3, 43e-6, 114e6) - 11.27e6).abs() < 0.01e6);
 }
 
@@ -184,12 +184,12 @@ fn table5_energies_zeolite_4a_within_5_percent_and_report_others() {
             theor("W_L") * 1e6
         );
         // W_el,el = (2/5)F_F s_F (Eq. 38 with the route-B E*), independent of the preset's
-        // construction: 42.5 / 328.0 / 4.0 µJ (PHYSICS.md §3)
+        // construction: 42.5 / 328.0 / 4.0 µJ (docs/PHYSICS.md §3)
         let ff = m.yield_force.as_ref().unwrap().value;
         assert!(rel_diff(w_elel, 0.4 * ff * sf) < 1e-9, "{id}: W_el,el {w_elel}");
         if id == "zeolite-4a" {
             // Table 5 (theoretical) against these inputs: W_el,el −4.98 % (the paper's
-            // column needs ν = 0.34, PHYSICS.md §3), W_el-pl −1.8 %; asserted as the
+            // column needs ν = 0.34, docs/PHYSICS.md §3), W_el-pl −1.8 %; asserted as the
             // deviations they are, not under a tolerance that happens to pass
             assert!(
                 (w_elel / theor("W_el_el") - 1.0 + 0.0498).abs() < 0.0005,
@@ -200,7 +200,7 @@ fn table5_energies_zeolite_4a_within_5_percent_and_report_others() {
                 "4A W_el-pl {w_elpl}"
             );
         }
-        // route B values of PHYSICS.md §3 (198.4 / 169.8 / 203.3 µJ)
+        // route B values of docs/PHYSICS.md §3 (198.4 / 169.8 / 203.3 µJ)
         let expected = match id {
             "gamma-alumina" => 198.4e-6,
             "zeolite-4a" => 169.8e-6,

@@ -233,7 +233,7 @@ pub fn response<'a>(job: &'a DropJob, r: &'a DropResult, wall: Real) -> DropResp
     warnings.retain(|w| !w.starts_with("the plate ("));
     if let Some(w) = waves.filter(|w| !w.thick_enough) {
         warnings.push(format!(
-            "the plate ({} m) is thinner than Eq. 51's {} m for this contact time ({} s): reflected waves return during the contact (PHYSICS.md §2.6)",
+            "the plate ({} m) is thinner than Eq. 51's {} m for this contact time ({} s): reflected waves return during the contact (docs/PHYSICS.md §2.6)",
             readable(job.drop.plate.thickness),
             readable(w.minimum_thickness_m),
             readable(r.impact.contact_time_s)

@@ -1,6 +1,6 @@
 //! Impact of an elastic-plastic granule: yield velocity (Eq. 63), maximum force
 //! (Eq. 64 and its truncation-geometry counterpart) and Eq. (66) in its single-contact
-//! form (PHYSICS.md row 66) beside the printed one.
+//! form (docs/PHYSICS.md row 66) beside the printed one.
 
 use crate::contact::yield_point::{YieldPoint, area_coefficient};
 use crate::math::{PI, Real};
@@ -11,7 +11,7 @@ pub fn yield_velocity(yield_pressure: Real, e_star: Real, density: Real) -> Real
 }
 
 /// Eq. (64): maximum force for v ≥ v_F, F_max = F_F √((6/5)(v/v_F)² − 1/5), N; the Hertz
-/// value (Eq. 16) below v_F. Derived for F = F_F + πR p_F (s − s_F) (PHYSICS.md §1).
+/// value (Eq. 16) below v_F. Derived for F = F_F + πR p_F (s − s_F) (docs/PHYSICS.md §1).
 pub fn max_force(y: &YieldPoint, density: Real, velocity: Real) -> Real {
     max_force_beyond_yield(y, density, velocity, 1.2, 0.2)
 }
@@ -28,14 +28,14 @@ fn max_force_beyond_yield(y: &YieldPoint, density: Real, velocity: Real, a: Real
 }
 
 /// The truncation-geometry counterpart of Eq. (64), derived here from the same energy
-/// balance with F = F_F + 2πR p_F (s − s_F) (Eqs. 33, 41; PHYSICS.md §0.7):
+/// balance with F = F_F + 2πR p_F (s − s_F) (Eqs. 33, 41; docs/PHYSICS.md §0.7):
 /// ½m v² = (2/5)F_F s_F + (F² − F_F²)/(2k_p) with k_p = 2πR p_F = 3F_F/s_F gives
 /// F_max = F_F √((12/5)(v/v_F)² − 7/5), N, for v ≥ v_F; Hertz (Eq. 16) below.
 pub fn max_force_truncation(y: &YieldPoint, density: Real, velocity: Real) -> Real {
     max_force_beyond_yield(y, density, velocity, 2.4, 1.4)
 }
 
-/// Eq. (66) for the single contact of an impact (PHYSICS.md §1, row 66): the energy
+/// Eq. (66) for the single contact of an impact (docs/PHYSICS.md §1, row 66): the energy
 /// balance ½m1v1²(1−e²) = ∫πR1p_F s ds with m1 = (4/3)πR1³ρ1 gives
 /// s_max = R1 v1 √(4ρ1(1−e²)/(3p_F)), m.
 pub fn max_overlap_from_restitution(

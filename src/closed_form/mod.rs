@@ -1,5 +1,5 @@
 //! Closed forms of the paper and of the models it reviews (exact constants,
-//! PHYSICS.md §5.1). These are the independent references the tests and the
+//! docs/PHYSICS.md §5.1). These are the independent references the tests and the
 //! work-precision charts compare the numerical results with.
 
 pub mod drag;

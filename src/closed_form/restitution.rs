@@ -1,4 +1,4 @@
-//! Closed-form restitution of Table 1, where verified (PHYSICS.md §4), and Eq. (43).
+//! Closed-form restitution of Table 1, where verified (docs/PHYSICS.md §4), and Eq. (43).
 
 use crate::math::{PI, Real};
 

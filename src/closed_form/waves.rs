@@ -1,4 +1,4 @@
-//! Elastic waves in the target (Eqs. 51–52, PHYSICS.md §2.6).
+//! Elastic waves in the target (Eqs. 51–52, docs/PHYSICS.md §2.6).
 
 use crate::math::Real;
 
@@ -18,7 +18,7 @@ pub fn minimum_thickness(longitudinal_speed: Real, contact_time: Real) -> Real {
     0.5 * longitudinal_speed * contact_time
 }
 
-/// Minimum lateral size for an impact at the plate centre, B ≥ v_t t (PHYSICS.md §1,
+/// Minimum lateral size for an impact at the plate centre, B ≥ v_t t (docs/PHYSICS.md §1,
 /// Eq. 51 [AMBIG]; the paper prints the half as strict v_t t/2), m.
 pub fn minimum_lateral_size(transversal_speed: Real, contact_time: Real) -> Real {
     transversal_speed * contact_time

@@ -25,14 +25,14 @@ pub fn plastic_work_compression(yield_pressure: Real, radius: Real, s: Real) -> 
     0.5 * PI * radius * yield_pressure * s * s
 }
 
-/// Eq. (42) corrected (PHYSICS.md §1) for Eq. (41) *as printed* (force drops to zero at
+/// Eq. (42) corrected (docs/PHYSICS.md §1) for Eq. (41) *as printed* (force drops to zero at
 /// yield): W = (1/15)E*√(d s_F⁵)[1 + (15/4)x²], x = s/s_F − 1, J.
 pub fn elastic_perfectly_plastic_work_as_printed(e_star: Real, diameter: Real, s_f: Real, s: Real) -> Real {
     let x = s / s_f - 1.0;
     hertz_work_compression(e_star, diameter, s_f) * (1.0 + 3.75 * x * x)
 }
 
-/// Eq. (42) for the force-continuous law F = F_F + πR1 p_F (s − s_F) (PHYSICS.md §5.9):
+/// Eq. (42) for the force-continuous law F = F_F + πR1 p_F (s − s_F) (docs/PHYSICS.md §5.9):
 /// W = (1/15)E*√(d s_F⁵)[1 + (5/2)x + (15/4)x²], J.
 pub fn elastic_perfectly_plastic_work(e_star: Real, diameter: Real, s_f: Real, s: Real) -> Real {
     let x = s / s_f - 1.0;
@@ -40,7 +40,7 @@ pub fn elastic_perfectly_plastic_work(e_star: Real, diameter: Real, s_f: Real, s
 }
 
 /// Eq. (41) as printed: F = ½πd p_F (s − s_F) for s > s_F, Hertz (Eq. 10) below, N.
-/// Discontinuous at s_F (PHYSICS.md §1); kept only to reproduce Eq. (42).
+/// Discontinuous at s_F (docs/PHYSICS.md §1); kept only to reproduce Eq. (42).
 pub fn elastic_perfectly_plastic_force_as_printed(e_star: Real, diameter: Real, s_f: Real, s: Real) -> Real {
     if s <= s_f {
         e_star * diameter.sqrt() * s.max(0.0).powf(1.5) / 6.0

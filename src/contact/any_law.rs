@@ -23,7 +23,7 @@ pub enum AnyLaw {
     ElasticPlastic(ElasticPlastic),
     /// Eqs. 33–36.
     Plastic(Plastic),
-    /// Eq. 41, force-continuous (PHYSICS.md §5.9).
+    /// Eq. 41, force-continuous (docs/PHYSICS.md §5.9).
     ElasticPerfectlyPlastic(ElasticPerfectlyPlastic),
     /// Eq. 46.
     WaltonBraun(WaltonBraun),

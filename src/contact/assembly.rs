@@ -223,7 +223,7 @@ impl Builder<'_> {
             let y = YieldPoint::new(e_star, self.radius, p_b).map_err(|e| vec![e.into()])?;
             return Ok((
                 y,
-                "route B (PHYSICS.md §2.1): p_F = 6F_F/(π d s_F) at the granule's diameter and the E1/(1−ν1²) that passes Hertz through the measured yield point (against the rig's plate), combined with this target by Eq. 4",
+                "route B (docs/PHYSICS.md §2.1): p_F = 6F_F/(π d s_F) at the granule's diameter and the E1/(1−ν1²) that passes Hertz through the measured yield point (against the rig's plate), combined with this target by Eq. 4",
             ));
         }
         let (p, route) = match (p, self.preset.yield_force) {

@@ -1,4 +1,4 @@
-//! The compression geometry (PHYSICS.md §0.4): a granule between two walls, two equal
+//! The compression geometry (docs/PHYSICS.md §0.4): a granule between two walls, two equal
 //! contacts in series carrying the same force. With total displacement s each contact
 //! has s/2, so F_wgw(s) = F_point(s/2) (Eq. 10) and k_wgw(s) = ½ k_point(s/2) (Eq. 11).
 

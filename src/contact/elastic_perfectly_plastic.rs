@@ -1,4 +1,4 @@
-//! Elastic-perfectly plastic contact in its force-continuous form (PHYSICS.md §5.9):
+//! Elastic-perfectly plastic contact in its force-continuous form (docs/PHYSICS.md §5.9):
 //! Hertz up to s_F, then F = F_F + k_p (s − s_F) with a constant plastic stiffness.
 //! The paper's Eq. (41) uses the truncation geometry (k_p = 2πR p_F per contact, i.e.
 //! πR1 p_F per total compression displacement); Thornton (1997) uses the Hertz

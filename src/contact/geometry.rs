@@ -1,4 +1,4 @@
-//! Contact geometry and effective properties (Eqs. 4, 5, 14; PHYSICS.md §0.1, §0.4, §0.8).
+//! Contact geometry and effective properties (Eqs. 4, 5, 14; docs/PHYSICS.md §0.1, §0.4, §0.8).
 
 use super::error::{LawError, in_range};
 use crate::math::{PI, Real};

@@ -1,5 +1,5 @@
 //! Hertz with nonlinear viscous damping (Brilliantov et al. 1996; Schwager & Pöschel
-//! 1998): F = (2/3)E*√R (s^{3/2} + (3/2)A √s ṡ), paper E* (PHYSICS.md §4).
+//! 1998): F = (2/3)E*√R (s^{3/2} + (3/2)A √s ṡ), paper E* (docs/PHYSICS.md §4).
 
 use super::error::{LawError, non_negative, positive};
 use super::{ContactEnd, History, Kinematics, NormalLaw, advance_maximum};

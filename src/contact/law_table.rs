@@ -133,7 +133,7 @@ const UNLOADING: ParamSpec = choice(
     "unloading",
     &["hertzian", "linear", "rigid"],
     "linear when unloading_stiffness_n_per_m is given, else hertzian",
-    "hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery",
+    "hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, docs/PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery",
 );
 const K_U: ParamSpec = number(
     "unloading_stiffness_n_per_m",
@@ -157,7 +157,7 @@ const CONTACT_END: ParamSpec = choice(
     "contact_end",
     &["zero-force", "zero-overlap"],
     "zero-force",
-    "zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (PHYSICS.md §5.8)",
+    "zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8)",
 );
 
 /// Coulomb's normal force of a law without damping.
@@ -214,7 +214,7 @@ pub const LAWS: &[LawEntry] = &[
     LawEntry {
         name: "elastic-perfectly-plastic",
         title: "Elastic-perfectly plastic (force-continuous)",
-        equations: "Eq. 41 made force-continuous, corrected Eq. 42 (PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart",
+        equations: "Eq. 41 made force-continuous, corrected Eq. 42 (docs/PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart",
         params: &[
             E1,
             NU1,
@@ -242,7 +242,7 @@ pub const LAWS: &[LawEntry] = &[
                 0.0,
                 1e12,
                 true,
-                "the preset's k_n,el-pl,g (Table 3; PHYSICS.md §2.7)",
+                "the preset's k_n,el-pl,g (Table 3; docs/PHYSICS.md §2.7)",
                 "loading stiffness k_L",
             ),
             number(
@@ -261,7 +261,7 @@ pub const LAWS: &[LawEntry] = &[
                 1e9,
                 false,
                 "none (use a constant k_U)",
-                "S of k_U = k_L + S F_max, instead of a constant k_U (PHYSICS.md §4)",
+                "S of k_U = k_L + S F_max, instead of a constant k_U (docs/PHYSICS.md §4)",
             ),
         ],
         validity: SMALL_STRAIN,
@@ -329,7 +329,7 @@ pub const LAWS: &[LawEntry] = &[
     LawEntry {
         name: "hertz-damped",
         title: "Viscoelastic Hertz (Brilliantov et al. 1996)",
-        equations: "Table 1 (Brilliantov et al. 1996; PHYSICS.md §4)",
+        equations: "Table 1 (Brilliantov et al. 1996; docs/PHYSICS.md §4)",
         params: &[
             E1,
             NU1,

@@ -129,7 +129,7 @@ impl UnloadingCurve {
     }
 }
 
-/// How a contact ends (PHYSICS.md §4, §5.8).
+/// How a contact ends (docs/PHYSICS.md §4, §5.8).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ContactEnd {
     /// The contact ends when the overlap returns to zero; the force may become tensile.

@@ -3,7 +3,7 @@
 //!
 //! The spring force is integrated incrementally while k_t grows and scaled down with
 //! k_t when it shrinks (unloading), so that no path can create energy (the flaw of a
-//! purely incremental spring; PHYSICS.md on LAMMPS' wall contact).
+//! purely incremental spring; docs/PHYSICS.md on LAMMPS' wall contact).
 
 use super::error::{LawError, in_range, non_negative};
 use crate::math::Real;

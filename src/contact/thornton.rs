@@ -1,6 +1,6 @@
 //! Thornton (1997): elastic-perfectly plastic sphere, usual modulus, Hertz geometry
 //! a² = Rδ, Hertzian unloading with the enlarged radius R_p = 4E a_max³/(3F_max)
-//! (PHYSICS.md §4). Its restitution is [`crate::closed_form::restitution::thornton`].
+//! (docs/PHYSICS.md §4). Its restitution is [`crate::closed_form::restitution::thornton`].
 
 use super::elastic_perfectly_plastic::{ElasticPerfectlyPlastic, PlasticGeometry};
 use super::error::{LawError, positive};

@@ -1,4 +1,4 @@
-//! Unloading branches shared by the plastic laws (PHYSICS.md §5.7).
+//! Unloading branches shared by the plastic laws (docs/PHYSICS.md §5.7).
 //!
 //! Reloading below the previous maximum follows the same curve (elastic reloading).
 
@@ -10,7 +10,7 @@ use crate::math::{Real, pow3_2};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Unloading {
     /// Hertzian unloading of the flattened contact with the enlarged radius
-    /// R_p = (2/3)E* a_max³/F_max (Thornton's construction, PHYSICS.md §5.7a):
+    /// R_p = (2/3)E* a_max³/F_max (Thornton's construction, docs/PHYSICS.md §5.7a):
     /// F = (2/3)E*√R_p (s − s_p)^{3/2}.
     Hertzian,
     /// Linear unloading F = F_max − k_U (s_max − s) (Walton–Braun style, §5.7b).
@@ -49,7 +49,7 @@ impl Unloading {
     /// releases more work than the loading stored: s_e ≤ min(s_max, (5/2)W_L/F_max).
     /// The bound is active only where the law's plastic stiffness exceeds the elastic
     /// unloading stiffness E*a of its contact (the truncation geometry of Eqs. 33–36 just
-    /// above yield, PHYSICS.md §0.7): there the contact returns all the work it stored.
+    /// above yield, docs/PHYSICS.md §0.7): there the contact returns all the work it stored.
     pub fn set_curve(
         &self,
         e_star: Real,

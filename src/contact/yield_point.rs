@@ -1,5 +1,5 @@
 //! The yield point of the Antonyuk–Tomas elastic-plastic model (Eqs. 22–31) and the
-//! routes from measured data to the micro-yield pressure p_F (PHYSICS.md §2.1, §2.8).
+//! routes from measured data to the micro-yield pressure p_F (docs/PHYSICS.md §2.1, §2.8).
 
 use super::error::{LawError, positive};
 use crate::math::{PI, Real};
@@ -26,7 +26,7 @@ impl YieldPoint {
         })
     }
 
-    /// Route B (PHYSICS.md §2.1): from a yield point measured in compression, F_F (N)
+    /// Route B (docs/PHYSICS.md §2.1): from a yield point measured in compression, F_F (N)
     /// and the *total* displacement s_F (m) of a granule of diameter `d` (m):
     /// p_F = 6F_F/(π d s_F), and the E* that makes Hertz pass through the same point
     /// (Eq. 26 inverted, E* = π p_F √(d/s_F)), so that the force is continuous at yield.
@@ -101,7 +101,7 @@ impl YieldPoint {
     }
 }
 
-/// Eq. (23): κ_A = 1 − (1/3)(s_F/s)^{1/3} (cube root, PHYSICS.md §1), for s ≥ s_F.
+/// Eq. (23): κ_A = 1 − (1/3)(s_F/s)^{1/3} (cube root, docs/PHYSICS.md §1), for s ≥ s_F.
 pub fn area_coefficient(yield_overlap: Real, s: Real) -> Real {
     1.0 - (yield_overlap / s).cbrt() / 3.0
 }

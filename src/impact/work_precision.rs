@@ -168,7 +168,7 @@ impl ChartScene {
     }
 }
 
-/// Reference e and t_c of the Eq. 25 impact with Hertzian unloading (PHYSICS.md §5.7a),
+/// Reference e and t_c of the Eq. 25 impact with Hertzian unloading (docs/PHYSICS.md §5.7a),
 /// from formulas written out here rather than the law objects.
 fn eq25_reference(e_star: Real, r: Real, p_f: Real, m: Real, v0: Real) -> (Real, Real) {
     use crate::numerics::quadrature::integrate;

@@ -104,7 +104,7 @@ impl Material {
             poisson_ratio: self.poisson_ratio.value,
         })
     }
-    /// Route B as one consistent parameter set (PHYSICS.md §2.1) for a granule of diameter
+    /// Route B as one consistent parameter set (docs/PHYSICS.md §2.1) for a granule of diameter
     /// `d` (m): the yield pressure p_F = 6F_F/(π d s_F) and the granule's reduced modulus
     /// E1/(1−ν1²) that, against the rig's plate `plate`, gives the E* = π p_F √(d/s_F)
     /// passing through the measured yield point. (p_F Pa, E1/(1−ν1²) Pa); None for laws
@@ -429,7 +429,7 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
             parameter: "compression_law.yield_pressure_pa",
             value: y.yield_pressure,
             unit: "Pa",
-            method: "route B (PHYSICS.md §2.1): p_F = 6F_F/(π d50 s_F) from Table 3, continuous with the measured yield point".into(),
+            method: "route B (docs/PHYSICS.md §2.1): p_F = 6F_F/(π d50 s_F) from Table 3, continuous with the measured yield point".into(),
         });
         calibrations.push(Calibration {
             parameter: "compression_law.effective_modulus_paper_pa",
@@ -456,7 +456,7 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
         )
     };
 
-    // Drop-rig preset: Walton–Braun with k_L = k_n,el-pl,g (PHYSICS.md §2.7).
+    // Drop-rig preset: Walton–Braun with k_L = k_n,el-pl,g (docs/PHYSICS.md §2.7).
     let k_l = if plastic { k_pl.as_ref() } else { k_elpl.as_ref() };
     let k_l = k_l.ok_or("drop-rig loading stiffness")?.value;
     let k_u = match (k_u_paper.as_ref(), e_n.as_ref()) {
@@ -469,7 +469,7 @@ fn material(m: &Value, borrowed_restitution: Option<&Parameter>) -> Result<Mater
                     value: k,
                     unit: "N/m",
                     method: format!(
-                        "the paper's k_U = {:.0} N/mm gives e = {paper_e:.4} with k_L = {:.0} N/mm, not the measured e_n = {} (PHYSICS.md §2.7): k_U = k_L/e_n²",
+                        "the paper's k_U = {:.0} N/mm gives e = {paper_e:.4} with k_L = {:.0} N/mm, not the measured e_n = {} (docs/PHYSICS.md §2.7): k_U = k_L/e_n²",
                         ku.value / 1e3,
                         k_l / 1e3,
                         en.value

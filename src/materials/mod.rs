@@ -1,5 +1,5 @@
 //! The material library: the paper's granules (Tables 2–7), the steel target and air,
-//! built into the binary from `data/materials.json` (a copy of shared/materials.json).
+//! built into the binary from `data/materials.json` (the paper's granules as data).
 //! Every value is SI and keeps its standard deviation and its source.
 
 mod calibration;

@@ -159,7 +159,7 @@ fn table3() -> Vec<RowSpec> {
                 *k,
                 0.04,
                 Expect::Reproduced,
-                "3F_F/s_F of the rig's curve at the yield point (PHYSICS.md §0.5: the tabulated k is close to, not exactly, Hertz through the measured yield point; γ-Al₂O₃ −3.8 %)",
+                "3F_F/s_F of the rig's curve at the yield point (docs/PHYSICS.md §0.5: the tabulated k is close to, not exactly, Hertz through the measured yield point; γ-Al₂O₃ −3.8 %)",
                 ("POST", "/api/v1/compression", body, "/cycles/0/max_displacement_m"),
                 k_el,
             )
@@ -198,10 +198,10 @@ fn table3_at_breakage() -> Vec<RowSpec> {
     ] {
         let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": 0.98 * fb}}]}});
         out.push(row(&format!("table3-{id}-kappa"), "Table 3", "Table 3, Eq. 23", &format!("κ_A of {name} at 0.98 F_B"), "1", kappa_paper, 0.03, Expect::Reproduced,
-            "route B (p_F = 6F_F/(π d50 s_F)), Eq. 23 at the rig's displacement; PHYSICS.md §2.1: 0.787 / 0.707 / 0.825",
+            "route B (p_F = 6F_F/(π d50 s_F)), Eq. 23 at the rig's displacement; docs/PHYSICS.md §2.1: 0.787 / 0.707 / 0.825",
             ("POST", "/api/v1/compression", body.clone(), "/cycles/0/max_displacement_m"), kappa));
         out.push(row(&format!("table3-{id}-k-el-pl"), "Table 3", "Table 3, Eq. 30", &format!("k_n,el-pl,g of {name} at 0.98 F_B"), "N/mm", k_paper, 0.12, Expect::Reproduced,
-            "twice the rig's slope at 0.98 F_B (Eq. 30 in total displacement), route B; PHYSICS.md §2.1: 1750 / 792 / 265 against 1819 / 893 / 256 (4A 11 % low)",
+            "twice the rig's slope at 0.98 F_B (Eq. 30 in total displacement), route B; docs/PHYSICS.md §2.1: 1750 / 792 / 265 against 1819 / 893 / 256 (4A 11 % low)",
             ("POST", "/api/v1/compression", body, "/cycles/0/max_force_n"), k_elpl));
     }
     for (id, name, fb, fb_std) in [
@@ -330,7 +330,7 @@ fn yield_pressure_routes() -> Vec<RowSpec> {
                 paper,
                 0.1,
                 Expect::Reproduced,
-                "E*, s_F and F_F as the analysis route finds them on the rig's own curve (ν1 = 0.25); the paper quotes one velocity without its route, and PHYSICS.md §2.8 finds the routes 2.8–3.9 m/s (γ-Al₂O₃) and 1.5–1.9 m/s (13X) apart",
+                "E*, s_F and F_F as the analysis route finds them on the rig's own curve (ν1 = 0.25); the paper quotes one velocity without its route, and docs/PHYSICS.md §2.8 finds the routes 2.8–3.9 m/s (γ-Al₂O₃) and 1.5–1.9 m/s (13X) apart",
                 ("POST", "/api/v1/compression/analysis", body.clone(), "/yield_force_n"),
                 f,
             ));
@@ -359,7 +359,7 @@ fn table3_analysis() -> Vec<RowSpec> {
             1819.0,
             0.79,
             Expect::PaperInconsistent,
-            "Table 3's E1, F_F and s_F are mutually inconsistent for γ-Al₂O₃: no ν1 ≥ 0 passes Hertz through the yield point with E1 = 14.5 GPa at d ≥ 1.583 mm (PHYSICS.md §2.1)",
+            "Table 3's E1, F_F and s_F are mutually inconsistent for γ-Al₂O₃: no ν1 ≥ 0 passes Hertz through the yield point with E1 = 14.5 GPa at d ≥ 1.583 mm (docs/PHYSICS.md §2.1)",
         ),
         (
             "zeolite-4a",
@@ -371,7 +371,7 @@ fn table3_analysis() -> Vec<RowSpec> {
             893.0,
             0.70,
             Expect::Assumption,
-            "E1 from the Hertz part needs ν1, which the paper does not give (0.25 assumed; 4A fits ν1 = 0.26 at d50, PHYSICS.md §2.1)",
+            "E1 from the Hertz part needs ν1, which the paper does not give (0.25 assumed; 4A fits ν1 = 0.26 at d50, docs/PHYSICS.md §2.1)",
         ),
         (
             "zeolite-13x",
@@ -383,7 +383,7 @@ fn table3_analysis() -> Vec<RowSpec> {
             256.0,
             0.81,
             Expect::Assumption,
-            "E1 from the Hertz part needs ν1 (0.25 assumed; 13X fits ν1 = 0.30 at 1.4 mm, PHYSICS.md §2.1)",
+            "E1 from the Hertz part needs ν1 (0.25 assumed; 13X fits ν1 = 0.30 at 1.4 mm, docs/PHYSICS.md §2.1)",
         ),
     ] {
         let d = crate::materials::library().get(id).map_or(1e-3, |m| m.diameter.value);
@@ -448,7 +448,7 @@ fn table3_analysis() -> Vec<RowSpec> {
             kelpl,
             0.12,
             Expect::Reproduced,
-            "route B; PHYSICS.md §2.1 finds 1750 / 792 / 265 (4A 11 % low)",
+            "route B; docs/PHYSICS.md §2.1 finds 1750 / 792 / 265 (4A 11 % low)",
             (m, &r, b, &p),
             per_mm,
         ));
@@ -462,7 +462,7 @@ fn table3_analysis() -> Vec<RowSpec> {
             kappa,
             0.03,
             Expect::Reproduced,
-            "from the curve's end (PHYSICS.md §2.1: 0.787 / 0.707 / 0.825)",
+            "from the curve's end (docs/PHYSICS.md §2.1: 0.787 / 0.707 / 0.825)",
             (m, &r, b, &p),
             same,
         ));
@@ -492,7 +492,7 @@ fn breakage_strength() -> Vec<RowSpec> {
             10.5,
             0.02,
             Expect::Reproduced,
-            "σ = F(s_B)/(πR1²) = (s_B/R1)p_F with p_F from k_pl,g (105.4 MPa); Table 4's own p_F of 114 MPa would give 11.27 MPa (PHYSICS.md §2.2)",
+            "σ = F(s_B)/(πR1²) = (s_B/R1)p_F with p_F from k_pl,g (105.4 MPa); Table 4's own p_F of 114 MPa would give 11.27 MPa (docs/PHYSICS.md §2.2)",
             (
                 "POST",
                 "/api/v1/compression",
@@ -555,7 +555,7 @@ fn table5() -> Vec<RowSpec> {
             20.0,
             358.0,
             Expect::PaperInconsistent,
-            "Table 5's W_el-pl of 310 µJ cannot be reproduced from Table 3 by any route (150–200 µJ, PHYSICS.md §2.3): its W_L follows it",
+            "Table 5's W_el-pl of 310 µJ cannot be reproduced from Table 3 by any route (150–200 µJ, docs/PHYSICS.md §2.3): its W_L follows it",
         ),
         (
             "zeolite-4a",
@@ -563,7 +563,7 @@ fn table5() -> Vec<RowSpec> {
             20.0,
             518.1,
             Expect::Reproduced,
-            "route B at d50 with the preset's unloading; the paper's 4A energies agree to about 2 % (PHYSICS.md §3)",
+            "route B at d50 with the preset's unloading; the paper's 4A energies agree to about 2 % (docs/PHYSICS.md §3)",
         ),
         (
             "zeolite-13x",
@@ -571,7 +571,7 @@ fn table5() -> Vec<RowSpec> {
             7.3,
             117.5,
             Expect::PaperInconsistent,
-            "Table 5's W_el-pl of 112.7 µJ cannot be reproduced from Table 3 (190–240 µJ, PHYSICS.md §2.3)",
+            "Table 5's W_el-pl of 112.7 µJ cannot be reproduced from Table 3 (190–240 µJ, docs/PHYSICS.md §2.3)",
         ),
         (
             "sodium-benzoate-coarse",
@@ -579,7 +579,7 @@ fn table5() -> Vec<RowSpec> {
             11.5,
             200.0,
             Expect::PaperInconsistent,
-            "200 µJ needs k_wgw = 330.6 N/mm; Table 3's k_pl,g/2 = 245.5 N/mm gives 269 µJ (PHYSICS.md §2.3)",
+            "200 µJ needs k_wgw = 330.6 N/mm; Table 3's k_pl,g/2 = 245.5 N/mm gives 269 µJ (docs/PHYSICS.md §2.3)",
         ),
     ];
     cases
@@ -603,9 +603,9 @@ fn table5() -> Vec<RowSpec> {
         })
         .chain(
             [
-                ("gamma-alumina", "γ-Al₂O₃", 20.0, 8.5, 12.5e-6, 310.0, Expect::PaperInconsistent, "cannot be reproduced from Table 3 by any route: 150–200 µJ (PHYSICS.md §2.3)"),
-                ("zeolite-4a", "zeolite 4A", 20.0, 16.4, 50e-6, 172.9, Expect::Reproduced, "the paper's 4A energies agree to about 2 % (PHYSICS.md §3); route B at d50"),
-                ("zeolite-13x", "zeolite 13X", 7.3, 1.0, 10e-6, 112.7, Expect::PaperInconsistent, "cannot be reproduced from Table 3: 190–240 µJ (PHYSICS.md §2.3)"),
+                ("gamma-alumina", "γ-Al₂O₃", 20.0, 8.5, 12.5e-6, 310.0, Expect::PaperInconsistent, "cannot be reproduced from Table 3 by any route: 150–200 µJ (docs/PHYSICS.md §2.3)"),
+                ("zeolite-4a", "zeolite 4A", 20.0, 16.4, 50e-6, 172.9, Expect::Reproduced, "the paper's 4A energies agree to about 2 % (docs/PHYSICS.md §3); route B at d50"),
+                ("zeolite-13x", "zeolite 13X", 7.3, 1.0, 10e-6, 112.7, Expect::PaperInconsistent, "cannot be reproduced from Table 3: 190–240 µJ (docs/PHYSICS.md §2.3)"),
             ]
             .iter()
             .map(|(id, name, fu, ff, sf, w, expect, note)| {
@@ -626,7 +626,7 @@ fn table5() -> Vec<RowSpec> {
             48.0,
             0.05,
             Expect::Assumption,
-            "(2/5)F_F s_F = 42.5 µJ by construction from Table 3; the paper's 48 µJ needs ν1 = 0.237 at d50 (PHYSICS.md §3): the paper gives no ν1",
+            "(2/5)F_F s_F = 42.5 µJ by construction from Table 3; the paper's 48 µJ needs ν1 = 0.237 at d50 (docs/PHYSICS.md §3): the paper gives no ν1",
             ("POST", "/api/v1/compression", json!({"material": "gamma-alumina", "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": 8.5}}]}}), "/cycles/0/loading_work_j"),
             micro,
         )))
@@ -649,8 +649,8 @@ fn table4_pressure() -> Vec<RowSpec> {
         v / 1e6
     }
     [
-        ("sodium-benzoate-fine", "fine", 0.87e-3, 114.0, Expect::PaperInconsistent, "Table 4's 114 MPa disagrees with everything else of the fine fraction: F_B/(πR s_B) 105.5, k_pl,g/(2πR) 105.4 and σ_max R/s_B 106.2 MPa (PHYSICS.md §2.2)"),
-        ("sodium-benzoate-coarse", "coarse", 1.39e-3, 112.0, Expect::Reproduced, "k_pl,g/(2πR1) of Table 3 (PHYSICS.md §0.6: 112.4 MPa)"),
+        ("sodium-benzoate-fine", "fine", 0.87e-3, 114.0, Expect::PaperInconsistent, "Table 4's 114 MPa disagrees with everything else of the fine fraction: F_B/(πR s_B) 105.5, k_pl,g/(2πR) 105.4 and σ_max R/s_B 106.2 MPa (docs/PHYSICS.md §2.2)"),
+        ("sodium-benzoate-coarse", "coarse", 1.39e-3, 112.0, Expect::Reproduced, "k_pl,g/(2πR1) of Table 3 (docs/PHYSICS.md §0.6: 112.4 MPa)"),
     ]
     .iter()
     .map(|(id, name, d, p, expect, note)| {
@@ -699,7 +699,7 @@ fn table7() -> Vec<RowSpec> {
             "γ-Al₂O₃",
             0.735,
             Expect::Reproduced,
-            "Walton–Braun e = √(k_L/k_U) with the paper's k_U and k_L = k_el-pl,g (PHYSICS.md §2.7)",
+            "Walton–Braun e = √(k_L/k_U) with the paper's k_U and k_L = k_el-pl,g (docs/PHYSICS.md §2.7)",
         ),
         (
             "zeolite-4a",
@@ -764,7 +764,7 @@ fn table7() -> Vec<RowSpec> {
             frac,
             0.02,
             Expect::Reproduced,
-            "1 − e² of the drop rig's e_n (PHYSICS.md §2.5: 0.4598 / 0.5736 / 0.5853 / 0.7170)",
+            "1 − e² of the drop rig's e_n (docs/PHYSICS.md §2.5: 0.4598 / 0.5736 / 0.5853 / 0.7170)",
             (
                 "POST",
                 "/api/v1/drop",
@@ -789,7 +789,7 @@ fn table7() -> Vec<RowSpec> {
             20.0,
             0.77,
             Expect::PaperInconsistent,
-            "Table 7's own e_eq = 0.50 gives 1 − e_eq² = 0.750, not the printed 0.77 (PHYSICS.md §2.5)",
+            "Table 7's own e_eq = 0.50 gives 1 − e_eq² = 0.750, not the printed 0.77 (docs/PHYSICS.md §2.5)",
         ),
         (
             "zeolite-13x",
@@ -797,7 +797,7 @@ fn table7() -> Vec<RowSpec> {
             7.3,
             0.72,
             Expect::PaperInconsistent,
-            "Table 7's own e_eq = 0.52 gives 0.730, not the printed 0.72 (PHYSICS.md §2.5)",
+            "Table 7's own e_eq = 0.52 gives 0.730, not the printed 0.72 (docs/PHYSICS.md §2.5)",
         ),
         (
             "sodium-benzoate-coarse",
@@ -968,7 +968,7 @@ fn closed_forms() -> Vec<RowSpec> {
             1.0,
             1e-6,
             Expect::Reproduced,
-            "F_max = F_F√((6/5)(v/v_F)² − 1/5), derived for the plastic slope πR·p_F of the Hertz geometry (PHYSICS.md row 64); the paper prints the equation only",
+            "F_max = F_F√((6/5)(v/v_F)² − 1/5), derived for the plastic slope πR·p_F of the Hertz geometry (docs/PHYSICS.md row 64); the paper prints the equation only",
             ("POST", "/api/v1/impact", epp(10.0), "/max_force_n"),
             over_eq64,
         ),
@@ -981,7 +981,7 @@ fn closed_forms() -> Vec<RowSpec> {
             1.0,
             0.05,
             Expect::PaperInconsistent,
-            "the printed 8ρ1 belongs to the total-displacement (compression) form of Eq. 32; for the single contact of an impact the energy balance gives 4ρ1, √2 less (PHYSICS.md row 66; granulab's closed form is the single-contact one). Both neglect the elastic recovery, valid as e → 0: at e = 0.645 the single-contact form gives 0.73 of the integrated s_max and the printed one 1.04 — near 1 by two errors cancelling",
+            "the printed 8ρ1 belongs to the total-displacement (compression) form of Eq. 32; for the single contact of an impact the energy balance gives 4ρ1, √2 less (docs/PHYSICS.md row 66; granulab's closed form is the single-contact one). Both neglect the elastic recovery, valid as e → 0: at e = 0.645 the single-contact form gives 0.73 of the integrated s_max and the printed one 1.04 — near 1 by two errors cancelling",
             ("POST", "/api/v1/impact", epp(40.0), "/max_overlap_m"),
             eq66_printed_over_engine,
         ),
@@ -1007,7 +1007,7 @@ fn closed_forms() -> Vec<RowSpec> {
             1.43,
             1e-3,
             Expect::PaperInconsistent,
-            "(3.784699/2)·4^{−1/5} = 1.43413, printed 1.43 (0.29 % low); the text's \"t_crit → 1 as v → ∞\" is also wrong (t_crit ∝ v^{−1/5} → 0, PHYSICS.md row 62)",
+            "(3.784699/2)·4^{−1/5} = 1.43413, printed 1.43 (0.29 % low); the text's \"t_crit → 1 as v → ∞\" is also wrong (t_crit ∝ v^{−1/5} → 0, docs/PHYSICS.md row 62)",
             (
                 "POST",
                 "/api/v1/impact",
@@ -1025,7 +1025,7 @@ fn closed_forms() -> Vec<RowSpec> {
             0.644,
             0.002,
             Expect::PaperInconsistent,
-            "the paper's k_U gives 0.634 with k_el-pl,g (0.680 with k_el,g): possibly a misprint of k_U (PHYSICS.md §2.7)",
+            "the paper's k_U gives 0.634 with k_el-pl,g (0.680 with k_el,g): possibly a misprint of k_U (docs/PHYSICS.md §2.7)",
             (
                 "POST",
                 "/api/v1/impact",
@@ -1043,7 +1043,7 @@ fn closed_forms() -> Vec<RowSpec> {
             5367.0,
             1e-3,
             Expect::PaperInconsistent,
-            "Eq. 52 with E = 210 GPa, ν = 0.25, ρ = 7850 gives 5665.85 m/s; the printed 5367 does not follow from it (PHYSICS.md §2.6)",
+            "Eq. 52 with E = 210 GPa, ν = 0.25, ρ = 7850 gives 5665.85 m/s; the printed 5367 does not follow from it (docs/PHYSICS.md §2.6)",
             (
                 "POST",
                 "/api/v1/drop",
@@ -1079,7 +1079,7 @@ fn closed_forms() -> Vec<RowSpec> {
             3.6,
             0.1,
             Expect::Reproduced,
-            "v_F = (πp_F/E*)²√(2p_F/(5ρ1)) with the impact law as used (route B on steel); the paper's quoted values follow no single route (PHYSICS.md §2.8)",
+            "v_F = (πp_F/E*)²√(2p_F/(5ρ1)) with the impact law as used (route B on steel); the paper's quoted values follow no single route (docs/PHYSICS.md §2.8)",
             (
                 "POST",
                 "/api/v1/impact",
@@ -1097,7 +1097,7 @@ fn closed_forms() -> Vec<RowSpec> {
             1.7,
             0.1,
             Expect::Reproduced,
-            "as for γ-Al₂O₃; PHYSICS.md §2.8 finds 1.5–1.9 m/s by the routes",
+            "as for γ-Al₂O₃; docs/PHYSICS.md §2.8 finds 1.5–1.9 m/s by the routes",
             (
                 "POST",
                 "/api/v1/impact",
@@ -1115,7 +1115,7 @@ fn closed_forms() -> Vec<RowSpec> {
             21.0,
             0.05,
             Expect::Reproduced,
-            "δ > v_l t_c/2 with Eq. 52's v_l and the exact Eq. 17 on the steel wall (PHYSICS.md §2.6: 20.7 mm)",
+            "δ > v_l t_c/2 with Eq. 52's v_l and the exact Eq. 17 on the steel wall (docs/PHYSICS.md §2.6: 20.7 mm)",
             ("POST", "/api/v1/drop", waves, "/target/minimum_thickness_m"),
             milli,
         ),

@@ -326,7 +326,7 @@ fn waves(s: &Scene, tolerance: Real, report: &mut Vec<Effect>, warnings: &mut Ve
     });
     if !check.thick_enough {
         warnings.push(format!(
-            "the plate ({} m) is thinner than Eq. 51's {} m for this contact time: reflected waves return during the contact (PHYSICS.md §2.6)",
+            "the plate ({} m) is thinner than Eq. 51's {} m for this contact time: reflected waves return during the contact (docs/PHYSICS.md §2.6)",
             readable(s.plate.thickness),
             readable(check.minimum_thickness_m)
         ));

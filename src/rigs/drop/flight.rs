@@ -1,5 +1,5 @@
 //! The granule's flight through air before and after the impact (the paper's Fig. 13,
-//! Eqs. 48–50 with the ½ of the standard drag, PHYSICS.md row 48): gravity, buoyancy
+//! Eqs. 48–50 with the ½ of the standard drag, docs/PHYSICS.md row 48): gravity, buoyancy
 //! (ρ1 − ρ_f), the added mass of a sphere (½ρ_f V) and Kaskas' drag. In the lab frame,
 //! x horizontal and z up; the state is (x, z, v_x, v_z).
 //!

@@ -47,7 +47,7 @@ pub struct WaveCheck {
     pub transversal_speed_m_per_s: Real,
     /// Eq. 51: δ > v_l t_c/2, m.
     pub minimum_thickness_m: Real,
-    /// B ≥ v_t t_c (PHYSICS.md row 51), m.
+    /// B ≥ v_t t_c (docs/PHYSICS.md row 51), m.
     pub minimum_width_m: Real,
     /// Whether the plate is thick enough.
     pub thick_enough: bool,
