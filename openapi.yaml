@@ -334,7 +334,7 @@ paths:
         "503": { $ref: "#/components/responses/Problem" }
   /api/v1/compression/fit:
     post:
-      summary: A granule's law fitted to a user's cyclic compression test
+      summary: "A granule's law fitted to a user's cyclic compression test"
       description: |
         Per-cycle rows (amplitude, cycles at it, the first cycle's W_L, W_el, e_eq or plastic
         displacement, any of them) and a law family; the rig runs the rows' program
@@ -352,7 +352,7 @@ paths:
             schema: { $ref: "#/components/schemas/CompressionFitRequest" }
       responses:
         "200":
-          description: The fit.
+          description: "The fit."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/CompressionFit" }
@@ -1659,7 +1659,7 @@ components:
           type: number
       required:
       - type
-      title: Power-law plastic (beyond the paper; Edinburgh-type loading and unloading)
+      title: "Power-law plastic (beyond the paper; Edinburgh-type loading and unloading)"
       type: object
     LawKelvinVoigt:
       additionalProperties: false
@@ -2016,6 +2016,8 @@ components:
         drop_percent_of_peak: { type: number, exclusiveMinimum: 0, maximum: 100, default: 80 }
         activation_force_n: { type: number, minimum: 0, maximum: 10000, default: 0.1 }
     CompressionFitRequest:
+      examples:
+        - { diameter_m: 1.62e-3, density_kg_m3: 1150, family: "power-law-plastic-hertzian", saturation_alpha: 2.0, rows: [{ amplitude_n: 2.2, repeats: 5, loading_work_j: 14.7e-6, elastic_work_j: 4.8e-6 }, { amplitude_n: 5.2, repeats: 5, loading_work_j: 49.5e-6, elastic_work_j: 17.5e-6 }, { amplitude_n: 8.2, repeats: 5, loading_work_j: 80.7e-6, elastic_work_j: 29.0e-6 }, { amplitude_n: 11.2, repeats: 5, loading_work_j: 123.7e-6, elastic_work_j: 46.2e-6 }] }
       type: object
       additionalProperties: false
       required: [diameter_m, family, rows]
