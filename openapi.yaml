@@ -585,7 +585,13 @@ components:
         scene outside the laws' small-strain validity (s_max/R above 0.5); a curve whose
         arrays differ in length, or whose content is not a compression test (too few
         samples, no Hertz part); a film that is not a readable PNG, ZIP or frame table, or
-        shows no granule to track over enough frames.
+        shows no granule to track over enough frames; cyclic rows of a fit that no law of
+        the family can run. An elastic target with diameter_m needs density_kg_m3 and the
+        reverse (together they make it a granule); s_pl,1 lies below half the granule's
+        diameter; unloading_stiffness_n_per_m applies to linear unloading only; a program
+        executes at most 20000 steps with its cycles expanded. A preset's law whose
+        Young's modulus is derived from its yield point (route B) needs a target stiff
+        enough for that modulus to come out positive.
         Without a material preset a granule needs its diameter, density and law, and what
         the preset would give: a breakage force for breakage, the variability of a series,
         and every parameter of its law the preset has no value for.
@@ -1797,10 +1803,10 @@ components:
           required: [youngs_modulus_pa, poisson_ratio]
           description: "An elastic wall, or a second granule when diameter_m and density_kg_m3 are given (Eqs. 5, 14); density_kg_m3 without diameter_m is refused (a wall's density does not enter)."
           properties:
-            youngs_modulus_pa: { type: number, exclusiveMinimum: 0 }
+            youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
             poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
-            density_kg_m3: { type: number, exclusiveMinimum: 1 }
-            diameter_m: { type: number, exclusiveMinimum: 0, maximum: 10 }
+            density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
+            diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10 }
     Solver:
       type: object
       additionalProperties: false

@@ -21,7 +21,14 @@ from schemathesis.specs.openapi.checks import requires_case_meta, skips_on_unexp
 STATED_RULES = [
     ("a request too large for one computation is refused before computing, naming the estimate",
      r"would (record|take) about .*(may|can) (record|take) at most|fixed steps in all .*at most .* per sweep"
-     r"|points requested; at most .* per sweep"),
+     r"|points requested; at most .* per sweep|would execute .* steps .* at most"),
+    ("an elastic target: diameter_m and density_kg_m3 together make it a granule, one without the other is refused",
+     r"is required with (density_kg_m3|diameter_m)"),
+    ("s_pl,1 below half the granule diameter", r"below half the granule diameter"),
+    ("a preset's route-B modulus needs a target stiff enough for it to come out positive",
+     r"^-?[0-9.e+-]+ is out of range: a finite number > 0$"),
+    ("a law's option that applies to another unloading (unloading_stiffness_n_per_m with hertzian unloading)",
+     r"applies to linear unloading only"),
     ("max_drops below valid_drops", r"is fewer than valid_drops"),
     ("a scene outside the laws' small-strain validity (s_max/R above 0.5)", r"s_max/R"),
     ("without a material preset: diameter, density and law, a breakage force, a series' variability",
@@ -31,7 +38,7 @@ STATED_RULES = [
 ]
 # Routes whose refusals read the content of a measured curve or film (stated in the spec:
 # a curve that is not a compression test, a film that is not readable or shows no granule).
-CONTENT_ROUTES = {"/api/v1/compression/analysis", "/api/v1/drop/analysis"}
+CONTENT_ROUTES = {"/api/v1/compression/analysis", "/api/v1/drop/analysis", "/api/v1/compression/fit"}
 _PATTERNS = [re.compile(p) for _, p in STATED_RULES]
 
 

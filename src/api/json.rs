@@ -224,10 +224,18 @@ pub fn whole_numbers(v: &mut Value) {
 
 /// Deserialize a checked JSON object into `T`, the first problem as a field error.
 pub fn typed<T: DeserializeOwned>(value: &Value) -> Result<T, ApiError> {
-    serde_path_to_error::deserialize::<_, T>(value).map_err(|e| {
+    serde_path_to_error::deserialize::<_, T>(value).or_else(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner().to_string();
-        field_problem(&path, &inner, |field| at(value, field).map(describe))
+        // a count sent as `5.0`: the same value with its whole numbers as integers
+        if inner.starts_with("invalid type: floating point") {
+            let mut whole = value.clone();
+            whole_numbers(&mut whole);
+            if whole != *value {
+                return typed(&whole);
+            }
+        }
+        Err(field_problem(&path, &inner, |field| at(value, field).map(describe)))
     })
 }
 
