@@ -145,7 +145,7 @@ paths:
           required: true
           schema:
             type: string
-            enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse]
+            enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6]
       responses:
         "200":
           description: "The preset."
@@ -657,7 +657,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -729,7 +729,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -817,7 +817,7 @@ components:
         - if: { properties: { code: { const: yade } } }
           then: { properties: { model: { enum: [viscoelastic, hertz_mindlin] } } }
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law and assumed ν1)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law and assumed ν1)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -947,7 +947,7 @@ components:
       additionalProperties: false
       required: [sweep]
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1027,7 +1027,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1823,7 +1823,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id that fills defaults" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id that fills defaults" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10, description: "granule diameter, m: any size the laws hold for (their validity is the strain s_max/R, checked for each impact); 10 m only keeps the numbers in range" }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1960,7 +1960,7 @@ components:
       additionalProperties: false
       required: [program]
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse], description: "preset id (its compression law, d50, ρ and breakage force)" }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its compression law, d50, ρ and breakage force)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -2150,7 +2150,7 @@ components:
       additionalProperties: false
       required: [material, program]
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse] }
+        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6] }
         repeats: { type: integer, minimum: 1, maximum: 1000, default: 100 }
         seed: { type: integer, minimum: 0, default: 1 }
         machine: { $ref: "#/components/schemas/Machine" }

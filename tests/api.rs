@@ -150,7 +150,12 @@ async fn read_routes_match_their_schemas() {
     let (_, _, b) = get("/api/v1/materials").await;
     let lib: Value = serde_json::from_slice(&b).unwrap();
     assert_schema("MaterialList", &lib);
-    assert_eq!(lib["materials"].as_array().unwrap().len(), 5);
+    // the paper's five granules and zeolite 13X fitted to Table 6 (power-law plastic)
+    assert_eq!(lib["materials"].as_array().unwrap().len(), 6);
+    let t6 = &lib["materials"][5];
+    assert_eq!(t6["id"], "zeolite-13x-table6");
+    assert_eq!(t6["default_laws"]["drop"]["type"], "power-law-plastic");
+    assert_eq!(t6["default_laws"]["compression"]["type"], "power-law-plastic");
     let gamma = &lib["materials"][0];
     assert_eq!(gamma["id"], "gamma-alumina");
     assert_eq!(gamma["youngs_modulus"]["value"], 14.5e9);

@@ -38,9 +38,18 @@ fn library_has_every_preset_with_sources() {
             "zeolite-4a",
             "zeolite-13x",
             "sodium-benzoate-fine",
-            "sodium-benzoate-coarse"
+            "sodium-benzoate-coarse",
+            "zeolite-13x-table6"
         ]
     );
+    // the granule fitted to Table 6 states where its law came from
+    let t6 = preset("zeolite-13x-table6");
+    assert!(
+        t6.calibrations
+            .iter()
+            .all(|c| c.method.contains("fitted to Table 6") && c.method.contains("not the paper's law"))
+    );
+    assert!(rel_diff(t6.diameter.value, 1.62e-3) < 1e-15);
     let g = preset("gamma-alumina");
     assert_eq!(g.youngs_modulus.as_ref().unwrap().value, 14.5e9);
     assert_eq!(g.youngs_modulus.as_ref().unwrap().std, Some(0.31e9));

@@ -6,6 +6,7 @@ use crate::contact::assembly::PresetValues;
 use crate::contact::elastic_plastic::ElasticPlastic;
 use crate::contact::geometry::ElasticBody;
 use crate::contact::plastic::Plastic;
+use crate::contact::power_law_plastic::PowerLawPlastic;
 use crate::contact::unloading::Unloading;
 use crate::contact::walton_braun::WaltonBraun;
 use crate::contact::yield_point::YieldPoint;
@@ -158,6 +159,8 @@ impl Material {
                 .map_or(self.compression_law, AnyLaw::ElasticPlastic),
             AnyLaw::Plastic(p) => Plastic::new(0.5 * d, plastic_stiffness / (PI * d), p.unloading)
                 .map_or(self.compression_law, AnyLaw::Plastic),
+            AnyLaw::PowerLawPlastic(l) => PowerLawPlastic::new(0.5 * d, l.flow_pressure, l.exponent, l.unloading)
+                .map_or(self.compression_law, AnyLaw::PowerLawPlastic),
             other => other,
         }
     }
@@ -314,10 +317,19 @@ fn parse(data: &str) -> Result<Library, String> {
         .iter()
         .find(|m| m["id"] == "sodium-benzoate-coarse")
         .and_then(|m| stat(&m["impact"], &["restitution_normal"], 1.0, "1"));
-    let materials = list
+    let mut materials = list
         .iter()
+        .filter(|m| m.get("derived_from").is_none())
         .map(|m| material(m, borrowed_e.as_ref()))
         .collect::<Result<Vec<_>, _>>()?;
+    for m in list.iter().filter(|m| m.get("derived_from").is_some()) {
+        let base = materials
+            .iter()
+            .find(|b| m["derived_from"] == b.id.as_str())
+            .ok_or("derived_from names no preset")?;
+        let derived = super::derived::fitted_preset(base, m)?;
+        materials.push(derived);
+    }
     Ok(Library { materials, target, air })
 }
 

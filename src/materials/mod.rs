@@ -3,6 +3,7 @@
 //! Every value is SI and keeps its standard deviation and its source.
 
 mod calibration;
+mod derived;
 mod library;
 mod parameter;
 
