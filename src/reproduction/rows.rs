@@ -678,17 +678,157 @@ fn table6() -> Vec<RowSpec> {
                 &format!("table6-w-l-{f}N"),
                 "Table 6",
                 "Table 6",
-                &format!("W_L/m1 of the first cycle at {f} N (zeolite 13X, d = 1.62 mm)"),
+                &format!("W_L/m1 of the first cycle at {f} N (zeolite 13X, d = 1.62 mm, the paper's laws)"),
                 "J/kg",
                 *w,
                 0.15,
                 Expect::NotReproducible,
-                "no elastic-plastic granule reproduces Table 6 (tests/table6.rs: the best fit still misses the ends); the table's dissipated work grows as 1 : 3.2 : 5.2 : 7.8, a constant-p_F plastic branch as 1 : 4.6 : 8.3 : 12.0",
+                "the paper's laws (preset zeolite-13x): no elastic-plastic granule reproduces Table 6 (tests/table6.rs: the best fit still misses the ends); the table's dissipated work grows as 1 : 3.2 : 5.2 : 7.8, a constant-p_F plastic branch as 1 : 4.6 : 8.3 : 12.0",
                 ("POST", "/api/v1/compression", body.clone(), &format!("/cycles/{cycle}/loading_work_j")),
                 per_mass,
             )
         })
         .collect()
+}
+
+/// Table 6 through the granule fitted to it (preset `zeolite-13x-table6`, power-law
+/// plastic; not the paper's law): the first cycle at each amplitude of §4.4's program.
+fn table6_fitted() -> Vec<RowSpec> {
+    fn per_mass(v: f64, _: &Value) -> f64 {
+        v / (std::f64::consts::PI / 6.0 * 1.62e-3f64.powi(3) * 1150.0)
+    }
+    const NOTE: &str = "via the granule fitted to Table 6 (preset zeolite-13x-table6, power-law plastic with Hertzian unloading, not the paper's law; POST /api/v1/compression/fit on these four cycles): a calibration, not a prediction; the paper's laws miss Table 6 (rows table6-w-l-*)";
+    let steps: Vec<Value> = [2.2, 5.2, 8.2, 11.2]
+        .iter()
+        .map(|f| json!({"type": "cycle", "count": 5, "steps": [{"type": "load", "until": {"force_n": f}}, {"type": "unload", "until": {"force_n": 0}}]}))
+        .collect();
+    let body = json!({"material": "zeolite-13x-table6", "breakage": {"enabled": false}, "program": {"steps": steps}});
+    let mut out = Vec::new();
+    for (cycle, f, w, w_el, e) in [
+        (0, 2.2, 5.7, 4.8, 0.57),
+        (5, 5.2, 19.3, 17.5, 0.60),
+        (10, 8.2, 31.5, 29.0, 0.60),
+        (15, 11.2, 48.3, 46.2, 0.61),
+    ] {
+        let at = |k: &str| {
+            (
+                "POST",
+                "/api/v1/compression",
+                body.clone(),
+                format!("/cycles/{cycle}/{k}"),
+            )
+        };
+        let q = |what: &str| {
+            format!("{what} of the first cycle at {f} N (zeolite 13X, d = 1.62 mm, the granule fitted to Table 6)")
+        };
+        let (m, r, b, ptr) = at("equivalent_restitution");
+        out.push(row(
+            &format!("table6-fitted-e-eq-{f}N"),
+            "Table 6",
+            "Table 6, Eq. 61",
+            &q("e_eq"),
+            "1",
+            e,
+            0.03 / e,
+            Expect::Reproduced,
+            NOTE,
+            (m, r, b, &ptr),
+            same,
+        ));
+        let (m, r, b, ptr) = at("loading_work_j");
+        out.push(row(
+            &format!("table6-fitted-w-l-{f}N"),
+            "Table 6",
+            "Table 6",
+            &q("W_L/m1"),
+            "J/kg",
+            w,
+            0.15,
+            Expect::Reproduced,
+            NOTE,
+            (m, r, b, &ptr),
+            per_mass,
+        ));
+        let (m, r, b, ptr) = at("elastic_work_j");
+        out.push(row(
+            &format!("table6-fitted-w-el-{f}N"),
+            "Table 6",
+            "Table 6",
+            &q("W_el"),
+            "µJ",
+            w_el,
+            0.15,
+            Expect::Reproduced,
+            NOTE,
+            (m, r, b, &ptr),
+            micro,
+        ));
+    }
+    out
+}
+
+/// Fig. 27's cyclic test of zeolite 13X (d = 1.68 mm, 7 N, α = 2) and sodium benzoate's
+/// hardening (α = 1.66 at 16 N, d = 1.76 mm, Figs. 23, 24b, 26).
+fn cyclic_rows() -> Vec<RowSpec> {
+    fn cycles(f: f64, n: u32) -> Value {
+        json!([{"type": "cycle", "count": n, "steps": [{"type": "load", "until": {"force_n": f}}, {"type": "unload", "until": {"force_n": 0}}]}])
+    }
+    /// α = ln(s_pl,1/s_pl,z)/ln z (Eq. 57) of cycle z = 25 from the answer.
+    fn alpha_25(v: f64, a: &Value) -> f64 {
+        let s1 = a
+            .pointer("/cycles/0/plastic_displacement_m")
+            .and_then(Value::as_f64)
+            .unwrap_or(f64::NAN);
+        (s1 / v).ln() / 25f64.ln()
+    }
+    let z13 = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": true}, "program": {"steps": cycles(7.0, 20)}});
+    let sb = json!({"material": "sodium-benzoate-coarse", "diameter_m": 1.76e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": true}, "program": {"steps": cycles(16.0, 30)}});
+    vec![
+        row(
+            "fig27-s-pl-1",
+            "Figures",
+            "Fig. 27",
+            "first-cycle plastic displacement s_pl,1 of zeolite 13X (d = 1.68 mm, 7 N)",
+            "µm",
+            22.0,
+            0.01,
+            Expect::Reproduced,
+            "the preset's s_pl,1 = 22 µm (Fig. 27), used because the test is the paper's (diameter and amplitude)",
+            (
+                "POST",
+                "/api/v1/compression",
+                z13.clone(),
+                "/cycles/0/plastic_displacement_m",
+            ),
+            micro,
+        ),
+        row(
+            "fig27-s-pl-5",
+            "Figures",
+            "Fig. 27, Eq. 57",
+            "plastic displacement of cycle 5, s_pl,1/z² = 22 µm/25 (zeolite 13X, α = 2)",
+            "µm",
+            0.88,
+            0.01,
+            Expect::Reproduced,
+            "Eq. 57 with the preset's α = 2 and s_pl,1 = 22 µm given",
+            ("POST", "/api/v1/compression", z13, "/cycles/4/plastic_displacement_m"),
+            micro,
+        ),
+        row(
+            "fig26-sodium-benzoate-alpha",
+            "Figures",
+            "Figs. 23, 24b, 26, Eq. 57",
+            "hardening exponent α of sodium benzoate from cycles 1 and 25 (16 N, d = 1.76 mm; saturation after about 25 cycles)",
+            "1",
+            1.66,
+            0.01,
+            Expect::Reproduced,
+            "α = ln(s_pl,1/s_pl,25)/ln 25 read from the rig's cycles; the preset carries the paper's α = 1.66",
+            ("POST", "/api/v1/compression", sb, "/cycles/24/plastic_displacement_m"),
+            alpha_25,
+        ),
+    ]
 }
 
 /// Table 7: restitution from the drop rig and from compression.
@@ -1303,6 +1443,8 @@ pub fn rows() -> Vec<RowSpec> {
     out.extend(table4_pressure());
     out.extend(table5());
     out.extend(table6());
+    out.extend(table6_fitted());
+    out.extend(cyclic_rows());
     out.extend(table7());
     out.extend(closed_forms());
     out.extend(figures());
