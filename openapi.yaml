@@ -2032,8 +2032,8 @@ components:
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000, default: 1000, description: "for the mass only" }
         family: { type: string, enum: [power-law-plastic, power-law-plastic-hertzian] }
         saturation_alpha: { type: number, minimum: 0.1, maximum: 10, description: "α of Eq. 57 for the repeats at an amplitude; absent: the repeats do not harden" }
-        relative_uncertainty: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05, description: "of the works and displacements (residuals are log ratios over it)" }
-        restitution_uncertainty: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01 }
+        relative_uncertainty: { type: number, minimum: 0.0001, maximum: 1, default: 0.05, description: "of the works and displacements (residuals are log ratios over it)" }
+        restitution_uncertainty: { type: number, minimum: 0.0001, maximum: 1, default: 0.01 }
         rows:
           type: array
           minItems: 1

@@ -95,6 +95,7 @@ async fn fit_route_recovers_a_known_granule_calibration_round_trip() {
             restitution: 0.01,
         },
         max_evaluations: 10,
+        deadline: None,
     };
     let m = model_rows(&p, AnyLaw::PowerLawPlastic(truth), &program(&p.rows)).unwrap();
     let rows: Vec<Value> = amplitudes

@@ -38,6 +38,7 @@ fn table6_problem() -> Problem {
             restitution: 0.01,
         },
         max_evaluations: 800,
+        deadline: None,
     }
 }
 

@@ -167,16 +167,16 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
     let relative = c.range(
         "/relative_uncertainty",
         req.relative_uncertainty.unwrap_or(0.05),
-        0.0,
+        1e-4,
         1.0,
-        true,
+        false,
     );
     let restitution = c.range(
         "/restitution_uncertainty",
         req.restitution_uncertainty.unwrap_or(0.01),
-        0.0,
+        1e-4,
         1.0,
-        true,
+        false,
     );
     let rows = rows(&req, &mut c);
     c.finish().map_err(ApiError::invalid)?;
@@ -188,9 +188,25 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
         alpha,
         scales: Scales { relative, restitution },
         max_evaluations: MAX_EVALUATIONS,
+        deadline: None,
     };
-    let p = problem.clone();
-    let result = state.pool.run(move |_| fit(&p)).await?.ok_or_else(|| {
+    let mut p = problem.clone();
+    let (result, out_of_time) = state
+        .pool
+        .run(move |deadline| {
+            p.deadline = Some(deadline);
+            (fit(&p), std::time::Instant::now() >= deadline)
+        })
+        .await?;
+    if out_of_time {
+        return Err(ApiError::field(
+            "/rows",
+            format!(
+                "the fit's rig runs (up to {MAX_EVALUATIONS}) need more than one request's wall-time budget for these rows: give fewer rows or repeats, or smaller amplitudes"
+            ),
+        ));
+    }
+    let result = result.ok_or_else(|| {
         ApiError::field(
             "/rows",
             "the rig could not run the rows' program with any law of the family (an amplitude beyond the granule?)",

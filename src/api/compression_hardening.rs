@@ -62,8 +62,35 @@ pub fn resolve(
         None => preset_alpha,
     };
     let enabled = hspec.enabled.unwrap_or(alpha.is_some());
+    // what the user sent is checked even when hardening is off
+    if let Some(a) = hspec.alpha
+        && !(0.1..=10.0).contains(&a)
+    {
+        return Err(ApiError::field(
+            "/cyclic_hardening/alpha",
+            format!("{} is out of range: allowed [0.1, 10]", readable(a)),
+        ));
+    }
+    if let Some(s) = hspec.first_cycle_plastic_displacement_m
+        && !(s > 0.0 && s < 0.5 * d)
+    {
+        return Err(ApiError::field(
+            "/cyclic_hardening/first_cycle_plastic_displacement_m",
+            format!(
+                "{} m is out of range: allowed (0, {}) m, below half the granule diameter",
+                readable(s),
+                readable(0.5 * d)
+            ),
+        ));
+    }
     if !enabled {
-        return Ok((None, json!({"enabled": false})));
+        let mut off = json!({"enabled": false});
+        if hspec.alpha.is_some() || hspec.first_cycle_plastic_displacement_m.is_some() {
+            off["warning"] = json!(
+                "alpha and first_cycle_plastic_displacement_m apply only with hardening enabled; this test ran without it"
+            );
+        }
+        return Ok((None, off));
     }
     let Some((a, alpha_source)) = alpha else {
         return Err(ApiError::field(

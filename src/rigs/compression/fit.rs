@@ -69,6 +69,8 @@ pub struct Problem {
     pub scales: Scales,
     /// Largest number of rig runs.
     pub max_evaluations: usize,
+    /// Wall-clock deadline of the whole fit (each rig run stops at it).
+    pub deadline: Option<std::time::Instant>,
 }
 
 /// One fitted parameter.
@@ -174,7 +176,7 @@ pub fn model_rows(p: &Problem, law: AnyLaw, steps: &[ExecutedStep]) -> Option<Ve
         sampling_hz: 200.0,
         ..Machine::default()
     };
-    let r = run(&spec, None, steps, &machine, &Breakage::default(), None);
+    let r = run(&spec, None, steps, &machine, &Breakage::default(), p.deadline);
     let total: u32 = p.rows.iter().map(|r| r.repeats.max(1)).sum();
     if r.cycles.len() != total as usize {
         return None;
