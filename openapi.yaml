@@ -694,12 +694,12 @@ components:
                       additionalProperties: false
                       required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
                       properties:
-                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
+                        youngs_modulus_pa: { type: number, minimum: 1.0e+6, maximum: 1.0e+13, description: "a plate from rubber (about 1e6 Pa) to the stiffest solids" }
                         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
                         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
-                thickness_m: { type: number, exclusiveMinimum: 0, maximum: 10, default: 0.03 }
-                width_m: { type: number, exclusiveMinimum: 0, maximum: 100, default: 0.21 }
+                thickness_m: { type: number, minimum: 0.0001, maximum: 10, default: 0.03 }
+                width_m: { type: number, minimum: 0.001, maximum: 100, default: 0.21 }
         tangential:
           type: object
           additionalProperties: false
@@ -766,12 +766,12 @@ components:
                       additionalProperties: false
                       required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
                       properties:
-                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
+                        youngs_modulus_pa: { type: number, minimum: 1.0e+6, maximum: 1.0e+13, description: "a plate from rubber (about 1e6 Pa) to the stiffest solids" }
                         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
                         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
-                thickness_m: { type: number, exclusiveMinimum: 0, maximum: 10, default: 0.03 }
-                width_m: { type: number, exclusiveMinimum: 0, maximum: 100, default: 0.21 }
+                thickness_m: { type: number, minimum: 0.0001, maximum: 10, default: 0.03 }
+                width_m: { type: number, minimum: 0.001, maximum: 100, default: 0.21 }
         tangential:
           type: object
           additionalProperties: false
@@ -984,12 +984,12 @@ components:
                       additionalProperties: false
                       required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
                       properties:
-                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
+                        youngs_modulus_pa: { type: number, minimum: 1.0e+6, maximum: 1.0e+13, description: "a plate from rubber (about 1e6 Pa) to the stiffest solids" }
                         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
                         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
-                thickness_m: { type: number, exclusiveMinimum: 0, maximum: 10, default: 0.03 }
-                width_m: { type: number, exclusiveMinimum: 0, maximum: 100, default: 0.21 }
+                thickness_m: { type: number, minimum: 0.0001, maximum: 10, default: 0.03 }
+                width_m: { type: number, minimum: 0.001, maximum: 100, default: 0.21 }
         tangential:
           type: object
           additionalProperties: false
@@ -1064,12 +1064,12 @@ components:
                       additionalProperties: false
                       required: [youngs_modulus_pa, poisson_ratio, density_kg_m3]
                       properties:
-                        youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
+                        youngs_modulus_pa: { type: number, minimum: 1.0e+6, maximum: 1.0e+13, description: "a plate from rubber (about 1e6 Pa) to the stiffest solids" }
                         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
                         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
                 inclination_deg: { type: number, minimum: 0, maximum: 80, default: 0, description: "the impact angle from the plate normal of a vertical fall" }
-                thickness_m: { type: number, exclusiveMinimum: 0, maximum: 10, default: 0.03 }
-                width_m: { type: number, exclusiveMinimum: 0, maximum: 100, default: 0.21 }
+                thickness_m: { type: number, minimum: 0.0001, maximum: 10, default: 0.03 }
+                width_m: { type: number, minimum: 0.001, maximum: 100, default: 0.21 }
         tangential:
           type: object
           additionalProperties: false
@@ -1890,7 +1890,7 @@ components:
       properties:
         type: { type: string, const: load }
         control: { type: string, enum: [position, force], default: position }
-        speed_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 0.01, default: 2.0e-5 }
+        speed_m_per_s: { type: number, minimum: 1.0e-9, maximum: 0.01, default: 2.0e-5 }
         force_rate_n_per_s: { type: number, exclusiveMinimum: 0, maximum: 10000, default: 1 }
         until: { $ref: "#/components/schemas/LoadEnd" }
     UnloadStep:
@@ -1900,7 +1900,7 @@ components:
       description: "withdraw the punch at speed_m_per_s until the end criterion (default: the force is 0)"
       properties:
         type: { type: string, const: unload }
-        speed_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 0.01, default: 2.0e-5 }
+        speed_m_per_s: { type: number, minimum: 1.0e-9, maximum: 0.01, default: 2.0e-5 }
         until: { $ref: "#/components/schemas/UnloadEnd" }
     HoldStep:
       type: object
@@ -1989,7 +1989,7 @@ components:
               type: object
               required: [speed_m_per_s, trigger_force_n]
               properties:
-                speed_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 0.01 }
+                speed_m_per_s: { type: number, minimum: 1.0e-9, maximum: 0.01 }
                 trigger_force_n: { type: number, exclusiveMinimum: 0, maximum: 100 }
             steps: { type: array, minItems: 1, items: { $ref: "#/components/schemas/CompressionStep" } }
         svg: { type: boolean, default: false }

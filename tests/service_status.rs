@@ -153,7 +153,19 @@ async fn a_pretest_too_slow_to_finish_is_refused_before_computing() {
     let t = Instant::now();
     let (status, _, body) = post_json(
         "/api/v1/compression",
-        r#"{"material":"gamma-alumina","program":{"pretest":{"speed_m_per_s":1e-15,"trigger_force_n":0.1},"steps":[{"type":"load","until":{"break":true}}]}}"#,
+        r#"{"material":"gamma-alumina","program":{"pretest":{"speed_m_per_s":1e-9,"trigger_force_n":1},"steps":[{"type":"load","until":{"break":true}}]}}"#,
+        "application/json",
+    )
+    .await;
+    let v: Value = serde_json::from_slice(&body).unwrap();
+    // the slowest speed the rig takes, 1 nm/s, approaches 1 N (about 2.8 µm of Hertz
+    // overlap for γ-Al₂O₃ between steel plates) in about 2800 s: 2.8e6 machine steps
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), vec!["/program/pretest/speed_m_per_s"]);
+    // below 1 nm/s the speed itself is refused
+    let (status, _, body) = post_json(
+        "/api/v1/compression",
+        r#"{"material":"gamma-alumina","program":{"pretest":{"speed_m_per_s":5e-324,"trigger_force_n":5e-324},"steps":[{"type":"load","until":{"force_n":1}}]}}"#,
         "application/json",
     )
     .await;

@@ -212,6 +212,7 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
             "the rig could not run the rows' program with any law of the family (an amplitude beyond the granule?)",
         )
     })?;
+    refuse_outside_the_law_table(&result)?;
     let residuals: Vec<Value> = problem
         .rows
         .iter()
@@ -237,4 +238,42 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
         "warnings": if result.converged { Vec::<String>::new() } else { vec![format!("the fit stopped at its budget of {MAX_EVALUATIONS} rig runs before the simplex converged")] },
     }))
     .into_response())
+}
+
+/// 422 when a fitted parameter left its law's range in the law table (the rows are then
+/// no granule of the family: its law could not be sent to another route).
+fn refuse_outside_the_law_table(fit: &crate::rigs::compression::fit::Fit) -> Result<(), ApiError> {
+    use crate::contact::law_table::{ParamKind, law};
+    let Some(entry) = law("power-law-plastic") else {
+        return Ok(());
+    };
+    for p in &fit.parameters {
+        let Some(spec) = entry.params.iter().find(|s| s.name == p.name) else {
+            continue;
+        };
+        if let ParamKind::Number {
+            min,
+            max,
+            min_open,
+            max_open,
+        } = spec.kind
+        {
+            let inside = p.value.is_finite()
+                && (if min_open { p.value > min } else { p.value >= min })
+                && (if max_open { p.value < max } else { p.value <= max });
+            if !inside {
+                return Err(ApiError::field(
+                    "/rows",
+                    format!(
+                        "the best fit puts {} at {}, outside the law's range [{}, {}]: these rows are not a granule of this family",
+                        p.name,
+                        crate::math::readable(p.value),
+                        crate::math::readable(min),
+                        crate::math::readable(max)
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
 }

@@ -358,7 +358,7 @@ fn target(v: Option<&Value>, c: &mut Checker) -> (Plate, Partner, Value) {
                 }
             };
             let b = ElasticBody {
-                youngs_modulus: num("youngs_modulus_pa", 0.0, 1e13, true),
+                youngs_modulus: num("youngs_modulus_pa", 1e6, 1e13, false),
                 poisson_ratio: num("poisson_ratio", 0.0, 0.4999, false),
             };
             let density = num("density_kg_m3", 1.0, 30_000.0, true);
@@ -391,8 +391,8 @@ fn target(v: Option<&Value>, c: &mut Checker) -> (Plate, Partner, Value) {
     };
     let inclination = num("inclination_deg", 0.0, 0.0, 80.0, false);
     plate.inclination = inclination.to_radians();
-    plate.thickness = num("thickness_m", plate.thickness, 0.0, 10.0, true);
-    plate.width = num("width_m", plate.width, 0.0, 100.0, true);
+    plate.thickness = num("thickness_m", plate.thickness, 1e-4, 10.0, false);
+    plate.width = num("width_m", plate.width, 1e-3, 100.0, false);
     let echo = json!({
         "type": name,
         "inclination_deg": inclination,

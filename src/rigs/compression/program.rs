@@ -148,11 +148,11 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                 until,
             } => {
                 match control {
-                    Control::Position if !(*speed > 0.0 && *speed <= 1e-2) => errors.push(err(
+                    Control::Position if !((1e-9..=1e-2).contains(speed)) => errors.push(err(
                         i,
                         "speed_m_per_s",
                         format!(
-                            "{} m/s is out of range: allowed (0, 0.01] m/s (the rig moves at 2e-5 m/s)",
+                            "{} m/s is out of range: allowed [1e-9, 0.01] m/s, 1 nm/s to 10 mm/s (the rig moves at 2e-5 m/s)",
                             crate::math::readable(*speed)
                         ),
                     )),
@@ -169,12 +169,12 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                 check_until(until, i, &err, errors);
             }
             Step::Unload { speed, until } => {
-                if !(*speed > 0.0 && *speed <= 1e-2) {
+                if !((1e-9..=1e-2).contains(speed)) {
                     errors.push(err(
                         i,
                         "speed_m_per_s",
                         format!(
-                            "{} m/s is out of range: allowed (0, 0.01] m/s",
+                            "{} m/s is out of range: allowed [1e-9, 0.01] m/s, 1 nm/s to 10 mm/s",
                             crate::math::readable(*speed)
                         ),
                     ));
@@ -256,12 +256,12 @@ impl Program {
     pub fn expand(&self) -> Result<Vec<ExecutedStep>, Vec<ProgramError>> {
         let mut errors = Vec::new();
         if let Some(p) = self.pretest {
-            if !(p.speed > 0.0 && p.speed <= 1e-2) {
+            if !((1e-9..=1e-2).contains(&p.speed)) {
                 errors.push(ProgramError {
                     path: vec![],
                     field: "pretest/speed_m_per_s",
                     message: format!(
-                        "{} m/s is out of range: allowed (0, 0.01] m/s",
+                        "{} m/s is out of range: allowed [1e-9, 0.01] m/s, 1 nm/s to 10 mm/s",
                         crate::math::readable(p.speed)
                     ),
                 });
