@@ -40,8 +40,11 @@ await check("the page loads without console errors and fills the preset", async 
   await page.waitForSelector("body[data-ready=true]", { timeout: 15000 });
   assert(errors.length === 0, "console errors: " + errors.join("; "));
   assert(await page.inputValue("#diameter_m") === "0.0018000000000000002" || Number(await page.inputValue("#diameter_m")) === 0.0018, "preset diameter filled");
+  // one option per preset of the library, and "none" for a granule of one's own
+  const presets = (await (await fetch(base + "/api/v1/materials")).json());
+  const expected = (Array.isArray(presets) ? presets : presets.materials).length + 1;
   const options = await page.locator("#material option").count();
-  assert(options === 6, `6 preset options, got ${options}`);
+  assert(options === expected, `${expected} preset options, got ${options}`);
 });
 
 await check("one click runs one simulation, and draws charts that name the scene", async (page, errors) => {
