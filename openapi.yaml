@@ -679,7 +679,7 @@ components:
               properties:
                 density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
                 viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
-        gravity_m_per_s2: { type: number, exclusiveMinimum: 0, maximum: 1000, default: 9.81 }
+        gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.81, description: "a free fall needs gravity: at least 0.1 m/s²" }
         target:
           oneOf:
             - { type: string, enum: [steel, rigid] }
@@ -751,7 +751,7 @@ components:
               properties:
                 density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
                 viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
-        gravity_m_per_s2: { type: number, exclusiveMinimum: 0, maximum: 1000, default: 9.81 }
+        gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.81, description: "a free fall needs gravity: at least 0.1 m/s²" }
         target:
           oneOf:
             - { type: string, enum: [steel, rigid] }
@@ -969,7 +969,7 @@ components:
               properties:
                 density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
                 viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
-        gravity_m_per_s2: { type: number, exclusiveMinimum: 0, maximum: 1000, default: 9.81 }
+        gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.81, description: "a free fall needs gravity: at least 0.1 m/s²" }
         target:
           oneOf:
             - { type: string, enum: [steel, rigid] }
@@ -1049,7 +1049,7 @@ components:
               properties:
                 density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
                 viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
-        gravity_m_per_s2: { type: number, exclusiveMinimum: 0, maximum: 1000, default: 9.81 }
+        gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.81, description: "a free fall needs gravity: at least 0.1 m/s²" }
         target:
           oneOf:
             - { type: string, enum: [steel, rigid] }

@@ -533,9 +533,10 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
     let g = c.range(
         "/gravity_m_per_s2",
         req.gravity_m_per_s2.unwrap_or(GRAVITY),
-        0.0,
+        // a free fall needs gravity: from the Moon's sixteenth (0.1 m/s²) up
+        0.1,
         1e3,
-        true,
+        false,
     );
     let release = match (req.height_m, req.impact_velocity_m_per_s) {
         (Some(h), None) => Release::Height(c.range("/height_m", h, 0.0, 100.0, true)),
