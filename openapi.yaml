@@ -667,7 +667,7 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        height_m: { type: number, exclusiveMinimum: 0, maximum: 100, description: "release height of the granule's lowest point above the plate (default 0.1 m)" }
+        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the release is no free fall; default 0.1 m)" }
         impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
         air:
           description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
@@ -739,7 +739,7 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        height_m: { type: number, exclusiveMinimum: 0, maximum: 100, description: "release height of the granule's lowest point above the plate (default 0.1 m)" }
+        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the release is no free fall; default 0.1 m)" }
         impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
         air:
           description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
@@ -957,7 +957,7 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        height_m: { type: number, exclusiveMinimum: 0, maximum: 100, description: "release height of the granule's lowest point above the plate (default 0.1 m)" }
+        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the release is no free fall; default 0.1 m)" }
         impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
         air:
           description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
@@ -1037,7 +1037,7 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        height_m: { type: number, exclusiveMinimum: 0, maximum: 100, description: "release height of the granule's lowest point above the plate (default 0.1 m)" }
+        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the release is no free fall; default 0.1 m)" }
         impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
         air:
           description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'

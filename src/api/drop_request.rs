@@ -539,7 +539,8 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
         false,
     );
     let release = match (req.height_m, req.impact_velocity_m_per_s) {
-        (Some(h), None) => Release::Height(c.range("/height_m", h, 0.0, 100.0, true)),
+        // below 1 mm a release is no free fall (the granule's size and the air cushion govern)
+        (Some(h), None) => Release::Height(c.range("/height_m", h, 1e-3, 100.0, false)),
         (None, Some(v)) => Release::Velocity(c.range("/impact_velocity_m_per_s", v, 0.0, 100.0, true)),
         (None, None) => Release::Height(0.1),
         (Some(_), Some(_)) => {
