@@ -213,6 +213,12 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
         )
     })?;
     refuse_outside_the_law_table(&result)?;
+    if !result.chi_square.is_finite() {
+        return Err(ApiError::field(
+            "/rows",
+            "the fit's residuals are not finite: a measured work, displacement or restitution is too small for its log ratio (give values the rig can reach)",
+        ));
+    }
     let residuals: Vec<Value> = problem
         .rows
         .iter()
