@@ -145,7 +145,7 @@ paths:
           required: true
           schema:
             type: string
-            enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6]
+            enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6]
       responses:
         "200":
           description: "The preset."
@@ -189,12 +189,12 @@ paths:
       description: |
         With `Accept: text/csv` the sampled curve (`time_s,overlap_m,force_n`, plus
         `tangential_force_n` for oblique impacts); with `Accept: image/svg+xml` a chart
-        (`?chart=force-overlap`, the default, or `force-time`).
+        (`?chart=force_overlap`, the default, or `force_time`).
       parameters:
         - name: chart
           in: query
           required: false
-          schema: { type: string, enum: [force-overlap, force-time] }
+          schema: { type: string, enum: [force_overlap, force_time] }
       requestBody:
         required: true
         content:
@@ -249,14 +249,14 @@ paths:
         the total of both, Eqs. 10–11) at the program's speeds; at 0.02 mm/s inertia is
         negligible, so every sample solves force equilibrium (stated in model_report).
         `Accept: text/csv` gives the curve (`time_s,displacement_m,force_n` and a units
-        row); `Accept: image/svg+xml` a chart (`?chart=force-displacement`, the default,
-        or `force-time`). Holds include creep (5 % of the elastic displacement under
+        row); `Accept: image/svg+xml` a chart (`?chart=force_displacement`, the default,
+        or `force_time`). Holds include creep (5 % of the elastic displacement under
         load, 5 % of the permanent deformation recovered unloaded, τ = 10 s / ln 20).
       parameters:
         - name: chart
           in: query
           required: false
-          schema: { type: string, enum: [force-displacement, force-time] }
+          schema: { type: string, enum: [force_displacement, force_time] }
       requestBody:
         required: true
         content:
@@ -343,7 +343,7 @@ paths:
         rig runs). Returns the fitted law as a `law` object ready for /impact, /drop,
         /compression and /dem-export, each parameter with its standard uncertainty
         (s²(JᵀJ)⁻¹), the model and residuals per row and the fit's quality. Families:
-        power-law-plastic (power unloading: p_F, n, λ_P) and power-law-plastic-hertzian
+        power_law_plastic (power unloading: p_F, n, λ_P) and power_law_plastic_hertzian
         (Hertzian unloading: p_F, n, E*, β); neither is a law of the paper.
       requestBody:
         required: true
@@ -654,7 +654,7 @@ components:
         frames_around_impact: { type: integer, minimum: 4, maximum: 2500, description: "film only this many frames on each side of the impact (default: every frame in the field of view)" }
     DropRequest:
       examples:
-        - { material: "gamma-alumina", height_m: 0.3 }
+        - { material: "gamma_alumina", height_m: 0.3 }
       allOf:
         - if: { not: { required: [material] } }
           then: { required: [diameter_m, density_kg_m3, law] }
@@ -663,7 +663,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -719,14 +719,14 @@ components:
           type: object
           additionalProperties: false
           properties:
-            method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
+            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
         frames: { type: boolean, default: true, description: "include the frame table" }
         svg: { type: boolean, default: false, description: "add both charts (trajectory, restitution) to the JSON" }
     DropSeriesRequest:
       examples:
-        - { material: "gamma-alumina", height_m: 0.3, valid_drops: 50 }
+        - { material: "gamma_alumina", height_m: 0.3, valid_drops: 50 }
       allOf:
         - if: { not: { required: [material] } }
           then: { required: [diameter_m, density_kg_m3, law] }
@@ -735,7 +735,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -791,7 +791,7 @@ components:
           type: object
           additionalProperties: false
           properties:
-            method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
+            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         valid_drops: { type: integer, minimum: 1, maximum: 5000, default: 50 }
         max_drops: { type: integer, minimum: 1, maximum: 5000, description: "default 20 × valid_drops (at most 5000); at least valid_drops" }
@@ -808,7 +808,7 @@ components:
             restitution_std: { type: number, minimum: 0, maximum: 0.5, description: "relative spread of a Walton–Braun granule's e (default: Table 7's std over its mean)" }
     DemExportRequest:
       examples:
-        - { material: "gamma-alumina", law: { type: "elastic-plastic" }, code: "yade", model: "hertz_mindlin", velocities_m_per_s: [4, 1, 2, 3, 5] }
+        - { material: "gamma_alumina", law: { type: "elastic_plastic" }, code: "yade", model: "hertz_mindlin", velocities_m_per_s: [4, 1, 2, 3, 5] }
       type: object
       additionalProperties: false
       required: [code, model, velocities_m_per_s]
@@ -823,7 +823,7 @@ components:
         - if: { properties: { code: { const: yade } } }
           then: { properties: { model: { enum: [viscoelastic, hertz_mindlin] } } }
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law and assumed ν1)" }
+        material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6], description: "preset id (its d50, ρ, drop-rig law and assumed ν1)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -943,7 +943,7 @@ components:
         chart_svg: { type: string, description: "with svg: true" }
     DropSweepRequest:
       examples:
-        - { material: "gamma-alumina", camera: false, sweep: { angles_deg: [0, 20, 40, 60] } }
+        - { material: "gamma_alumina", camera: false, sweep: { angles_deg: [0, 20, 40, 60] } }
       allOf:
         - if: { not: { required: [material] } }
           then: { required: [diameter_m, density_kg_m3, law] }
@@ -953,7 +953,7 @@ components:
       additionalProperties: false
       required: [sweep]
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1009,7 +1009,7 @@ components:
           type: object
           additionalProperties: false
           properties:
-            method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
+            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         sweep:
           type: object
@@ -1024,7 +1024,7 @@ components:
             angles_deg: { type: array, minItems: 1, maxItems: 200, items: { type: number, minimum: 0, maximum: 80 } }
     DropFramesRequest:
       examples:
-        - { material: "gamma-alumina", height_m: 0.3, frames_png: { around_impact: 2, tile_px: 64 } }
+        - { material: "gamma_alumina", height_m: 0.3, frames_png: { around_impact: 2, tile_px: 64 } }
       allOf:
         - if: { not: { required: [material] } }
           then: { required: [diameter_m, density_kg_m3, law] }
@@ -1033,7 +1033,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
+        material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6], description: "preset id (its d50, ρ, drop-rig law, fitted friction and variability)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1089,7 +1089,7 @@ components:
           type: object
           additionalProperties: false
           properties:
-            method: { type: string, enum: [auto, energy-quadrature, dopri5, dop853], default: auto }
+            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         frames_png:
           type: object
@@ -1461,7 +1461,7 @@ components:
             type: object
             required: [method, default, description]
             properties:
-              method: { type: string, enum: [auto, energy-quadrature] }
+              method: { type: string, enum: [auto, energy_quadrature] }
               default: { type: boolean }
               description: { type: string }
         integrators:
@@ -1506,7 +1506,7 @@ components:
           minimum: 0.0
           type: number
         type:
-          const: elastic-perfectly-plastic
+          const: elastic_perfectly_plastic
         unloading:
           description: 'hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, docs/PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery; default: linear when unloading_stiffness_n_per_m is given, else hertzian'
           enum:
@@ -1543,7 +1543,7 @@ components:
           minimum: 0.0
           type: number
         type:
-          const: elastic-plastic
+          const: elastic_plastic
         unloading:
           description: 'hertzian: Hertz from the flattened contact (R_p = (2/3)E* a³/F_max, docs/PHYSICS.md §5.7a); linear: k_U (§5.7b); rigid: no recovery; default: linear when unloading_stiffness_n_per_m is given, else hertzian'
           enum:
@@ -1595,10 +1595,10 @@ components:
       description: 'Viscoelastic Hertz (Brilliantov et al. 1996). Equations: Table 1 (Brilliantov et al. 1996; docs/PHYSICS.md §4). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
       properties:
         contact_end:
-          description: 'zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8); default: zero-force'
+          description: 'zero_force: no tension, the contact ends where the force vanishes; zero_overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8); default: zero_force'
           enum:
-          - zero-force
-          - zero-overlap
+          - zero_force
+          - zero_overlap
           type: string
         dissipation_time_s:
           description: 'dissipative constant A, s; default: none (required)'
@@ -1611,7 +1611,7 @@ components:
           minimum: 0.0
           type: number
         type:
-          const: hertz-damped
+          const: hertz_damped
         youngs_modulus_pa:
           description: 'granule Young''s modulus E1; E* follows Eq. (4) with the target, Pa; default: the preset''s E1 (Table 3; laws with a yield point: the route-B value implied by the measured yield point)'
           exclusiveMinimum: 0.0
@@ -1631,7 +1631,7 @@ components:
           minimum: 1.0
           type: number
         flow_pressure_pa:
-          description: 'flow pressure p_F at the reference overlap δ_ref = R/100, Pa; default: the preset''s (zeolite-13x-table6: fitted to Table 6)'
+          description: 'flow pressure p_F at the reference overlap δ_ref = R/100, Pa; default: the preset''s (zeolite_13x_table6: fitted to Table 6)'
           exclusiveMinimum: 0.0
           maximum: 100000000000.0
           type: number
@@ -1651,7 +1651,7 @@ components:
           minimum: 0.0
           type: number
         type:
-          const: power-law-plastic
+          const: power_law_plastic
         unloading:
           description: 'power: F = k₁/λ_P (δⁿ − δ_pⁿ) (Edinburgh); hertzian: Hertz with E* from the flattened contact of radius a_max (R_p = 4E* a_max³/(3F_max)); default: power when plasticity_ratio is given, else the preset''s'
           enum:
@@ -1672,10 +1672,10 @@ components:
       description: 'Kelvin–Voigt (linear spring-dashpot). Equations: Table 1 (Schäfer et al. 1996). Validity: small strain: s_max/R well below 0.05 (warned above 0.05, refused above 0.5).'
       properties:
         contact_end:
-          description: 'zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8); default: zero-force'
+          description: 'zero_force: no tension, the contact ends where the force vanishes; zero_overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8); default: zero_force'
           enum:
-          - zero-force
-          - zero-overlap
+          - zero_force
+          - zero_overlap
           type: string
         damping_n_s_per_m:
           description: 'dashpot η, N s/m; default: none (required)'
@@ -1688,7 +1688,7 @@ components:
           maximum: 1000000000000.0
           type: number
         type:
-          const: kelvin-voigt
+          const: kelvin_voigt
       required:
       - type
       title: "Kelvin–Voigt (linear spring-dashpot)"
@@ -1774,7 +1774,7 @@ components:
           maximum: 1000000000000.0
           type: number
         type:
-          const: walton-braun
+          const: walton_braun
         unloading_slope_per_m:
           description: 'S of k_U = k_L + S F_max, instead of a constant k_U (docs/PHYSICS.md §4), 1/m; default: none (use a constant k_U)'
           maximum: 1000000000.0
@@ -1813,23 +1813,23 @@ components:
       properties:
         method:
           type: string
-          enum: [auto, energy-quadrature, euler, symplectic-euler, verlet, rk4, dopri5, dop853, implicit-midpoint]
+          enum: [auto, energy_quadrature, euler, symplectic_euler, verlet, rk4, dopri5, dop853, implicit_midpoint]
           default: auto
-          description: "auto: energy-quadrature for normal impacts of rate-independent laws, dop853 otherwise (solver.method and solver.method_reason say which ran). Options a method does not use are answered with a warning in solver.warnings."
+          description: "auto: energy_quadrature for normal impacts of rate-independent laws, dop853 otherwise (solver.method and solver.method_reason say which ran). Options a method does not use are answered with a warning in solver.warnings."
         rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8, description: "target relative accuracy of e and t_c (adaptive methods and auto)" }
         dt_s: { type: number, exclusiveMinimum: 0, maximum: 1, description: "fixed step, s (fixed-step methods; default: estimated contact time / 100); refused beyond the stability bound unless on_unstable = run, and beyond 2e6 steps" }
         events: { type: boolean, default: true, description: "fixed-step methods: locate events and restart the step there" }
         on_unstable: { type: string, enum: [refuse, run], default: refuse }
     ImpactRequest:
       examples:
-        - { material: "gamma-alumina", law: { type: "elastic-plastic" }, velocity_m_per_s: 5 }
+        - { material: "gamma_alumina", law: { type: "elastic_plastic" }, velocity_m_per_s: 5 }
       allOf:
         - if: { not: { required: [material] } }
           then: { required: [diameter_m, density_kg_m3, law] }
       type: object
       additionalProperties: false
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id that fills defaults" }
+        material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6], description: "preset id that fills defaults" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10, description: "granule diameter, m: any size the laws hold for (their validity is the strain s_max/R, checked for each impact); 10 m only keeps the numbers in range" }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -1846,10 +1846,10 @@ components:
             friction_coefficient: { type: number, minimum: 0, maximum: 2 }
             stiffness_ratio: { type: number, exclusiveMinimum: 0, maximum: 10 }
         solver: { $ref: "#/components/schemas/Solver" }
-        curve_points: { type: integer, minimum: 0, maximum: 10000, default: 200, description: "points of the sampled curve, from contact start (t = 0) to separation. The integrators sample at equal times; energy-quadrature at equal steps of its variable φ (s = s_max sin²φ) on each branch, about half on each, with the maximum overlap a point: unequal times, each within 1e-11 of the contact time" }
+        curve_points: { type: integer, minimum: 0, maximum: 10000, default: 200, description: "points of the sampled curve, from contact start (t = 0) to separation. The integrators sample at equal times; energy_quadrature at equal steps of its variable φ (s = s_max sin²φ) on each branch, about half on each, with the maximum overlap a point: unequal times, each within 1e-11 of the contact time" }
         svg: { type: boolean, default: false, description: "add both charts (force against overlap and against time, SVG) to the JSON response as svg.force_overlap and svg.force_time" }
         initial_gap_m: { type: number, minimum: 0, maximum: 10, default: 0, description: "distance to the target at t = 0, m; the approach is free flight (exact), the contact curve starts at contact" }
-        gravity_m_per_s2: { type: number, minimum: 0, maximum: 10000, default: 0, description: "body-force acceleration towards the target, m/s² (0: neglected; 9.81 for a drop); kept exactly by energy-quadrature and by the integrators' analytic ends" }
+        gravity_m_per_s2: { type: number, minimum: 0, maximum: 10000, default: 0, description: "body-force acceleration towards the target, m/s² (0: neglected; 9.81 for a drop); kept exactly by energy_quadrature and by the integrators' analytic ends" }
         record_flight:
           type: object
           additionalProperties: false
@@ -1958,7 +1958,7 @@ components:
         - $ref: "#/components/schemas/DisplacementEnd"
     CompressionRequest:
       examples:
-        - { material: "zeolite-13x", diameter_m: 0.00168, breakage: { enabled: false }, program: { steps: [{ type: "cycle", count: 20, steps: [{ type: "load", speed_m_per_s: 2.0e-05, until: { force_n: 7 } }, { type: "unload", speed_m_per_s: 2.0e-05, until: { force_n: 0 } }] }] } }
+        - { material: "zeolite_13x", diameter_m: 0.00168, breakage: { enabled: false }, program: { steps: [{ type: "cycle", count: 20, steps: [{ type: "load", speed_m_per_s: 2.0e-05, until: { force_n: 7 } }, { type: "unload", speed_m_per_s: 2.0e-05, until: { force_n: 0 } }] }] } }
       allOf:
         - if: { not: { required: [material] } }
           then: { required: [diameter_m, law] }
@@ -1966,7 +1966,7 @@ components:
       additionalProperties: false
       required: [program]
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6], description: "preset id (its compression law, d50, ρ and breakage force)" }
+        material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6], description: "preset id (its compression law, d50, ρ and breakage force)" }
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
@@ -2023,14 +2023,14 @@ components:
         activation_force_n: { type: number, minimum: 0, maximum: 10000, default: 0.1 }
     CompressionFitRequest:
       examples:
-        - { diameter_m: 1.62e-3, density_kg_m3: 1150, family: "power-law-plastic-hertzian", saturation_alpha: 2.0, rows: [{ amplitude_n: 2.2, repeats: 5, loading_work_j: 14.7e-6, elastic_work_j: 4.8e-6 }, { amplitude_n: 5.2, repeats: 5, loading_work_j: 49.5e-6, elastic_work_j: 17.5e-6 }, { amplitude_n: 8.2, repeats: 5, loading_work_j: 80.7e-6, elastic_work_j: 29.0e-6 }, { amplitude_n: 11.2, repeats: 5, loading_work_j: 123.7e-6, elastic_work_j: 46.2e-6 }] }
+        - { diameter_m: 1.62e-3, density_kg_m3: 1150, family: "power_law_plastic_hertzian", saturation_alpha: 2.0, rows: [{ amplitude_n: 2.2, repeats: 5, loading_work_j: 14.7e-6, elastic_work_j: 4.8e-6 }, { amplitude_n: 5.2, repeats: 5, loading_work_j: 49.5e-6, elastic_work_j: 17.5e-6 }, { amplitude_n: 8.2, repeats: 5, loading_work_j: 80.7e-6, elastic_work_j: 29.0e-6 }, { amplitude_n: 11.2, repeats: 5, loading_work_j: 123.7e-6, elastic_work_j: 46.2e-6 }] }
       type: object
       additionalProperties: false
       required: [diameter_m, family, rows]
       properties:
         diameter_m: { type: number, exclusiveMinimum: 0.000001, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000, default: 1000, description: "for the mass only" }
-        family: { type: string, enum: [power-law-plastic, power-law-plastic-hertzian] }
+        family: { type: string, enum: [power_law_plastic, power_law_plastic_hertzian] }
         saturation_alpha: { type: number, minimum: 0.1, maximum: 10, description: "α of Eq. 57 for the repeats at an amplitude; absent: the repeats do not harden" }
         relative_uncertainty: { type: number, minimum: 0.0001, maximum: 1, default: 0.05, description: "of the works and displacements (residuals are log ratios over it)" }
         restitution_uncertainty: { type: number, minimum: 0.0001, maximum: 1, default: 0.01 }
@@ -2153,12 +2153,12 @@ components:
         svg: { type: object }
     CompressionSeriesRequest:
       examples:
-        - { material: "gamma-alumina", repeats: 10, program: { steps: [{ type: "load", until: { break: true } }] }, include_granules: true }
+        - { material: "gamma_alumina", repeats: 10, program: { steps: [{ type: "load", until: { break: true } }] }, include_granules: true }
       type: object
       additionalProperties: false
       required: [material, program]
       properties:
-        material: { type: string, enum: [gamma-alumina, zeolite-4a, zeolite-13x, sodium-benzoate-fine, sodium-benzoate-coarse, zeolite-13x-table6] }
+        material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6] }
         repeats: { type: integer, minimum: 1, maximum: 1000, default: 100 }
         seed: { type: integer, minimum: 0, default: 1 }
         machine: { $ref: "#/components/schemas/Machine" }
@@ -2272,7 +2272,7 @@ components:
       type: object
       required: [time_s, overlap_m, force_n]
       properties:
-        time_s: { type: array, items: { type: number }, description: "time since contact start, s; increasing, equally spaced for the integrators, not for energy-quadrature (see curve_points)" }
+        time_s: { type: array, items: { type: number }, description: "time since contact start, s; increasing, equally spaced for the integrators, not for energy_quadrature (see curve_points)" }
         overlap_m: { type: array, items: { type: number } }
         force_n: { type: array, items: { type: number } }
         tangential_force_n: { type: array, items: { type: number }, description: "force on the granule along the tangential impact velocity, N (negative: opposing it)" }
@@ -2286,10 +2286,10 @@ components:
         events: { type: boolean }
         steps: { type: integer, minimum: 0 }
         rejected_steps: { type: integer, minimum: 0 }
-        rhs_evaluations: { type: integer, minimum: 0, description: "right-hand-side evaluations (integrators) or force and work evaluations (energy-quadrature)" }
+        rhs_evaluations: { type: integer, minimum: 0, description: "right-hand-side evaluations (integrators) or force and work evaluations (energy_quadrature)" }
         wall_time_s: { type: number, minimum: 0 }
         outcome: { type: string, enum: [ok, inaccurate, unstable] }
-        end_reason: { type: string, enum: [separated, captured, step-limit, blow-up, step-too-small, time-limit] }
+        end_reason: { type: string, enum: [separated, captured, step_limit, blow_up, step_too_small, time_limit] }
         method_reason: { type: string, description: "why this method ran (auto names its choice)" }
         omega_dt: { type: number }
         stability_bound: { type: number }
@@ -2363,8 +2363,8 @@ components:
       additionalProperties: false
       required: [scene]
       properties:
-        scene: { type: string, enum: [hertz, kelvin-voigt, walton-braun, thornton, elastic-plastic] }
-        methods: { type: array, items: { type: string, enum: [energy-quadrature, euler, symplectic-euler, verlet, rk4, dopri5, dop853, implicit-midpoint] }, minItems: 1, description: "default: every integrator and energy-quadrature where the scene allows it" }
+        scene: { type: string, enum: [hertz, kelvin_voigt, walton_braun, thornton, elastic_plastic] }
+        methods: { type: array, items: { type: string, enum: [energy_quadrature, euler, symplectic_euler, verlet, rk4, dopri5, dop853, implicit_midpoint] }, minItems: 1, description: "default: every integrator and energy_quadrature where the scene allows it" }
         tolerances: { type: array, items: { type: number, minimum: 1.0e-14, maximum: 0.1 } }
         steps_per_contact: { type: array, items: { type: number, minimum: 1, maximum: 100000 } }
         events: { type: boolean, default: true }

@@ -31,7 +31,7 @@ fn load(until: Until) -> Step {
 }
 
 fn bench(c: &mut Criterion) {
-    let gamma = specimen("gamma-alumina");
+    let gamma = specimen("gamma_alumina");
     let to_break = Program {
         pretest: None,
         steps: vec![load(Until::Break)],
@@ -54,7 +54,7 @@ fn bench(c: &mut Criterion) {
             bb.iter(|| run(black_box(&gamma), None, &to_break, &m, &b, None).samples)
         });
     }
-    let x13 = specimen("zeolite-13x");
+    let x13 = specimen("zeolite_13x");
     for n in [5, 20] {
         let p = Program {
             pretest: None,
@@ -87,7 +87,7 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
-    let m = library().get("gamma-alumina").unwrap();
+    let m = library().get("gamma_alumina").unwrap();
     g.bench_function("series_100_to_breakage", |bb| {
         bb.iter(|| {
             series(

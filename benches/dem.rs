@@ -14,7 +14,7 @@ use granulab::materials::library;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
-    let m = library().get("gamma-alumina").unwrap();
+    let m = library().get("gamma_alumina").unwrap();
     let (d, rho) = (m.diameter.value, m.density.value);
     let mass = std::f64::consts::PI / 6.0 * d.powi(3) * rho;
     let setup = Setup {

@@ -17,7 +17,7 @@ for _ in $(seq 50); do curl -sf "http://127.0.0.1:$PORT/healthz" >/dev/null && b
 for cm in "lammps hertz_tsuji" "liggghts thornton_ning" "yade viscoelastic"; do
   set -- $cm
   curl -sf "http://127.0.0.1:$PORT/api/v1/dem-export" -H 'content-type: application/json' \
-    -d "{\"material\": \"gamma-alumina\", \"code\": \"$1\", \"model\": \"$2\", \"velocities_m_per_s\": [1, 2, 3, 4, 5]}" |
+    -d "{\"material\": \"gamma_alumina\", \"code\": \"$1\", \"model\": \"$2\", \"velocities_m_per_s\": [1, 2, 3, 4, 5]}" |
     python3 -c 'import json, sys; d = json.load(sys.stdin); open(sys.argv[1], "w").write(d["input"]); print(d["check"]["command"])' "$DIR/$1-$2" >/dev/null
 done
 cd "$DIR"

@@ -17,7 +17,7 @@ use granulab::rigs::drop::{Drop, Filming, Release, run};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
-    let m = library().get("gamma-alumina").unwrap();
+    let m = library().get("gamma_alumina").unwrap();
     let air = Fluid {
         density: library().air.density.value,
         viscosity: library().air.viscosity.value,

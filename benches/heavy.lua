@@ -1,8 +1,8 @@
--- wrk script: POST /api/v1/work-precision, a sweep of 5 million implicit-midpoint steps
+-- wrk script: POST /api/v1/work-precision, a sweep of 5 million implicit_midpoint steps
 -- (about 0.6 s of computing alone): the heavy request of the shedding benchmark.
 wrk.method = "POST"
 wrk.headers["Content-Type"] = "application/json"
-wrk.body = '{"scene":"hertz","methods":["implicit-midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}'
+wrk.body = '{"scene":"hertz","methods":["implicit_midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}'
 
 done = function(summary, latency, requests)
   io.write(string.format("RESULT rps=%.0f p50_us=%d p99_us=%d requests=%d non2xx=%d\n",

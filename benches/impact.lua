@@ -1,7 +1,7 @@
 -- wrk script: POST /api/v1/impact, default Hertz case with 200 curve points.
 wrk.method = "POST"
 wrk.headers["Content-Type"] = "application/json"
-wrk.body = '{"material": "gamma-alumina", "law": {"type": "hertz"}, "velocity_m_per_s": 2.0, "curve_points": 200}'
+wrk.body = '{"material": "gamma_alumina", "law": {"type": "hertz"}, "velocity_m_per_s": 2.0, "curve_points": 200}'
 
 done = function(summary, latency, requests)
   local errors = summary.errors.connect + summary.errors.read + summary.errors.write + summary.errors.status + summary.errors.timeout

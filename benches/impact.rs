@@ -81,7 +81,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| simulate(black_box(&scene), black_box(&opts)).unwrap().restitution)
         });
     }
-    // auto (energy-quadrature for this scene) to 1e-10.
+    // auto (energy_quadrature for this scene) to 1e-10.
     let opts = SolverOptions::default();
     let r = simulate(&scene, &opts).unwrap();
     let (de, dtc) = ((r.restitution - 1.0).abs(), (r.contact_time_s / tc - 1.0).abs());

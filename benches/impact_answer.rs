@@ -5,7 +5,7 @@
 //! * `whole_answer`: `auto` on the Hertz benchmark impact (γ-Al₂O₃, d = 1.8 mm,
 //!   ρ = 1040 kg/m³, E = 14.5 GPa, ν = 0.25, rigid wall, 2 m/s) and on every rate-independent
 //!   law, without a curve and with the default 200 curve points.
-//! * `request_breakdown`: the default request `{"material": "gamma-alumina", "law":
+//! * `request_breakdown`: the default request `{"material": "gamma_alumina", "law":
 //!   {"type": "hertz"}}` (200 points, steel plate) split into parse (JSON to a checked
 //!   scene), compute (the impact with its curve), serialize (the response's JSON) and the
 //!   whole request through the router in process; the socket is measured by
@@ -33,14 +33,14 @@ use tower::ServiceExt;
 
 const R: f64 = 0.9e-3;
 const E_STAR: f64 = 2.0 * 14.5e9 / (1.0 - 0.0625);
-const DEFAULT_REQUEST: &str = r#"{"material": "gamma-alumina", "law": {"type": "hertz"}}"#;
+const DEFAULT_REQUEST: &str = r#"{"material": "gamma_alumina", "law": {"type": "hertz"}}"#;
 
 fn laws() -> Vec<(&'static str, AnyLaw)> {
     let y = YieldPoint::new(E_STAR, R, 700e6).unwrap();
     vec![
         ("hertz", AnyLaw::Hertz(Hertz::new(E_STAR, R).unwrap())),
         (
-            "elastic-plastic",
+            "elastic_plastic",
             AnyLaw::ElasticPlastic(ElasticPlastic::new(y, Unloading::Hertzian).unwrap()),
         ),
         (
@@ -48,11 +48,11 @@ fn laws() -> Vec<(&'static str, AnyLaw)> {
             AnyLaw::Plastic(Plastic::new(R, 110e6, Unloading::Linear { stiffness: 4e6 }).unwrap()),
         ),
         (
-            "elastic-perfectly-plastic",
+            "elastic_perfectly_plastic",
             AnyLaw::ElasticPerfectlyPlastic(ElasticPerfectlyPlastic::new(y, Unloading::Hertzian).unwrap()),
         ),
         (
-            "walton-braun",
+            "walton_braun",
             AnyLaw::WaltonBraun(WaltonBraun::new(1.819e6, 3.368e6).unwrap()),
         ),
         (

@@ -26,7 +26,7 @@ for c in 1 16 64; do
 done
 # /healthz while heavy computations run: 4 clients keep posting 1.5-million-step RK4
 # impacts (about 0.2 s each, on the pool) for the whole run.
-heavy='{"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "dt_s": 3.6e-12}, "curve_points": 0}'
+heavy='{"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "dt_s": 3.6e-12}, "curve_points": 0}'
 end=$(( $(date +%s) + secs + 1 ))
 for _ in 1 2 3 4; do
   ( while [ "$(date +%s)" -lt "$end" ]; do curl -s -o /dev/null -H 'content-type: application/json' -d "$heavy" "$addr/api/v1/impact"; done ) &

@@ -1,6 +1,6 @@
 //! Runs the benchmark impact N times with a method and a number of curve points (for
 //! profiling with callgrind or perf):
-//!     cargo run --release --example bench_loop -- 100000 energy-quadrature 200
+//!     cargo run --release --example bench_loop -- 100000 energy_quadrature 200
 use granulab::closed_form::hertz_impact::HertzImpact;
 use granulab::contact::AnyLaw;
 use granulab::contact::geometry::sphere_mass;

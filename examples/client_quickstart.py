@@ -46,7 +46,7 @@ def main(base):
     # 1. one impact: γ-Al2O3 with the Antonyuk–Tomas elastic-plastic law at 5 m/s
     r = answer(impact.sync(client=client, body=ImpactRequest(
         material=ImpactRequestMaterial.GAMMA_ALUMINA,
-        law=AntonyukTomasElasticPlastic(type_="elastic-plastic"),
+        law=AntonyukTomasElasticPlastic(type_="elastic_plastic"),
         velocity_m_per_s=5.0,
     )))
     print(f"impact at 5 m/s: e = {r.restitution:.4f}, t_c = {r.contact_time_s * 1e6:.3f} us, "

@@ -6,7 +6,7 @@
 set -euo pipefail
 BASE="${1:-http://127.0.0.1:8080}"
 curl -sf "$BASE/api/v1/compression" -H 'content-type: application/json' -d '{
-  "material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false},
+  "material": "zeolite_13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false},
   "program": {"steps": [{"type": "cycle", "count": 20, "steps": [
     {"type": "load", "speed_m_per_s": 2e-5, "until": {"force_n": 7}},
     {"type": "unload", "speed_m_per_s": 2e-5, "until": {"force_n": 0}}]}]}

@@ -6,7 +6,7 @@
 set -euo pipefail
 BASE="${1:-http://127.0.0.1:8080}"
 FIT=$(curl -sf "$BASE/api/v1/compression/fit" -H 'content-type: application/json' -d '{
-  "diameter_m": 1.62e-3, "density_kg_m3": 1150, "family": "power-law-plastic-hertzian",
+  "diameter_m": 1.62e-3, "density_kg_m3": 1150, "family": "power_law_plastic_hertzian",
   "saturation_alpha": 2.0,
   "rows": [
     {"amplitude_n": 2.2, "repeats": 5, "loading_work_j": 14.7e-6, "elastic_work_j": 4.8e-6},
@@ -26,10 +26,10 @@ print("quality:", r["quality"])
 '
 LAW=$(echo "$FIT" | python3 -c 'import json, sys; print(json.dumps(json.load(sys.stdin)["law"]))')
 curl -sf "$BASE/api/v1/impact" -H 'content-type: application/json' \
-  -d "{\"material\": \"zeolite-13x\", \"diameter_m\": 1.62e-3, \"law\": $LAW, \"velocity_m_per_s\": 1.0}" \
+  -d "{\"material\": \"zeolite_13x\", \"diameter_m\": 1.62e-3, \"law\": $LAW, \"velocity_m_per_s\": 1.0}" \
   | python3 -c 'import json, sys; r = json.load(sys.stdin); print("impact at 1 m/s:", {k: r[k] for k in r if "restitution" in k})'
 # The same granule as a preset (the fit above on Table 6, stored with its source):
 curl -sf "$BASE/api/v1/compression" -H 'content-type: application/json' -d '{
-  "material": "zeolite-13x-table6", "breakage": {"enabled": false},
+  "material": "zeolite_13x_table6", "breakage": {"enabled": false},
   "program": {"steps": [{"type": "load", "until": {"force_n": 2.2}}, {"type": "unload", "until": {"force_n": 0}}]}}' \
-  | python3 -c 'import json, sys; c = json.load(sys.stdin)["cycles"][0]; print("preset zeolite-13x-table6 at 2.2 N: e_eq %.3f" % c["equivalent_restitution"])'
+  | python3 -c 'import json, sys; c = json.load(sys.stdin)["cycles"][0]; print("preset zeolite_13x_table6 at 2.2 N: e_eq %.3f" % c["equivalent_restitution"])'

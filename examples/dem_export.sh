@@ -9,7 +9,7 @@ BASE="${1:-http://127.0.0.1:8080}"
 DIR="$(mktemp -d)"
 trap 'rm -rf "$DIR"' EXIT
 curl -sf "$BASE/api/v1/dem-export" -H 'content-type: application/json' \
-  -d '{"material": "gamma-alumina", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [1, 2, 3, 4, 5]}' \
+  -d '{"material": "gamma_alumina", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [1, 2, 3, 4, 5]}' \
   > "$DIR/export.json"
 python3 - "$DIR" <<'PY'
 import json, sys

@@ -6,7 +6,7 @@
 set -euo pipefail
 BASE="${1:-http://127.0.0.1:8080}"
 printf '%-24s %-18s %-14s %-8s %s\n' "granule" "e_n (camera)" "Table 7" "valid" "paper"
-for id in gamma-alumina zeolite-4a zeolite-13x sodium-benzoate-coarse; do
+for id in gamma_alumina zeolite_4a zeolite_13x sodium_benzoate_coarse; do
   curl -sf "$BASE/api/v1/drop/series" -H 'content-type: application/json' \
     -d "{\"material\": \"$id\", \"height_m\": 0.3, \"valid_drops\": 50}" | python3 -c '
 import json, sys

@@ -5,7 +5,7 @@ use granulab::rigs::drop::flight::{Body, FlightModel, Fluid};
 use granulab::rigs::drop::presets::steel_plate;
 use granulab::rigs::drop::{Drop, Filming, Release, run};
 fn main() {
-    let m = library().get("gamma-alumina").unwrap();
+    let m = library().get("gamma_alumina").unwrap();
     let air = Fluid {
         density: 1.19,
         viscosity: 1.8e-5,

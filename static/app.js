@@ -58,7 +58,7 @@ function presetValue(name) {
     case "poisson_ratio": return m.poisson_ratio.value;
     case "yield_pressure_pa": return m.yield_pressure.value;
     case "loading_stiffness_n_per_m": return drop.loading_stiffness_n_per_m;
-    case "unloading_stiffness_n_per_m": return $("law-type").value === "walton-braun" ? drop.unloading_stiffness_n_per_m : undefined;
+    case "unloading_stiffness_n_per_m": return $("law-type").value === "walton_braun" ? drop.unloading_stiffness_n_per_m : undefined;
     default: return undefined;
   }
 }
@@ -143,7 +143,7 @@ function requestBody() {
   }
   const method = $("solver-method").value;
   body.solver = { method };
-  const fixed = !["auto", "energy-quadrature", "dop853", "dopri5"].includes(method);
+  const fixed = !["auto", "energy_quadrature", "dop853", "dopri5"].includes(method);
   if (["auto", "dop853", "dopri5"].includes(method) && num("solver-rtol") !== undefined) body.solver.rtol = num("solver-rtol");
   if (fixed && num("solver-dt_s") !== undefined) body.solver.dt_s = num("solver-dt_s");
   body.curve_points = 200;
@@ -612,10 +612,10 @@ async function init() {
     o.textContent = `${m.id} — ${m.name}`;
     $("x-material").appendChild(o);
   }
-  $("x-material").value = "gamma-alumina";
-  $("d-material").value = "gamma-alumina";
-  $("c-material").value = "zeolite-13x";
-  $("material").value = "gamma-alumina";
+  $("x-material").value = "gamma_alumina";
+  $("d-material").value = "gamma_alumina";
+  $("c-material").value = "zeolite_13x";
+  $("material").value = "gamma_alumina";
   fillPreset();
   document.body.dataset.ready = "true";
 }

@@ -86,7 +86,7 @@ fn the_specs_law_schemas_are_the_core_law_table() {
 #[tokio::test]
 async fn every_documented_route_answers() {
     for (method, path, _) in routes() {
-        let concrete = path.replace("{id}", "zeolite-4a").replace("{file}", "app.js");
+        let concrete = path.replace("{id}", "zeolite_4a").replace("{file}", "app.js");
         let (status, _, body) = if method == "get" {
             get(&concrete).await
         } else {
@@ -105,15 +105,15 @@ async fn every_documented_route_answers() {
                     .collect();
                 json!({"fps": 4000, "pixel_size_m": 60e-6, "frames": frames})
             } else if path == "/api/v1/drop/sweep" {
-                json!({"material": "gamma-alumina", "camera": false, "sweep": {"angles_deg": [0, 30]}})
+                json!({"material": "gamma_alumina", "camera": false, "sweep": {"angles_deg": [0, 30]}})
             } else if path == "/api/v1/dem-export" {
-                json!({"material": "gamma-alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2]})
+                json!({"material": "gamma_alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2]})
             } else if path.starts_with("/api/v1/drop") {
-                json!({"material": "gamma-alumina", "height_m": 0.05})
+                json!({"material": "gamma_alumina", "height_m": 0.05})
             } else if path.ends_with("impact") {
-                json!({"material": "gamma-alumina"})
+                json!({"material": "gamma_alumina"})
             } else if path.ends_with("compression/fit") {
-                json!({"diameter_m": 1.6e-3, "family": "power-law-plastic", "rows": [
+                json!({"diameter_m": 1.6e-3, "family": "power_law_plastic", "rows": [
                     {"amplitude_n": 2, "loading_work_j": 1.5e-5, "elastic_work_j": 5e-6},
                     {"amplitude_n": 5, "loading_work_j": 5e-5, "elastic_work_j": 1.7e-5}]})
             } else if path.ends_with("analysis") {
@@ -121,11 +121,11 @@ async fn every_documented_route_answers() {
                 let f: Vec<f64> = s.iter().map(|x| 1e9 * x * x.sqrt()).collect();
                 json!({"diameter_m": 1.8e-3, "poisson_ratio": 0.25, "curve": {"displacement_m": s, "force_n": f}})
             } else if path.ends_with("series") {
-                json!({"material": "gamma-alumina", "repeats": 3, "program": {"steps": [{"type": "load", "until": {"force_n": 5}}]}})
+                json!({"material": "gamma_alumina", "repeats": 3, "program": {"steps": [{"type": "load", "until": {"force_n": 5}}]}})
             } else if path.ends_with("compression") {
-                json!({"material": "gamma-alumina", "program": {"steps": [{"type": "load", "until": {"force_n": 5}}]}})
+                json!({"material": "gamma_alumina", "program": {"steps": [{"type": "load", "until": {"force_n": 5}}]}})
             } else {
-                json!({"scene": "walton-braun", "methods": ["dop853"], "tolerances": [1e-6], "repeats": 1})
+                json!({"scene": "walton_braun", "methods": ["dop853"], "tolerances": [1e-6], "repeats": 1})
             };
             post_json(&concrete, &body.to_string(), "application/json").await
         };
@@ -153,17 +153,17 @@ async fn read_routes_match_their_schemas() {
     // the paper's five granules and zeolite 13X fitted to Table 6 (power-law plastic)
     assert_eq!(lib["materials"].as_array().unwrap().len(), 6);
     let t6 = &lib["materials"][5];
-    assert_eq!(t6["id"], "zeolite-13x-table6");
-    assert_eq!(t6["default_laws"]["drop"]["type"], "power-law-plastic");
-    assert_eq!(t6["default_laws"]["compression"]["type"], "power-law-plastic");
+    assert_eq!(t6["id"], "zeolite_13x_table6");
+    assert_eq!(t6["default_laws"]["drop"]["type"], "power_law_plastic");
+    assert_eq!(t6["default_laws"]["compression"]["type"], "power_law_plastic");
     let gamma = &lib["materials"][0];
-    assert_eq!(gamma["id"], "gamma-alumina");
+    assert_eq!(gamma["id"], "gamma_alumina");
     assert_eq!(gamma["youngs_modulus"]["value"], 14.5e9);
     assert_eq!(gamma["youngs_modulus"]["unit"], "Pa");
-    assert_eq!(gamma["default_laws"]["drop"]["type"], "walton-braun");
+    assert_eq!(gamma["default_laws"]["drop"]["type"], "walton_braun");
     assert_eq!(gamma["default_laws"]["drop"]["unloading_stiffness_n_per_m"], 3.368e6);
 
-    let (s, _, b) = get("/api/v1/materials/zeolite-13x").await;
+    let (s, _, b) = get("/api/v1/materials/zeolite_13x").await;
     assert_eq!(s, StatusCode::OK);
     let m: Value = serde_json::from_slice(&b).unwrap();
     assert_schema("Material", &m);
@@ -177,7 +177,7 @@ async fn read_routes_match_their_schemas() {
 
     let (s, ct, b) = get("/api/v1/materials/granite").await;
     let p = assert_problem(s, &ct, &b, StatusCode::NOT_FOUND, None);
-    assert!(p["detail"].as_str().unwrap().contains("gamma-alumina"));
+    assert!(p["detail"].as_str().unwrap().contains("gamma_alumina"));
 
     let (_, _, b) = get("/api/v1/models").await;
     let models: Value = serde_json::from_slice(&b).unwrap();
@@ -196,7 +196,7 @@ async fn read_routes_match_their_schemas() {
 #[tokio::test]
 async fn impact_numbers_against_closed_forms() {
     // The preset's Walton–Braun law: e = √(k_L/k_U) = 0.73490.
-    let (s, v) = impact(json!({"material": "gamma-alumina"})).await;
+    let (s, v) = impact(json!({"material": "gamma_alumina"})).await;
     assert_eq!(s, StatusCode::OK);
     assert_schema("ImpactResponse", &v);
     assert!((v["restitution"].as_f64().unwrap() - (1.819f64 / 3.368).sqrt()).abs() < 1e-7);
@@ -212,18 +212,18 @@ async fn impact_numbers_against_closed_forms() {
     assert!((v["contact_time_s"].as_f64().unwrap() / tc - 1.0).abs() < 3e-10);
     assert!((v["model"]["law"]["effective_modulus_paper_pa"].as_f64().unwrap() / e_star - 1.0).abs() < 1e-12);
     // The steel target lowers E* by 6.46 % (docs/PHYSICS.md §0.3).
-    let (_, st) = impact(json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "target": "steel"})).await;
+    let (_, st) = impact(json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "target": "steel"})).await;
     let e_steel = st["model"]["law"]["effective_modulus_paper_pa"].as_f64().unwrap();
     assert!((1.0 - e_steel / e_star - 0.0646).abs() < 5e-4);
     // Oblique and sliding: e_t = 1 − μ(1 + e_n) cot Θ.
-    let (s, v) = impact(json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "angle_deg": 80, "tangential": {"friction_coefficient": 0.3}, "solver": {"rtol": 1e-10}})).await;
+    let (s, v) = impact(json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "angle_deg": 80, "tangential": {"friction_coefficient": 0.3}, "solver": {"rtol": 1e-10}})).await;
     assert_eq!(s, StatusCode::OK);
     assert_schema("ImpactResponse", &v);
     let et = 1.0 - 0.3 * 2.0 / 80f64.to_radians().tan();
     assert!((v["tangential"]["tangential_restitution"].as_f64().unwrap() - et).abs() < 1e-6);
     assert!(v["curve"]["tangential_force_n"].is_array());
     // Two granules: effective mass and radius (Eqs. 5, 14).
-    let (s, v) = impact(json!({"material": "zeolite-4a", "law": {"type": "hertz"}, "target": {"youngs_modulus_pa": 2.7e9, "poisson_ratio": 0.25, "diameter_m": 2.3e-3, "density_kg_m3": 1140}})).await;
+    let (s, v) = impact(json!({"material": "zeolite_4a", "law": {"type": "hertz"}, "target": {"youngs_modulus_pa": 2.7e9, "poisson_ratio": 0.25, "diameter_m": 2.3e-3, "density_kg_m3": 1140}})).await;
     assert_eq!(s, StatusCode::OK);
     let m1 = std::f64::consts::PI / 6.0 * 2.3e-3f64.powi(3) * 1140.0;
     assert!((v["model"]["effective_mass_kg"].as_f64().unwrap() / (0.5 * m1) - 1.0).abs() < 1e-12);
@@ -232,7 +232,7 @@ async fn impact_numbers_against_closed_forms() {
 
 #[tokio::test]
 async fn same_request_same_bytes_but_the_wall_time() {
-    let body = json!({"material": "zeolite-4a", "law": {"type": "thornton", "yield_pressure_pa": 3e8}, "velocity_m_per_s": 4.0}).to_string();
+    let body = json!({"material": "zeolite_4a", "law": {"type": "thornton", "yield_pressure_pa": 3e8}, "velocity_m_per_s": 4.0}).to_string();
     let (_, _, a) = post_json("/api/v1/impact", &body, "application/json").await;
     let (_, _, b) = post_json("/api/v1/impact", &body, "application/json").await;
     let mut a: Value = serde_json::from_slice(&a).unwrap();
@@ -247,7 +247,7 @@ async fn same_request_same_bytes_but_the_wall_time() {
 
 #[tokio::test]
 async fn csv_and_svg_by_content_negotiation() {
-    let body = json!({"material": "gamma-alumina", "curve_points": 11}).to_string();
+    let body = json!({"material": "gamma_alumina", "curve_points": 11}).to_string();
     let (s, ct, b) = post_json("/api/v1/impact", &body, "text/csv").await;
     assert_eq!(s, StatusCode::OK);
     assert!(ct.starts_with("text/csv"));
@@ -257,7 +257,7 @@ async fn csv_and_svg_by_content_negotiation() {
     assert_eq!(lines.len(), 12);
     let last: Vec<f64> = lines[11].split(',').map(|x| x.parse().unwrap()).collect();
     assert!(last[2].abs() < 1e-9, "the force vanishes at separation");
-    for chart in ["force-overlap", "force-time"] {
+    for chart in ["force_overlap", "force_time"] {
         let (s, ct, b) = post_json(&format!("/api/v1/impact?chart={chart}"), &body, "image/svg+xml").await;
         assert_eq!((s, ct.as_str()), (StatusCode::OK, "image/svg+xml"));
         assert!(String::from_utf8(b).unwrap().starts_with("<svg"));
@@ -268,7 +268,7 @@ async fn csv_and_svg_by_content_negotiation() {
 
 #[tokio::test]
 async fn work_precision_sweep_with_defaults_and_svg() {
-    let body = json!({"scene": "walton-braun", "methods": ["dop853", "rk4"], "tolerances": [1e-4, 1e-8], "steps_per_contact": [20, 200], "repeats": 1, "svg": true});
+    let body = json!({"scene": "walton_braun", "methods": ["dop853", "rk4"], "tolerances": [1e-4, 1e-8], "steps_per_contact": [20, 200], "repeats": 1, "svg": true});
     let (s, _, b) = post_json("/api/v1/work-precision", &body.to_string(), "application/json").await;
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
     let v: Value = serde_json::from_slice(&b).unwrap();
@@ -302,25 +302,25 @@ async fn work_precision_sweep_with_defaults_and_svg() {
 async fn bad_input_gets_a_clear_problem() {
     let cases: Vec<(&str, StatusCode, Option<&str>, &str)> = vec![
         (
-            r#"{"material": "gamma-alumina","#,
+            r#"{"material": "gamma_alumina","#,
             StatusCode::BAD_REQUEST,
             Some(""),
             "malformed JSON",
         ),
         (
-            r#"{"material": "gamma-alumina", "velocity_m_per_s": "fast"}"#,
+            r#"{"material": "gamma_alumina", "velocity_m_per_s": "fast"}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/velocity_m_per_s"),
             "wrong type",
         ),
         (
-            r#"{"material": "gamma-alumina", "speed": 2}"#,
+            r#"{"material": "gamma_alumina", "speed": 2}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/speed"),
             "unknown field",
         ),
         (
-            r#"{"material": "gamma-alumina", "law": {"type": "hertz", "foo": 1}}"#,
+            r#"{"material": "gamma_alumina", "law": {"type": "hertz", "foo": 1}}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/law/foo"),
             "unknown law field",
@@ -332,13 +332,13 @@ async fn bad_input_gets_a_clear_problem() {
             "unknown preset",
         ),
         (
-            r#"{"material": "gamma-alumina", "law": {"type": "jkr"}}"#,
+            r#"{"material": "gamma_alumina", "law": {"type": "jkr"}}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/law/type"),
             "unknown law",
         ),
         (
-            r#"{"diameter_m": 0.002, "density_kg_m3": 1000, "law": {"type": "elastic-plastic", "youngs_modulus_pa": 1e9, "poisson_ratio": 0.3}}"#,
+            r#"{"diameter_m": 0.002, "density_kg_m3": 1000, "law": {"type": "elastic_plastic", "youngs_modulus_pa": 1e9, "poisson_ratio": 0.3}}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/law/yield_pressure_pa"),
             "missing parameter",
@@ -350,61 +350,61 @@ async fn bad_input_gets_a_clear_problem() {
             "missing geometry",
         ),
         (
-            r#"{"material": "gamma-alumina", "law": {"type": "hertz", "poisson_ratio": 0.7}}"#,
+            r#"{"material": "gamma_alumina", "law": {"type": "hertz", "poisson_ratio": 0.7}}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/law/poisson_ratio"),
             "out of range",
         ),
         (
-            r#"{"material": "gamma-alumina", "velocity_m_per_s": -1}"#,
+            r#"{"material": "gamma_alumina", "velocity_m_per_s": -1}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/velocity_m_per_s"),
             "negative velocity",
         ),
         (
-            r#"{"material": "gamma-alumina", "velocity_m_per_s": 1e999}"#,
+            r#"{"material": "gamma_alumina", "velocity_m_per_s": 1e999}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/velocity_m_per_s"),
             "non-finite",
         ),
         (
-            r#"{"material": "gamma-alumina", "angle_deg": 95}"#,
+            r#"{"material": "gamma_alumina", "angle_deg": 95}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/angle_deg"),
             "angle",
         ),
         (
-            r#"{"material": "gamma-alumina", "law": {"type": "walton-braun", "loading_stiffness_n_per_m": 2e6, "unloading_stiffness_n_per_m": 1e6}}"#,
+            r#"{"material": "gamma_alumina", "law": {"type": "walton_braun", "loading_stiffness_n_per_m": 2e6, "unloading_stiffness_n_per_m": 1e6}}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/law/unloading_stiffness_n_per_m"),
             "energy-creating law",
         ),
         (
-            r#"{"material": "gamma-alumina", "solver": {"method": "rk5"}}"#,
+            r#"{"material": "gamma_alumina", "solver": {"method": "rk5"}}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/solver/method"),
             "unknown method",
         ),
         (
-            r#"{"material": "gamma-alumina", "solver": {"rtol": 1e-20}}"#,
+            r#"{"material": "gamma_alumina", "solver": {"rtol": 1e-20}}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/solver/rtol"),
             "rtol",
         ),
         (
-            r#"{"material": "gamma-alumina", "curve_points": 1000000}"#,
+            r#"{"material": "gamma_alumina", "curve_points": 1000000}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/curve_points"),
             "too many points",
         ),
         (
-            r#"{"material": "gamma-alumina", "solver": {"method": "rk4", "dt_s": 1e-15}}"#,
+            r#"{"material": "gamma_alumina", "solver": {"method": "rk4", "dt_s": 1e-15}}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/solver/dt_s"),
             "too long",
         ),
         (
-            r#"{"material": "gamma-alumina", "target": "glass"}"#,
+            r#"{"material": "gamma_alumina", "target": "glass"}"#,
             StatusCode::UNPROCESSABLE_ENTITY,
             Some("/target"),
             "target",
@@ -419,7 +419,7 @@ async fn bad_input_gets_a_clear_problem() {
     // out-of-range messages name the value and the range
     let (_, _, b) = post_json(
         "/api/v1/impact",
-        r#"{"material": "gamma-alumina", "velocity_m_per_s": 500}"#,
+        r#"{"material": "gamma_alumina", "velocity_m_per_s": 500}"#,
         "application/json",
     )
     .await;
@@ -429,7 +429,7 @@ async fn bad_input_gets_a_clear_problem() {
     // a fixed step beyond the stability bound: the bound and a suggested step
     let (s, ct, b) = post_json(
         "/api/v1/impact",
-        r#"{"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "verlet", "dt_s": 3e-6}}"#,
+        r#"{"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "verlet", "dt_s": 3e-6}}"#,
         "application/json",
     )
     .await;
@@ -437,15 +437,15 @@ async fn bad_input_gets_a_clear_problem() {
     let d = v["detail"].as_str().unwrap();
     assert!(d.contains("stability bound 2 (") && d.contains("suggested dt_s"), "{d}");
     // on_unstable = run reports unstable instead
-    let (s, v) = impact(json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "verlet", "dt_s": 3e-6, "on_unstable": "run"}})).await;
+    let (s, v) = impact(json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "verlet", "dt_s": 3e-6, "on_unstable": "run"}})).await;
     assert_eq!(s, StatusCode::OK);
     assert_eq!(v["solver"]["outcome"], "unstable");
     // Euler blowing up with a huge step never returns non-finite numbers
-    let (s, _, b) = post_json("/api/v1/impact", r#"{"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "euler", "dt_s": 1e-5, "on_unstable": "run"}}"#, "application/json").await;
+    let (s, _, b) = post_json("/api/v1/impact", r#"{"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "euler", "dt_s": 1e-5, "on_unstable": "run"}}"#, "application/json").await;
     assert!(s == StatusCode::OK || s == StatusCode::UNPROCESSABLE_ENTITY);
     assert!(!String::from_utf8_lossy(&b).contains("null"));
     // body over the limit
-    let big = format!(r#"{{"material": "gamma-alumina", "pad": "{}"}}"#, "x".repeat(100_000));
+    let big = format!(r#"{{"material": "gamma_alumina", "pad": "{}"}}"#, "x".repeat(100_000));
     let (s, ct, b) = post_json("/api/v1/impact", &big, "application/json").await;
     assert_problem(s, &ct, &b, StatusCode::PAYLOAD_TOO_LARGE, None);
     // wrong content type
@@ -470,7 +470,7 @@ async fn a_heavy_request_runs_off_the_workers_and_within_its_budget() {
     use granulab::api::compute::ComputePool;
     use std::time::Duration;
     // About 1.5 million RK4 steps: sent to the blocking pool.
-    let heavy = json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "dt_s": 3.6e-12}, "curve_points": 0}).to_string();
+    let heavy = json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "dt_s": 3.6e-12}, "curve_points": 0}).to_string();
     let router = app();
     let req = |body: String| {
         Request::post("/api/v1/impact")
@@ -511,7 +511,7 @@ async fn a_heavy_request_runs_off_the_workers_and_within_its_budget() {
 #[tokio::test]
 async fn a_preset_fills_every_missing_law_parameter() {
     let (s, v) =
-        impact(json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 4.0})).await;
+        impact(json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic"}, "velocity_m_per_s": 4.0})).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let p_f = v["model"]["law"]["yield_pressure_pa"].as_f64().unwrap();
     assert!(
@@ -519,19 +519,19 @@ async fn a_preset_fills_every_missing_law_parameter() {
         "route-B p_F: {p_f}"
     );
     assert!(v["restitution"].as_f64().unwrap() < 1.0 && v["permanent_overlap_m"].as_f64().unwrap() > 0.0);
-    let (s, v) = impact(json!({"material": "zeolite-13x", "law": {"type": "walton-braun"}})).await;
+    let (s, v) = impact(json!({"material": "zeolite_13x", "law": {"type": "walton_braun"}})).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert!(
         (v["restitution"].as_f64().unwrap() - 0.644).abs() < 1e-7,
         "calibrated 13X k_U"
     );
     // sodium benzoate has no measured E1: the request must give it, and says so otherwise
-    let (s, v) = impact(json!({"material": "sodium-benzoate-coarse", "law": {"type": "thornton"}})).await;
+    let (s, v) = impact(json!({"material": "sodium_benzoate_coarse", "law": {"type": "thornton"}})).await;
     assert_eq!(
         (s, v["errors"][0]["field"].as_str()),
         (StatusCode::UNPROCESSABLE_ENTITY, Some("/law/youngs_modulus_pa"))
     );
-    let (s, v) = impact(json!({"material": "sodium-benzoate-coarse", "law": {"type": "thornton", "youngs_modulus_pa": 5e9}, "velocity_m_per_s": 3.0})).await;
+    let (s, v) = impact(json!({"material": "sodium_benzoate_coarse", "law": {"type": "thornton", "youngs_modulus_pa": 5e9}, "velocity_m_per_s": 3.0})).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert!((v["model"]["law"]["yield_pressure_pa"].as_f64().unwrap() - 1.124e8).abs() < 1e6);
 }

@@ -17,16 +17,16 @@ fn law_strategy() -> impl Strategy<Value = Value> {
     let pos = || prop_oneof![1 => Just(1e-30), 1 => Just(1e30), 12 => 1e5f64..1e11];
     prop_oneof![
         (pos(), prop_oneof![9 => 0.0f64..0.5, 1 => 0.5f64..0.6]).prop_map(|(e, nu)| json!({"type": "hertz", "youngs_modulus_pa": e, "poisson_ratio": nu})),
-        (pos(), pos()).prop_map(|(e, p)| json!({"type": "elastic-plastic", "youngs_modulus_pa": e, "poisson_ratio": 0.25, "yield_pressure_pa": p})),
-        (pos(), pos(), pos()).prop_map(|(e, p, k)| json!({"type": "elastic-plastic", "youngs_modulus_pa": e, "poisson_ratio": 0.3, "yield_pressure_pa": p, "unloading": "linear", "unloading_stiffness_n_per_m": k})),
+        (pos(), pos()).prop_map(|(e, p)| json!({"type": "elastic_plastic", "youngs_modulus_pa": e, "poisson_ratio": 0.25, "yield_pressure_pa": p})),
+        (pos(), pos(), pos()).prop_map(|(e, p, k)| json!({"type": "elastic_plastic", "youngs_modulus_pa": e, "poisson_ratio": 0.3, "yield_pressure_pa": p, "unloading": "linear", "unloading_stiffness_n_per_m": k})),
         (pos(), prop_oneof![Just("linear"), Just("rigid")], pos()).prop_map(|(p, u, k)| json!({"type": "plastic", "yield_pressure_pa": p, "unloading": u, "unloading_stiffness_n_per_m": k})),
-        (pos(), pos()).prop_map(|(e, p)| json!({"type": "elastic-perfectly-plastic", "youngs_modulus_pa": e, "poisson_ratio": 0.2, "yield_pressure_pa": p})),
-        (pos(), pos()).prop_map(|(a, b)| json!({"type": "walton-braun", "loading_stiffness_n_per_m": a, "unloading_stiffness_n_per_m": b})),
-        (pos(), 0.0f64..1e6).prop_map(|(a, s)| json!({"type": "walton-braun", "loading_stiffness_n_per_m": a, "unloading_slope_per_m": s})),
+        (pos(), pos()).prop_map(|(e, p)| json!({"type": "elastic_perfectly_plastic", "youngs_modulus_pa": e, "poisson_ratio": 0.2, "yield_pressure_pa": p})),
+        (pos(), pos()).prop_map(|(a, b)| json!({"type": "walton_braun", "loading_stiffness_n_per_m": a, "unloading_stiffness_n_per_m": b})),
+        (pos(), 0.0f64..1e6).prop_map(|(a, s)| json!({"type": "walton_braun", "loading_stiffness_n_per_m": a, "unloading_slope_per_m": s})),
         (pos(), pos()).prop_map(|(e, p)| json!({"type": "thornton", "youngs_modulus_pa": e, "poisson_ratio": 0.25, "yield_pressure_pa": p})),
-        (pos(), 0.0f64..1e3, any::<bool>()).prop_map(|(k, c, z)| json!({"type": "kelvin-voigt", "stiffness_n_per_m": k, "damping_n_s_per_m": c, "contact_end": if z {"zero-overlap"} else {"zero-force"}})),
+        (pos(), 0.0f64..1e3, any::<bool>()).prop_map(|(k, c, z)| json!({"type": "kelvin_voigt", "stiffness_n_per_m": k, "damping_n_s_per_m": c, "contact_end": if z {"zero_overlap"} else {"zero_force"}})),
         (pos(), pos()).prop_map(|(k, c)| json!({"type": "maxwell", "stiffness_n_per_m": k, "damping_n_s_per_m": c})),
-        (pos(), 0.0f64..1e-3).prop_map(|(e, a)| json!({"type": "hertz-damped", "youngs_modulus_pa": e, "poisson_ratio": 0.25, "dissipation_time_s": a})),
+        (pos(), 0.0f64..1e-3).prop_map(|(e, a)| json!({"type": "hertz_damped", "youngs_modulus_pa": e, "poisson_ratio": 0.25, "dissipation_time_s": a})),
     ]
 }
 
@@ -37,7 +37,7 @@ fn request_strategy() -> impl Strategy<Value = Value> {
         prop_oneof![1 => Just(0.5), 1 => Just(1e5), 12 => 100.0f64..20000.0],
         prop_oneof![1 => Just(1e-20), 1 => Just(5e-324), 1 => Just(1e-9), 1 => Just(500.0), 12 => 0.01f64..50.0],
         prop_oneof![4 => Just(0.0), 1 => Just(89.9), 4 => 0.0f64..89.0],
-        prop_oneof![Just("auto"), Just("energy-quadrature"), Just("dop853"), Just("dopri5"), Just("rk4"), Just("verlet"), Just("euler"), Just("implicit-midpoint"), Just("symplectic-euler")],
+        prop_oneof![Just("auto"), Just("energy_quadrature"), Just("dop853"), Just("dopri5"), Just("rk4"), Just("verlet"), Just("euler"), Just("implicit_midpoint"), Just("symplectic_euler")],
         prop_oneof![8 => Just(None), 1 => Just(Some(1e-3)), 1 => Just(Some(1e-12)), 1 => (1e-8f64..1e-6).prop_map(Some)],
         prop_oneof![Just("rigid"), Just("steel")],
         0usize..300,

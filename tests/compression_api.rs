@@ -74,8 +74,8 @@ async fn table4_contact_diameters_through_the_rig() {
     // r² = 2R1(s/2) − (s/2)², which Eq. 34 approximates by dropping the square (1.2 % in
     // the diameter of the fine fraction at 40 µm).
     for (id, d1, d_40, r_b, s_b) in [
-        ("sodium-benzoate-fine", 0.87e-3f64, 264e-6, 136e-6, 43e-6f64),
-        ("sodium-benzoate-coarse", 1.39e-3, 333e-6, 215e-6, 66e-6),
+        ("sodium_benzoate_fine", 0.87e-3f64, 264e-6, 136e-6, 43e-6f64),
+        ("sodium_benzoate_coarse", 1.39e-3, 333e-6, 215e-6, 66e-6),
     ] {
         for (s_to, expect, tol) in [(40e-6, d_40, 1e-6), (s_b, 2.0 * r_b, 3e-6)] {
             let body = json!({"material": id, "diameter_m": d1, "plates": "rigid", "breakage": {"enabled": false},
@@ -116,7 +116,7 @@ async fn table4_contact_diameters_through_the_rig() {
         );
     }
     // spring laws have no contact geometry
-    let body = json!({"diameter_m": 1.8e-3, "law": {"type": "kelvin-voigt", "stiffness_n_per_m": 1e6, "damping_n_s_per_m": 0.1},
+    let body = json!({"diameter_m": 1.8e-3, "law": {"type": "kelvin_voigt", "stiffness_n_per_m": 1e6, "damping_n_s_per_m": 0.1},
         "program": {"steps": load_unload(1.0)}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -125,7 +125,7 @@ async fn table4_contact_diameters_through_the_rig() {
 
 /// Route B at d (Table 3's F_F, s_F), written out: E* = π p_F √(d/s_F), p_F = 6F_F/(π d s_F).
 fn route_b_e_star(d: f64) -> (f64, f64) {
-    let m = granulab::materials::library().get("zeolite-13x").unwrap();
+    let m = granulab::materials::library().get("zeolite_13x").unwrap();
     let (ff, sf) = (
         m.yield_force.as_ref().unwrap().value,
         m.yield_displacement.as_ref().unwrap().value,
@@ -140,7 +140,7 @@ async fn fig27_granule_sheds_s_pl1_over_z_squared() {
     // preset's values, used because the test is the paper's (d and amplitude within 5 %)
     let program = json!({"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]});
     let body =
-        json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "program": program});
+        json!({"material": "zeolite_13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "program": program});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let h = &v["model"]["cyclic_hardening"];
@@ -152,7 +152,7 @@ async fn fig27_granule_sheds_s_pl1_over_z_squared() {
             .contains("Fig. 27"),
         "{h}"
     );
-    assert!(h["alpha"]["source"].as_str().unwrap().contains("zeolite-13x"), "{h}");
+    assert!(h["alpha"]["source"].as_str().unwrap().contains("zeolite_13x"), "{h}");
     let cycles = v["cycles"].as_array().unwrap();
     let pl = |i: usize| cycles[i]["plastic_displacement_m"].as_f64().unwrap();
     assert!((pl(0) - 22e-6).abs() < 1e-12, "cycle 1: {}", pl(0));
@@ -191,7 +191,7 @@ async fn fig27_granule_sheds_s_pl1_over_z_squared() {
         .collect();
     assert!(e.windows(2).all(|w| w[1] > w[0]) && e[19] > 0.99, "{e:?}");
     // an s_pl,1 in the request is used as given, and refused beyond half the diameter
-    let body = json!({"material": "zeolite-13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false},
+    let body = json!({"material": "zeolite_13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false},
         "cyclic_hardening": {"first_cycle_plastic_displacement_m": 10e-6}, "program": program});
     let (_, v) = json_of(body).await;
     assert!((v["cycles"][0]["plastic_displacement_m"].as_f64().unwrap() - 10e-6).abs() < 1e-12);
@@ -200,7 +200,7 @@ async fn fig27_granule_sheds_s_pl1_over_z_squared() {
         v["model"]["cyclic_hardening"]["first_cycle_plastic_displacement_m"]["source"],
         "request"
     );
-    let body = json!({"material": "zeolite-13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false},
+    let body = json!({"material": "zeolite_13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false},
         "cyclic_hardening": {"first_cycle_plastic_displacement_m": 1e-3}, "program": program});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
@@ -211,7 +211,7 @@ async fn fig27_granule_sheds_s_pl1_over_z_squared() {
     );
     // at another diameter the preset's 22 µm does not apply: the law's first cycle, said so
     let body =
-        json!({"material": "zeolite-13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false}, "program": program});
+        json!({"material": "zeolite_13x", "diameter_m": 1.5e-3, "breakage": {"enabled": false}, "program": program});
     let (_, v) = json_of(body).await;
     let h = &v["model"]["cyclic_hardening"]["first_cycle_plastic_displacement_m"];
     assert!(
@@ -225,7 +225,7 @@ async fn sodium_benzoate_hardens_to_saturation_after_about_25_cycles() {
     // Figs. 23, 24b, 26: sodium benzoate, d = 1.76 mm, 16 N, α = 1.66 (the preset's);
     // the plastic law reloads on its straight unloading line (yield at F = 0) and flows
     let program = json!({"steps": [{"type": "cycle", "count": 30, "steps": load_unload(16.0)}]});
-    let body = json!({"material": "sodium-benzoate-coarse", "diameter_m": 1.76e-3, "breakage": {"enabled": false}, "program": program});
+    let body = json!({"material": "sodium_benzoate_coarse", "diameter_m": 1.76e-3, "breakage": {"enabled": false}, "program": program});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let line = v["model_report"]
@@ -260,7 +260,7 @@ async fn sodium_benzoate_hardens_to_saturation_after_about_25_cycles() {
 
 #[tokio::test]
 async fn twenty_cycles_and_a_test_to_breakage_with_presets() {
-    let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "program": {"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]}, "breakage": {"enabled": false}});
+    let body = json!({"material": "zeolite_13x", "diameter_m": 1.68e-3, "program": {"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]}, "breakage": {"enabled": false}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_schema("CompressionResponse", &v);
@@ -275,7 +275,7 @@ async fn twenty_cycles_and_a_test_to_breakage_with_presets() {
         assert!((c["max_force_n"].as_f64().unwrap() - 7.0).abs() < 1e-9);
     }
     // γ-Al2O3 to breakage: F_B drawn from Table 3's 39 ± 7 N (seeded), detected as a drop
-    let body = json!({"material": "gamma-alumina", "program": {"steps": [{"type": "load", "until": {"break": true}}]}, "breakage": {"seed": 7}});
+    let body = json!({"material": "gamma_alumina", "program": {"steps": [{"type": "load", "until": {"break": true}}]}, "breakage": {"seed": 7}});
     let (s, v) = json_of(body.clone()).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_eq!(v["end_reason"], "break_detected");
@@ -297,7 +297,7 @@ async fn twenty_cycles_and_a_test_to_breakage_with_presets() {
     };
     assert_eq!(strip(v), strip(w));
     // a pretest to a trigger force: recording starts there, at t = 0
-    let body = json!({"material": "gamma-alumina", "program": {"pretest": {"speed_m_per_s": 1e-5, "trigger_force_n": 0.5}, "steps": load_unload(3.0)}});
+    let body = json!({"material": "gamma_alumina", "program": {"pretest": {"speed_m_per_s": 1e-5, "trigger_force_n": 0.5}, "steps": load_unload(3.0)}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_eq!(v["curve"]["time_s"][0], 0.0);
@@ -340,20 +340,20 @@ async fn bad_programs_are_refused_with_their_pointers() {
         ),
     ];
     for (program, pointer) in cases {
-        let body = json!({"material": "gamma-alumina", "breakage": {"enabled": false}, "program": program});
+        let body = json!({"material": "gamma_alumina", "breakage": {"enabled": false}, "program": program});
         let (s, v) = json_of(body).await;
         assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{program}: {v}");
         let fields = error_fields(&v);
         assert!(fields.contains(&pointer), "{pointer} in {fields:?} for {program}");
     }
     // too many samples: refused before computing, with the estimate
-    let body = json!({"material": "gamma-alumina", "machine": {"sampling_hz": 100000}, "program": {"steps": [{"type": "cycle", "count": 100, "steps": load_unload(30.0)}]}, "breakage": {"enabled": false}});
+    let body = json!({"material": "gamma_alumina", "machine": {"sampling_hz": 100000}, "program": {"steps": [{"type": "cycle", "count": 100, "steps": load_unload(30.0)}]}, "breakage": {"enabled": false}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
     assert_eq!(v["errors"][0]["field"], "/program");
     assert!(v["detail"].as_str().unwrap().contains("samples"), "{v}");
     // an unreachable criterion ends at the rig's position limit, never a runaway
-    let body = json!({"material": "sodium-benzoate-coarse", "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "speed_m_per_s": 1e-3, "until": {"displacement_m": 0.01}}]}});
+    let body = json!({"material": "sodium_benzoate_coarse", "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "speed_m_per_s": 1e-3, "until": {"displacement_m": 0.01}}]}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_eq!(v["end_reason"], "position_limit");
@@ -367,7 +367,7 @@ async fn a_series_of_a_hundred_granules_like_table_3() {
             Request::post("/api/v1/compression/series")
                 .header(header::CONTENT_TYPE, "application/json")
                 .body(Body::from(
-                    json!({"material": "gamma-alumina", "repeats": 100, "seed": 3, "include_granules": true,
+                    json!({"material": "gamma_alumina", "repeats": 100, "seed": 3, "include_granules": true,
                            "program": {"steps": [{"type": "load", "speed_m_per_s": 1e-4, "until": {"break": true}}]}})
                     .to_string(),
                 ))
@@ -378,7 +378,7 @@ async fn a_series_of_a_hundred_granules_like_table_3() {
     assert_eq!(resp.status(), StatusCode::OK);
     let v: Value = serde_json::from_slice(&resp.into_body().collect().await.unwrap().to_bytes()).unwrap();
     assert_schema("CompressionSeriesResponse", &v);
-    let m = granulab::materials::library().get("gamma-alumina").unwrap();
+    let m = granulab::materials::library().get("gamma_alumina").unwrap();
     let (mean, std) = (m.breakage_force.value, m.breakage_force.std.unwrap());
     let fb = &v["statistics"]["breakage_force_n"];
     assert_eq!(fb["n"], 100);
@@ -398,7 +398,7 @@ async fn a_series_of_a_hundred_granules_like_table_3() {
 #[tokio::test]
 async fn cyclic_hardening_follows_eqs_54_to_60() {
     // zeolite 13X, d = 1.68 mm, 20 cycles at 7 N (Figs. 27–28); the preset's α = 2
-    let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false},
+    let body = json!({"material": "zeolite_13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false},
         "program": {"steps": [{"type": "cycle", "count": 20, "steps": load_unload(7.0)}]}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -413,7 +413,7 @@ async fn cyclic_hardening_follows_eqs_54_to_60() {
     let get = |c: &Value, k: &str| c[k].as_f64().unwrap();
     let s_pl1 = get(&cycles[0], "plastic_displacement_m");
     // route B at d = 1.68 mm from Table 3 (F_F, s_F), written out: E* = π p_F √(d/s_F)
-    let m = granulab::materials::library().get("zeolite-13x").unwrap();
+    let m = granulab::materials::library().get("zeolite_13x").unwrap();
     let (ff, sf, d) = (
         m.yield_force.as_ref().unwrap().value,
         m.yield_displacement.as_ref().unwrap().value,
@@ -456,7 +456,7 @@ async fn cyclic_hardening_follows_eqs_54_to_60() {
     let s_el = |p: f64| (7.0 / c + p.powf(1.5)).powf(2.0 / 3.0) - p;
     assert!(s_el(prior) < s_el(s_pl1));
     // with hardening off, reloading to the same amplitude is elastic (e_eq = 1)
-    let body = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": false},
+    let body = json!({"material": "zeolite_13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": false},
         "program": {"steps": [{"type": "cycle", "count": 3, "steps": load_unload(7.0)}]}});
     let (_, v) = json_of(body).await;
     assert!((v["cycles"][2]["equivalent_restitution"].as_f64().unwrap() - 1.0).abs() < 1e-4);
@@ -465,7 +465,7 @@ async fn cyclic_hardening_follows_eqs_54_to_60() {
     for f in [2.2, 5.2] {
         steps.push(json!({"type": "cycle", "count": 3, "steps": load_unload(f)}));
     }
-    let body = json!({"material": "zeolite-13x", "diameter_m": 1.62e-3, "breakage": {"enabled": false}, "program": {"steps": steps}});
+    let body = json!({"material": "zeolite_13x", "diameter_m": 1.62e-3, "breakage": {"enabled": false}, "program": {"steps": steps}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let cycles = v["cycles"].as_array().unwrap();
@@ -500,7 +500,7 @@ async fn analysis_round_trip_recovers_the_parameters() {
     let (e1, nu, p_f, d) = (14.5e9, 0.25, 7.215e8, 1.8e-3);
     for noise in [0.0, 0.002] {
         let body = json!({"diameter_m": d, "density_kg_m3": 1040, "plates": "rigid", "breakage": {"enabled": false},
-            "law": {"type": "elastic-plastic", "youngs_modulus_pa": e1, "poisson_ratio": nu, "yield_pressure_pa": p_f, "unloading": "hertzian"},
+            "law": {"type": "elastic_plastic", "youngs_modulus_pa": e1, "poisson_ratio": nu, "yield_pressure_pa": p_f, "unloading": "hertzian"},
             "cyclic_hardening": {"enabled": true, "alpha": 2.0}, "machine": {"force_noise_n": noise, "seed": 5},
             "program": {"steps": [{"type": "cycle", "count": 5, "steps": load_unload(12.0)}]}});
         let (s, sim) = json_of(body).await;
@@ -547,7 +547,7 @@ async fn analysis_round_trip_recovers_the_parameters() {
         }
     }
     // a CSV with a units row, and breakage
-    let body = json!({"material": "gamma-alumina", "breakage": {"force_n": 30}, "program": {"steps": [{"type": "load", "until": {"break": true}}]}});
+    let body = json!({"material": "gamma_alumina", "breakage": {"force_n": 30}, "program": {"steps": [{"type": "load", "until": {"break": true}}]}});
     let (_, _, csv) = post(&body, "text/csv").await;
     let (s, a) =
         analyse(json!({"diameter_m": 1.8e-3, "poisson_ratio": 0.25, "csv": String::from_utf8(csv).unwrap()})).await;
@@ -571,10 +571,10 @@ async fn analysis_round_trip_recovers_the_parameters() {
 #[tokio::test]
 async fn table7_equivalent_restitution_on_the_rig_calibration_round_trip() {
     for (id, force, e_eq) in [
-        ("gamma-alumina", 20.0, 0.57),
-        ("zeolite-4a", 20.0, 0.50),
-        ("zeolite-13x", 7.3, 0.52),
-        ("sodium-benzoate-coarse", 11.5, 0.11),
+        ("gamma_alumina", 20.0, 0.57),
+        ("zeolite_4a", 20.0, 0.50),
+        ("zeolite_13x", 7.3, 0.52),
+        ("sodium_benzoate_coarse", 11.5, 0.11),
     ] {
         let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": load_unload(force)}});
         let (s, v) = json_of(body).await;
@@ -591,11 +591,11 @@ async fn table7_equivalent_restitution_on_the_rig_calibration_round_trip() {
 #[tokio::test]
 async fn a_frame_softer_than_any_machine_is_refused_and_the_softest_allowed_ends_at_the_position_limit() {
     let program = json!({"steps": [{"type": "cycle", "count": 3, "steps": load_unload(5.0)}]});
-    let body = json!({"material": "zeolite-13x", "program": program, "machine": {"frame_stiffness_n_per_m": 5e-324}});
+    let body = json!({"material": "zeolite_13x", "program": program, "machine": {"frame_stiffness_n_per_m": 5e-324}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
     assert_eq!(error_fields(&v), vec!["/machine/frame_stiffness_n_per_m"], "{v}");
-    let body = json!({"material": "zeolite-13x", "program": program, "machine": {"frame_stiffness_n_per_m": 1.0}, "breakage": {"enabled": false}});
+    let body = json!({"material": "zeolite_13x", "program": program, "machine": {"frame_stiffness_n_per_m": 1.0}, "breakage": {"enabled": false}});
     let (s, v) = json_of(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_eq!(v["end_reason"], "position_limit", "{v}");

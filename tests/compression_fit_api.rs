@@ -26,7 +26,7 @@ async fn table6_through_the_fit_route() {
         .iter()
         .map(|(f, wl, wel, _)| json!({"amplitude_n": f, "repeats": 5, "loading_work_j": wl * 1e-6, "elastic_work_j": wel * 1e-6}))
         .collect();
-    let body = json!({"diameter_m": 1.62e-3, "density_kg_m3": 1150, "family": "power-law-plastic-hertzian", "saturation_alpha": 2.0, "rows": rows});
+    let body = json!({"diameter_m": 1.62e-3, "density_kg_m3": 1150, "family": "power_law_plastic_hertzian", "saturation_alpha": 2.0, "rows": rows});
     let (s, v) = post("/api/v1/compression/fit", body).await;
     assert_eq!(s, 200, "{v}");
     for (i, (_, wl, wel, e)) in table.iter().enumerate() {
@@ -55,7 +55,7 @@ async fn table6_through_the_fit_route() {
     // the fitted law is ready for the other routes
     let (s, r) = post(
         "/api/v1/impact",
-        json!({"material": "zeolite-13x", "diameter_m": 1.62e-3, "law": v["law"], "velocity_m_per_s": 1.0}),
+        json!({"material": "zeolite_13x", "diameter_m": 1.62e-3, "law": v["law"], "velocity_m_per_s": 1.0}),
     )
     .await;
     assert_eq!(s, 200, "{r}");
@@ -105,7 +105,7 @@ async fn fit_route_recovers_a_known_granule_calibration_round_trip() {
         .collect();
     let (s, v) = post(
         "/api/v1/compression/fit",
-        json!({"diameter_m": d, "family": "power-law-plastic", "rows": rows}),
+        json!({"diameter_m": d, "family": "power_law_plastic", "rows": rows}),
     )
     .await;
     assert_eq!(s, 200, "{v}");

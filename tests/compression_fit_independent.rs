@@ -41,7 +41,7 @@ fn rows(amplitudes: &[f64]) -> Vec<Value> {
 
 #[tokio::test]
 async fn the_fit_recovers_a_power_law_granule_from_rows_written_independently() {
-    let body = json!({"diameter_m": D, "density_kg_m3": 1150, "family": "power-law-plastic",
+    let body = json!({"diameter_m": D, "density_kg_m3": 1150, "family": "power_law_plastic",
         "rows": rows(&[2.0, 5.0, 8.0, 11.0])});
     let (s, _, b) = post_json("/api/v1/compression/fit", &body.to_string(), "application/json").await;
     let v: Value = serde_json::from_slice(&b).unwrap();

@@ -112,9 +112,9 @@ fn a_frame_in_series_adds_its_compliance() {
 
 #[test]
 fn sodium_benzoate_loads_on_eq35_and_releases_f_squared_over_2k() {
-    let m = library().get("sodium-benzoate-coarse").unwrap();
+    let m = library().get("sodium_benzoate_coarse").unwrap();
     let d = m.diameter.value;
-    let spec = preset_specimen("sodium-benzoate-coarse");
+    let spec = preset_specimen("sodium_benzoate_coarse");
     let AnyLaw::Plastic(p) = m.compression_law else {
         panic!("plastic preset")
     };
@@ -146,8 +146,8 @@ fn sodium_benzoate_loads_on_eq35_and_releases_f_squared_over_2k() {
 
 #[test]
 fn breakage_is_detected_as_a_drop_from_the_peak() {
-    let m = library().get("gamma-alumina").unwrap();
-    let spec = preset_specimen("gamma-alumina");
+    let m = library().get("gamma_alumina").unwrap();
+    let spec = preset_specimen("gamma_alumina");
     let p = Program {
         pretest: None,
         steps: vec![Step::Load {
@@ -224,7 +224,7 @@ fn cycles_at_constant_amplitude_without_hardening() {
     // Without the cyclic hardening of Eqs. 54–60 (switched off here), reloading to the
     // same amplitude follows the unloading curve: plastic displacement in cycle 1 only,
     // e_eq = 1 after it.
-    let spec = preset_specimen("zeolite-13x");
+    let spec = preset_specimen("zeolite_13x");
     let p = Program {
         pretest: None,
         steps: vec![Step::Cycle {
@@ -298,8 +298,8 @@ fn bad_programs_are_refused_with_the_step_and_field() {
 fn holds_creep_with_the_stated_fraction_and_time() {
     use granulab::contact::{History, Kinematics};
     use granulab::rigs::compression::creep::{CREEP_FRACTION, CREEP_TIME};
-    let m = library().get("gamma-alumina").unwrap();
-    let spec = preset_specimen("gamma-alumina");
+    let m = library().get("gamma_alumina").unwrap();
+    let spec = preset_specimen("gamma_alumina");
     let law = Compressed(m.compression_law);
     let g = |t: f64| 1.0 - (-t / CREEP_TIME).exp();
     let load = Step::Load {
@@ -380,7 +380,7 @@ fn holds_creep_with_the_stated_fraction_and_time() {
             granulab::contact::unloading::Unloading::Linear { stiffness } => stiffness,
             _ => panic!("linear"),
         },
-        _ => panic!("elastic-plastic"),
+        _ => panic!("elastic_plastic"),
     };
     // two contacts in series: k_wgw = k_U/2
     let f_rec = 0.5 * k_u * CREEP_FRACTION * p0 * g(10.0);

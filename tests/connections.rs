@@ -84,7 +84,7 @@ fn an_idle_keep_alive_connection_is_closed_after_the_timeout() {
 fn a_body_arriving_too_slowly_is_answered_408_and_the_connection_closed() {
     let server = Server::start(&["--body-timeout-s", "1"]);
     let mut s = server.connect();
-    let json = r#"{"material": "zeolite-4a"}"#;
+    let json = r#"{"material": "zeolite_4a"}"#;
     s.write_all(
         format!(
             "POST /api/v1/impact HTTP/1.1\r\nHost: {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{{",
@@ -164,8 +164,8 @@ fn connections_over_the_cap_are_refused_at_once_with_a_log_line() {
 #[test]
 fn computations_cancelled_by_a_shutdown_answer_503_shutting_down() {
     let mut server = Server::start(&[]);
-    // three sweeps of 5 million implicit-midpoint steps (about 0.6 s each alone)
-    let json = r#"{"scene":"hertz","methods":["implicit-midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}"#;
+    // three sweeps of 5 million implicit_midpoint steps (about 0.6 s each alone)
+    let json = r#"{"scene":"hertz","methods":["implicit_midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}"#;
     let raw = format!(
         "POST /api/v1/work-precision HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{json}",
         json.len()

@@ -243,7 +243,7 @@ fn walton_braun_rejects_energy_creating_unloading_and_contact_ends() {
     assert_eq!(e.parameter, "unloading_stiffness_n_per_m");
     assert!(e.allowed.contains(">="));
     let kv = KelvinVoigt::new(1e6, 10.0, ContactEnd::ZeroOverlap).unwrap();
-    // zero-overlap end allows tension
+    // zero_overlap end allows tension
     assert!(kv.force(&Kinematics::moving(1e-7, -1.0), &History::default()) < 0.0);
     let kv = KelvinVoigt::new(1e6, 10.0, ContactEnd::ZeroForce).unwrap();
     assert_eq!(kv.force(&Kinematics::moving(1e-7, -1.0), &History::default()), 0.0);

@@ -72,12 +72,12 @@ fn assert_gross_sliding(v: &Value, what: &str) {
 #[tokio::test]
 async fn the_issues_damped_oblique_impacts_slide_within_coulombs_limit() {
     let laws = [
-        json!({"type": "kelvin-voigt", "stiffness_n_per_m": 2e7, "damping_n_s_per_m": 0.01}),
-        json!({"type": "kelvin-voigt", "stiffness_n_per_m": 2e7, "damping_n_s_per_m": 1e-9}),
-        json!({"type": "kelvin-voigt", "stiffness_n_per_m": 2e7, "damping_n_s_per_m": 0.01, "contact_end": "zero-overlap"}),
-        json!({"type": "hertz-damped", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25, "dissipation_time_s": 1e-12}),
+        json!({"type": "kelvin_voigt", "stiffness_n_per_m": 2e7, "damping_n_s_per_m": 0.01}),
+        json!({"type": "kelvin_voigt", "stiffness_n_per_m": 2e7, "damping_n_s_per_m": 1e-9}),
+        json!({"type": "kelvin_voigt", "stiffness_n_per_m": 2e7, "damping_n_s_per_m": 0.01, "contact_end": "zero_overlap"}),
+        json!({"type": "hertz_damped", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25, "dissipation_time_s": 1e-12}),
         json!({"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}),
-        json!({"type": "walton-braun", "loading_stiffness_n_per_m": 2e7, "unloading_stiffness_n_per_m": 3e7}),
+        json!({"type": "walton_braun", "loading_stiffness_n_per_m": 2e7, "unloading_stiffness_n_per_m": 3e7}),
     ];
     for law in &laws {
         for method in ["auto", "rk4", "dopri5"] {
@@ -93,7 +93,7 @@ async fn the_issues_damped_oblique_impacts_slide_within_coulombs_limit() {
 #[tokio::test]
 async fn a_long_dissipation_time_sticks_at_first_and_stays_within_coulombs_limit() {
     let law =
-        json!({"type": "hertz-damped", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25, "dissipation_time_s": 1e-7});
+        json!({"type": "hertz_damped", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25, "dissipation_time_s": 1e-7});
     let v = issue_scene(law, "auto").await;
     let (mu, vn, vt) = (0.092, 3.9 * 40f64.to_radians().cos(), 3.9 * 40f64.to_radians().sin());
     let e_n = v["restitution"].as_f64().unwrap();

@@ -13,11 +13,11 @@ mod common;
 use common::http::post_json;
 
 const PRESETS: [&str; 5] = [
-    "gamma-alumina",
-    "zeolite-4a",
-    "zeolite-13x",
-    "sodium-benzoate-fine",
-    "sodium-benzoate-coarse",
+    "gamma_alumina",
+    "zeolite_4a",
+    "zeolite_13x",
+    "sodium_benzoate_fine",
+    "sodium_benzoate_coarse",
 ];
 const MODELS: [(&str, &str); 9] = [
     ("lammps", "hertz_tsuji"),

@@ -43,11 +43,11 @@ async fn the_calibration_is_the_impact_routes_result_at_the_check_velocity() {
         ("yade", "hertz_mindlin"),
     ] {
         let x =
-            export(json!({"material": "zeolite-4a", "code": code, "model": model, "velocities_m_per_s": [3.0, 1.0]}))
+            export(json!({"material": "zeolite_4a", "code": code, "model": model, "velocities_m_per_s": [3.0, 1.0]}))
                 .await;
         let (_, imp) = post(
             "/api/v1/impact",
-            &json!({"material": "zeolite-4a", "velocity_m_per_s": 3.0}),
+            &json!({"material": "zeolite_4a", "velocity_m_per_s": 3.0}),
         )
         .await;
         let p = &x["predicted"][0];
@@ -64,7 +64,7 @@ async fn the_calibration_is_the_impact_routes_result_at_the_check_velocity() {
         let g = &x["mismatch"][1]["granulab"];
         let (_, imp1) = post(
             "/api/v1/impact",
-            &json!({"material": "zeolite-4a", "velocity_m_per_s": 1.0}),
+            &json!({"material": "zeolite_4a", "velocity_m_per_s": 1.0}),
         )
         .await;
         assert!(
@@ -84,7 +84,7 @@ async fn the_calibration_is_the_impact_routes_result_at_the_check_velocity() {
 #[tokio::test]
 async fn lammps_hooke_predictions_follow_the_linear_dashpot_closed_form() {
     let x = export(
-        json!({"material": "gamma-alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2.0, 0.5, 4.0]}),
+        json!({"material": "gamma_alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2.0, 0.5, 4.0]}),
     )
     .await;
     let m = x["calibration"]["mass_kg"].as_f64().unwrap();
@@ -111,7 +111,7 @@ async fn lammps_hooke_predictions_follow_the_linear_dashpot_closed_form() {
 #[tokio::test]
 async fn liggghts_hooke_stiffness_from_the_characteristic_velocity() {
     let x = export(
-        json!({"material": "zeolite-13x", "code": "liggghts", "model": "hooke", "velocities_m_per_s": [1.5, 3.0]}),
+        json!({"material": "zeolite_13x", "code": "liggghts", "model": "hooke", "velocities_m_per_s": [1.5, 3.0]}),
     )
     .await;
     let m = x["calibration"]["mass_kg"].as_f64().unwrap();
@@ -143,7 +143,7 @@ async fn liggghts_hooke_stiffness_from_the_characteristic_velocity() {
 /// the force ends.
 #[tokio::test]
 async fn yade_viscoelastic_wall_contact_in_closed_form() {
-    let x = export(json!({"material": "sodium-benzoate-fine", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1.0]})).await;
+    let x = export(json!({"material": "sodium_benzoate_fine", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1.0]})).await;
     let m = x["calibration"]["mass_kg"].as_f64().unwrap();
     let (tc_in, en) = (param(&x, "ViscElMat.tc"), param(&x, "ViscElMat.en"));
     let pi = std::f64::consts::PI;
@@ -182,7 +182,7 @@ async fn yade_viscoelastic_wall_contact_in_closed_form() {
 #[tokio::test]
 async fn yade_wall_radius_lengthens_the_contact_by_two_to_the_fifth() {
     let x = export(
-        json!({"material": "gamma-alumina", "code": "yade", "model": "hertz_mindlin", "velocities_m_per_s": [2.0]}),
+        json!({"material": "gamma_alumina", "code": "yade", "model": "hertz_mindlin", "velocities_m_per_s": [2.0]}),
     )
     .await;
     let c = x["conventions"]
@@ -202,7 +202,7 @@ async fn yade_wall_radius_lengthens_the_contact_by_two_to_the_fifth() {
 /// Hertz part the contact time scales as k^(−2/5).
 #[tokio::test]
 async fn lammps_hertz_material_poisson_quirk_sized() {
-    let x = export(json!({"material": "zeolite-4a", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [2.0], "poisson_ratio": 0.3})).await;
+    let x = export(json!({"material": "zeolite_4a", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [2.0], "poisson_ratio": 0.3})).await;
     let c = x["conventions"]
         .as_array()
         .unwrap()
@@ -235,7 +235,7 @@ async fn lammps_hertz_material_poisson_quirk_sized() {
 /// e² = W_unloading/W_loading; and its unloading against Thornton's (1997) e(v/v_y).
 #[tokio::test]
 async fn liggghts_thornton_ning_in_closed_form() {
-    let x = export(json!({"material": "zeolite-13x", "law": {"type": "elastic-plastic"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [4.0, 2.0, 5.0]})).await;
+    let x = export(json!({"material": "zeolite_13x", "law": {"type": "elastic_plastic"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [4.0, 2.0, 5.0]})).await;
     let m = x["calibration"]["mass_kg"].as_f64().unwrap();
     let rho = x["calibration"]["density_kg_m3"].as_f64().unwrap();
     let r = x["calibration"]["diameter_m"].as_f64().unwrap() / 2.0;
@@ -292,7 +292,7 @@ async fn liggghts_thornton_ning_in_closed_form() {
 
 #[tokio::test]
 async fn measured_restitution_replaces_the_laws_and_the_step_is_stable() {
-    let x = export(json!({"material": "zeolite-13x", "code": "liggghts", "model": "hertz", "velocities_m_per_s": [2.0, 4.0], "measured_restitution": 0.644, "svg": true})).await;
+    let x = export(json!({"material": "zeolite_13x", "code": "liggghts", "model": "hertz", "velocities_m_per_s": [2.0, 4.0], "measured_restitution": 0.644, "svg": true})).await;
     for m in x["mismatch"].as_array().unwrap() {
         assert!(rel(m["granulab"]["restitution"].as_f64().unwrap(), 0.644) < 1e-15);
     }
@@ -308,7 +308,7 @@ async fn measured_restitution_replaces_the_laws_and_the_step_is_stable() {
 #[tokio::test]
 async fn the_same_request_gives_the_same_bytes() {
     let body =
-        json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1.0, 2.0]})
+        json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1.0, 2.0]})
             .to_string();
     let (_, _, a) = post_json("/api/v1/dem-export", &body, "application/json").await;
     let (_, _, b) = post_json("/api/v1/dem-export", &body, "application/json").await;
@@ -319,43 +319,43 @@ async fn the_same_request_gives_the_same_bytes() {
 async fn bad_requests_name_their_fields() {
     let cases = [
         (
-            json!({"material": "gamma-alumina", "code": "pfc", "model": "hooke", "velocities_m_per_s": [1]}),
+            json!({"material": "gamma_alumina", "code": "pfc", "model": "hooke", "velocities_m_per_s": [1]}),
             "/code",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "hooke", "velocities_m_per_s": [1]}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "hooke", "velocities_m_per_s": [1]}),
             "/model",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": []}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": []}),
             "/velocities_m_per_s",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, -2]}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, -2]}),
             "/velocities_m_per_s/1",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "angle_deg": 30}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "angle_deg": 30}),
             "/angle_deg",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "velocity_m_per_s": 2}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "velocity_m_per_s": 2}),
             "/velocity_m_per_s",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "measured_restitution": 1.5}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "measured_restitution": 1.5}),
             "/measured_restitution",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "poisson_ratio": 0.7}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "poisson_ratio": 0.7}),
             "/poisson_ratio",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "target": {"youngs_modulus_pa": 1e9, "poisson_ratio": 0.3, "diameter_m": 1e-3, "density_kg_m3": 1000}}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "target": {"youngs_modulus_pa": 1e9, "poisson_ratio": 0.3, "diameter_m": 1e-3, "density_kg_m3": 1000}}),
             "/target",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "colour": "red"}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "colour": "red"}),
             "/colour",
         ),
         (
@@ -364,7 +364,7 @@ async fn bad_requests_name_their_fields() {
         ),
         // Tsuji's polynomial stops at α = 1.27: LAMMPS' tsuji damping cannot go this low
         (
-            json!({"material": "gamma-alumina", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [1], "measured_restitution": 0.05}),
+            json!({"material": "gamma_alumina", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [1], "measured_restitution": 0.05}),
             "/model",
         ),
     ];

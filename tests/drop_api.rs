@@ -20,16 +20,16 @@ async fn post(path: &str, body: &Value) -> (StatusCode, Value) {
 
 fn table7(id: &str) -> f64 {
     match id {
-        "gamma-alumina" => 0.735,
-        "zeolite-4a" => 0.653,
-        "zeolite-13x" => 0.644,
+        "gamma_alumina" => 0.735,
+        "zeolite_4a" => 0.653,
+        "zeolite_13x" => 0.644,
         _ => 0.53,
     }
 }
 
 #[tokio::test]
 async fn one_drop_gives_table7_three_ways_with_its_report() {
-    for id in ["gamma-alumina", "zeolite-4a", "sodium-benzoate-coarse"] {
+    for id in ["gamma_alumina", "zeolite_4a", "sodium_benzoate_coarse"] {
         let (s, v) = post("/api/v1/drop", &json!({"material": id, "height_m": 0.16})).await;
         assert_eq!(s, StatusCode::OK, "{v}");
         assert_schema("DropResponse", &v);
@@ -82,7 +82,7 @@ async fn one_drop_gives_table7_three_ways_with_its_report() {
 async fn vacuum_and_a_given_speed_are_exact() {
     let (s, v) = post(
         "/api/v1/drop",
-        &json!({"material": "zeolite-4a", "height_m": 0.5, "air": "vacuum", "camera": false}),
+        &json!({"material": "zeolite_4a", "height_m": 0.5, "air": "vacuum", "camera": false}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -94,7 +94,7 @@ async fn vacuum_and_a_given_speed_are_exact() {
     // a given speed: no fall simulated, said so
     let (_, v) = post(
         "/api/v1/drop",
-        &json!({"material": "zeolite-4a", "impact_velocity_m_per_s": 3.0, "camera": false}),
+        &json!({"material": "zeolite_4a", "impact_velocity_m_per_s": 3.0, "camera": false}),
     )
     .await;
     assert!((v["impact_velocity_m_per_s"].as_f64().unwrap() - 3.0).abs() < 1e-12);
@@ -110,7 +110,7 @@ async fn vacuum_and_a_given_speed_are_exact() {
 
 #[tokio::test]
 async fn csv_svg_and_the_same_bytes_for_the_same_request() {
-    let body = json!({"material": "gamma-alumina", "height_m": 0.05});
+    let body = json!({"material": "gamma_alumina", "height_m": 0.05});
     let (s, ct, b) = post_json("/api/v1/drop", &body.to_string(), "text/csv").await;
     assert_eq!((s, ct.as_str()), (StatusCode::OK, "text/csv; charset=utf-8"));
     let text = String::from_utf8(b).unwrap();
@@ -145,38 +145,38 @@ async fn csv_svg_and_the_same_bytes_for_the_same_request() {
 #[tokio::test]
 async fn bad_requests_are_refused_with_the_field() {
     let cases = [
-        (json!({"material": "gamma-alumina", "height_m": -1}), "/height_m"),
+        (json!({"material": "gamma_alumina", "height_m": -1}), "/height_m"),
         (
-            json!({"material": "gamma-alumina", "target": {"inclination_deg": 90}}),
+            json!({"material": "gamma_alumina", "target": {"inclination_deg": 90}}),
             "/target/inclination_deg",
         ),
         (
-            json!({"material": "gamma-alumina", "camera": {"width_px": 100000, "height_px": 10000}}),
+            json!({"material": "gamma_alumina", "camera": {"width_px": 100000, "height_px": 10000}}),
             "/camera/width_px",
         ),
         (
-            json!({"material": "gamma-alumina", "camera": {"width_px": 40000, "height_px": 40000}}),
+            json!({"material": "gamma_alumina", "camera": {"width_px": 40000, "height_px": 40000}}),
             "/camera",
         ),
         (
-            json!({"material": "gamma-alumina", "camera": {"fps": 0}}),
+            json!({"material": "gamma_alumina", "camera": {"fps": 0}}),
             "/camera/fps",
         ),
         (
-            json!({"material": "gamma-alumina", "camera": {"colour": true}}),
+            json!({"material": "gamma_alumina", "camera": {"colour": true}}),
             "/camera/colour",
         ),
-        (json!({"material": "gamma-alumina", "air": "water"}), "/air"),
+        (json!({"material": "gamma_alumina", "air": "water"}), "/air"),
         (
-            json!({"material": "gamma-alumina", "height_m": 0.1, "impact_velocity_m_per_s": 1}),
+            json!({"material": "gamma_alumina", "height_m": 0.1, "impact_velocity_m_per_s": 1}),
             "/impact_velocity_m_per_s",
         ),
-        (json!({"material": "gamma-alumina", "model": "everything"}), "/model"),
+        (json!({"material": "gamma_alumina", "model": "everything"}), "/model"),
         (
-            json!({"material": "gamma-alumina", "target": {"type": "glass"}}),
+            json!({"material": "gamma_alumina", "target": {"type": "glass"}}),
             "/target/type",
         ),
-        (json!({"material": "gamma-alumina", "tolerance": 0}), "/tolerance"),
+        (json!({"material": "gamma_alumina", "tolerance": 0}), "/tolerance"),
         (json!({"diameter_m": 1e-3}), "/density_kg_m3"),
     ];
     for (body, pointer) in cases {
@@ -188,14 +188,14 @@ async fn bad_requests_are_refused_with_the_field() {
     // a series of 1e9 drops is refused before computing
     let (s, v) = post(
         "/api/v1/drop/series",
-        &json!({"material": "gamma-alumina", "valid_drops": 1_000_000_000u64}),
+        &json!({"material": "gamma_alumina", "valid_drops": 1_000_000_000u64}),
     )
     .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
     assert_eq!(v["errors"][0]["field"], "/valid_drops");
     let (s, v) = post(
         "/api/v1/drop/series",
-        &json!({"material": "gamma-alumina", "colour": 1}),
+        &json!({"material": "gamma_alumina", "colour": 1}),
     )
     .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
@@ -203,7 +203,7 @@ async fn bad_requests_are_refused_with_the_field() {
     // valid drops that can never be reached: a bounded number of drops and the reason
     let (s, v) = post(
         "/api/v1/drop/series",
-        &json!({"material": "zeolite-4a", "camera": false, "valid_drops": 10, "max_drops": 40, "max_rebound_angle_deg": 0.001}),
+        &json!({"material": "zeolite_4a", "camera": false, "valid_drops": 10, "max_drops": 40, "max_rebound_angle_deg": 0.001}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -215,7 +215,7 @@ async fn bad_requests_are_refused_with_the_field() {
 
 #[tokio::test]
 async fn series_of_fifty_valid_drops_like_table7() {
-    for id in ["gamma-alumina", "zeolite-4a", "zeolite-13x", "sodium-benzoate-coarse"] {
+    for id in ["gamma_alumina", "zeolite_4a", "zeolite_13x", "sodium_benzoate_coarse"] {
         let (s, v) = post(
             "/api/v1/drop/series",
             &json!({"material": id, "height_m": 0.3, "include_drops": true}),
@@ -259,7 +259,7 @@ async fn sweeps_show_figs_31_36_and_37() {
     // Fig. 31: e independent of the impact velocity for these granules
     let (s, v) = post(
         "/api/v1/drop/sweep",
-        &json!({"material": "zeolite-13x", "camera": false, "sweep": {"velocities_m_per_s": [0.5, 1.0, 2.0, 3.0, 4.5]}}),
+        &json!({"material": "zeolite_13x", "camera": false, "sweep": {"velocities_m_per_s": [0.5, 1.0, 2.0, 3.0, 4.5]}}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -275,7 +275,7 @@ async fn sweeps_show_figs_31_36_and_37() {
     let angles: Vec<f64> = (1..=16).map(|i| 5.0 * i as f64).collect();
     let (_, v) = post(
         "/api/v1/drop/sweep",
-        &json!({"material": "gamma-alumina", "camera": false, "sweep": {"angles_deg": angles}}),
+        &json!({"material": "gamma_alumina", "camera": false, "sweep": {"angles_deg": angles}}),
     )
     .await;
     let pts = v["points"].as_array().unwrap();
@@ -311,7 +311,7 @@ async fn sweeps_show_figs_31_36_and_37() {
 #[tokio::test]
 async fn frames_as_png_and_a_contact_sheet() {
     let body =
-        json!({"material": "gamma-alumina", "height_m": 0.05, "frames_png": {"around_impact": 3, "tile_px": 64}});
+        json!({"material": "gamma_alumina", "height_m": 0.05, "frames_png": {"around_impact": 3, "tile_px": 64}});
     let (s, ct, b) = post_json("/api/v1/drop/frames", &body.to_string(), "image/png").await;
     assert_eq!(
         (s, ct.as_str()),
@@ -324,9 +324,9 @@ async fn frames_as_png_and_a_contact_sheet() {
     let (_, _, b2) = post_json("/api/v1/drop/frames", &body.to_string(), "image/png").await;
     assert_eq!(b, b2);
     // one whole frame, by its number in the frame table
-    let (_, v) = post("/api/v1/drop", &json!({"material": "gamma-alumina", "height_m": 0.05})).await;
+    let (_, v) = post("/api/v1/drop", &json!({"material": "gamma_alumina", "height_m": 0.05})).await;
     let n = v["frames"][3]["frame"].as_u64().unwrap();
-    let body = json!({"material": "gamma-alumina", "height_m": 0.05, "frames_png": {"frame": n}});
+    let body = json!({"material": "gamma_alumina", "height_m": 0.05, "frames_png": {"frame": n}});
     let (s, _, b) = post_json("/api/v1/drop/frames", &body.to_string(), "image/png").await;
     assert_eq!(s, StatusCode::OK);
     let img = granulab::rigs::drop::camera::decode_png(&b, 1 << 22).unwrap();
@@ -335,7 +335,7 @@ async fn frames_as_png_and_a_contact_sheet() {
     let spot = granulab::rigs::drop::tracking::locate(&img, None, 50.0).unwrap();
     assert!((spot.centre[0] - v["frames"][3]["x_px"].as_f64().unwrap()).abs() < 1e-9);
     assert!((spot.centre[1] - v["frames"][3]["y_px"].as_f64().unwrap()).abs() < 1e-9);
-    let body = json!({"material": "gamma-alumina", "height_m": 0.05, "frames_png": {"frame": 1_000_000}});
+    let body = json!({"material": "gamma_alumina", "height_m": 0.05, "frames_png": {"frame": 1_000_000}});
     let (s, _, _) = post_json("/api/v1/drop/frames", &body.to_string(), "image/png").await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
 }
@@ -348,7 +348,7 @@ fn rendered_film(with_reflection: bool) -> (Vec<Vec<u8>>, f64, f64) {
     use granulab::rigs::drop::presets::steel_plate;
     use granulab::rigs::drop::run::exposure_at;
     use granulab::rigs::drop::{Drop, Filming, Release, run};
-    let m = granulab::materials::library().get("gamma-alumina").unwrap();
+    let m = granulab::materials::library().get("gamma_alumina").unwrap();
     let cam = Camera {
         noise: 3.0,
         seed: 11,
@@ -551,7 +551,7 @@ async fn a_users_film_is_measured_like_a_simulated_one() {
 
 #[tokio::test]
 async fn the_reduced_model_agrees_with_the_full_one_within_the_tolerance() {
-    for id in ["gamma-alumina", "zeolite-13x", "sodium-benzoate-coarse"] {
+    for id in ["gamma_alumina", "zeolite_13x", "sodium_benzoate_coarse"] {
         for h in [0.02, 0.3, 1.5] {
             for incl in [0.0, 30.0] {
                 let body = |model: &str| json!({"material": id, "height_m": h, "target": {"inclination_deg": incl}, "camera": false, "model": model});
@@ -600,7 +600,7 @@ async fn the_marker_measures_the_spin_and_the_fits_the_rebound_angle() {
     for incl in [20.0, 40.0] {
         let (s, v) = post(
             "/api/v1/drop",
-            &json!({"material": "gamma-alumina", "height_m": 0.3, "target": {"inclination_deg": incl}}),
+            &json!({"material": "gamma_alumina", "height_m": 0.3, "target": {"inclination_deg": incl}}),
         )
         .await;
         assert_eq!(s, StatusCode::OK, "{v}");
@@ -633,7 +633,7 @@ async fn the_impact_route_reports_its_effects_too() {
     // γ-Al₂O₃ with Hertz on the steel plate: docs/PHYSICS.md §0.3, the plate lowers F_max by 2.6 %
     let (s, v) = post(
         "/api/v1/impact",
-        &json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "velocity_m_per_s": 5}),
+        &json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "velocity_m_per_s": 5}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -648,7 +648,7 @@ async fn the_impact_route_reports_its_effects_too() {
     assert_eq!(line("gravity_during_contact")["included"], false);
     let (_, v) = post(
         "/api/v1/impact",
-        &json!({"material": "gamma-alumina", "gravity_m_per_s2": 9.81, "initial_gap_m": 1e-3}),
+        &json!({"material": "gamma_alumina", "gravity_m_per_s2": 9.81, "initial_gap_m": 1e-3}),
     )
     .await;
     let g = v["model_report"]
@@ -667,7 +667,7 @@ async fn the_papers_plate_is_too_thin_for_zeolites_at_half_a_metre_per_second() 
     // 4A at 0.5 m/s needs δ > v_l t/2 = 52.5 mm (v_l by Eq. 52); the paper's plate is 30 mm
     let (s, v) = post(
         "/api/v1/drop",
-        &json!({"material": "zeolite-4a", "impact_velocity_m_per_s": 0.5, "law": {"type": "hertz"}, "camera": false}),
+        &json!({"material": "zeolite_4a", "impact_velocity_m_per_s": 0.5, "law": {"type": "hertz"}, "camera": false}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -688,7 +688,7 @@ async fn the_papers_plate_is_too_thin_for_zeolites_at_half_a_metre_per_second() 
     // γ-Al₂O₃ at 4.5 m/s: thick enough, no warning
     let (_, v) = post(
         "/api/v1/drop",
-        &json!({"material": "gamma-alumina", "impact_velocity_m_per_s": 4.5, "law": {"type": "hertz"}, "camera": false}),
+        &json!({"material": "gamma_alumina", "impact_velocity_m_per_s": 4.5, "law": {"type": "hertz"}, "camera": false}),
     )
     .await;
     assert_eq!(v["target"]["thick_enough"], true);

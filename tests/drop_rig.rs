@@ -102,14 +102,14 @@ fn free_fall_in_air_against_an_independent_integration_and_in_vacuum_exactly() {
         density: 1040.0,
     };
     for h in [0.012, 0.16, 0.5, 1.5] {
-        let mut d = preset_drop("gamma-alumina", Release::Height(h), full_air(9.81));
+        let mut d = preset_drop("gamma_alumina", Release::Height(h), full_air(9.81));
         d.body = body;
         let r = run(&d, None).unwrap();
         let v = -r.impact_velocity[1];
         let expect = rk4_fall(&body, &air(), 9.81, h);
         assert!((v / expect - 1.0).abs() < 1e-6, "h = {h}: {v} against {expect}");
         // vacuum: exactly √(2gh)
-        let mut d = preset_drop("gamma-alumina", Release::Height(h), FlightModel::vacuum(9.81));
+        let mut d = preset_drop("gamma_alumina", Release::Height(h), FlightModel::vacuum(9.81));
         d.body = body;
         let r = run(&d, None).unwrap();
         let v = -r.impact_velocity[1];
@@ -121,9 +121,9 @@ fn free_fall_in_air_against_an_independent_integration_and_in_vacuum_exactly() {
 #[test]
 fn true_restitution_of_the_walton_braun_presets_is_table7() {
     for (id, e_n) in [
-        ("gamma-alumina", 0.735),
-        ("zeolite-4a", 0.653),
-        ("sodium-benzoate-coarse", 0.53182),
+        ("gamma_alumina", 0.735),
+        ("zeolite_4a", 0.653),
+        ("sodium_benzoate_coarse", 0.53182),
     ] {
         let d = preset_drop(id, Release::Height(0.3), full_air(9.81));
         let r = run(&d, None).unwrap();
@@ -140,7 +140,7 @@ fn e_from_heights_is_biased_low_by_drag() {
     // docs/PHYSICS.md §2.9: √(h_R/h) with e = 0.735 is 1 / 2 / 5 % low at h = 0.019 / 0.048 /
     // 0.159 m for γ-Al₂O₃ (d = 1.8 mm, ρ = 1040 kg/m³)
     for (h, low) in [(0.019, 0.01), (0.048, 0.02), (0.159, 0.05)] {
-        let mut d = preset_drop("gamma-alumina", Release::Height(h), full_air(9.81));
+        let mut d = preset_drop("gamma_alumina", Release::Height(h), full_air(9.81));
         d.body = Body {
             diameter: 1.8e-3,
             density: 1040.0,
@@ -159,7 +159,7 @@ fn e_from_heights_is_biased_low_by_drag() {
 fn the_camera_measures_the_true_e_within_its_uncertainty() {
     let mut z = Vec::new();
     for seed in 0..30 {
-        let mut d = preset_drop("gamma-alumina", Release::Height(0.1), full_air(9.81));
+        let mut d = preset_drop("gamma_alumina", Release::Height(0.1), full_air(9.81));
         d.filming = Some(Filming {
             camera: Camera {
                 seed,
@@ -193,7 +193,7 @@ fn the_camera_measures_the_true_e_within_its_uncertainty() {
 fn oblique_sliding_follows_the_closed_form_and_never_gains_energy() {
     let mu = 0.2;
     for deg in [10.0, 30.0, 50.0, 70.0] {
-        let mut d = preset_drop("gamma-alumina", Release::Velocity(2.3), FlightModel::vacuum(9.81));
+        let mut d = preset_drop("gamma_alumina", Release::Velocity(2.3), FlightModel::vacuum(9.81));
         d.plate = steel(deg);
         d.tangential = Some(CundallStrack::new(mu, CundallStrack::mindlin_ratio(0.25).unwrap()).unwrap());
         let r = run(&d, None).unwrap();
@@ -224,9 +224,9 @@ fn preset_calibrations_put_the_et_minimum_and_the_valid_fraction_where_the_paper
     use granulab::rigs::drop::presets::{calibration, steel_plate};
     use granulab::rigs::drop::series::{Series, Variability, run_series};
     for (id, angle, fraction) in [
-        ("gamma-alumina", 30.0, 0.8f64),
-        ("zeolite-4a", 30.0, 0.3),
-        ("sodium-benzoate-coarse", 20.0, 0.2),
+        ("gamma_alumina", 30.0, 0.8f64),
+        ("zeolite_4a", 30.0, 0.3),
+        ("sodium_benzoate_coarse", 20.0, 0.2),
     ] {
         let m = library().get(id).unwrap();
         let t0 = std::time::Instant::now();
@@ -269,7 +269,7 @@ fn preset_calibrations_put_the_et_minimum_and_the_valid_fraction_where_the_paper
 #[test]
 fn each_estimate_of_the_model_report_against_the_effect_it_estimates() {
     use granulab::rigs::drop::effects::drag_on_fall;
-    for id in ["gamma-alumina", "zeolite-13x", "sodium-benzoate-coarse"] {
+    for id in ["gamma_alumina", "zeolite_13x", "sodium_benzoate_coarse"] {
         for h in [0.02, 0.2, 1.5] {
             let base = preset_drop(id, Release::Height(h), FlightModel::vacuum(9.81));
             let speed = |flight: FlightModel| {
@@ -318,7 +318,7 @@ fn each_estimate_of_the_model_report_against_the_effect_it_estimates() {
 fn mean_uncertainty(fps: f64, pixel: f64) -> f64 {
     let mut sum = 0.0;
     for seed in 0..8 {
-        let mut d = preset_drop("gamma-alumina", Release::Height(0.1), FlightModel::vacuum(9.81));
+        let mut d = preset_drop("gamma_alumina", Release::Height(0.1), FlightModel::vacuum(9.81));
         d.filming = Some(Filming {
             camera: Camera {
                 seed,
@@ -354,7 +354,7 @@ proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
     #[test]
     fn no_oblique_impact_gains_energy(angle in 0.0f64..80.0, mu in 0.0f64..1.0, v in 0.3f64..5.0, which in 0usize..3) {
-        let id = ["gamma-alumina", "zeolite-4a", "sodium-benzoate-coarse"][which];
+        let id = ["gamma_alumina", "zeolite_4a", "sodium_benzoate_coarse"][which];
         let mut d = preset_drop(id, Release::Velocity(v), FlightModel::vacuum(9.81));
         d.plate = steel(angle);
         d.tangential = Some(CundallStrack::new(mu, CundallStrack::mindlin_ratio(0.25).unwrap()).unwrap());

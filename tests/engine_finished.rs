@@ -1,5 +1,5 @@
 //! The impact engine finished (issue "every law exact on every path"): each defect found
-//! by a new user, the energy-quadrature method and `auto`, history in and out, spin and
+//! by a new user, the energy_quadrature method and `auto`, history in and out, spin and
 //! gravity, each asserted against an independent value.
 
 mod common;
@@ -51,10 +51,10 @@ fn hertz_contact_time(m: f64, v: f64, r: f64, e_star: f64) -> f64 {
 #[test]
 fn defect1_elastic_perfectly_plastic_unloads_without_creating_energy() {
     // The user's case: 13X, elastic-perfectly plastic, Hertzian unloading, steel, 2 m/s.
-    for material in ["zeolite-13x", "gamma-alumina", "zeolite-4a"] {
+    for material in ["zeolite_13x", "gamma_alumina", "zeolite_4a"] {
         for v in [0.5, 1.0, 2.0, 4.5, 10.0] {
             for geometry in ["truncation", "hertz"] {
-                let body = json!({"material": material, "law": {"type": "elastic-perfectly-plastic", "plastic_geometry": geometry}, "target": "steel", "velocity_m_per_s": v});
+                let body = json!({"material": material, "law": {"type": "elastic_perfectly_plastic", "plastic_geometry": geometry}, "target": "steel", "velocity_m_per_s": v});
                 let (scene, _) = request(body);
                 let r = simulate(&scene, &with(Method::Dop853, 1e-10)).unwrap();
                 let [e_v, e_j, e_w] = estimates(&r);
@@ -162,14 +162,14 @@ fn defect1_every_branch_is_continuous_and_passive_on_random_load_paths() {
 fn defect1_random_scenes_agree_three_ways_and_with_the_exact_method() {
     use rand::{Rng, SeedableRng};
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
-    let materials = ["gamma-alumina", "zeolite-4a", "zeolite-13x", "sodium-benzoate-coarse"];
+    let materials = ["gamma_alumina", "zeolite_4a", "zeolite_13x", "sodium_benzoate_coarse"];
     let laws = [
-        json!({"type": "elastic-plastic"}),
-        json!({"type": "elastic-plastic", "unloading_stiffness_n_per_m": 4e7}),
-        json!({"type": "elastic-perfectly-plastic"}),
+        json!({"type": "elastic_plastic"}),
+        json!({"type": "elastic_plastic", "unloading_stiffness_n_per_m": 4e7}),
+        json!({"type": "elastic_perfectly_plastic"}),
         json!({"type": "thornton"}),
         json!({"type": "hertz"}),
-        json!({"type": "walton-braun"}),
+        json!({"type": "walton_braun"}),
     ];
     let mut n = 0;
     while n < 40 {
@@ -182,7 +182,7 @@ fn defect1_random_scenes_agree_three_ways_and_with_the_exact_method() {
             continue;
         };
         let q = simulate(&scene, &SolverOptions::default()).unwrap();
-        assert_eq!(q.solver.method, "energy-quadrature");
+        assert_eq!(q.solver.method, "energy_quadrature");
         let [a, b, c] = estimates(&r);
         assert!(
             (a - b).abs() < 1e-8 && (a - c).abs() < 1e-8,
@@ -236,7 +236,7 @@ fn defect2_plastic_geometry_is_a_parameter_with_its_own_closed_form() {
 
 #[test]
 fn defect3_the_force_maximum_of_viscous_laws_is_located() {
-    // Kelvin–Voigt k = 2e6 N/m, η = 0.5 N s/m, 1 m/s, zero-overlap end: the force
+    // Kelvin–Voigt k = 2e6 N/m, η = 0.5 N s/m, 1 m/s, zero_overlap end: the force
     // F = kx + ηẋ of x = (v0/ω_d)e^{−ζt}sin(ω_d t) peaks where tan(ω_d t) =
     // (Aω_d − Bζ)/(Bω_d + Aζ), A = (k − ηζ)/ω_d, B = η (derived here).
     let (k, eta, v0, m) = (2e6, 0.5, 1.0, mass());
@@ -338,7 +338,7 @@ fn defect5_a_preset_uses_one_consistent_route() {
     let v_f = (PI * p_f / e_star).powi(2) * (2.0 * p_f / (5.0 * rho)).sqrt();
     assert!((v_f - 3.66).abs() < 0.01, "{v_f}");
     let req: ImpactRequest = serde_json::from_value(
-        json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": v_f}),
+        json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic"}, "velocity_m_per_s": v_f}),
     )
     .unwrap();
     let job = prepare(&req).unwrap();
@@ -356,7 +356,7 @@ fn defect5_a_preset_uses_one_consistent_route() {
     assert!((r.restitution - 1.0).abs() < 1e-12 && r.permanent_overlap_m == 0.0);
     // with E1 given instead, route C: p_F from F_F by Eq. 28 against the plate
     let req: ImpactRequest = serde_json::from_value(
-        json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic", "youngs_modulus_pa": 14.5e9}}),
+        json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic", "youngs_modulus_pa": 14.5e9}}),
     )
     .unwrap();
     let job = prepare(&req).unwrap();
@@ -371,32 +371,32 @@ fn defect5_a_preset_uses_one_consistent_route() {
 #[test]
 fn defect6_the_default_target_is_the_rigs_steel_plate() {
     let req: ImpactRequest =
-        serde_json::from_value(json!({"material": "gamma-alumina", "law": {"type": "hertz"}})).unwrap();
+        serde_json::from_value(json!({"material": "gamma_alumina", "law": {"type": "hertz"}})).unwrap();
     let job = prepare(&req).unwrap();
     assert!(job.model.target.contains("steel") && job.model.target.contains("default"));
     let AnyLaw::Hertz(h) = job.scene.law else { panic!() };
     let e_steel = 2.0 / (0.9375 / 14.5e9 + 0.9375 / 210e9);
     assert!((h.e_star / e_steel - 1.0).abs() < 1e-12);
     // Walton–Braun's stiffnesses do not use E*: the echo says so
-    let req: ImpactRequest = serde_json::from_value(json!({"material": "gamma-alumina"})).unwrap();
+    let req: ImpactRequest = serde_json::from_value(json!({"material": "gamma_alumina"})).unwrap();
     assert!(prepare(&req).unwrap().model.target_compliance.contains("did not enter"));
 }
 
 #[test]
 fn defect7_one_unloading_rule_and_nu_from_whatever_gives_it() {
     let req: ImpactRequest = serde_json::from_value(
-        json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic", "unloading_stiffness_n_per_m": 3e7}}),
+        json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic", "unloading_stiffness_n_per_m": 3e7}}),
     )
     .unwrap();
     let AnyLaw::ElasticPlastic(l) = prepare(&req).unwrap().scene.law else {
         panic!()
     };
     assert_eq!(l.unloading, Unloading::Linear { stiffness: 3e7 });
-    let req: ImpactRequest = serde_json::from_value(json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic", "unloading": "hertzian", "unloading_stiffness_n_per_m": 3e7}})).unwrap();
+    let req: ImpactRequest = serde_json::from_value(json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic", "unloading": "hertzian", "unloading_stiffness_n_per_m": 3e7}})).unwrap();
     let e = prepare(&req).err().unwrap();
     assert_eq!(e.errors[0].field, "/law/unloading_stiffness_n_per_m");
     // Mindlin's k_t/k_n = 2(1−ν)/(2−ν) with the ν1 of an elastic-plastic law
-    let req: ImpactRequest = serde_json::from_value(json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic", "poisson_ratio": 0.4}, "angle_deg": 30, "tangential": {"friction_coefficient": 0.3}})).unwrap();
+    let req: ImpactRequest = serde_json::from_value(json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic", "poisson_ratio": 0.4}, "angle_deg": 30, "tangential": {"friction_coefficient": 0.3}})).unwrap();
     let t = prepare(&req).unwrap().scene.tangential.unwrap();
     assert!((t.stiffness_ratio - 2.0 * 0.6 / 1.6).abs() < 1e-15);
 }
@@ -441,7 +441,7 @@ fn energy_quadrature_meets_the_closed_forms_to_1e_10() {
     for v in [0.5, 1.0, 2.0, 5.0, 10.0] {
         let hz = ImpactScene::normal(AnyLaw::Hertz(Hertz::new(E_STAR, R).unwrap()), m, R, v).unwrap();
         let r = simulate(&hz, &SolverOptions::default()).unwrap();
-        assert_eq!(r.solver.method, "energy-quadrature");
+        assert_eq!(r.solver.method, "energy_quadrature");
         assert!(r.solver.method_reason.starts_with("auto"));
         assert!((r.restitution - 1.0).abs() < 1e-12);
         let tc = hertz_contact_time(m, v, R, E_STAR);
@@ -650,7 +650,7 @@ fn history_in_and_out() {
     assert!((r.contact_time_s / d.contact_time_s - 1.0).abs() < 1e-8);
     // through the API
     let (scene, _) = request(
-        json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 3.0, "prior_max_overlap_m": 1.2e-5}),
+        json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic"}, "velocity_m_per_s": 3.0, "prior_max_overlap_m": 1.2e-5}),
     );
     assert_eq!(scene.initial_history.max_overlap, 1.2e-5);
 }
@@ -668,7 +668,7 @@ fn gravity_and_a_starting_gap_keep_the_exact_ends() {
     };
     let q = simulate(&sc, &SolverOptions::default()).unwrap();
     let d = simulate(&sc, &with(Method::Dop853, 1e-11)).unwrap();
-    assert_eq!(q.solver.method, "energy-quadrature");
+    assert_eq!(q.solver.method, "energy_quadrature");
     assert!(
         (q.restitution - d.restitution).abs() < 1e-9,
         "{} vs {}",
@@ -720,7 +720,7 @@ fn a_spinning_granule_hitting_a_wall_normally() {
 
 #[test]
 fn auto_meets_1e_10_on_every_rate_independent_scene_from_1_to_10_m_per_s() {
-    // auto (energy-quadrature) against DOP853 at rtol 1e-12, an independent method
+    // auto (energy_quadrature) against DOP853 at rtol 1e-12, an independent method
     // whose own error on the closed-form scenes is below 1e-12 (docs/work-precision)
     let y = YieldPoint::from_compression_yield(8.5, 12.5e-6, 1.8e-3).unwrap();
     let laws = [
@@ -745,7 +745,7 @@ fn auto_meets_1e_10_on_every_rate_independent_scene_from_1_to_10_m_per_s() {
             let sc = ImpactScene::normal(law, mass(), R, v).unwrap();
             let a = simulate(&sc, &SolverOptions::default()).unwrap();
             let d = simulate(&sc, &with(Method::Dop853, 1e-12)).unwrap();
-            assert_eq!(a.solver.method, "energy-quadrature", "{}", law.name());
+            assert_eq!(a.solver.method, "energy_quadrature", "{}", law.name());
             let de = (a.restitution - d.restitution).abs();
             let dt = (a.contact_time_s / d.contact_time_s - 1.0).abs();
             assert!(
@@ -762,7 +762,7 @@ fn auto_meets_1e_10_on_every_rate_independent_scene_from_1_to_10_m_per_s() {
 fn approach_and_rebound_recorded_on_request() {
     // a drop from 2 mm above the plate at 1 m/s with gravity, through the API
     let (scene, opts) = request(
-        json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 1.0,
+        json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic"}, "velocity_m_per_s": 1.0,
         "initial_gap_m": 2e-3, "gravity_m_per_s2": 9.81, "record_flight": {"rebound_time_s": 0.01, "points": 21}}),
     );
     for o in [

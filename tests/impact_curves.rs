@@ -1,4 +1,4 @@
-//! The curves of energy-quadrature, sampled in its own variable φ (s = s_max sin²φ): every
+//! The curves of energy_quadrature, sampled in its own variable φ (s = s_max sin²φ): every
 //! point on the exact Hertz trajectory, t(s) = (s_max/v) ∫₀^{s/s_max} dξ/√(1 − ξ^{5/2})
 //! (the energy balance ½m ṡ² = ½m v² − (4/15)E*... written out; integrated here by a
 //! composite Simpson rule of the test's own), and the kinked laws' curves on their laws.

@@ -8,8 +8,8 @@
 //! Mapping, for a sphere of mass m on a LAMMPS `zplane` wall (m_eff = m, R_eff = R):
 //! * `hooke k_n` with `damping mass_velocity η_n0`, `gran/hooke/history k_n … γ_n`
 //!   (damping m_eff γ_n ṡ) or `damping coeff_restitution e` (η = √(4 m k_n/(1 + (π/ln e)²)))
-//!   → granulab's `kelvin-voigt` with `stiffness_n_per_m` = k_n, `damping_n_s_per_m` = η
-//!   (η_n0 m, γ_n m or the formula) and `contact_end: zero-overlap` (LAMMPS' normal force may
+//!   → granulab's `kelvin_voigt` with `stiffness_n_per_m` = k_n, `damping_n_s_per_m` = η
+//!   (η_n0 m, γ_n m or the formula) and `contact_end: zero_overlap` (LAMMPS' normal force may
 //!   pull before the overlap closes).
 //! * `tangential linear_history k_t 0 μ` (or `hooke/history`'s k_t = 2k_n/7 with dampflag 0)
 //!   → `tangential.stiffness_ratio` = k_t/k_n (the Kelvin–Voigt stiffness is constant),
@@ -128,7 +128,7 @@ async fn hooke_history_oblique_impact_slides_throughout() {
     let r = impact(json!({
         "diameter_m": d, "density_kg_m3": rho, "target": "rigid",
         "velocity_m_per_s": (vx * vx + vz * vz).sqrt(), "angle_deg": (vx / vz).atan().to_degrees(),
-        "law": {"type": "kelvin-voigt", "stiffness_n_per_m": kn, "damping_n_s_per_m": c, "contact_end": "zero-overlap"},
+        "law": {"type": "kelvin_voigt", "stiffness_n_per_m": kn, "damping_n_s_per_m": c, "contact_end": "zero_overlap"},
         "tangential": {"friction_coefficient": mu, "stiffness_ratio": kt / kn},
         "curve_points": 0,
     }))
@@ -161,7 +161,7 @@ async fn hooke_history_grazing_impact_slides_and_loses_energy() {
     let r = impact(json!({
         "diameter_m": 1.0, "density_kg_m3": 1000.0, "target": "rigid",
         "velocity_m_per_s": (17.0f64).sqrt(), "angle_deg": (4.0f64).atan().to_degrees(),
-        "law": {"type": "kelvin-voigt", "stiffness_n_per_m": kn, "damping_n_s_per_m": c, "contact_end": "zero-overlap"},
+        "law": {"type": "kelvin_voigt", "stiffness_n_per_m": kn, "damping_n_s_per_m": c, "contact_end": "zero_overlap"},
         "tangential": {"friction_coefficient": mu, "stiffness_ratio": 2.0 / 7.0},
         "curve_points": 0,
     }))
@@ -205,7 +205,7 @@ async fn hooke_history_oblique_impact_sticks_and_slips_as_lammps() {
     let r = impact(json!({
         "diameter_m": 1.0, "density_kg_m3": 1000.0, "target": "rigid",
         "velocity_m_per_s": (2.0f64).sqrt(), "angle_deg": 45.0,
-        "law": {"type": "kelvin-voigt", "stiffness_n_per_m": kn, "damping_n_s_per_m": c, "contact_end": "zero-overlap"},
+        "law": {"type": "kelvin_voigt", "stiffness_n_per_m": kn, "damping_n_s_per_m": c, "contact_end": "zero_overlap"},
         "tangential": {"friction_coefficient": mu, "stiffness_ratio": 2.0 / 7.0},
         "curve_points": 0,
     }))
@@ -254,7 +254,7 @@ async fn a_spinning_0_2_m_sphere_lands_in_gross_sliding() {
     let r = impact(json!({
         "diameter_m": d, "density_kg_m3": rho, "target": "rigid", "velocity_m_per_s": v0,
         "spin_rad_per_s": w0,
-        "law": {"type": "kelvin-voigt", "stiffness_n_per_m": kn, "damping_n_s_per_m": c, "contact_end": "zero-overlap"},
+        "law": {"type": "kelvin_voigt", "stiffness_n_per_m": kn, "damping_n_s_per_m": c, "contact_end": "zero_overlap"},
         "tangential": {"friction_coefficient": mu, "stiffness_ratio": kt / kn},
         "curve_points": 0,
     }))

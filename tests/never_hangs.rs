@@ -30,15 +30,15 @@ async fn answer(router: axum::Router, body: Value) -> (StatusCode, Value, Durati
 
 fn the_requests_that_froze_it() -> Vec<Value> {
     vec![
-        json!({"material": "gamma-alumina", "velocity_m_per_s": 1e-20}),
-        json!({"material": "gamma-alumina", "velocity_m_per_s": 5e-324}),
-        json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e-300}}),
-        json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e-100}}),
-        json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e3}, "velocity_m_per_s": 1e-300}),
-        json!({"material": "gamma-alumina", "velocity_m_per_s": 1e-20, "solver": {"method": "dop853"}}),
-        json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e-100}, "solver": {"method": "dopri5"}}),
-        json!({"diameter_m": 2e-3, "density_kg_m3": 1000, "law": {"type": "kelvin-voigt", "stiffness_n_per_m": 1e-300, "damping_n_s_per_m": 0.5}}),
-        json!({"material": "gamma-alumina", "law": {"type": "plastic", "yield_pressure_pa": 1e-300}}),
+        json!({"material": "gamma_alumina", "velocity_m_per_s": 1e-20}),
+        json!({"material": "gamma_alumina", "velocity_m_per_s": 5e-324}),
+        json!({"material": "gamma_alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e-300}}),
+        json!({"material": "gamma_alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e-100}}),
+        json!({"material": "gamma_alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e3}, "velocity_m_per_s": 1e-300}),
+        json!({"material": "gamma_alumina", "velocity_m_per_s": 1e-20, "solver": {"method": "dop853"}}),
+        json!({"material": "gamma_alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e-100}, "solver": {"method": "dopri5"}}),
+        json!({"diameter_m": 2e-3, "density_kg_m3": 1000, "law": {"type": "kelvin_voigt", "stiffness_n_per_m": 1e-300, "damping_n_s_per_m": 0.5}}),
+        json!({"material": "gamma_alumina", "law": {"type": "plastic", "yield_pressure_pa": 1e-300}}),
     ]
 }
 
@@ -65,7 +65,7 @@ async fn each_request_that_once_froze_the_server_answers_within_2_s() {
     // velocity-independent e and t_c = (π/2)(√(m/k_L) + √(m/k_U)) at once.
     let (s, v, _) = answer(
         app(),
-        json!({"material": "gamma-alumina", "velocity_m_per_s": 1e-20, "target": "rigid"}),
+        json!({"material": "gamma_alumina", "velocity_m_per_s": 1e-20, "target": "rigid"}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -76,7 +76,7 @@ async fn each_request_that_once_froze_the_server_answers_within_2_s() {
     // an overlap larger than the radius is outside every small-strain law
     let (s, v, _) = answer(
         app(),
-        json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e4}, "velocity_m_per_s": 2}),
+        json!({"material": "gamma_alumina", "law": {"type": "hertz", "youngs_modulus_pa": 1e4}, "velocity_m_per_s": 2}),
     )
     .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
@@ -90,7 +90,7 @@ async fn each_request_that_once_froze_the_server_answers_within_2_s() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn two_of_them_at_once_leave_healthz_responsive() {
     let router = app();
-    let heavy = json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "implicit-midpoint", "dt_s": 3.6e-12}, "curve_points": 0});
+    let heavy = json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "implicit_midpoint", "dt_s": 3.6e-12}, "curve_points": 0});
     let a = tokio::spawn(answer(router.clone(), the_requests_that_froze_it()[0].clone()));
     let b = tokio::spawn(answer(router.clone(), the_requests_that_froze_it()[3].clone()));
     let c = tokio::spawn(router.clone().oneshot(post(&heavy)));
@@ -130,7 +130,7 @@ async fn a_full_queue_is_busy_with_retry_after_and_not_the_requests_fault() {
     let mut pool = ComputePool::new(1, Duration::from_secs(5));
     pool.max_waiting = 1;
     let router = app_with(pool);
-    let heavy = json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "implicit-midpoint", "dt_s": 3.6e-12}, "curve_points": 0});
+    let heavy = json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "implicit_midpoint", "dt_s": 3.6e-12}, "curve_points": 0});
     let first = tokio::spawn(router.clone().oneshot(post(&heavy)));
     tokio::time::sleep(Duration::from_millis(30)).await;
     let second = tokio::spawn(router.clone().oneshot(post(&heavy)));
@@ -148,7 +148,7 @@ async fn a_full_queue_is_busy_with_retry_after_and_not_the_requests_fault() {
     // a job too large for one request is refused before computing, with the estimate
     let (s, v, took) = answer(
         app(),
-        json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "dt_s": 1e-15}}),
+        json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "dt_s": 1e-15}}),
     )
     .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);

@@ -34,23 +34,23 @@ fn library_has_every_preset_with_sources() {
     assert_eq!(
         ids,
         [
-            "gamma-alumina",
-            "zeolite-4a",
-            "zeolite-13x",
-            "sodium-benzoate-fine",
-            "sodium-benzoate-coarse",
-            "zeolite-13x-table6"
+            "gamma_alumina",
+            "zeolite_4a",
+            "zeolite_13x",
+            "sodium_benzoate_fine",
+            "sodium_benzoate_coarse",
+            "zeolite_13x_table6"
         ]
     );
     // the granule fitted to Table 6 states where its law came from
-    let t6 = preset("zeolite-13x-table6");
+    let t6 = preset("zeolite_13x_table6");
     assert!(
         t6.calibrations
             .iter()
             .all(|c| c.method.contains("fitted to Table 6") && c.method.contains("not the paper's law"))
     );
     assert!(rel_diff(t6.diameter.value, 1.62e-3) < 1e-15);
-    let g = preset("gamma-alumina");
+    let g = preset("gamma_alumina");
     assert_eq!(g.youngs_modulus.as_ref().unwrap().value, 14.5e9);
     assert_eq!(g.youngs_modulus.as_ref().unwrap().std, Some(0.31e9));
     assert!(rel_diff(g.yield_displacement.as_ref().unwrap().value, 12.5e-6) < 1e-15);
@@ -66,7 +66,7 @@ fn library_has_every_preset_with_sources() {
 
 #[test]
 fn table3_elastic_stiffness_at_yield_within_4_percent() {
-    for (id, table) in [("gamma-alumina", 2120e3), ("zeolite-4a", 983e3), ("zeolite-13x", 294e3)] {
+    for (id, table) in [("gamma_alumina", 2120e3), ("zeolite_4a", 983e3), ("zeolite_13x", 294e3)] {
         let m = preset(id);
         let ff = m.yield_force.as_ref().unwrap().value;
         let sf = m.yield_displacement.as_ref().unwrap().value;
@@ -83,9 +83,9 @@ fn table3_kappa_and_elastic_plastic_stiffness_at_098_fb_route_b() {
     // (id, κ_A table, k_el-pl,g table N/m, tolerance on k): 4A's k_el-pl,g is 11 % off by
     // route B (792 against 893 N/mm, docs/PHYSICS.md §2.1) and cannot meet 5 %.
     for (id, kappa_t, k_t, k_tol) in [
-        ("gamma-alumina", 0.79, 1819e3, 0.05),
-        ("zeolite-4a", 0.70, 893e3, 0.12),
-        ("zeolite-13x", 0.81, 256e3, 0.05),
+        ("gamma_alumina", 0.79, 1819e3, 0.05),
+        ("zeolite_4a", 0.70, 893e3, 0.12),
+        ("zeolite_13x", 0.81, 256e3, 0.05),
     ] {
         let m = preset(id);
         let sf = m.yield_displacement.as_ref().unwrap().value;
@@ -105,9 +105,9 @@ fn table3_kappa_and_elastic_plastic_stiffness_at_098_fb_route_b() {
     }
     // docs/PHYSICS.md §2.1 values: 0.787 / 0.707 / 0.825 and 1750 / 792 / 265 N/mm
     for (id, kappa_p, k_p) in [
-        ("gamma-alumina", 0.787, 1750e3),
-        ("zeolite-4a", 0.707, 792e3),
-        ("zeolite-13x", 0.825, 265e3),
+        ("gamma_alumina", 0.787, 1750e3),
+        ("zeolite_4a", 0.707, 792e3),
+        ("zeolite_13x", 0.825, 265e3),
     ] {
         let m = preset(id);
         let sf = m.yield_displacement.as_ref().unwrap().value;
@@ -123,8 +123,8 @@ fn table3_kappa_and_elastic_plastic_stiffness_at_098_fb_route_b() {
 #[test]
 fn table4_contact_diameters_eq34_and_strength_eq53() {
     for (id, d_t, r_sb_t, sigma_t) in [
-        ("sodium-benzoate-fine", 264e-6, 136e-6, 10.5e6),
-        ("sodium-benzoate-coarse", 333e-6, 215e-6, 10.7e6),
+        ("sodium_benzoate_fine", 264e-6, 136e-6, 10.5e6),
+        ("sodium_benzoate_coarse", 333e-6, 215e-6, 10.7e6),
     ] {
         let m = preset(id);
         let r1 = 0.5 * m.diameter.value;
@@ -146,10 +146,10 @@ fn table4_contact_diameters_eq34_and_strength_eq53() {
 #[test]
 fn walton_braun_presets_reproduce_measured_restitution() {
     for (id, e_n) in [
-        ("gamma-alumina", 0.735),
-        ("zeolite-4a", 0.653),
-        ("sodium-benzoate-coarse", 0.532),
-        ("zeolite-13x", 0.644),
+        ("gamma_alumina", 0.735),
+        ("zeolite_4a", 0.653),
+        ("sodium_benzoate_coarse", 0.532),
+        ("zeolite_13x", 0.644),
     ] {
         let AnyLaw::WaltonBraun(wb) = preset(id).drop_law else {
             panic!("{id}: drop law is Walton–Braun")
@@ -158,7 +158,7 @@ fn walton_braun_presets_reproduce_measured_restitution() {
         assert!((e - e_n).abs() < 0.002, "{id}: e = {e}");
     }
     // 13X is calibrated exactly, and the paper's own k_U would give 0.634
-    let m = preset("zeolite-13x");
+    let m = preset("zeolite_13x");
     let AnyLaw::WaltonBraun(wb) = m.drop_law else {
         unreachable!()
     };
@@ -173,7 +173,7 @@ fn walton_braun_presets_reproduce_measured_restitution() {
 
 #[test]
 fn table5_energies_zeolite_4a_within_5_percent_and_report_others() {
-    for id in ["gamma-alumina", "zeolite-4a", "zeolite-13x"] {
+    for id in ["gamma_alumina", "zeolite_4a", "zeolite_13x"] {
         let m = preset(id);
         let t5 = m.table5.as_ref().unwrap();
         let sf = m.yield_displacement.as_ref().unwrap().value;
@@ -196,7 +196,7 @@ fn table5_energies_zeolite_4a_within_5_percent_and_report_others() {
         // construction: 42.5 / 328.0 / 4.0 µJ (docs/PHYSICS.md §3)
         let ff = m.yield_force.as_ref().unwrap().value;
         assert!(rel_diff(w_elel, 0.4 * ff * sf) < 1e-9, "{id}: W_el,el {w_elel}");
-        if id == "zeolite-4a" {
+        if id == "zeolite_4a" {
             // Table 5 (theoretical) against these inputs: W_el,el −4.98 % (the paper's
             // column needs ν = 0.34, docs/PHYSICS.md §3), W_el-pl −1.8 %; asserted as the
             // deviations they are, not under a tolerance that happens to pass
@@ -211,8 +211,8 @@ fn table5_energies_zeolite_4a_within_5_percent_and_report_others() {
         }
         // route B values of docs/PHYSICS.md §3 (198.4 / 169.8 / 203.3 µJ)
         let expected = match id {
-            "gamma-alumina" => 198.4e-6,
-            "zeolite-4a" => 169.8e-6,
+            "gamma_alumina" => 198.4e-6,
+            "zeolite_4a" => 169.8e-6,
             _ => 203.3e-6,
         };
         assert!(rel_diff(w_elpl, expected) < 0.002, "{id}: {w_elpl}");
@@ -226,10 +226,10 @@ fn table5_energies_zeolite_4a_within_5_percent_and_report_others() {
 #[test]
 fn table7_equivalent_restitution_calibration_round_trip() {
     for (id, force, e_eq) in [
-        ("gamma-alumina", 20.0, 0.57),
-        ("zeolite-4a", 20.0, 0.50),
-        ("zeolite-13x", 7.3, 0.52),
-        ("sodium-benzoate-coarse", 11.5, 0.11),
+        ("gamma_alumina", 20.0, 0.57),
+        ("zeolite_4a", 20.0, 0.50),
+        ("zeolite_13x", 7.3, 0.52),
+        ("sodium_benzoate_coarse", 11.5, 0.11),
     ] {
         let m = preset(id);
         let s_u = displacement_at(m, force);
@@ -240,7 +240,7 @@ fn table7_equivalent_restitution_calibration_round_trip() {
         assert!(w.history.plastic_overlap > 0.0, "{id} keeps a permanent deformation");
     }
     // sodium benzoate: e_eq of the plastic preset does not depend on the load (Table 7 remark)
-    let m = preset("sodium-benzoate-coarse");
+    let m = preset("sodium_benzoate_coarse");
     for f in [3.0, 8.0, 16.0] {
         let s_u = displacement_at(m, f);
         let e = works_along_path(&m.compression_contact(), &[0.0, s_u, 0.0], 0.0).equivalent_restitution();
@@ -251,7 +251,7 @@ fn table7_equivalent_restitution_calibration_round_trip() {
 #[test]
 fn cyclic_hardening_eqs_54_to_60_over_25_cycles() {
     // zeolite 13X of Fig. 21/27: d = 1.68 mm, s_pl,1 = 22 µm, α = 2, F_cyc = 7 N
-    let m = preset("zeolite-13x");
+    let m = preset("zeolite_13x");
     let e_star = 2.0 * 2.3e9 / (1.0 - 0.25f64.powi(2));
     let alpha = m.cyclic_alpha.as_ref().unwrap().value;
     let spl1 = m.cyclic_first_plastic_displacement.as_ref().unwrap().value;

@@ -60,7 +60,7 @@ const IMPACT: &str = "/api/v1/impact";
 async fn no_rust_internals_and_exact_pointers() {
     let (s, f, _) = problem(
         IMPACT,
-        r#"{"material": "gamma-alumina", "law": {"youngs_modulus_pa": 1e10}}"#,
+        r#"{"material": "gamma_alumina", "law": {"youngs_modulus_pa": 1e10}}"#,
     )
     .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
@@ -68,14 +68,14 @@ async fn no_rust_internals_and_exact_pointers() {
     assert!(f[0].1.contains("hertz") && f[0].1.contains("required"), "{f:?}");
     let (_, f, _) = problem(
         IMPACT,
-        r#"{"material": "gamma-alumina", "target": {"youngs_modulus_pa": 2e11}}"#,
+        r#"{"material": "gamma_alumina", "target": {"youngs_modulus_pa": 2e11}}"#,
     )
     .await;
     assert_eq!(f[0].0, "/target/poisson_ratio");
-    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma-alumina", "curve_points": -1}"#).await;
+    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma_alumina", "curve_points": -1}"#).await;
     assert_eq!(f[0].0, "/curve_points");
     assert!(f[0].1.contains("whole number") && f[0].1.contains("-1"), "{f:?}");
-    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma-alumina", "velocity_m_per_s": "fast"}"#).await;
+    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma_alumina", "velocity_m_per_s": "fast"}"#).await;
     assert_eq!(
         f[0],
         (
@@ -85,14 +85,14 @@ async fn no_rust_internals_and_exact_pointers() {
     );
     let (_, f, _) = problem(
         IMPACT,
-        r#"{"material": "gamma-alumina", "law": {"type": "elastic-plastic", "unloading": "springy"}}"#,
+        r#"{"material": "gamma_alumina", "law": {"type": "elastic_plastic", "unloading": "springy"}}"#,
     )
     .await;
     assert_eq!(f[0].0, "/law/unloading");
     assert!(f[0].1.contains("hertzian, linear, rigid"));
-    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma-alumina", "law": {"type": "kelvin-voigt", "stiffness_n_per_m": 1e6, "damping_n_s_per_m": 1, "contact_end": 3}}"#).await;
+    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma_alumina", "law": {"type": "kelvin_voigt", "stiffness_n_per_m": 1e6, "damping_n_s_per_m": 1, "contact_end": 3}}"#).await;
     assert_eq!(f[0].0, "/law/contact_end");
-    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma-alumina", "colour": "red"}"#).await;
+    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma_alumina", "colour": "red"}"#).await;
     assert_eq!(f[0].0, "/colour");
     assert!(f[0].1.contains("velocity_m_per_s"), "{f:?}");
     // work-precision: a missing scene, and too many points named at /methods
@@ -111,7 +111,7 @@ async fn no_rust_internals_and_exact_pointers() {
 async fn every_problem_at_once_with_readable_numbers() {
     let (_, f, _) = problem(
         IMPACT,
-        r#"{"material": "gamma-alumina", "velocity_m_per_s": 1e308, "law": {"type": "hertz", "youngs_modulus_pa": -5, "poisson_ratio": 0.7}, "solver": {"rtol": 5}}"#,
+        r#"{"material": "gamma_alumina", "velocity_m_per_s": 1e308, "law": {"type": "hertz", "youngs_modulus_pa": -5, "poisson_ratio": 0.7}, "solver": {"rtol": 5}}"#,
     )
     .await;
     let fields: Vec<&str> = f.iter().map(|e| e.0.as_str()).collect();
@@ -132,7 +132,7 @@ async fn every_problem_at_once_with_readable_numbers() {
 #[tokio::test]
 async fn strict_parsing() {
     // trailing garbage
-    let (s, ct, text) = send(IMPACT, r#"{"material": "gamma-alumina"} xyz"#, "application/json").await;
+    let (s, ct, text) = send(IMPACT, r#"{"material": "gamma_alumina"} xyz"#, "application/json").await;
     assert_eq!(
         (s, ct.as_str()),
         (StatusCode::BAD_REQUEST, "application/problem+json"),
@@ -140,14 +140,14 @@ async fn strict_parsing() {
     );
     assert!(text.contains("more after the JSON object"));
     // a list is not an object
-    let (s, f, _) = problem(IMPACT, r#"["gamma-alumina", 2]"#).await;
+    let (s, f, _) = problem(IMPACT, r#"["gamma_alumina", 2]"#).await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
     assert_eq!(f[0].0, "");
     assert!(f[0].1.contains("must be a JSON object, got a list"));
     // an explicit null is refused (documented: leave the field out)
     let (s, f, _) = problem(
         IMPACT,
-        r#"{"material": "gamma-alumina", "angle_deg": null, "law": {"type": "hertz", "poisson_ratio": null}}"#,
+        r#"{"material": "gamma_alumina", "angle_deg": null, "law": {"type": "hertz", "poisson_ratio": null}}"#,
     )
     .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
@@ -157,16 +157,16 @@ async fn strict_parsing() {
         "{fields:?}"
     );
     // Accept: text/* gives the CSV the route offers
-    let (s, ct, text) = send(IMPACT, r#"{"material": "gamma-alumina", "curve_points": 3}"#, "text/*").await;
+    let (s, ct, text) = send(IMPACT, r#"{"material": "gamma_alumina", "curve_points": 3}"#, "text/*").await;
     assert_eq!(s, StatusCode::OK);
     assert!(ct.starts_with("text/csv") && text.starts_with("time_s,overlap_m,force_n"));
     // a repeated query parameter is a problem+json naming it
     let resp = app()
         .oneshot(
-            Request::post("/api/v1/impact?chart=force-time&chart=force-overlap")
+            Request::post("/api/v1/impact?chart=force_time&chart=force_overlap")
                 .header(header::CONTENT_TYPE, "application/json")
                 .header(header::ACCEPT, "image/svg+xml")
-                .body(Body::from(r#"{"material": "gamma-alumina"}"#))
+                .body(Body::from(r#"{"material": "gamma_alumina"}"#))
                 .unwrap(),
         )
         .await
@@ -179,7 +179,7 @@ async fn strict_parsing() {
 async fn nothing_is_silently_ignored() {
     let (s, _, text) = send(
         IMPACT,
-        r#"{"material": "gamma-alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "rtol": 1e-6}}"#,
+        r#"{"material": "gamma_alumina", "law": {"type": "hertz"}, "solver": {"method": "rk4", "rtol": 1e-6}}"#,
         "application/json",
     )
     .await;
@@ -189,7 +189,7 @@ async fn nothing_is_silently_ignored() {
     assert!(w.contains("solver.rtol is not used by rk4"), "{w}");
     let (_, _, text) = send(
         IMPACT,
-        r#"{"material": "gamma-alumina", "solver": {"method": "dop853", "dt_s": 1e-8, "events": false}}"#,
+        r#"{"material": "gamma_alumina", "solver": {"method": "dop853", "dt_s": 1e-8, "events": false}}"#,
         "application/json",
     )
     .await;
@@ -199,12 +199,12 @@ async fn nothing_is_silently_ignored() {
         w.contains("solver.dt_s is not used by dop853") && w.contains("solver.events"),
         "{w}"
     );
-    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma-alumina", "target": {"youngs_modulus_pa": 2e11, "poisson_ratio": 0.3, "density_kg_m3": 7800}}"#).await;
+    let (_, f, _) = problem(IMPACT, r#"{"material": "gamma_alumina", "target": {"youngs_modulus_pa": 2e11, "poisson_ratio": 0.3, "density_kg_m3": 7800}}"#).await;
     assert_eq!(f[0].0, "/target/diameter_m");
     // the echo says when the target's compliance did not enter
     let (_, _, text) = send(
         IMPACT,
-        r#"{"material": "gamma-alumina", "target": "steel"}"#,
+        r#"{"material": "gamma_alumina", "target": "steel"}"#,
         "application/json",
     )
     .await;
@@ -220,7 +220,7 @@ async fn nothing_is_silently_ignored() {
 #[tokio::test]
 async fn a_plastic_impact_without_recovery_is_captured() {
     for method in ["auto", "dop853"] {
-        let body = json!({"material": "sodium-benzoate-coarse", "law": {"type": "plastic", "unloading": "rigid"}, "solver": {"method": method}}).to_string();
+        let body = json!({"material": "sodium_benzoate_coarse", "law": {"type": "plastic", "unloading": "rigid"}, "solver": {"method": method}}).to_string();
         let (s, _, text) = send(IMPACT, &body, "application/json").await;
         assert_eq!(s, StatusCode::OK, "{text}");
         let v: Value = serde_json::from_str(&text).unwrap();

@@ -68,20 +68,20 @@ fn loading_and_unloading_follow_their_closed_forms() {
 
 #[tokio::test]
 async fn every_route_runs_the_law() {
-    let law = json!({"type": "power-law-plastic", "flow_pressure_pa": 37.4e6, "flow_exponent": 1.92,
+    let law = json!({"type": "power_law_plastic", "flow_pressure_pa": 37.4e6, "flow_exponent": 1.92,
         "unloading": "hertzian", "youngs_modulus_pa": 3e9, "modulus_exponent": 1.4});
     let (s, v) = post(
         "/api/v1/impact",
-        json!({"material": "zeolite-13x", "law": law, "velocity_m_per_s": 2.0}),
+        json!({"material": "zeolite_13x", "law": law, "velocity_m_per_s": 2.0}),
     )
     .await;
     assert_eq!(s, 200, "{v}");
     let e = v["restitution"].as_f64().or(v["outcome"]["restitution"].as_f64());
     eprintln!("impact e = {e:?}");
-    assert_eq!(v["model"]["law"]["type"], "power-law-plastic", "{}", v["model"]);
+    assert_eq!(v["model"]["law"]["type"], "power_law_plastic", "{}", v["model"]);
     let (s, v) = post(
         "/api/v1/drop",
-        json!({"material": "zeolite-13x", "law": law, "height_m": 0.1, "camera": false}),
+        json!({"material": "zeolite_13x", "law": law, "height_m": 0.1, "camera": false}),
     )
     .await;
     assert_eq!(s, 200, "{v}");
@@ -89,24 +89,24 @@ async fn every_route_runs_the_law() {
         {"type": "load", "until": {"force_n": 5.0}}, {"type": "unload", "until": {"force_n": 0}}]}]);
     let (s, v) = post(
         "/api/v1/compression",
-        json!({"material": "zeolite-13x", "law": law, "breakage": {"enabled": false},
+        json!({"material": "zeolite_13x", "law": law, "breakage": {"enabled": false},
         "program": {"steps": steps}}),
     )
     .await;
     assert_eq!(s, 200, "{v}");
     assert_eq!(v["cycles"].as_array().unwrap().len(), 3);
     assert_eq!(v["model"]["cyclic_hardening"]["enabled"], true, "{}", v["model"]);
-    let (s, v) = post("/api/v1/dem-export", json!({"material": "zeolite-13x", "law": law, "code": "liggghts", "model": "hooke", "velocities_m_per_s": [1.0, 2.0]})).await;
+    let (s, v) = post("/api/v1/dem-export", json!({"material": "zeolite_13x", "law": law, "code": "liggghts", "model": "hooke", "velocities_m_per_s": [1.0, 2.0]})).await;
     assert_eq!(s, 200, "{v}");
     // the Edinburgh model of LIGGGHTS is refused at /model, saying why
-    let (s, v) = post("/api/v1/dem-export", json!({"material": "zeolite-13x", "law": law, "code": "liggghts", "model": "edinburgh", "velocities_m_per_s": [1.0]})).await;
+    let (s, v) = post("/api/v1/dem-export", json!({"material": "zeolite_13x", "law": law, "code": "liggghts", "model": "edinburgh", "velocities_m_per_s": [1.0]})).await;
     assert_eq!(s, 422, "{v}");
     assert!(
         v.to_string().contains("/model") && v.to_string().contains("not exported yet"),
         "{v}"
     );
     // a bad exponent is refused at its pointer with the range
-    let (s, v) = post("/api/v1/impact", json!({"material": "zeolite-13x", "law": {"type": "power-law-plastic", "flow_pressure_pa": 1e7, "flow_exponent": 4}})).await;
+    let (s, v) = post("/api/v1/impact", json!({"material": "zeolite_13x", "law": {"type": "power_law_plastic", "flow_pressure_pa": 1e7, "flow_exponent": 4}})).await;
     assert_eq!(s, 422, "{v}");
     assert!(
         v.to_string().contains("/law/flow_exponent") && v.to_string().contains("[1, 3]"),

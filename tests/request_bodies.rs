@@ -23,7 +23,7 @@ async fn post(path: &str, ct: &str, encoding: Option<&str>, body: Vec<u8>) -> (S
 
 #[tokio::test]
 async fn a_key_given_twice_is_refused_at_its_pointer() {
-    let body = br#"{"material": "gamma-alumina", "velocity_m_per_s": 1, "velocity_m_per_s": 5}"#;
+    let body = br#"{"material": "gamma_alumina", "velocity_m_per_s": 1, "velocity_m_per_s": 5}"#;
     let (s, ct, v, _) = post(IMPACT, "application/json", None, body.to_vec()).await;
     assert_eq!(
         (s, ct.as_str()),
@@ -32,18 +32,18 @@ async fn a_key_given_twice_is_refused_at_its_pointer() {
     assert_eq!(error_fields(&v), ["/velocity_m_per_s"], "{v}");
     assert!(v["errors"][0]["message"].as_str().unwrap().contains("twice"), "{v}");
     // nested, and the same key in two different objects is fine
-    let body = br#"{"material": "gamma-alumina", "law": {"type": "hertz", "type": "hertz"}}"#;
+    let body = br#"{"material": "gamma_alumina", "law": {"type": "hertz", "type": "hertz"}}"#;
     let (s, _, v, _) = post(IMPACT, "application/json", None, body.to_vec()).await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
     assert_eq!(error_fields(&v), ["/law/type"], "{v}");
-    let body = br#"{"material": "gamma-alumina", "target": {"poisson_ratio": 0.3, "youngs_modulus_pa": 2e11}, "law": {"type": "hertz", "poisson_ratio": 0.25, "youngs_modulus_pa": 1e10}}"#;
+    let body = br#"{"material": "gamma_alumina", "target": {"poisson_ratio": 0.3, "youngs_modulus_pa": 2e11}, "law": {"type": "hertz", "poisson_ratio": 0.25, "youngs_modulus_pa": 1e10}}"#;
     let (s, _, v, _) = post(IMPACT, "application/json", None, body.to_vec()).await;
     assert_eq!(s, StatusCode::OK, "{v}");
 }
 
 #[tokio::test]
 async fn only_json_media_types_are_json() {
-    let body = br#"{"material": "gamma-alumina"}"#.to_vec();
+    let body = br#"{"material": "gamma_alumina"}"#.to_vec();
     for ct in [
         "application/jsonx",
         "application/json-seq",
@@ -94,7 +94,7 @@ async fn a_content_encoding_the_server_does_not_decode_is_415() {
         IMPACT,
         "application/json",
         Some("identity"),
-        br#"{"material": "zeolite-4a"}"#.to_vec(),
+        br#"{"material": "zeolite_4a"}"#.to_vec(),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");

@@ -88,7 +88,7 @@ fn binary_serves_on_port_zero_and_stops_on_sigterm() {
     ));
     assert_eq!(status, 200);
     assert!(body.contains("\"status\":\"ok\""));
-    let json = r#"{"material": "zeolite-4a"}"#;
+    let json = r#"{"material": "zeolite_4a"}"#;
     let (status, body) = server.request(&format!(
         "POST /api/v1/impact HTTP/1.1\r\nHost: {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{json}",
         server.addr,
@@ -133,9 +133,9 @@ fn web_page_in_headless_chromium() {
 #[test]
 fn sigterm_stops_the_server_within_a_second_while_jobs_compute() {
     let server = Server::start();
-    // Six sweeps of 5 million implicit-midpoint steps each (about 0.6 s apiece here):
+    // Six sweeps of 5 million implicit_midpoint steps each (about 0.6 s apiece here):
     // without cancellation a graceful shutdown would wait for all of them.
-    let json = r#"{"scene":"hertz","methods":["implicit-midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}"#;
+    let json = r#"{"scene":"hertz","methods":["implicit_midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}"#;
     let raw = format!(
         "POST /api/v1/work-precision HTTP/1.1\r\nHost: {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{json}",
         server.addr,

@@ -14,9 +14,9 @@ use serde_json::Value;
 use std::time::{Duration, Instant};
 use tower::ServiceExt;
 
-/// A work-precision sweep of 5 million implicit-midpoint steps (the most one sweep may
+/// A work-precision sweep of 5 million implicit_midpoint steps (the most one sweep may
 /// take): a heavy job, about 0.6 s here.
-const HEAVY: &str = r#"{"scene":"hertz","methods":["implicit-midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}"#;
+const HEAVY: &str = r#"{"scene":"hertz","methods":["implicit_midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}"#;
 const HEAVY_PATH: &str = "/api/v1/work-precision";
 
 async fn post(app: &axum::Router, path: &str, json: &str) -> (StatusCode, Option<u64>, Value) {
@@ -75,12 +75,12 @@ async fn a_heavy_request_under_a_full_queue_is_refused_at_once_with_a_plausible_
 async fn dem_export_fit_failures_are_422_at_the_field_not_503() {
     let cases = [
         (
-            r#"{"material":"gamma-alumina","code":"lammps","model":"hooke","measured_restitution":0.015,"velocities_m_per_s":[4]}"#,
+            r#"{"material":"gamma_alumina","code":"lammps","model":"hooke","measured_restitution":0.015,"velocities_m_per_s":[4]}"#,
             "/measured_restitution",
             "0.0150",
         ),
         (
-            r#"{"material":"gamma-alumina","law":{"type":"kelvin-voigt","stiffness_n_per_m":1e12,"damping_n_s_per_m":1e4},"code":"lammps","model":"hertz_viscoelastic","velocities_m_per_s":[4]}"#,
+            r#"{"material":"gamma_alumina","law":{"type":"kelvin_voigt","stiffness_n_per_m":1e12,"damping_n_s_per_m":1e4},"code":"lammps","model":"hertz_viscoelastic","velocities_m_per_s":[4]}"#,
             "/law",
             "hertz_viscoelastic",
         ),
@@ -98,7 +98,7 @@ async fn dem_export_fit_failures_are_422_at_the_field_not_503() {
     // the boundary: just above, the export runs
     let (status, _, _) = post_json(
         "/api/v1/dem-export",
-        r#"{"material":"gamma-alumina","code":"lammps","model":"hooke","measured_restitution":0.02,"velocities_m_per_s":[4]}"#,
+        r#"{"material":"gamma_alumina","code":"lammps","model":"hooke","measured_restitution":0.02,"velocities_m_per_s":[4]}"#,
         "application/json",
     )
     .await;
@@ -153,7 +153,7 @@ async fn a_pretest_too_slow_to_finish_is_refused_before_computing() {
     let t = Instant::now();
     let (status, _, body) = post_json(
         "/api/v1/compression",
-        r#"{"material":"gamma-alumina","program":{"pretest":{"speed_m_per_s":1e-9,"trigger_force_n":1},"steps":[{"type":"load","until":{"break":true}}]}}"#,
+        r#"{"material":"gamma_alumina","program":{"pretest":{"speed_m_per_s":1e-9,"trigger_force_n":1},"steps":[{"type":"load","until":{"break":true}}]}}"#,
         "application/json",
     )
     .await;
@@ -165,7 +165,7 @@ async fn a_pretest_too_slow_to_finish_is_refused_before_computing() {
     // below 1 nm/s the speed itself is refused
     let (status, _, body) = post_json(
         "/api/v1/compression",
-        r#"{"material":"gamma-alumina","program":{"pretest":{"speed_m_per_s":5e-324,"trigger_force_n":5e-324},"steps":[{"type":"load","until":{"force_n":1}}]}}"#,
+        r#"{"material":"gamma_alumina","program":{"pretest":{"speed_m_per_s":5e-324,"trigger_force_n":5e-324},"steps":[{"type":"load","until":{"force_n":1}}]}}"#,
         "application/json",
     )
     .await;
@@ -176,7 +176,7 @@ async fn a_pretest_too_slow_to_finish_is_refused_before_computing() {
     // a reasonable pretest runs
     let (status, _, _) = post_json(
         "/api/v1/compression",
-        r#"{"material":"gamma-alumina","program":{"pretest":{"speed_m_per_s":1e-4,"trigger_force_n":0.1},"steps":[{"type":"load","until":{"break":true}}]}}"#,
+        r#"{"material":"gamma_alumina","program":{"pretest":{"speed_m_per_s":1e-4,"trigger_force_n":0.1},"steps":[{"type":"load","until":{"break":true}}]}}"#,
         "application/json",
     )
     .await;
@@ -188,7 +188,7 @@ async fn the_compression_series_defaults_run_to_breakage() {
     // 100 granules (the default) loaded to breakage at the default speed
     let (status, _, body) = post_json(
         "/api/v1/compression/series",
-        r#"{"material":"gamma-alumina","program":{"steps":[{"type":"load","until":{"break":true}}]}}"#,
+        r#"{"material":"gamma_alumina","program":{"steps":[{"type":"load","until":{"break":true}}]}}"#,
         "application/json",
     )
     .await;

@@ -33,17 +33,17 @@ async fn requests_the_server_refuses_the_spec_refuses_too() {
         ("/api/v1/drop", json!({"material": ""}), "/material"),
         (
             "/api/v1/compression",
-            json!({"material": "gamma-alumina", "program": {"steps": [{"type": "hold"}]}}),
+            json!({"material": "gamma_alumina", "program": {"steps": [{"type": "hold"}]}}),
             "/program/steps/0/duration_s",
         ),
         (
             "/api/v1/compression",
-            json!({"material": "gamma-alumina", "program": {"steps": [{"type": "hold", "duration_s": 1, "speed_m_per_s": 1e-5}]}}),
+            json!({"material": "gamma_alumina", "program": {"steps": [{"type": "hold", "duration_s": 1, "speed_m_per_s": 1e-5}]}}),
             "/program/steps/0/speed_m_per_s",
         ),
         (
             "/api/v1/compression",
-            json!({"material": "gamma-alumina", "program": {"steps": [load, {"type": "unload", "until": {"break": true}}]}}),
+            json!({"material": "gamma_alumina", "program": {"steps": [load, {"type": "unload", "until": {"break": true}}]}}),
             "/program/steps/1/until",
         ),
         (
@@ -53,23 +53,23 @@ async fn requests_the_server_refuses_the_spec_refuses_too() {
         ),
         (
             "/api/v1/drop/sweep",
-            json!({"material": "gamma-alumina", "sweep": {"angles_deg": [10], "velocities_m_per_s": [1]}}),
+            json!({"material": "gamma_alumina", "sweep": {"angles_deg": [10], "velocities_m_per_s": [1]}}),
             "/sweep",
         ),
         (
             "/api/v1/drop/sweep",
-            json!({"material": "gamma-alumina", "sweep": {}}),
+            json!({"material": "gamma_alumina", "sweep": {}}),
             "/sweep",
         ),
         (
             "/api/v1/drop",
-            json!({"material": "gamma-alumina", "height_m": 0.1, "impact_velocity_m_per_s": 1}),
+            json!({"material": "gamma_alumina", "height_m": 0.1, "impact_velocity_m_per_s": 1}),
             "/impact_velocity_m_per_s",
         ),
         ("/api/v1/impact", json!({"law": {"type": "hertz"}}), "/diameter_m"),
         (
             "/api/v1/dem-export",
-            json!({"material": "gamma-alumina", "code": "yade", "model": "hertz", "velocities_m_per_s": [2]}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "hertz", "velocities_m_per_s": [2]}),
             "/model",
         ),
     ];
@@ -83,7 +83,7 @@ async fn requests_the_server_refuses_the_spec_refuses_too() {
 
 #[tokio::test]
 async fn a_hold_without_duration_is_one_required_error() {
-    let body = json!({"material": "gamma-alumina", "program": {"steps": [{"type": "hold"}]}});
+    let body = json!({"material": "gamma_alumina", "program": {"steps": [{"type": "hold"}]}});
     let (status, p) = problem("/api/v1/compression", &body).await;
     assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
     let errors = p["errors"].as_array().unwrap();
@@ -104,7 +104,7 @@ async fn whole_numbers_written_with_a_fraction_count() {
     assert!(spec_allows("/api/v1/work-precision", &wp));
     let (status, p) = problem("/api/v1/work-precision", &wp).await;
     assert_eq!(status, StatusCode::OK, "{p}");
-    let cycles = json!({"material": "zeolite-13x", "breakage": {"enabled": false}, "machine": {"seed": 3.0},
+    let cycles = json!({"material": "zeolite_13x", "breakage": {"enabled": false}, "machine": {"seed": 3.0},
         "program": {"steps": [{"type": "cycle", "count": 3.0, "steps": [
             {"type": "load", "until": {"force_n": 2}}, {"type": "unload"}]}]}});
     assert!(spec_allows("/api/v1/compression", &cycles));

@@ -50,7 +50,7 @@ async fn table3_means_miss_table6_through_the_rig() {
                 {"type": "load", "until": {"force_n": f}}, {"type": "unload", "until": {"force_n": 0}}]})
         })
         .collect();
-    let body = json!({"material": "zeolite-13x", "diameter_m": D, "breakage": {"enabled": false},
+    let body = json!({"material": "zeolite_13x", "diameter_m": D, "breakage": {"enabled": false},
         "program": {"steps": steps}});
     let (status, _, bytes) = post_json("/api/v1/compression", &body.to_string(), "application/json").await;
     let v: Value = serde_json::from_slice(&bytes).unwrap();

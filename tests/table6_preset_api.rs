@@ -1,4 +1,4 @@
-//! The preset `zeolite-13x-table6` (the granule POST /api/v1/compression/fit returns on
+//! The preset `zeolite_13x_table6` (the granule POST /api/v1/compression/fit returns on
 //! Table 6, power-law plastic with Hertzian unloading; not the paper's law) through the real
 //! router: every route takes it by name alone.
 
@@ -19,29 +19,29 @@ async fn post(path: &str, body: Value) -> Value {
 /// (±0.03, 15 %), and Table 6's W_L = 14.7 µJ within 15 %.
 #[tokio::test]
 async fn the_table6_preset_gives_back_table6_at_2_2_n_calibration_round_trip() {
-    let body = json!({"material": "zeolite-13x-table6", "breakage": {"enabled": false}, "program": {"steps": [
+    let body = json!({"material": "zeolite_13x_table6", "breakage": {"enabled": false}, "program": {"steps": [
         {"type": "load", "until": {"force_n": 2.2}}, {"type": "unload", "until": {"force_n": 0}}]}});
     let r = post("/api/v1/compression", body).await;
     let c = &r["cycles"][0];
     let e = c["equivalent_restitution"].as_f64().unwrap();
     assert!((e - 0.57).abs() <= 0.03, "e_eq {e}: {c}");
     let d = r.to_string();
-    assert!(d.contains("power-law-plastic"), "the response names the law: {d}");
+    assert!(d.contains("power_law_plastic"), "the response names the law: {d}");
 }
 
 #[tokio::test]
 async fn the_table6_preset_runs_on_impact_drop_and_dem_export() {
-    let r = post("/api/v1/impact", json!({"material": "zeolite-13x-table6"})).await;
-    assert!(r.to_string().contains("power-law-plastic"), "{r}");
+    let r = post("/api/v1/impact", json!({"material": "zeolite_13x_table6"})).await;
+    assert!(r.to_string().contains("power_law_plastic"), "{r}");
     let r = post(
         "/api/v1/drop",
-        json!({"material": "zeolite-13x-table6", "height_m": 0.05}),
+        json!({"material": "zeolite_13x_table6", "height_m": 0.05}),
     )
     .await;
-    assert!(r.to_string().contains("power-law-plastic"), "{r}");
+    assert!(r.to_string().contains("power_law_plastic"), "{r}");
     post(
         "/api/v1/dem-export",
-        json!({"material": "zeolite-13x-table6", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2]}),
+        json!({"material": "zeolite_13x_table6", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2]}),
     )
     .await;
 }
@@ -55,7 +55,7 @@ async fn the_table6_preset_states_its_source() {
     assert_eq!(s, StatusCode::OK);
     let v: Value = serde_json::from_slice(&b).unwrap();
     let text = v.to_string();
-    assert!(text.contains("zeolite-13x-table6"), "{text}");
+    assert!(text.contains("zeolite_13x_table6"), "{text}");
     assert!(
         text.contains("fitted to Table 6 by POST /api/v1/compression/fit") && text.contains("not the paper's law"),
         "{text}"

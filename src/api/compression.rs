@@ -7,6 +7,7 @@ use super::json::{ApiJson, ApiQuery};
 use super::law_echo::law_json;
 use super::law_parse::{describe, parse_law};
 use super::negotiate::{Format, negotiate};
+use super::spelling::respelled;
 use super::validate::Checker;
 use crate::charts::{Series, line_chart_svg};
 use crate::contact::assembly::{Granule, Partner, assemble};
@@ -749,7 +750,7 @@ fn has_hold(steps: &[Step]) -> bool {
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CompressionQuery {
-    /// SVG chart: `force-displacement` (default) or `force-time`.
+    /// SVG chart: `force_displacement` (default) or `force_time`.
     pub chart: Option<String>,
 }
 
@@ -761,7 +762,7 @@ fn chart(r: &CompressionResult, model: &Value, which: &str) -> String {
         model["law"]["type"].as_str().unwrap_or("law"),
         readable(model["sampling_hz"].as_f64().unwrap_or(0.0))
     );
-    let (what, xl, pts): (&str, &str, Vec<(f64, f64)>) = if which == "force-time" {
+    let (what, xl, pts): (&str, &str, Vec<(f64, f64)>) = if which == "force_time" {
         (
             "Force against time",
             "time, s",
@@ -798,11 +799,12 @@ pub async fn post(
     ApiJson(req): ApiJson<CompressionRequest>,
 ) -> Result<Response, ApiError> {
     let format = negotiate(&headers, &[Format::Json, Format::Csv, Format::Svg])?;
-    let which = q.chart.unwrap_or_else(|| "force-displacement".into());
-    if which != "force-displacement" && which != "force-time" {
+    let which = q.chart.unwrap_or_else(|| "force_displacement".into());
+    if which != "force_displacement" && which != "force_time" {
         return Err(ApiError::field(
             "/chart",
-            format!("{which:?} is not a chart: force-displacement or force-time"),
+            respelled(&which, ["force_displacement", "force_time"])
+                .unwrap_or_else(|| format!("{which:?} is not a chart: force_displacement or force_time")),
         ));
     }
     let job = prepare(&req)?;
@@ -853,7 +855,7 @@ pub async fn post(
         }
         Format::Json | Format::Png => {
             let svg = req.svg.unwrap_or(false).then(|| {
-                json!({"force_displacement": chart(&result, &model, "force-displacement"), "force_time": chart(&result, &model, "force-time")})
+                json!({"force_displacement": chart(&result, &model, "force_displacement"), "force_time": chart(&result, &model, "force_time")})
             });
             let body = CompressionResponse {
                 result: &result,

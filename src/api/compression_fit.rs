@@ -4,6 +4,7 @@
 use super::AppState;
 use super::error::ApiError;
 use super::json::ApiJson;
+use super::spelling::respelled;
 use super::validate::Checker;
 use crate::contact::AnyLaw;
 use crate::contact::geometry::sphere_mass;
@@ -41,7 +42,7 @@ pub struct FitRequest {
     pub diameter_m: f64,
     /// Density, kg/m³ (for W/m only; default 1000).
     pub density_kg_m3: Option<f64>,
-    /// `power-law-plastic` (power unloading) or `power-law-plastic-hertzian`.
+    /// `power_law_plastic` (power unloading) or `power_law_plastic_hertzian`.
     pub family: String,
     /// α of the repeats' hardening (Eq. 57); absent: the repeats do not harden.
     pub saturation_alpha: Option<f64>,
@@ -117,7 +118,7 @@ fn law_request(law: &AnyLaw) -> Value {
     let AnyLaw::PowerLawPlastic(l) = law else {
         return Value::Null;
     };
-    let base = json!({"type": "power-law-plastic", "flow_pressure_pa": l.flow_pressure, "flow_exponent": l.exponent});
+    let base = json!({"type": "power_law_plastic", "flow_pressure_pa": l.flow_pressure, "flow_exponent": l.exponent});
     let mut m = base.as_object().cloned().unwrap_or_default();
     match l.unloading {
         PowerUnloading::Power { plasticity_ratio } => {
@@ -151,12 +152,16 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
         true,
     );
     let family = match req.family.as_str() {
-        "power-law-plastic" => Family::PowerLawPlastic,
-        "power-law-plastic-hertzian" => Family::PowerLawPlasticHertzian,
+        "power_law_plastic" => Family::PowerLawPlastic,
+        "power_law_plastic_hertzian" => Family::PowerLawPlasticHertzian,
         other => {
             c.push(
                 "/family",
-                format!("{other:?} is not a law family the fit knows: power-law-plastic, power-law-plastic-hertzian"),
+                respelled(other, ["power_law_plastic", "power_law_plastic_hertzian"]).unwrap_or_else(|| {
+                    format!(
+                        "{other:?} is not a law family the fit knows: power_law_plastic, power_law_plastic_hertzian"
+                    )
+                }),
             );
             Family::PowerLawPlastic
         }
@@ -250,7 +255,7 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
 /// no granule of the family: its law could not be sent to another route).
 fn refuse_outside_the_law_table(fit: &crate::rigs::compression::fit::Fit) -> Result<(), ApiError> {
     use crate::contact::law_table::{ParamKind, law};
-    let Some(entry) = law("power-law-plastic") else {
+    let Some(entry) = law("power_law_plastic") else {
         return Ok(());
     };
     for p in &fit.parameters {

@@ -131,7 +131,7 @@ pub fn resolve(
         }
         return Err(ApiError::field(
             "/cyclic_hardening/enabled",
-            "Eq. 54 needs a law with an elastic modulus E* (elastic-plastic, elastic-perfectly-plastic, thornton, hertz) the plastic law with a linear unloading, or power-law-plastic",
+            "Eq. 54 needs a law with an elastic modulus E* (elastic_plastic, elastic_perfectly_plastic, thornton, hertz) the plastic law with a linear unloading, or power_law_plastic",
         ));
     };
     let report = json!({

@@ -231,7 +231,7 @@ fn check(req: &DemRequest, body: &Value) -> Result<Model, ApiError> {
         if m.is_none() && req.model == "edinburgh" {
             c.push(
                 "/model",
-                "\"edinburgh\" (LIGGGHTS' Edinburgh elasto-plastic model, the code that runs the power-law-plastic law's family) is not exported yet: its inputs are not checked against the code; export the power-law-plastic law to hooke, hertz, thornton_ning or hooke/hysteresis, which are fitted to its impacts".to_string(),
+                "\"edinburgh\" (LIGGGHTS' Edinburgh elasto-plastic model, the code that runs the power_law_plastic law's family) is not exported yet: its inputs are not checked against the code; export the power_law_plastic law to hooke, hertz, thornton_ning or hooke/hysteresis, which are fitted to its impacts".to_string(),
             );
         } else if m.is_none() {
             let known: Vec<_> = code.models().iter().map(|m| m.name()).collect();

@@ -588,16 +588,18 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
         Some(name) => crate::impact::MethodChoice::from_name(name).unwrap_or_else(|| {
             c.push(
                 "/solver/method",
-                format!(
-                    "unknown method {name:?}; known: {}",
-                    crate::impact::MethodChoice::names().join(", ")
-                ),
+                super::spelling::respelled(name, crate::impact::MethodChoice::names()).unwrap_or_else(|| {
+                    format!(
+                        "unknown method {name:?}; known: {}",
+                        crate::impact::MethodChoice::names().join(", ")
+                    )
+                }),
             );
             crate::impact::MethodChoice::Auto
         }),
     };
     if method.takes_fixed_step() {
-        c.push("/solver/method", "the drop rig integrates with adaptive methods or energy-quadrature only: \"auto\", \"dopri5\" or \"dop853\"");
+        c.push("/solver/method", "the drop rig integrates with adaptive methods or energy_quadrature only: \"auto\", \"dopri5\" or \"dop853\"");
     }
     let rtol = c.range("/solver/rtol", solver.rtol.unwrap_or(1e-8), 1e-14, 0.1, false);
     let law_params: Option<LawParams> = match &req.law {

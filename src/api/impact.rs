@@ -5,6 +5,7 @@ use super::error::ApiError;
 use super::impact_request::{ImpactJob, ImpactRequest, ModelEcho, engine_error, prepare};
 use super::json::{ApiJson, ApiQuery};
 use super::negotiate::{Format, negotiate};
+use super::spelling::respelled;
 use crate::charts::{Series, line_chart_svg};
 use crate::impact::{ImpactResult, MethodChoice, SolverOptions, simulate};
 use axum::extract::State;
@@ -92,7 +93,7 @@ pub fn all_finite(r: &ImpactResult) -> bool {
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ImpactQuery {
-    /// SVG chart: `force-overlap` (default) or `force-time`.
+    /// SVG chart: `force_overlap` (default) or `force_time`.
     pub chart: Option<String>,
 }
 
@@ -104,11 +105,12 @@ pub async fn post_impact(
     ApiJson(req): ApiJson<ImpactRequest>,
 ) -> Result<Response, ApiError> {
     let format = negotiate(&headers, &[Format::Json, Format::Csv, Format::Svg])?;
-    let chart = q.chart.unwrap_or_else(|| "force-overlap".into());
-    if chart != "force-overlap" && chart != "force-time" {
+    let chart = q.chart.unwrap_or_else(|| "force_overlap".into());
+    if chart != "force_overlap" && chart != "force_time" {
         return Err(ApiError::field(
             "/chart",
-            format!("{chart:?} is not a chart: force-overlap or force-time"),
+            respelled(&chart, ["force_overlap", "force_time"])
+                .unwrap_or_else(|| format!("{chart:?} is not a chart: force_overlap or force_time")),
         ));
     }
     let mut job = prepare(&req)?;
@@ -170,8 +172,8 @@ pub async fn post_impact(
         Format::Json | Format::Png => {
             // `svg: true` adds both charts, so that a page needs one request per run
             let svg = req.svg.unwrap_or(false).then(|| Charts {
-                force_overlap: chart_svg(&result, &model, "force-overlap"),
-                force_time: chart_svg(&result, &model, "force-time"),
+                force_overlap: chart_svg(&result, &model, "force_overlap"),
+                force_time: chart_svg(&result, &model, "force_time"),
             });
             let body = serde_json::to_vec(&ImpactResponse {
                 result: &result,
@@ -241,7 +243,7 @@ fn chart_svg(r: &ImpactResult, model: &ModelEcho, chart: &str) -> String {
         crate::math::readable(model.velocity_m_per_s),
         model.target.split(" (").next().unwrap_or("the target"),
     );
-    let (what, xl, pts): (&str, &str, Vec<(f64, f64)>) = if chart == "force-time" {
+    let (what, xl, pts): (&str, &str, Vec<(f64, f64)>) = if chart == "force_time" {
         (
             "Contact force against time",
             "time, µs",

@@ -4,6 +4,7 @@
 use super::error::{ApiError, FieldError};
 use super::law_echo::law_json;
 use super::law_parse::{describe, parse_law};
+use super::spelling::respelled;
 use super::validate::Checker;
 use crate::contact::assembly::{Granule, ParameterProblem, Partner, assemble};
 use crate::contact::geometry::ElasticBody;
@@ -145,7 +146,8 @@ pub fn preset_by_id(id: &str) -> Result<&'static Material, ApiError> {
         let known: Vec<_> = library().materials.iter().map(|m| m.id.as_str()).collect();
         ApiError::field(
             "/material",
-            format!("unknown preset {id:?}; known: {}", known.join(", ")),
+            respelled(id, known.iter().copied())
+                .unwrap_or_else(|| format!("unknown preset {id:?}; known: {}", known.join(", "))),
         )
     })
 }
@@ -244,7 +246,8 @@ fn solver(spec: &SolverSpec, c: &mut Checker) -> (MethodChoice, f64, OnUnstable,
         Some(name) => MethodChoice::from_name(name).unwrap_or_else(|| {
             c.push(
                 "/solver/method",
-                format!("unknown method {name:?}; known: {}", MethodChoice::names().join(", ")),
+                respelled(name, MethodChoice::names())
+                    .unwrap_or_else(|| format!("unknown method {name:?}; known: {}", MethodChoice::names().join(", "))),
             );
             MethodChoice::Auto
         }),

@@ -14,7 +14,7 @@ pub fn law_json(law: &AnyLaw) -> Value {
             json!({"type": "hertz", "effective_modulus_paper_pa": h.e_star, "effective_radius_m": h.radius})
         }
         AnyLaw::ElasticPlastic(l) => json!({
-            "type": "elastic-plastic",
+            "type": "elastic_plastic",
             "effective_modulus_paper_pa": l.yield_point.e_star,
             "effective_radius_m": l.yield_point.radius,
             "yield_pressure_pa": l.yield_point.yield_pressure,
@@ -30,7 +30,7 @@ pub fn law_json(law: &AnyLaw) -> Value {
             "unloading": unloading_json(&p.unloading),
         }),
         AnyLaw::ElasticPerfectlyPlastic(l) => json!({
-            "type": "elastic-perfectly-plastic",
+            "type": "elastic_perfectly_plastic",
             "effective_modulus_paper_pa": l.yield_point.e_star,
             "effective_radius_m": l.yield_point.radius,
             "yield_pressure_pa": l.yield_point.yield_pressure,
@@ -47,23 +47,23 @@ pub fn law_json(law: &AnyLaw) -> Value {
         }),
         AnyLaw::WaltonBraun(w) => match w.unloading {
             WaltonBraunUnloading::Constant(k) => {
-                json!({"type": "walton-braun", "loading_stiffness_n_per_m": w.loading_stiffness, "unloading_stiffness_n_per_m": k})
+                json!({"type": "walton_braun", "loading_stiffness_n_per_m": w.loading_stiffness, "unloading_stiffness_n_per_m": k})
             }
             WaltonBraunUnloading::ForceDependent(s) => {
-                json!({"type": "walton-braun", "loading_stiffness_n_per_m": w.loading_stiffness, "unloading_slope_per_m": s})
+                json!({"type": "walton_braun", "loading_stiffness_n_per_m": w.loading_stiffness, "unloading_slope_per_m": s})
             }
         },
         AnyLaw::Thornton(t) => {
             json!({"type": "thornton", "effective_modulus_usual_pa": t.e_usual, "yield_pressure_pa": t.yield_pressure})
         }
         AnyLaw::KelvinVoigt(k) => {
-            json!({"type": "kelvin-voigt", "stiffness_n_per_m": k.stiffness, "damping_n_s_per_m": k.damping, "contact_end": end_name(k.end)})
+            json!({"type": "kelvin_voigt", "stiffness_n_per_m": k.stiffness, "damping_n_s_per_m": k.damping, "contact_end": end_name(k.end)})
         }
         AnyLaw::Maxwell(m) => {
             json!({"type": "maxwell", "stiffness_n_per_m": m.stiffness, "damping_n_s_per_m": m.damping})
         }
         AnyLaw::PowerLawPlastic(l) => json!({
-            "type": "power-law-plastic",
+            "type": "power_law_plastic",
             "effective_radius_m": l.radius,
             "flow_pressure_pa": l.flow_pressure,
             "flow_exponent": l.exponent,
@@ -75,15 +75,15 @@ pub fn law_json(law: &AnyLaw) -> Value {
             "beyond_the_paper": true,
         }),
         AnyLaw::HertzDamped(h) => {
-            json!({"type": "hertz-damped", "effective_modulus_paper_pa": h.e_star, "effective_radius_m": h.radius, "dissipation_time_s": h.dissipation_time, "contact_end": end_name(h.end)})
+            json!({"type": "hertz_damped", "effective_modulus_paper_pa": h.e_star, "effective_radius_m": h.radius, "dissipation_time_s": h.dissipation_time, "contact_end": end_name(h.end)})
         }
     }
 }
 
 fn end_name(e: ContactEnd) -> &'static str {
     match e {
-        ContactEnd::ZeroOverlap => "zero-overlap",
-        ContactEnd::ZeroForce => "zero-force",
+        ContactEnd::ZeroOverlap => "zero_overlap",
+        ContactEnd::ZeroForce => "zero_force",
     }
 }
 

@@ -2,6 +2,7 @@
 //! reported at once, each with the exact JSON pointer, the value and the allowed range.
 
 use super::error::FieldError;
+use super::spelling::respelled;
 use crate::contact::law_table::{self, LawParams, ParamKind, ParamValue};
 use crate::math::readable;
 use serde_json::Value;
@@ -30,7 +31,8 @@ pub fn parse_law(v: &Value, pointer: &str) -> Result<LawParams, Vec<FieldError>>
             None => {
                 return Err(vec![err(
                     format!("{pointer}/type"),
-                    format!("{t:?} is not a law; known: {}", law_table::names().join(", ")),
+                    respelled(t, law_table::names())
+                        .unwrap_or_else(|| format!("{t:?} is not a law; known: {}", law_table::names().join(", "))),
                 )]);
             }
         },
@@ -114,7 +116,8 @@ pub fn parse_law(v: &Value, pointer: &str) -> Result<LawParams, Vec<FieldError>>
                 Some(a) => params = params.with(spec.name, ParamValue::Choice(a)),
                 None => errors.push(err(
                     field,
-                    format!("{s:?} is not allowed; one of {}", allowed.join(", ")),
+                    respelled(s, allowed.iter().copied())
+                        .unwrap_or_else(|| format!("{s:?} is not allowed; one of {}", allowed.join(", "))),
                 )),
             },
             (ParamKind::Choice(allowed), other) => errors.push(err(

@@ -7,7 +7,7 @@ use serde_json::{Map, Value, json};
 /// The schema name of one law (`LawHertz`, `LawElasticPlastic`, …).
 pub fn schema_name(l: &LawEntry) -> String {
     let mut name = String::from("Law");
-    for part in l.name.split('-') {
+    for part in l.name.split('_') {
         let mut c = part.chars();
         if let Some(f) = c.next() {
             name.push(f.to_ascii_uppercase());

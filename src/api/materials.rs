@@ -31,6 +31,9 @@ pub async fn list() -> Json<Value> {
 pub async fn get_one(Path(id): Path<String>) -> Result<Json<Value>, ApiError> {
     library().get(&id).map(|m| Json(material_json(m))).ok_or_else(|| {
         let known: Vec<_> = library().materials.iter().map(|m| m.id.as_str()).collect();
-        ApiError::not_found(format!("no material {id:?}; known: {}", known.join(", ")))
+        ApiError::not_found(
+            super::spelling::respelled(&id, known.iter().copied())
+                .unwrap_or_else(|| format!("no material {id:?}; known: {}", known.join(", "))),
+        )
     })
 }

@@ -25,6 +25,7 @@ pub mod law_schema;
 pub mod materials;
 pub mod models;
 pub mod negotiate;
+pub mod spelling;
 pub mod static_files;
 pub mod uploads;
 pub mod validate;

@@ -79,11 +79,11 @@ pub async fn list() -> Json<Value> {
     Json(json!({
         "laws": laws_json(),
         "methods": [
-            {"method": "auto", "default": true, "description": "the cheapest method that meets rtol for the scene: energy-quadrature for normal impacts of rate-independent laws (Hertz, elastic-plastic, plastic, elastic-perfectly-plastic, walton-braun, thornton), dop853 otherwise; solver.method and solver.method_reason say which ran"},
-            {"method": "energy-quadrature", "default": false, "description": "exact energy balance of each branch, s_max by Newton, t_c = ∫ds/v by Gauss-Legendre after the substitution s = s_max sin²φ (error below 1e-12); rate-independent normal impacts only, refused with a 422 otherwise"},
+            {"method": "auto", "default": true, "description": "the cheapest method that meets rtol for the scene: energy_quadrature for normal impacts of rate-independent laws (Hertz, elastic-plastic, plastic, elastic-perfectly-plastic, walton_braun, thornton), dop853 otherwise; solver.method and solver.method_reason say which ran"},
+            {"method": "energy_quadrature", "default": false, "description": "exact energy balance of each branch, s_max by Newton, t_c = ∫ds/v by Gauss-Legendre after the substitution s = s_max sin²φ (error below 1e-12); rate-independent normal impacts only, refused with a 422 otherwise"},
         ],
         "integrators": integrators,
-        "tangential": {"type": "cundall-strack", "parameters": [
+        "tangential": {"type": "cundall_strack", "parameters": [
             p("friction_coefficient", "1", Value::Null, "Coulomb μ in [0, 2]"),
             p("stiffness_ratio", "1", json!("2(1−ν1)/(2−ν1), ν1 from the law or the preset"), "k_t/k_n (Mindlin)")]},
         "conventions": "SI units; the paper's E* carries the factor 2 of Eq. (4); forces compressive positive; angles in degrees from the normal; spin positive in the rolling sense of the tangential motion",

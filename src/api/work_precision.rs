@@ -4,6 +4,7 @@ use super::AppState;
 use super::error::ApiError;
 use super::json::ApiJson;
 use super::negotiate::{Format, negotiate};
+use super::spelling::respelled;
 use super::validate::Checker;
 use crate::charts::work_precision_svg;
 use crate::impact::MethodChoice;
@@ -21,7 +22,7 @@ pub const MAX_TOTAL_STEPS: f64 = 5.0e6;
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WorkPrecisionRequest {
-    /// `hertz`, `kelvin-voigt`, `walton-braun`, `thornton` or `elastic-plastic`.
+    /// `hertz`, `kelvin_voigt`, `walton_braun`, `thornton` or `elastic_plastic`.
     pub scene: String,
     /// Methods (default: all seven).
     pub methods: Option<Vec<String>>,
@@ -44,7 +45,8 @@ fn config(req: &WorkPrecisionRequest) -> Result<(ChartScene, SweepConfig), ApiEr
         let known: Vec<_> = ChartScene::ALL.iter().map(|s| s.name()).collect();
         c.push(
             "/scene",
-            format!("unknown scene {:?}; known: {}", req.scene, known.join(", ")),
+            respelled(&req.scene, known.iter().copied())
+                .unwrap_or_else(|| format!("unknown scene {:?}; known: {}", req.scene, known.join(", "))),
         );
     }
     let defaults = SweepConfig::default();
@@ -57,12 +59,14 @@ fn config(req: &WorkPrecisionRequest) -> Result<(ChartScene, SweepConfig), ApiEr
             match MethodChoice::from_name(n) {
                 Some(MethodChoice::Auto) => c.push(
                     &format!("/methods/{i}"),
-                    "\"auto\" is a choice between methods, not a line of the chart: name energy-quadrature or an integrator",
+                    "\"auto\" is a choice between methods, not a line of the chart: name energy_quadrature or an integrator",
                 ),
                 Some(m) => methods.push(m),
                 None => c.push(
                     &format!("/methods/{i}"),
-                    format!("unknown method {n:?}; known: {}", MethodChoice::names()[1..].join(", ")),
+                    respelled(n, MethodChoice::names()).unwrap_or_else(|| {
+                        format!("unknown method {n:?}; known: {}", MethodChoice::names()[1..].join(", "))
+                    }),
                 ),
             }
         }

@@ -105,15 +105,15 @@ impl AnyLaw {
     pub fn name(&self) -> &'static str {
         match self {
             AnyLaw::Hertz(_) => "hertz",
-            AnyLaw::ElasticPlastic(_) => "elastic-plastic",
+            AnyLaw::ElasticPlastic(_) => "elastic_plastic",
             AnyLaw::Plastic(_) => "plastic",
-            AnyLaw::ElasticPerfectlyPlastic(_) => "elastic-perfectly-plastic",
-            AnyLaw::WaltonBraun(_) => "walton-braun",
+            AnyLaw::ElasticPerfectlyPlastic(_) => "elastic_perfectly_plastic",
+            AnyLaw::WaltonBraun(_) => "walton_braun",
             AnyLaw::Thornton(_) => "thornton",
-            AnyLaw::KelvinVoigt(_) => "kelvin-voigt",
+            AnyLaw::KelvinVoigt(_) => "kelvin_voigt",
             AnyLaw::Maxwell(_) => "maxwell",
-            AnyLaw::HertzDamped(_) => "hertz-damped",
-            AnyLaw::PowerLawPlastic(_) => "power-law-plastic",
+            AnyLaw::HertzDamped(_) => "hertz_damped",
+            AnyLaw::PowerLawPlastic(_) => "power_law_plastic",
         }
     }
 

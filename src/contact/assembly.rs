@@ -274,7 +274,7 @@ impl Builder<'_> {
 
     fn contact_end(&self) -> ContactEnd {
         match self.params.choice("contact_end") {
-            Some("zero-overlap") => ContactEnd::ZeroOverlap,
+            Some("zero_overlap") => ContactEnd::ZeroOverlap,
             _ => ContactEnd::ZeroForce,
         }
     }
@@ -287,12 +287,12 @@ impl Builder<'_> {
                 Hertz::new(self.e_star()?, r).map(AnyLaw::Hertz),
                 "E1, ν1 as given or from the preset (Table 3)",
             ),
-            "elastic-plastic" => {
+            "elastic_plastic" => {
                 let (y, route) = self.yield_point()?;
                 let u = self.unloading("hertzian")?;
                 wrap(ElasticPlastic::new(y, u).map(AnyLaw::ElasticPlastic), route)
             }
-            "elastic-perfectly-plastic" => {
+            "elastic_perfectly_plastic" => {
                 let (y, route) = self.yield_point()?;
                 let u = self.unloading("hertzian")?;
                 let g = match self.params.choice("plastic_geometry") {
@@ -319,9 +319,9 @@ impl Builder<'_> {
                     "p_F as given or from the preset (k_n,pl,g/(2πR1))",
                 )
             }
-            "walton-braun" => self.walton_braun(),
-            "power-law-plastic" => self.power_law_plastic(),
-            "kelvin-voigt" => {
+            "walton_braun" => self.walton_braun(),
+            "power_law_plastic" => self.power_law_plastic(),
+            "kelvin_voigt" => {
                 let (k, c) = self.pair("stiffness_n_per_m", "damping_n_s_per_m")?;
                 wrap(
                     KelvinVoigt::new(k, c, self.contact_end()).map(AnyLaw::KelvinVoigt),
@@ -332,7 +332,7 @@ impl Builder<'_> {
                 let (k, c) = self.pair("stiffness_n_per_m", "damping_n_s_per_m")?;
                 wrap(Maxwell::new(k, c).map(AnyLaw::Maxwell), "as given")
             }
-            "hertz-damped" => {
+            "hertz_damped" => {
                 let e = self.e_star();
                 let a = self.need("dissipation_time_s", None);
                 let (e, a) = match (e, a) {

@@ -155,9 +155,9 @@ const STIFFNESS: ParamSpec = number(
 );
 const CONTACT_END: ParamSpec = choice(
     "contact_end",
-    &["zero-force", "zero-overlap"],
-    "zero-force",
-    "zero-force: no tension, the contact ends where the force vanishes; zero-overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8)",
+    &["zero_force", "zero_overlap"],
+    "zero_force",
+    "zero_force: no tension, the contact ends where the force vanishes; zero_overlap: the force may turn tensile and the contact ends at s = 0 (docs/PHYSICS.md §5.8)",
 );
 
 /// Coulomb's normal force of a law without damping.
@@ -179,7 +179,7 @@ pub const LAWS: &[LawEntry] = &[
         friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
-        name: "elastic-plastic",
+        name: "elastic_plastic",
         title: "Antonyuk–Tomas elastic-plastic",
         equations: "Eqs. 22–32 (Hertz below s_F, Eq. 25 above)",
         params: &[E1, NU1, P_F, UNLOADING, K_U],
@@ -212,7 +212,7 @@ pub const LAWS: &[LawEntry] = &[
         friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
-        name: "elastic-perfectly-plastic",
+        name: "elastic_perfectly_plastic",
         title: "Elastic-perfectly plastic (force-continuous)",
         equations: "Eq. 41 made force-continuous, corrected Eq. 42 (docs/PHYSICS.md §5.9); F_max by Eq. 64 (hertz geometry) or its truncation counterpart",
         params: &[
@@ -232,7 +232,7 @@ pub const LAWS: &[LawEntry] = &[
         friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
-        name: "walton-braun",
+        name: "walton_braun",
         title: "Walton–Braun (linear hysteresis)",
         equations: "Eq. 46 (e = √(k_L/k_U))",
         params: &[
@@ -288,7 +288,7 @@ pub const LAWS: &[LawEntry] = &[
         friction_normal_force: FRICTION_WHOLE,
     },
     LawEntry {
-        name: "kelvin-voigt",
+        name: "kelvin_voigt",
         title: "Kelvin–Voigt (linear spring-dashpot)",
         equations: "Table 1 (Schäfer et al. 1996)",
         params: &[
@@ -327,7 +327,7 @@ pub const LAWS: &[LawEntry] = &[
         friction_normal_force: FRICTION_DAMPED,
     },
     LawEntry {
-        name: "hertz-damped",
+        name: "hertz_damped",
         title: "Viscoelastic Hertz (Brilliantov et al. 1996)",
         equations: "Table 1 (Brilliantov et al. 1996; docs/PHYSICS.md §4)",
         params: &[
@@ -348,7 +348,7 @@ pub const LAWS: &[LawEntry] = &[
         friction_normal_force: FRICTION_DAMPED,
     },
     LawEntry {
-        name: "power-law-plastic",
+        name: "power_law_plastic",
         title: "Power-law plastic (beyond the paper; Edinburgh-type loading and unloading)",
         equations: "not the paper's: F = k₁δⁿ per contact, k₁ = 2πR p_F δ_ref^{1−n}, δ_ref = R/100 (mean pressure p_F(δ/δ_ref)^{n−1} on the truncated contact of Eq. 33; n = 1 is Eq. 35); unloading F = k₁/λ_P (δⁿ − δ_pⁿ), δ_pⁿ = (1 − λ_P)δ_maxⁿ (Thakur et al. 2014 without adhesion)",
         params: &[
@@ -358,7 +358,7 @@ pub const LAWS: &[LawEntry] = &[
                 0.0,
                 1e11,
                 true,
-                "the preset's (zeolite-13x-table6: fitted to Table 6)",
+                "the preset's (zeolite_13x_table6: fitted to Table 6)",
                 "flow pressure p_F at the reference overlap δ_ref = R/100",
             ),
             number(

@@ -1,4 +1,4 @@
-//! Method `energy-quadrature`: a normal impact of a rate-independent law solved from
+//! Method `energy_quadrature`: a normal impact of a rate-independent law solved from
 //! its energy balance instead of integrated in time.
 //!
 //! On each branch of a rate-independent law the motion is conservative:
@@ -128,7 +128,7 @@ struct Piece {
 pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
     if let Some(reason) = not_applicable(scene) {
         return Err(ImpactError::NotApplicable {
-            method: "energy-quadrature",
+            method: "energy_quadrature",
             reason,
         });
     }
@@ -152,7 +152,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     let s_prev = h0.max_overlap;
     let reload = if s_prev > s0 {
         unloading_power_law(&law, &h0, s_prev, s_prev - s0).ok_or(ImpactError::NotApplicable {
-            method: "energy-quadrature",
+            method: "energy_quadrature",
             reason: "the reloading curve of this history is not a power law",
         })?
     } else {
@@ -188,7 +188,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     // s_max: W(s) − m g (s − s0) = E_c, searched as the travel x = s − s0.
     let f = |x: Real| work(s0 + x) - m * g * x - e_c;
     let x_max = max_overlap(&f, &|x| force(s0 + x) - m * g, scene.radius).ok_or(ImpactError::NotApplicable {
-        method: "energy-quadrature",
+        method: "energy_quadrature",
         reason: "no maximum overlap found from the energy balance (the loading work never reaches the impact energy)",
     })?;
     let s_max = s0 + x_max;
@@ -196,7 +196,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     let f_max = force(s_max);
     if f_max <= m * g {
         return Err(ImpactError::NotApplicable {
-            method: "energy-quadrature",
+            method: "energy_quadrature",
             reason: "the contact force at the maximum overlap does not exceed the weight: the granule comes to rest on the target",
         });
     }
@@ -248,7 +248,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
     let (t_unload, v_sep, w_el, captured) = match unloading {
         None if x_m > 0.0 => {
             return Err(ImpactError::NotApplicable {
-                method: "energy-quadrature",
+                method: "energy_quadrature",
                 reason: "the unloading curve of this law is not a power law",
             });
         }
@@ -323,7 +323,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         }),
         curve,
         solver: SolverReport {
-            method: "energy-quadrature",
+            method: "energy_quadrature",
             rtol: None,
             dt_s: None,
             events: false,

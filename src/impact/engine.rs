@@ -1,5 +1,5 @@
 //! The impact engine's entry point: the method for the scene (`auto`), the validity
-//! check, and the dispatch to energy-quadrature or to time integration.
+//! check, and the dispatch to energy_quadrature or to time integration.
 
 use super::energy_quadrature;
 use super::integration;
@@ -54,7 +54,7 @@ pub enum ImpactError {
     },
 }
 
-/// Simulate one impact with the method of the options (`auto`: energy-quadrature where it
+/// Simulate one impact with the method of the options (`auto`: energy_quadrature where it
 /// applies, DOP853 otherwise; the result's `solver.method` and `solver.method_reason` say
 /// which ran and why).
 pub fn simulate(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, ImpactError> {
@@ -70,7 +70,7 @@ pub fn simulate(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResul
             ),
             Some(why) => (
                 MethodChoice::Integrate(Method::Dop853),
-                format!("auto: dop853 at the requested rtol, since energy-quadrature does not apply ({why})"),
+                format!("auto: dop853 at the requested rtol, since energy_quadrature does not apply ({why})"),
             ),
         },
         m => (m, "as requested".to_string()),

@@ -38,7 +38,7 @@ pub(crate) const LANDING_GAP: Real = 0.8;
 const GROWTH_LIMIT: Real = 6.0;
 
 /// Smallest step relative to the estimated contact time; a step below it ends the
-/// integration (`step-too-small`) instead of creeping on.
+/// integration (`step_too_small`) instead of creeping on.
 const STEP_FLOOR: Real = 1e-14;
 
 /// A recorded step for curve sampling.

@@ -16,7 +16,7 @@ pub enum OnUnstable {
 /// How an impact is computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MethodChoice {
-    /// The cheapest method that meets `rtol` for the scene: `energy-quadrature` where it
+    /// The cheapest method that meets `rtol` for the scene: `energy_quadrature` where it
     /// applies (normal impacts of rate-independent laws), DOP853 otherwise.
     Auto,
     /// The energy balance of each branch and Gauss quadrature of t = ∫ds/v
@@ -37,7 +37,7 @@ impl MethodChoice {
     pub fn name(self) -> &'static str {
         match self {
             MethodChoice::Auto => "auto",
-            MethodChoice::EnergyQuadrature => "energy-quadrature",
+            MethodChoice::EnergyQuadrature => "energy_quadrature",
             MethodChoice::Integrate(m) => m.name(),
         }
     }
@@ -46,19 +46,19 @@ impl MethodChoice {
     pub fn from_name(name: &str) -> Option<Self> {
         match name {
             "auto" => Some(MethodChoice::Auto),
-            "energy-quadrature" => Some(MethodChoice::EnergyQuadrature),
+            "energy_quadrature" => Some(MethodChoice::EnergyQuadrature),
             other => Method::from_name(other).map(MethodChoice::Integrate),
         }
     }
 
     /// Every API name, in chart order.
     pub fn names() -> Vec<&'static str> {
-        let mut v = vec!["auto", "energy-quadrature"];
+        let mut v = vec!["auto", "energy_quadrature"];
         v.extend(Method::ALL.iter().map(|m| m.name()));
         v
     }
 
-    /// The integrator when one is named (None for auto and energy-quadrature).
+    /// The integrator when one is named (None for auto and energy_quadrature).
     pub fn integrator(self) -> Option<Method> {
         match self {
             MethodChoice::Integrate(m) => Some(m),
@@ -99,17 +99,17 @@ pub struct SolverOptions {
     pub on_unstable: OnUnstable,
     /// Largest number of step attempts (accepted and rejected).
     pub max_steps: u64,
-    /// Wall-clock deadline; past it the integration ends with `time-limit`.
+    /// Wall-clock deadline; past it the integration ends with `time_limit`.
     pub deadline: Option<std::time::Instant>,
     /// Points of the sampled curves (0: none).
     pub curve_points: usize,
-    /// Gauss–Legendre points per piece of the energy-quadrature method (2–64).
+    /// Gauss–Legendre points per piece of the energy_quadrature method (2–64).
     pub quadrature_points: usize,
     /// Record the free flight before and after the contact.
     pub flight: Option<super::flight::FlightRequest>,
 }
 
-/// Gauss–Legendre points per piece of energy-quadrature by default (error below 1e-12 on
+/// Gauss–Legendre points per piece of energy_quadrature by default (error below 1e-12 on
 /// every built-in rate-independent law, tests/energy_quadrature.rs).
 pub const DEFAULT_QUADRATURE_POINTS: usize = 12;
 

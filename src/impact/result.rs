@@ -5,7 +5,7 @@ use serde::Serialize;
 
 /// How much the result can be trusted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum Outcome {
     /// Within the requested accuracy as far as the checks can tell.
     Ok,
@@ -17,7 +17,7 @@ pub enum Outcome {
 
 /// Why the integration stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum EndReason {
     /// The contact ended (separation event).
     Separated,

@@ -6,7 +6,7 @@ use super::options::DEFAULT_QUADRATURE_POINTS;
 use super::{ImpactScene, MethodChoice, OnUnstable, Outcome, SolverOptions, simulate};
 use crate::math::Real;
 
-/// Gauss points per piece of the energy-quadrature line of the charts.
+/// Gauss points per piece of the energy_quadrature line of the charts.
 const QUADRATURE_POINTS: [usize; 7] = [2, 3, 4, 6, 8, 12, 16];
 use crate::closed_form::hertz_impact::HertzImpact;
 use crate::closed_form::restitution;
@@ -24,7 +24,7 @@ use std::time::Instant;
 
 /// The chart scenes (γ-Al2O3: d = 1.8 mm, ρ = 1040 kg/m³, E = 14.5 GPa, ν = 0.25, rigid wall).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[serde(rename_all = "snake_case")]
 pub enum ChartScene {
     /// Hertz at 2 m/s: exact contact time (constant 2.868266, usual modulus), e = 1.
     Hertz,
@@ -53,10 +53,10 @@ impl ChartScene {
     pub fn name(self) -> &'static str {
         match self {
             ChartScene::Hertz => "hertz",
-            ChartScene::KelvinVoigt => "kelvin-voigt",
-            ChartScene::WaltonBraun => "walton-braun",
+            ChartScene::KelvinVoigt => "kelvin_voigt",
+            ChartScene::WaltonBraun => "walton_braun",
             ChartScene::Thornton => "thornton",
-            ChartScene::ElasticPlastic => "elastic-plastic",
+            ChartScene::ElasticPlastic => "elastic_plastic",
         }
     }
 
@@ -251,7 +251,7 @@ pub struct Reference {
 /// What to sweep.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepConfig {
-    /// Methods (integrators, and energy-quadrature where the scene allows it).
+    /// Methods (integrators, and energy_quadrature where the scene allows it).
     pub methods: Vec<MethodChoice>,
     /// Tolerances of the adaptive methods.
     pub tolerances: Vec<Real>,
@@ -291,7 +291,7 @@ pub struct WorkPrecisionPoint {
     pub rtol: Option<Real>,
     /// Steps per contact time (fixed-step methods).
     pub steps_per_contact: Option<Real>,
-    /// Gauss points per piece (energy-quadrature).
+    /// Gauss points per piece (energy_quadrature).
     pub quadrature_points: Option<usize>,
     /// Fixed step, s.
     pub dt_s: Option<Real>,

@@ -23,8 +23,8 @@ fn fitted(law: &Value, key: &str, scale: Real) -> Result<(Real, Option<Real>), S
 /// with other laws.
 pub fn fitted_preset(base: &Material, m: &Value) -> Result<Material, String> {
     let law = &m["law"];
-    if law["type"] != "power-law-plastic" || law["unloading"] != "hertzian" {
-        return Err("derived presets carry a power-law-plastic law with hertzian unloading".into());
+    if law["type"] != "power_law_plastic" || law["unloading"] != "hertzian" {
+        return Err("derived presets carry a power_law_plastic law with hertzian unloading".into());
     }
     let d = m["diameter_d50_mm"].as_f64().ok_or("d50")? / 1e3;
     let source = m["source"].as_str().unwrap_or_default().to_string();

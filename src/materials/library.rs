@@ -30,7 +30,7 @@ pub struct Table5 {
 /// One granule preset.
 #[derive(Clone, Debug, Serialize)]
 pub struct Material {
-    /// API id, e.g. `gamma-alumina`.
+    /// API id, e.g. `gamma_alumina`.
     pub id: String,
     /// Display name.
     pub name: String,
@@ -315,7 +315,7 @@ fn parse(data: &str) -> Result<Library, String> {
     // fraction's measured e_n (stated in its calibration note).
     let borrowed_e = list
         .iter()
-        .find(|m| m["id"] == "sodium-benzoate-coarse")
+        .find(|m| m["id"] == "sodium_benzoate_coarse")
         .and_then(|m| stat(&m["impact"], &["restitution_normal"], 1.0, "1"));
     let mut materials = list
         .iter()

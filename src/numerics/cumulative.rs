@@ -18,7 +18,7 @@ pub struct CumulativeTable {
     /// Nodes of the rule.
     pub n: usize,
     /// sin²((u_j + 1)π/4): the overlap fraction s/s_max at u_j when [−1, 1] is mapped to
-    /// φ ∈ [0, π/2] (the energy-quadrature substitution s = s_max sin²φ).
+    /// φ ∈ [0, π/2] (the energy_quadrature substitution s = s_max sin²φ).
     pub sin2: Vec<Real>,
     /// W_jk, row j = grid point, column k = node.
     pub weights: Vec<Real>,

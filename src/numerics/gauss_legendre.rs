@@ -72,7 +72,7 @@ fn legendre(n: usize, x: Real) -> (Real, Real) {
 }
 
 /// The n-point rule mapped to φ ∈ [0, π/2]: (sin φ_i, cos φ_i, w_i) with the weights
-/// scaled to the interval, cached (the energy-quadrature method's substitution).
+/// scaled to the interval, cached (the energy_quadrature method's substitution).
 pub fn quarter_circle(n: usize) -> &'static [(Real, Real, Real)] {
     static TABLES: [OnceLock<Vec<(Real, Real, Real)>>; 65] = [const { OnceLock::new() }; 65];
     let n = n.clamp(1, 64);

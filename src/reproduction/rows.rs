@@ -73,7 +73,8 @@ fn row(
     transform: fn(f64, &Value) -> f64,
 ) -> RowSpec {
     RowSpec {
-        id: id.into(),
+        // row ids are kebab-case slugs (like the routes), built from snake_case preset ids
+        id: id.replace('_', "-"),
         section,
         source,
         quantity: quantity.into(),
@@ -91,10 +92,10 @@ fn row(
 }
 
 const PRESETS: [(&str, &str); 4] = [
-    ("gamma-alumina", "γ-Al₂O₃"),
-    ("zeolite-4a", "zeolite 4A"),
-    ("zeolite-13x", "zeolite 13X"),
-    ("sodium-benzoate-coarse", "sodium benzoate"),
+    ("gamma_alumina", "γ-Al₂O₃"),
+    ("zeolite_4a", "zeolite 4A"),
+    ("zeolite_13x", "zeolite 13X"),
+    ("sodium_benzoate_coarse", "sodium benzoate"),
 ];
 
 /// Table 2: the material data as used.
@@ -146,7 +147,7 @@ fn table3() -> Vec<RowSpec> {
             / v
             / 1e3
     }
-    [("gamma-alumina", "γ-Al₂O₃", 8.5, 2120.0), ("zeolite-4a", "zeolite 4A", 16.4, 983.0), ("zeolite-13x", "zeolite 13X", 1.0, 294.0)]
+    [("gamma_alumina", "γ-Al₂O₃", 8.5, 2120.0), ("zeolite_4a", "zeolite 4A", 16.4, 983.0), ("zeolite_13x", "zeolite 13X", 1.0, 294.0)]
         .iter()
         .map(|(id, name, ff, k)| {
             let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": ff}}]}});
@@ -192,9 +193,9 @@ fn table3_at_breakage() -> Vec<RowSpec> {
     }
     let mut out = Vec::new();
     for (id, name, fb, kappa_paper, k_paper) in [
-        ("gamma-alumina", "γ-Al₂O₃", 39.0, 0.79, 1819.0),
-        ("zeolite-4a", "zeolite 4A", 26.1, 0.70, 893.0),
-        ("zeolite-13x", "zeolite 13X", 8.8, 0.81, 256.0),
+        ("gamma_alumina", "γ-Al₂O₃", 39.0, 0.79, 1819.0),
+        ("zeolite_4a", "zeolite 4A", 26.1, 0.70, 893.0),
+        ("zeolite_13x", "zeolite 13X", 8.8, 0.81, 256.0),
     ] {
         let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": 0.98 * fb}}]}});
         out.push(row(&format!("table3-{id}-kappa"), "Table 3", "Table 3, Eq. 23", &format!("κ_A of {name} at 0.98 F_B"), "1", kappa_paper, 0.03, Expect::Reproduced,
@@ -205,10 +206,10 @@ fn table3_at_breakage() -> Vec<RowSpec> {
             ("POST", "/api/v1/compression", body, "/cycles/0/max_force_n"), k_elpl));
     }
     for (id, name, fb, fb_std) in [
-        ("gamma-alumina", "γ-Al₂O₃", 39.0, 3.6),
-        ("zeolite-4a", "zeolite 4A", 26.1, 4.4),
-        ("zeolite-13x", "zeolite 13X", 8.8, 1.1),
-        ("sodium-benzoate-coarse", "sodium benzoate (coarse)", 16.3, 2.9),
+        ("gamma_alumina", "γ-Al₂O₃", 39.0, 3.6),
+        ("zeolite_4a", "zeolite 4A", 26.1, 4.4),
+        ("zeolite_13x", "zeolite 13X", 8.8, 1.1),
+        ("sodium_benzoate_coarse", "sodium benzoate (coarse)", 16.3, 2.9),
     ] {
         let body =
             json!({"material": id, "repeats": 50, "program": {"steps": [{"type": "load", "until": {"break": true}}]}});
@@ -299,14 +300,14 @@ fn yield_pressure_routes() -> Vec<RowSpec> {
     let mut out = Vec::new();
     for (id, name, fb, paper, routes) in [
         (
-            "gamma-alumina",
+            "gamma_alumina",
             "γ-Al₂O₃",
             39.0,
             3.6,
             [('A', vf_gamma_a as Transform), ('B', vf_gamma_b), ('C', vf_gamma_c)],
         ),
         (
-            "zeolite-13x",
+            "zeolite_13x",
             "zeolite 13X",
             8.8,
             1.7,
@@ -350,7 +351,7 @@ fn table3_analysis() -> Vec<RowSpec> {
     let mut out = Vec::new();
     for (id, name, fb, e1, ff, kel, kelpl, kappa, e1_expect, e1_note) in [
         (
-            "gamma-alumina",
+            "gamma_alumina",
             "γ-Al₂O₃",
             39.0,
             14.5,
@@ -362,7 +363,7 @@ fn table3_analysis() -> Vec<RowSpec> {
             "Table 3's E1, F_F and s_F are mutually inconsistent for γ-Al₂O₃: no ν1 ≥ 0 passes Hertz through the yield point with E1 = 14.5 GPa at d ≥ 1.583 mm (docs/PHYSICS.md §2.1)",
         ),
         (
-            "zeolite-4a",
+            "zeolite_4a",
             "zeolite 4A",
             26.1,
             2.7,
@@ -374,7 +375,7 @@ fn table3_analysis() -> Vec<RowSpec> {
             "E1 from the Hertz part needs ν1, which the paper does not give (0.25 assumed; 4A fits ν1 = 0.26 at d50, docs/PHYSICS.md §2.1)",
         ),
         (
-            "zeolite-13x",
+            "zeolite_13x",
             "zeolite 13X",
             8.8,
             2.3,
@@ -496,7 +497,7 @@ fn breakage_strength() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/compression",
-                body("sodium-benzoate-fine", 0.87e-3, 43e-6),
+                body("sodium_benzoate_fine", 0.87e-3, 43e-6),
                 "/summary/max_force_n",
             ),
             sigma_fine,
@@ -514,7 +515,7 @@ fn breakage_strength() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/compression",
-                body("sodium-benzoate-coarse", 1.39e-3, 66e-6),
+                body("sodium_benzoate_coarse", 1.39e-3, 66e-6),
                 "/summary/max_force_n",
             ),
             sigma_coarse,
@@ -524,7 +525,7 @@ fn breakage_strength() -> Vec<RowSpec> {
 
 /// Table 4: contact diameters of sodium benzoate at 40 µm.
 fn table4() -> Vec<RowSpec> {
-    [("sodium-benzoate-fine", "fine", 0.87e-3, 264.0), ("sodium-benzoate-coarse", "coarse", 1.39e-3, 333.0)]
+    [("sodium_benzoate_fine", "fine", 0.87e-3, 264.0), ("sodium_benzoate_coarse", "coarse", 1.39e-3, 333.0)]
         .iter()
         .map(|(id, name, d, dk)| {
             let body = json!({"material": id, "diameter_m": d, "plates": "rigid", "breakage": {"enabled": false},
@@ -550,7 +551,7 @@ fn table4() -> Vec<RowSpec> {
 fn table5() -> Vec<RowSpec> {
     let cases = [
         (
-            "gamma-alumina",
+            "gamma_alumina",
             "γ-Al₂O₃",
             20.0,
             358.0,
@@ -558,7 +559,7 @@ fn table5() -> Vec<RowSpec> {
             "Table 5's W_el-pl of 310 µJ cannot be reproduced from Table 3 by any route (150–200 µJ, docs/PHYSICS.md §2.3): its W_L follows it",
         ),
         (
-            "zeolite-4a",
+            "zeolite_4a",
             "zeolite 4A",
             20.0,
             518.1,
@@ -566,7 +567,7 @@ fn table5() -> Vec<RowSpec> {
             "route B at d50 with the preset's unloading; the paper's 4A energies agree to about 2 % (docs/PHYSICS.md §3)",
         ),
         (
-            "zeolite-13x",
+            "zeolite_13x",
             "zeolite 13X",
             7.3,
             117.5,
@@ -574,7 +575,7 @@ fn table5() -> Vec<RowSpec> {
             "Table 5's W_el-pl of 112.7 µJ cannot be reproduced from Table 3 (190–240 µJ, docs/PHYSICS.md §2.3)",
         ),
         (
-            "sodium-benzoate-coarse",
+            "sodium_benzoate_coarse",
             "sodium benzoate",
             11.5,
             200.0,
@@ -603,9 +604,9 @@ fn table5() -> Vec<RowSpec> {
         })
         .chain(
             [
-                ("gamma-alumina", "γ-Al₂O₃", 20.0, 8.5, 12.5e-6, 310.0, Expect::PaperInconsistent, "cannot be reproduced from Table 3 by any route: 150–200 µJ (docs/PHYSICS.md §2.3)"),
-                ("zeolite-4a", "zeolite 4A", 20.0, 16.4, 50e-6, 172.9, Expect::Reproduced, "the paper's 4A energies agree to about 2 % (docs/PHYSICS.md §3); route B at d50"),
-                ("zeolite-13x", "zeolite 13X", 7.3, 1.0, 10e-6, 112.7, Expect::PaperInconsistent, "cannot be reproduced from Table 3: 190–240 µJ (docs/PHYSICS.md §2.3)"),
+                ("gamma_alumina", "γ-Al₂O₃", 20.0, 8.5, 12.5e-6, 310.0, Expect::PaperInconsistent, "cannot be reproduced from Table 3 by any route: 150–200 µJ (docs/PHYSICS.md §2.3)"),
+                ("zeolite_4a", "zeolite 4A", 20.0, 16.4, 50e-6, 172.9, Expect::Reproduced, "the paper's 4A energies agree to about 2 % (docs/PHYSICS.md §3); route B at d50"),
+                ("zeolite_13x", "zeolite 13X", 7.3, 1.0, 10e-6, 112.7, Expect::PaperInconsistent, "cannot be reproduced from Table 3: 190–240 µJ (docs/PHYSICS.md §2.3)"),
             ]
             .iter()
             .map(|(id, name, fu, ff, sf, w, expect, note)| {
@@ -614,7 +615,7 @@ fn table5() -> Vec<RowSpec> {
                 // W_el-pl = W_L − W_el,el with W_el,el = (2/5)F_F s_F (Eq. 38)
                 let _ = (ff, sf);
                 row(&format!("table5-{id}-w-el-pl"), "Table 5", "Table 5, Eq. 39", &format!("elastic-plastic work W_el-pl of {name} from F_F to F_U = {fu} N"), "µJ", *w, 0.05, *expect, note,
-                    ("POST", "/api/v1/compression", body, "/cycles/0/loading_work_j"), match *id { "gamma-alumina" => w_el_pl_gamma, "zeolite-4a" => w_el_pl_4a, _ => w_el_pl_13x })
+                    ("POST", "/api/v1/compression", body, "/cycles/0/loading_work_j"), match *id { "gamma_alumina" => w_el_pl_gamma, "zeolite_4a" => w_el_pl_4a, _ => w_el_pl_13x })
             }),
         )
         .chain(std::iter::once(row(
@@ -627,7 +628,7 @@ fn table5() -> Vec<RowSpec> {
             0.05,
             Expect::Assumption,
             "(2/5)F_F s_F = 42.5 µJ by construction from Table 3; the paper's 48 µJ needs ν1 = 0.237 at d50 (docs/PHYSICS.md §3): the paper gives no ν1",
-            ("POST", "/api/v1/compression", json!({"material": "gamma-alumina", "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": 8.5}}]}}), "/cycles/0/loading_work_j"),
+            ("POST", "/api/v1/compression", json!({"material": "gamma_alumina", "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "until": {"force_n": 8.5}}]}}), "/cycles/0/loading_work_j"),
             micro,
         )))
         .collect()
@@ -649,8 +650,8 @@ fn table4_pressure() -> Vec<RowSpec> {
         v / 1e6
     }
     [
-        ("sodium-benzoate-fine", "fine", 0.87e-3, 114.0, Expect::PaperInconsistent, "Table 4's 114 MPa disagrees with everything else of the fine fraction: F_B/(πR s_B) 105.5, k_pl,g/(2πR) 105.4 and σ_max R/s_B 106.2 MPa (docs/PHYSICS.md §2.2)"),
-        ("sodium-benzoate-coarse", "coarse", 1.39e-3, 112.0, Expect::Reproduced, "k_pl,g/(2πR1) of Table 3 (docs/PHYSICS.md §0.6: 112.4 MPa)"),
+        ("sodium_benzoate_fine", "fine", 0.87e-3, 114.0, Expect::PaperInconsistent, "Table 4's 114 MPa disagrees with everything else of the fine fraction: F_B/(πR s_B) 105.5, k_pl,g/(2πR) 105.4 and σ_max R/s_B 106.2 MPa (docs/PHYSICS.md §2.2)"),
+        ("sodium_benzoate_coarse", "coarse", 1.39e-3, 112.0, Expect::Reproduced, "k_pl,g/(2πR1) of Table 3 (docs/PHYSICS.md §0.6: 112.4 MPa)"),
     ]
     .iter()
     .map(|(id, name, d, p, expect, note)| {
@@ -670,7 +671,7 @@ fn table6() -> Vec<RowSpec> {
         .iter()
         .map(|f| json!({"type": "cycle", "count": 5, "steps": [{"type": "load", "until": {"force_n": f}}, {"type": "unload", "until": {"force_n": 0}}]}))
         .collect();
-    let body = json!({"material": "zeolite-13x", "diameter_m": 1.62e-3, "breakage": {"enabled": false}, "program": {"steps": steps}});
+    let body = json!({"material": "zeolite_13x", "diameter_m": 1.62e-3, "breakage": {"enabled": false}, "program": {"steps": steps}});
     [(0, 2.2, 5.7), (5, 5.2, 19.3), (10, 8.2, 31.5), (15, 11.2, 48.3)]
         .iter()
         .map(|(cycle, f, w)| {
@@ -683,7 +684,7 @@ fn table6() -> Vec<RowSpec> {
                 *w,
                 0.15,
                 Expect::NotReproducible,
-                "the paper's laws (preset zeolite-13x): no elastic-plastic granule reproduces Table 6 (tests/table6.rs: the best fit still misses the ends); the table's dissipated work grows as 1 : 3.2 : 5.2 : 7.8, a constant-p_F plastic branch as 1 : 4.6 : 8.3 : 12.0",
+                "the paper's laws (preset zeolite_13x): no elastic-plastic granule reproduces Table 6 (tests/table6.rs: the best fit still misses the ends); the table's dissipated work grows as 1 : 3.2 : 5.2 : 7.8, a constant-p_F plastic branch as 1 : 4.6 : 8.3 : 12.0",
                 ("POST", "/api/v1/compression", body.clone(), &format!("/cycles/{cycle}/loading_work_j")),
                 per_mass,
             )
@@ -691,18 +692,18 @@ fn table6() -> Vec<RowSpec> {
         .collect()
 }
 
-/// Table 6 through the granule fitted to it (preset `zeolite-13x-table6`, power-law
+/// Table 6 through the granule fitted to it (preset `zeolite_13x_table6`, power-law
 /// plastic; not the paper's law): the first cycle at each amplitude of §4.4's program.
 fn table6_fitted() -> Vec<RowSpec> {
     fn per_mass(v: f64, _: &Value) -> f64 {
         v / (std::f64::consts::PI / 6.0 * 1.62e-3f64.powi(3) * 1150.0)
     }
-    const NOTE: &str = "via the granule fitted to Table 6 (preset zeolite-13x-table6, power-law plastic with Hertzian unloading, not the paper's law; POST /api/v1/compression/fit on these four cycles): a calibration, not a prediction; the paper's laws miss Table 6 (rows table6-w-l-*)";
+    const NOTE: &str = "via the granule fitted to Table 6 (preset zeolite_13x_table6, power-law plastic with Hertzian unloading, not the paper's law; POST /api/v1/compression/fit on these four cycles): a calibration, not a prediction; the paper's laws miss Table 6 (rows table6-w-l-*)";
     let steps: Vec<Value> = [2.2, 5.2, 8.2, 11.2]
         .iter()
         .map(|f| json!({"type": "cycle", "count": 5, "steps": [{"type": "load", "until": {"force_n": f}}, {"type": "unload", "until": {"force_n": 0}}]}))
         .collect();
-    let body = json!({"material": "zeolite-13x-table6", "breakage": {"enabled": false}, "program": {"steps": steps}});
+    let body = json!({"material": "zeolite_13x_table6", "breakage": {"enabled": false}, "program": {"steps": steps}});
     let mut out = Vec::new();
     for (cycle, f, w, w_el, e) in [
         (0, 2.2, 5.7, 4.8, 0.57),
@@ -781,8 +782,8 @@ fn cyclic_rows() -> Vec<RowSpec> {
             .unwrap_or(f64::NAN);
         (s1 / v).ln() / 25f64.ln()
     }
-    let z13 = json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": true}, "program": {"steps": cycles(7.0, 20)}});
-    let sb = json!({"material": "sodium-benzoate-coarse", "diameter_m": 1.76e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": true}, "program": {"steps": cycles(16.0, 30)}});
+    let z13 = json!({"material": "zeolite_13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": true}, "program": {"steps": cycles(7.0, 20)}});
+    let sb = json!({"material": "sodium_benzoate_coarse", "diameter_m": 1.76e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": true}, "program": {"steps": cycles(16.0, 30)}});
     vec![
         row(
             "fig27-s-pl-1",
@@ -835,28 +836,28 @@ fn cyclic_rows() -> Vec<RowSpec> {
 fn table7() -> Vec<RowSpec> {
     let e_n = [
         (
-            "gamma-alumina",
+            "gamma_alumina",
             "γ-Al₂O₃",
             0.735,
             Expect::Reproduced,
             "Walton–Braun e = √(k_L/k_U) with the paper's k_U and k_L = k_el-pl,g (docs/PHYSICS.md §2.7)",
         ),
         (
-            "zeolite-4a",
+            "zeolite_4a",
             "zeolite 4A",
             0.653,
             Expect::Reproduced,
             "Walton–Braun with the paper's k_U and k_L = k_el-pl,g",
         ),
         (
-            "zeolite-13x",
+            "zeolite_13x",
             "zeolite 13X",
             0.644,
             Expect::Assumption,
             "the paper's k_U = 636 N/mm matches neither stiffness (0.634); the preset's k_U is fitted to this e_n (a calibration round trip)",
         ),
         (
-            "sodium-benzoate-coarse",
+            "sodium_benzoate_coarse",
             "sodium benzoate",
             0.532,
             Expect::Reproduced,
@@ -890,10 +891,10 @@ fn table7() -> Vec<RowSpec> {
         1.0 - e * e
     }
     for (id, name, frac) in [
-        ("gamma-alumina", "γ-Al₂O₃", 0.46),
-        ("zeolite-4a", "zeolite 4A", 0.57),
-        ("zeolite-13x", "zeolite 13X", 0.59),
-        ("sodium-benzoate-coarse", "sodium benzoate", 0.72),
+        ("gamma_alumina", "γ-Al₂O₃", 0.46),
+        ("zeolite_4a", "zeolite 4A", 0.57),
+        ("zeolite_13x", "zeolite 13X", 0.59),
+        ("sodium_benzoate_coarse", "sodium benzoate", 0.72),
     ] {
         out.push(row(
             &format!("table7-{id}-dissipated-impact"),
@@ -916,7 +917,7 @@ fn table7() -> Vec<RowSpec> {
     }
     for (id, name, fu, frac, expect, note) in [
         (
-            "gamma-alumina",
+            "gamma_alumina",
             "γ-Al₂O₃",
             20.0,
             0.68,
@@ -924,7 +925,7 @@ fn table7() -> Vec<RowSpec> {
             "1 − e_eq² with e_eq calibrated to Table 7 (a calibration round trip)",
         ),
         (
-            "zeolite-4a",
+            "zeolite_4a",
             "zeolite 4A",
             20.0,
             0.77,
@@ -932,7 +933,7 @@ fn table7() -> Vec<RowSpec> {
             "Table 7's own e_eq = 0.50 gives 1 − e_eq² = 0.750, not the printed 0.77 (docs/PHYSICS.md §2.5)",
         ),
         (
-            "zeolite-13x",
+            "zeolite_13x",
             "zeolite 13X",
             7.3,
             0.72,
@@ -940,7 +941,7 @@ fn table7() -> Vec<RowSpec> {
             "Table 7's own e_eq = 0.52 gives 0.730, not the printed 0.72 (docs/PHYSICS.md §2.5)",
         ),
         (
-            "sodium-benzoate-coarse",
+            "sodium_benzoate_coarse",
             "sodium benzoate",
             11.5,
             0.99,
@@ -965,10 +966,10 @@ fn table7() -> Vec<RowSpec> {
         ));
     }
     for (id, name, fu, e) in [
-        ("gamma-alumina", "γ-Al₂O₃", 20.0, 0.57),
-        ("zeolite-4a", "zeolite 4A", 20.0, 0.50),
-        ("zeolite-13x", "zeolite 13X", 7.3, 0.52),
-        ("sodium-benzoate-coarse", "sodium benzoate", 11.5, 0.11),
+        ("gamma_alumina", "γ-Al₂O₃", 20.0, 0.57),
+        ("zeolite_4a", "zeolite 4A", 20.0, 0.50),
+        ("zeolite_13x", "zeolite 13X", 7.3, 0.52),
+        ("sodium_benzoate_coarse", "sodium benzoate", 11.5, 0.11),
     ] {
         let body = json!({"material": id, "breakage": {"enabled": false}, "program": {"steps": [
             {"type": "load", "until": {"force_n": fu}}, {"type": "unload", "until": {"force_n": 0}}]}});
@@ -1069,9 +1070,9 @@ fn closed_forms() -> Vec<RowSpec> {
         let e_star = 2.0 * e1 / (1.0 - nu * nu);
         t / (m * m / (v * 0.5 * d * e_star * e_star)).powf(0.2)
     }
-    let hertz = json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "target": "rigid", "velocity_m_per_s": 1.0});
-    let waves = json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "impact_velocity_m_per_s": 0.5, "camera": false});
-    let epp = |v: f64| json!({"material": "gamma-alumina", "law": {"type": "elastic-perfectly-plastic", "plastic_geometry": "hertz"}, "velocity_m_per_s": v, "curve_points": 0});
+    let hertz = json!({"material": "gamma_alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "target": "rigid", "velocity_m_per_s": 1.0});
+    let waves = json!({"material": "gamma_alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "impact_velocity_m_per_s": 0.5, "camera": false});
+    let epp = |v: f64| json!({"material": "gamma_alumina", "law": {"type": "elastic_perfectly_plastic", "plastic_geometry": "hertz"}, "velocity_m_per_s": v, "curve_points": 0});
     vec![
         row(
             "eq15-hertz-max-overlap",
@@ -1151,7 +1152,7 @@ fn closed_forms() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/impact",
-                json!({"material": "gamma-alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "target": "rigid", "velocity_m_per_s": 1.0}),
+                json!({"material": "gamma_alumina", "law": {"type": "hertz", "youngs_modulus_pa": 14.5e9, "poisson_ratio": 0.25}, "target": "rigid", "velocity_m_per_s": 1.0}),
                 "/contact_time_s",
             ),
             critical_constant,
@@ -1169,7 +1170,7 @@ fn closed_forms() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/impact",
-                json!({"diameter_m": 1.4e-3, "density_kg_m3": 1150, "law": {"type": "walton-braun", "loading_stiffness_n_per_m": 256e3, "unloading_stiffness_n_per_m": 636e3}, "velocity_m_per_s": 2.0}),
+                json!({"diameter_m": 1.4e-3, "density_kg_m3": 1150, "law": {"type": "walton_braun", "loading_stiffness_n_per_m": 256e3, "unloading_stiffness_n_per_m": 636e3}, "velocity_m_per_s": 2.0}),
                 "/restitution",
             ),
             same,
@@ -1223,7 +1224,7 @@ fn closed_forms() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/impact",
-                json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 2.0}),
+                json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic"}, "velocity_m_per_s": 2.0}),
                 "/model/law/yield_pressure_pa",
             ),
             yield_velocity,
@@ -1241,7 +1242,7 @@ fn closed_forms() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/impact",
-                json!({"material": "zeolite-13x", "law": {"type": "elastic-plastic"}, "velocity_m_per_s": 1.0}),
+                json!({"material": "zeolite_13x", "law": {"type": "elastic_plastic"}, "velocity_m_per_s": 1.0}),
                 "/model/law/yield_pressure_pa",
             ),
             yield_velocity,
@@ -1315,7 +1316,7 @@ fn figures() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/compression",
-                json!({"material": "zeolite-13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "program": {"steps": [{"type": "cycle", "count": 20, "steps": [{"type": "load", "until": {"force_n": 7.0}}, {"type": "unload", "until": {"force_n": 0.0}}]}]}}),
+                json!({"material": "zeolite_13x", "diameter_m": 1.68e-3, "breakage": {"enabled": false}, "program": {"steps": [{"type": "cycle", "count": 20, "steps": [{"type": "load", "until": {"force_n": 7.0}}, {"type": "unload", "until": {"force_n": 0.0}}]}]}}),
                 "/cycles/0/plastic_displacement_m",
             ),
             cycles_to_saturation,
@@ -1333,7 +1334,7 @@ fn figures() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/drop",
-                json!({"material": "gamma-alumina", "height_m": 1.5, "camera": false}),
+                json!({"material": "gamma_alumina", "height_m": 1.5, "camera": false}),
                 "/impact_velocity_m_per_s",
             ),
             same,
@@ -1351,7 +1352,7 @@ fn figures() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/drop",
-                json!({"material": "gamma-alumina", "height_m": 1.5, "camera": false}),
+                json!({"material": "gamma_alumina", "height_m": 1.5, "camera": false}),
                 "/impact_velocity_m_per_s",
             ),
             same,
@@ -1369,7 +1370,7 @@ fn figures() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/drop/sweep",
-                json!({"material": "zeolite-13x", "camera": false, "sweep": {"velocities_m_per_s": [0.5, 4.5]}}),
+                json!({"material": "zeolite_13x", "camera": false, "sweep": {"velocities_m_per_s": [0.5, 4.5]}}),
                 "/points/1/restitution_normal",
             ),
             ratio_to_first,
@@ -1387,7 +1388,7 @@ fn figures() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/drop/sweep",
-                json!({"material": "gamma-alumina", "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": angles}}),
+                json!({"material": "gamma_alumina", "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": angles}}),
                 "/points/0/restitution_normal",
             ),
             angle_of_min_et,
@@ -1405,7 +1406,7 @@ fn figures() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/drop/sweep",
-                json!({"material": "gamma-alumina", "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": (1..=16).map(|i| 5.0 * i as f64).collect::<Vec<_>>()}}),
+                json!({"material": "gamma_alumina", "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": (1..=16).map(|i| 5.0 * i as f64).collect::<Vec<_>>()}}),
                 "/points/0/angular_velocity_rad_per_s",
             ),
             angle_of_max_spin,
@@ -1423,7 +1424,7 @@ fn figures() -> Vec<RowSpec> {
             (
                 "POST",
                 "/api/v1/drop/series",
-                json!({"material": "gamma-alumina", "height_m": 0.3, "camera": false}),
+                json!({"material": "gamma_alumina", "height_m": 0.3, "camera": false}),
                 "/valid_fraction",
             ),
             same,

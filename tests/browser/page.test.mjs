@@ -65,8 +65,8 @@ await check("one click runs one simulation, and draws charts that name the scene
   const table = await page.textContent("#result-table");
   assert(table.includes("Rebound velocity") && table.includes("Impact energy"), "rebound velocity and impact energy in the table");
   const title = await page.textContent("#chart-fs svg");
-  assert(title.includes("gamma-alumina") && title.includes("hertz") && title.includes("2 m/s"), `chart title names the scene: ${title.slice(0, 120)}`);
-  assert((await page.textContent("#method")).startsWith("energy-quadrature"), "auto ran energy-quadrature");
+  assert(title.includes("gamma_alumina") && title.includes("hertz") && title.includes("2 m/s"), `chart title names the scene: ${title.slice(0, 120)}`);
+  assert((await page.textContent("#method")).startsWith("energy_quadrature"), "auto ran energy_quadrature");
   const href = await page.getAttribute("#csv-link", "href");
   assert(href && href.startsWith("blob:"), "CSV download link");
   // the preset's Walton–Braun law gives e = 0.73490
@@ -90,7 +90,7 @@ await check("the form offers every law of the table with its parameters", async 
     assert(JSON.stringify(fields) === JSON.stringify(want), `${law.type}: ${fields} vs ${want}`);
   }
   // a choice of the table is offered and runs: elastic-perfectly plastic in Hertz geometry
-  await page.selectOption("#law-type", "elastic-perfectly-plastic");
+  await page.selectOption("#law-type", "elastic_perfectly_plastic");
   await page.selectOption("#law-plastic_geometry", "hertz");
   await page.selectOption("#law-unloading", "hertzian");
   await page.fill("#velocity_m_per_s", "6");
@@ -112,14 +112,14 @@ await check("choosing a preset clears every law field", async (page) => {
   await page.waitForSelector("body[data-ready=true]");
   await page.selectOption("#law-type", "hertz");
   await page.fill("#law-youngs_modulus_pa", "1.45e10");
-  await page.selectOption("#material", "sodium-benzoate-coarse");
+  await page.selectOption("#material", "sodium_benzoate_coarse");
   assert((await page.inputValue("#law-youngs_modulus_pa")) === "", "E1 of the previous preset cleared");
   const sent = [];
   page.on("request", (r) => { if (r.method() === "POST") sent.push(r.postDataJSON()); });
   await page.fill("#law-youngs_modulus_pa", "5e9");
   await page.click("#run");
   await page.waitForSelector("#chart-fs svg", { timeout: 15000 });
-  assert(sent.length === 1 && sent[0].law.youngs_modulus_pa === 5e9 && sent[0].material === "sodium-benzoate-coarse", JSON.stringify(sent));
+  assert(sent.length === 1 && sent[0].law.youngs_modulus_pa === 5e9 && sent[0].material === "sodium_benzoate_coarse", JSON.stringify(sent));
   assert(Math.abs(sent[0].diameter_m - 1.39e-3) < 1e-9, `the preset's diameter: ${sent[0].diameter_m}`);
 });
 
@@ -144,7 +144,7 @@ await check("the work-precision tab draws the chart with its legend outside the 
   await page.goto(base + "/");
   await page.waitForSelector("body[data-ready=true]");
   await page.click("#tab-wp");
-  await page.selectOption("#wp-scene", "walton-braun");
+  await page.selectOption("#wp-scene", "walton_braun");
   await page.click("#wp-run");
   await page.waitForSelector("#wp-chart svg", { timeout: 60000 });
   const lines = await page.locator("#wp-chart svg polyline").count();
@@ -155,7 +155,7 @@ await check("the work-precision tab draws the chart with its legend outside the 
   assert(text.includes("Walton–Braun k_L = 1819"), "the chart states its scene");
   // the legend lies below both plots: every legend label is lower than every data point
   const box = await page.locator("#wp-chart svg").boundingBox();
-  const legendY = await page.locator("#wp-chart svg text", { hasText: "energy-quadrature" }).first().boundingBox();
+  const legendY = await page.locator("#wp-chart svg text", { hasText: "energy_quadrature" }).first().boundingBox();
   assert(legendY.y - box.y > 0.8 * box.height, `legend below the plots (${legendY.y - box.y} of ${box.height})`);
   // inaccurate points (explicit Euler) are drawn hollow
   const hollow = await page.locator('#wp-chart svg circle[fill="none"]').count();
@@ -189,7 +189,7 @@ await check("the compression tab runs a cyclic program and shows the cycle table
   const rows = await page.locator("#c-cycles tbody tr").count();
   assert(rows === 5, `5 cycles in the table, got ${rows}`);
   const title = await page.textContent("#c-chart-fs svg");
-  assert(title.includes("zeolite-13x"), "chart names the material");
+  assert(title.includes("zeolite_13x"), "chart names the material");
   assert((await page.getAttribute("#c-csv-link", "href")).startsWith("blob:"), "CSV link");
   assert(errors.length === 0, "console errors: " + errors.join("; "));
   // the editor: rows for the cycle and its two steps; a hold added as a row is sent

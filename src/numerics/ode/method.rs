@@ -38,12 +38,12 @@ impl Method {
     pub fn name(self) -> &'static str {
         match self {
             Method::Euler => "euler",
-            Method::SymplecticEuler => "symplectic-euler",
+            Method::SymplecticEuler => "symplectic_euler",
             Method::Verlet => "verlet",
             Method::Rk4 => "rk4",
             Method::Dopri5 => "dopri5",
             Method::Dop853 => "dop853",
-            Method::ImplicitMidpoint => "implicit-midpoint",
+            Method::ImplicitMidpoint => "implicit_midpoint",
         }
     }
 

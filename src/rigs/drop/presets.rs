@@ -89,8 +89,8 @@ fn base_drop(m: &Material, stiffness_ratio: Real) -> Drop {
 fn compute(m: &Material) -> DropCalibration {
     let ratio = CundallStrack::mindlin_ratio(m.poisson_ratio.value).unwrap_or(0.857);
     // the fine sodium benzoate fraction has no drop data: the coarse fraction's
-    let coarse = library().get("sodium-benzoate-coarse");
-    let borrowed = m.valid_drop_fraction.is_none() && m.id.starts_with("sodium-benzoate");
+    let coarse = library().get("sodium_benzoate_coarse");
+    let borrowed = m.valid_drop_fraction.is_none() && m.id.starts_with("sodium_benzoate");
     let (angle, angle_note) = match (m.tangential_restitution_minimum_deg, borrowed) {
         (Some(a), _) => (
             a,
