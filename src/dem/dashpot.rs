@@ -80,6 +80,12 @@ pub fn power(x: Real, q: Real) -> Real {
     }
 }
 
+/// Largest overlap of the undamped spring at impact speed `speed` (energy balance), m.
+pub fn undamped_max_overlap(law: &PowerDashpot, mass: Real, speed: Real) -> Real {
+    let n = law.exponent;
+    ((n + 1.0) * mass * speed * speed / (2.0 * law.stiffness)).powf(1.0 / (n + 1.0))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,7 +3,8 @@
 //! time by the model's power law t_c ∝ p_k^s, alternating until both agree to 1e-12.
 
 use super::codes::{DampingRange, Inputs, Model, Setup};
-use super::collision::{Collision, CollisionError, collide_law, undamped_max_overlap};
+use super::collision::{Collision, CollisionError, collide_law};
+use super::dashpot::undamped_max_overlap;
 use crate::math::Real;
 use crate::numerics::roots::brent;
 use std::time::Instant;

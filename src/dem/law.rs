@@ -22,7 +22,7 @@ impl CodeLaw {
     /// Largest overlap of an impact without damping (an upper bound with it), m.
     pub fn max_overlap_bound(&self, mass: Real, speed: Real) -> Real {
         match self {
-            CodeLaw::Dashpot(l) => super::collision::undamped_max_overlap(l, mass, speed),
+            CodeLaw::Dashpot(l) => super::dashpot::undamped_max_overlap(l, mass, speed),
             CodeLaw::ThorntonNing(l) => l.max_overlap(mass, speed),
             CodeLaw::Hysteresis(l) => l.max_overlap(mass, speed),
         }

@@ -7,6 +7,7 @@
 
 pub mod codes;
 pub mod collision;
+pub mod collision_common;
 pub mod conventions;
 pub mod dashpot;
 pub mod export;

@@ -2,7 +2,7 @@
 //! the largest overlap, detachment where the force vanishes): one impact on the shared
 //! stepper, and the same impact stepped as the code steps it.
 
-use super::collision::{Collision, CollisionError};
+use super::collision_common::{Collision, CollisionError};
 use crate::math::Real;
 use crate::numerics::ode::{EventSystem, Limit, OdeSystem, StepOutcome, Stepper, Vector};
 use std::time::Instant;
@@ -52,7 +52,7 @@ pub fn collide<L: RateIndependent>(
         unloading_from: None,
         detach: 0.0,
     };
-    let config = super::collision::impact_config(d_max, speed, deadline);
+    let config = super::collision_common::impact_config(d_max, speed, deadline);
     let mut stepper = Stepper::new(&sys, 0.0, Vector::<2>::new(0.0, speed), 1e-4 * t_scale, config);
     loop {
         match stepper.step(&sys) {

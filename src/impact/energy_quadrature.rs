@@ -18,7 +18,7 @@
 //! plastic, Walton–Braun and Thornton, with or without gravity, target compliance and a
 //! starting gap; not to viscous laws, Maxwell or oblique impacts.
 
-use super::engine::ImpactError;
+use super::error::ImpactError;
 use super::options::SolverOptions;
 use super::result::{ContactHistory, Curves, EndReason, ImpactResult, Outcome, SolverReport};
 use super::scene::ImpactScene;

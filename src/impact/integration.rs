@@ -3,12 +3,12 @@
 //! result with its diagnostics.
 
 use super::analytic_ends;
-use super::engine::ImpactError;
+use super::error::ImpactError;
 use super::guard::stability_estimate;
 use super::options::{OnUnstable, SolverOptions};
 use super::result::{ContactHistory, Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};
 use super::scene::ImpactScene;
-use super::system::{Event, ImpactSystem, Phase, S, TAU, U, V, W, Z, internal};
+use super::system::{Event, ImpactSystem, LANDING_GAP, Phase, S, TAU, U, V, W, Z, internal};
 use crate::contact::tangential::SlipState;
 use crate::contact::{History, Kinematics, NormalLaw};
 use crate::math::Real;
@@ -29,10 +29,6 @@ const SMOOTH_FIRST_STEP_FRACTION: Real = 1e-1;
 
 /// Local error per step relative to the requested tolerance (see `run`).
 const LOCAL_TOLERANCE_FACTOR: Real = 0.25;
-
-/// Where an approach to the analytic end aims, as a fraction of its threshold gap: just
-/// past the threshold, as far from the contact point (and its singularity) as possible.
-pub(crate) const LANDING_GAP: Real = 0.8;
 
 /// Largest step growth per accepted step (Hairer's DOP853 uses 6).
 const GROWTH_LIMIT: Real = 6.0;

@@ -8,6 +8,7 @@
 mod analytic_ends;
 pub mod energy_quadrature;
 mod engine;
+mod error;
 pub mod flight;
 mod guard;
 mod integration;
@@ -18,7 +19,8 @@ mod system;
 pub mod validity;
 pub mod work_precision;
 
-pub use engine::{ImpactError, simulate};
+pub use engine::simulate;
+pub use error::ImpactError;
 pub use guard::{StabilityEstimate, stability_estimate};
 pub use options::{MethodChoice, OnUnstable, SolverOptions};
 pub use result::{ContactHistory, Curves, EndReason, ImpactResult, Outcome, SolverReport, TangentialResult};

@@ -13,6 +13,10 @@ use crate::contact::{History, Kinematics, NormalLaw};
 use crate::math::Real;
 use crate::numerics::ode::{EventSystem, OdeSystem, Vector};
 
+/// Where an approach to the analytic end aims, as a fraction of its threshold gap: just
+/// past the threshold, as far from the contact point (and its singularity) as possible.
+pub(crate) const LANDING_GAP: Real = 0.8;
+
 pub(crate) const S: usize = 0;
 pub(crate) const V: usize = 1;
 pub(crate) const Z: usize = 2;
@@ -254,7 +258,7 @@ impl<const D: usize> EventSystem<D> for ImpactSystem<'_, D> {
     /// (where the force is still smooth); elsewhere just past the event.
     fn retry_target(&self, event: Event, g0: Real) -> Real {
         if event == Event::NearSeparation {
-            (super::integration::LANDING_GAP - 1.0) * self.end_gap
+            (LANDING_GAP - 1.0) * self.end_gap
         } else {
             -1e-3 * g0
         }

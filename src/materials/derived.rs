@@ -3,7 +3,7 @@
 //! the fitted law as the default of every rig.
 
 use super::calibration::Calibration;
-use super::library::Material;
+use super::material::Material;
 use super::parameter::Parameter;
 use crate::contact::AnyLaw;
 use crate::contact::power_law_plastic::{PowerLawPlastic, PowerUnloading};

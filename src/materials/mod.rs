@@ -5,8 +5,10 @@
 mod calibration;
 mod derived;
 mod library;
+mod material;
 mod parameter;
 
 pub use calibration::{Calibration, compression_unloading_for_restitution};
-pub use library::{Air, Library, Material, Table5, Target, library};
+pub use library::{Air, Library, Target, library};
+pub use material::{Material, Table5};
 pub use parameter::Parameter;

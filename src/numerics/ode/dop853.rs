@@ -5,7 +5,7 @@
 
 use crate::math::Real;
 
-use super::method::{Stages, Step};
+use super::step::{Stages, Step};
 use super::{Dense, OdeSystem, Stats, Vector};
 
 const C: [Real; 16] = [

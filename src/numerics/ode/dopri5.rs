@@ -3,7 +3,7 @@
 
 use crate::math::Real;
 
-use super::method::{Stages, Step};
+use super::step::{Stages, Step};
 use super::{Dense, OdeSystem, Stats, Vector, error_norm};
 
 const C2: Real = 1.0 / 5.0;

@@ -1,6 +1,6 @@
 //! Fixed-step explicit methods: Euler, symplectic Euler, velocity Verlet, RK4.
 
-use super::method::Step;
+use super::step::Step;
 use super::{OdeSystem, Stats, Vector};
 use crate::math::Real;
 

@@ -1,7 +1,7 @@
 //! Implicit midpoint rule y1 = y0 + h f(t + h/2, (y0 + y1)/2), solved by Newton's
 //! method with a finite-difference Jacobian (A-stable and symplectic).
 
-use super::method::Step;
+use super::step::Step;
 use super::{OdeSystem, Stats, Vector};
 use crate::math::Real;
 use nalgebra::SMatrix;

@@ -15,12 +15,14 @@ mod explicit;
 mod implicit_midpoint;
 mod method;
 mod stability;
+mod step;
 mod stepper;
 
 pub use dense::Dense;
 pub use driver::{DriverOutcome, DriverResult, integrate, step_factor};
-pub use method::{Method, Step, step};
+pub use method::{Method, step};
 pub use stability::imaginary_axis_bound;
+pub use step::Step;
 pub use stepper::{EventSystem, Limit, StepOutcome, Stepper, StepperConfig};
 
 use nalgebra::SVector;
