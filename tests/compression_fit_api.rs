@@ -3,6 +3,7 @@
 mod common;
 
 use common::http::post_json;
+use common::table6::{AMPLITUDES, E_EQ, W_EL_UJ, W_L_UJ};
 use granulab::contact::AnyLaw;
 use granulab::contact::power_law_plastic::{PowerLawPlastic, PowerUnloading};
 use granulab::rigs::compression::fit::{Family, Problem, Row, Scales, model_rows, program};
@@ -16,12 +17,9 @@ async fn post(path: &str, body: Value) -> (u16, Value) {
 #[tokio::test]
 async fn table6_through_the_fit_route() {
     // Table 6 (d = 1.62 mm, ρ = 1150 kg/m³): W_L and W_el (µJ) of each amplitude's first cycle
-    let table = [
-        (2.2, 14.7, 4.8, 0.57),
-        (5.2, 49.5, 17.5, 0.60),
-        (8.2, 80.7, 29.0, 0.60),
-        (11.2, 123.7, 46.2, 0.61),
-    ];
+    let table: Vec<_> = (0..4)
+        .map(|i| (AMPLITUDES[i], W_L_UJ[i], W_EL_UJ[i], E_EQ[i]))
+        .collect();
     let rows: Vec<Value> = table
         .iter()
         .map(|(f, wl, wel, _)| json!({"amplitude_n": f, "repeats": 5, "loading_work_j": wl * 1e-6, "elastic_work_j": wel * 1e-6}))

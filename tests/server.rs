@@ -1,113 +1,61 @@
 //! The real binary on a real socket: port 0, the log names the port, requests over TCP,
 //! graceful shutdown on SIGTERM; and the web page in headless Chromium against it.
 
-use std::io::{BufRead, BufReader, Read, Write};
+mod common;
+
+use common::binary::{Server, body, status};
+use std::io::{Read, Write};
 use std::net::TcpStream;
-use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
 
-struct Server {
-    child: Child,
-    addr: String,
-    log: std::sync::mpsc::Receiver<String>,
-}
-
-impl Server {
-    // The child is reaped by `terminate` or by `Drop`, which clippy cannot see.
-    #[allow(clippy::zombie_processes)]
-    fn start() -> Server {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_granulab"))
-            .args(["--addr", "127.0.0.1:0"])
-            .env("RUST_LOG", "info")
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .expect("the binary starts");
-        let stdout = child.stdout.take().unwrap();
-        let (tx, rx) = std::sync::mpsc::channel();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
-                let _ = tx.send(line);
-            }
-        });
-        let deadline = Instant::now() + Duration::from_secs(20);
-        loop {
-            let line = rx
-                .recv_timeout(deadline.saturating_duration_since(Instant::now()))
-                .expect("the server logs its address");
-            if let Some(rest) = line.split("listening on http://").nth(1) {
-                let addr = rest.split_whitespace().next().unwrap().to_string();
-                assert!(!addr.ends_with(":0"), "port 0 is resolved in the log: {line}");
-                return Server { child, addr, log: rx };
-            }
-        }
-    }
-
-    fn request(&self, raw: &str) -> (u16, String) {
-        let mut s = TcpStream::connect(&self.addr).unwrap();
-        s.set_read_timeout(Some(Duration::from_secs(30))).unwrap();
-        s.write_all(raw.as_bytes()).unwrap();
-        let mut out = String::new();
-        s.read_to_string(&mut out).unwrap();
-        let status = out.split_whitespace().nth(1).unwrap().parse().unwrap();
-        let body = out.split_once("\r\n\r\n").map(|x| x.1.to_string()).unwrap_or_default();
-        (status, body)
-    }
-
-    fn terminate(&mut self) -> Vec<String> {
-        let pid = self.child.id().to_string();
-        assert!(Command::new("kill").args(["-TERM", &pid]).status().unwrap().success());
-        let deadline = Instant::now() + Duration::from_secs(20);
-        loop {
-            if let Some(status) = self.child.try_wait().unwrap() {
-                assert!(status.success(), "graceful shutdown exits 0: {status:?}");
-                break;
-            }
-            assert!(Instant::now() < deadline, "the server stops on SIGTERM");
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        self.log.try_iter().collect()
-    }
-}
-
-impl Drop for Server {
-    fn drop(&mut self) {
-        if self.child.try_wait().ok().flatten().is_none() {
-            let _ = self.child.kill();
-            let _ = self.child.wait();
-        }
-    }
+/// One request on a new connection: the status and the body.
+fn request(server: &Server, raw: &str) -> (u16, String) {
+    let out = server.exchange(raw);
+    (status(&out), body(&out).to_string())
 }
 
 #[test]
 fn binary_serves_on_port_zero_and_stops_on_sigterm() {
-    let mut server = Server::start();
-    let (status, body) = server.request(&format!(
-        "GET /healthz HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n",
+    let mut server = Server::start(&[]);
+    assert!(
+        !server.addr.ends_with(":0"),
+        "port 0 is resolved in the log: {}",
         server.addr
-    ));
-    assert_eq!(status, 200);
-    assert!(body.contains("\"status\":\"ok\""));
+    );
+    let (code, text) = request(
+        &server,
+        &format!(
+            "GET /healthz HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n",
+            server.addr
+        ),
+    );
+    assert_eq!(code, 200);
+    assert!(text.contains("\"status\":\"ok\""));
     let json = r#"{"material": "zeolite_4a"}"#;
-    let (status, body) = server.request(&format!(
-        "POST /api/v1/impact HTTP/1.1\r\nHost: {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{json}",
-        server.addr,
-        json.len()
-    ));
-    assert_eq!(status, 200);
-    let v: serde_json::Value = serde_json::from_str(&body).unwrap();
+    let (code, text) = request(
+        &server,
+        &format!(
+            "POST /api/v1/impact HTTP/1.1\r\nHost: {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{json}",
+            server.addr,
+            json.len()
+        ),
+    );
+    assert_eq!(code, 200);
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert!(
         (v["restitution"].as_f64().unwrap() - (893.0f64 / 2094.0).sqrt()).abs() < 1e-7,
         "{}",
         v["restitution"]
     );
-    let log = server.terminate();
+    server.stop_within(Duration::from_secs(20));
+    let line = server.wait_for_log("/api/v1/impact", Duration::from_secs(2));
     assert!(
-        log.iter()
-            .any(|l| l.contains("request") && l.contains("/api/v1/impact")),
-        "a log line per request: {log:?}"
+        line.as_deref().is_some_and(|l| l.contains("request")),
+        "a log line per request: {:?}",
+        server.lines
     );
-    assert!(log.iter().any(|l| l.contains("shutting down")));
+    assert!(server.wait_for_log("shutting down", Duration::from_secs(2)).is_some());
 }
 
 #[test]
@@ -117,22 +65,22 @@ fn web_page_in_headless_chromium() {
         dir.join("node_modules/playwright-core").exists(),
         "run `npm ci --prefix tests/browser` first (.ci/run does), and install Debian's chromium"
     );
-    let mut server = Server::start();
+    let mut server = Server::start(&[]);
     let out = Command::new("node")
         .arg(dir.join("page.test.mjs"))
         .arg(format!("http://{}", server.addr))
         .output()
         .expect("node runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
-    println!("{stdout}{}", String::from_utf8_lossy(&out.stderr));
-    server.terminate();
-    assert!(out.status.success(), "browser tests failed:\n{stdout}");
-    assert!(stdout.contains("11 passed, 0 failed"), "{stdout}");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    server.stop_within(Duration::from_secs(20));
+    assert!(out.status.success(), "browser tests failed:\n{stdout}{stderr}");
+    assert!(stdout.contains("11 passed, 0 failed"), "{stdout}{stderr}");
 }
 
 #[test]
 fn sigterm_stops_the_server_within_a_second_while_jobs_compute() {
-    let server = Server::start();
+    let mut server = Server::start(&[]);
     // Six sweeps of 5 million implicit_midpoint steps each (about 0.6 s apiece here):
     // without cancellation a graceful shutdown would wait for all of them.
     let json = r#"{"scene":"hertz","methods":["implicit_midpoint"],"steps_per_contact":[100000,100000,100000,100000,100000],"repeats":10}"#;
@@ -155,21 +103,7 @@ fn sigterm_stops_the_server_within_a_second_while_jobs_compute() {
         })
         .collect();
     std::thread::sleep(Duration::from_millis(300));
-    let mut server = server;
-    let pid = server.child.id().to_string();
-    let t = Instant::now();
-    assert!(Command::new("kill").args(["-TERM", &pid]).status().unwrap().success());
-    loop {
-        if let Some(status) = server.child.try_wait().unwrap() {
-            assert!(status.success(), "{status:?}");
-            break;
-        }
-        assert!(
-            t.elapsed() < Duration::from_secs(1),
-            "the server still runs 1 s after SIGTERM"
-        );
-        std::thread::sleep(Duration::from_millis(10));
-    }
+    server.stop_within(Duration::from_secs(1));
     for c in clients {
         let out = c.join().unwrap();
         // each request got an answer (cancelled jobs a 503) or its connection closed

@@ -684,7 +684,7 @@ fn table6() -> Vec<RowSpec> {
                 *w,
                 0.15,
                 Expect::NotReproducible,
-                "the paper's laws (preset zeolite_13x): no elastic-plastic granule reproduces Table 6 (tests/table6.rs: the best fit still misses the ends); the table's dissipated work grows as 1 : 3.2 : 5.2 : 7.8, a constant-p_F plastic branch as 1 : 4.6 : 8.3 : 12.0",
+                "the paper's laws (preset zeolite_13x): no elastic-plastic granule reproduces Table 6 (tests/compression_table6_paper_laws.rs: the best fit still misses the ends); the table's dissipated work grows as 1 : 3.2 : 5.2 : 7.8, a constant-p_F plastic branch as 1 : 4.6 : 8.3 : 12.0",
                 ("POST", "/api/v1/compression", body.clone(), &format!("/cycles/{cycle}/loading_work_j")),
                 per_mass,
             )

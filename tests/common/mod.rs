@@ -17,6 +17,8 @@ use granulab::contact::{AnyLaw, ContactEnd};
 /// γ-Al2O3 of the issue: R = 0.9 mm, paper E* for E = 14.5 GPa, ν = 0.25, rigid wall.
 pub mod binary;
 pub mod http;
+pub mod impact;
+pub mod table6;
 
 pub const R: f64 = 0.9e-3;
 pub const E_STAR: f64 = 2.0 * 14.5e9 / (1.0 - 0.0625);

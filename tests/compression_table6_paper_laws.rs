@@ -14,6 +14,7 @@
 mod common;
 
 use common::http::post_json;
+use common::table6::{AMPLITUDES, D, E_EQ, W_EL_UJ, W_L_PER_MASS, W_L_UJ, mass};
 use granulab::contact::AnyLaw;
 use granulab::contact::elastic_plastic::ElasticPlastic;
 use granulab::contact::unloading::Unloading;
@@ -23,18 +24,6 @@ use granulab::rigs::compression::hardening::Hardening;
 use granulab::rigs::compression::program::ExecutedStep;
 use granulab::rigs::compression::{Breakage, Control, Machine, Program, Specimen, Step, Until, run};
 use serde_json::{Value, json};
-
-const D: f64 = 1.62e-3;
-const AMPLITUDES: [f64; 4] = [2.2, 5.2, 8.2, 11.2];
-/// Table 6 as printed: e_eq and W_L/m1 (J/kg) of each amplitude's first cycle, and W_el (µJ).
-const E_EQ: [f64; 4] = [0.57, 0.60, 0.60, 0.61];
-const W_L_PER_MASS: [f64; 4] = [5.7, 19.3, 31.5, 48.3];
-const W_L_UJ: [f64; 4] = [14.7, 49.5, 80.7, 123.7];
-const W_EL_UJ: [f64; 4] = [4.8, 17.5, 29.0, 46.2];
-
-fn mass() -> f64 {
-    std::f64::consts::PI / 6.0 * D.powi(3) * 1150.0
-}
 
 /// The issue's criterion: ±0.03 in e_eq and 15 % in W_L/m at every amplitude.
 fn within_issue_tolerance(e: &[f64], w: &[f64]) -> bool {

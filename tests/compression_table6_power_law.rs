@@ -1,21 +1,12 @@
 //! Table 6 (zeolite 13X, d = 1.62 mm, 2.2 / 5.2 / 8.2 / 11.2 N × 5 cycles) reproduced by
 //! the power-law plastic law (beyond the paper), fitted to the table's first cycles.
 
+mod common;
+
+use common::table6::{AMPLITUDES, D, E_EQ, W_EL_UJ, W_L_PER_MASS, W_L_UJ, mass};
 use granulab::rigs::compression::fit::{Family, Problem, Row, Scales, fit, program};
 use granulab::rigs::compression::hardening::Hardening;
 use granulab::rigs::compression::{Breakage, Machine, Specimen, run};
-
-const D: f64 = 1.62e-3;
-const AMPLITUDES: [f64; 4] = [2.2, 5.2, 8.2, 11.2];
-/// Table 6 as printed: e_eq, W_L/m1 (J/kg), W_L and W_el (µJ) of each amplitude's first cycle.
-const E_EQ: [f64; 4] = [0.57, 0.60, 0.60, 0.61];
-const W_L_PER_MASS: [f64; 4] = [5.7, 19.3, 31.5, 48.3];
-const W_L_UJ: [f64; 4] = [14.7, 49.5, 80.7, 123.7];
-const W_EL_UJ: [f64; 4] = [4.8, 17.5, 29.0, 46.2];
-
-fn mass() -> f64 {
-    std::f64::consts::PI / 6.0 * D.powi(3) * 1150.0
-}
 
 fn table6_problem() -> Problem {
     Problem {

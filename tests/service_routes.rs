@@ -63,14 +63,14 @@ fn served_routes_and_the_spec_agree() {
 
 #[test]
 fn the_specs_law_schemas_are_the_core_law_table() {
-    // openapi.yaml holds the law schemas generated from the table (cargo run --example
+    // openapi.yaml holds the law schemas generated from the table (cargo run --bin
     // law_schemas prints them): a law or parameter added to one and not the other fails
     let spec = spec();
     for (name, expected) in granulab::api::law_schema::law_schemas() {
         let documented = &spec["components"]["schemas"][&name];
         assert_eq!(
             documented, &expected,
-            "openapi.yaml's {name} differs from the law table; regenerate with `cargo run --example law_schemas`"
+            "openapi.yaml's {name} differs from the law table; regenerate with `cargo run --bin law_schemas`"
         );
     }
     // and every law schema validates a request the parser accepts, and refuses what it refuses
