@@ -3,16 +3,8 @@
 # Hertz case, 200 curve points) beside GET /healthz, at 1, 16 and 64 connections.
 #     bash benches/service.sh [seconds per run, default 10]
 set -euo pipefail
-cd "$(dirname "$0")/.."
-command -v wrk >/dev/null || { apt-get update -qq && apt-get install -y -qq wrk >/dev/null; }
 secs="${1:-10}"
-cargo build --release -q
-log=$(mktemp)
-./target/release/granulab --addr 127.0.0.1:0 > "$log" 2>&1 &
-pid=$!
-trap 'kill -TERM $pid 2>/dev/null || true' EXIT
-for _ in $(seq 50); do grep -q "listening on" "$log" && break; sleep 0.1; done
-addr=$(grep -o 'http://127.0.0.1:[0-9]*' "$log" | head -1)
+source "$(dirname "$0")/server.sh"
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); server $addr; wrk 2 threads, ${secs}s per run"
 printf "%-8s %-12s %10s %10s %10s %10s %8s\n" route connections rps p50_us p99_us requests errors
 for c in 1 16 64; do

@@ -8,16 +8,8 @@
 #      Retry-After, and how many were served instead.
 #     bash benches/shed.sh [seconds per run, default 10]
 set -euo pipefail
-cd "$(dirname "$0")/.."
-command -v wrk >/dev/null || { apt-get update -qq && apt-get install -y -qq wrk >/dev/null; }
 secs="${1:-10}"
-cargo build --release -q
-log=$(mktemp)
-./target/release/granulab --addr 127.0.0.1:0 > "$log" 2>&1 &
-pid=$!
-trap 'kill -TERM $pid 2>/dev/null || true' EXIT
-for _ in $(seq 50); do grep -q "listening on" "$log" && break; sleep 0.1; done
-addr=$(grep -o 'http://127.0.0.1:[0-9]*' "$log" | head -1)
+source "$(dirname "$0")/server.sh"
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); server $addr; ${secs}s per run"
 row() { eval "$(echo "$2" | sed 's/RESULT //')"; printf "%-44s %10s %10s %10s %10s %s\n" "$1" "$rps" "$p50_us" "$p99_us" "$requests" "${3:-}"; }
 printf "%-44s %10s %10s %10s %10s %s\n" case rps p50_us p99_us requests note

@@ -1,6 +1,6 @@
 //! Prints the OpenAPI schemas of the law object (from the core's law table) as YAML, to
 //! paste into openapi.yaml under components/schemas (a test checks they agree):
-//!     cargo run --example law_schemas
+//!     cargo run --bin law_schemas
 //! Free texts are quoted, as scripts/check_openapi.py requires of the whole document.
 fn main() {
     let schemas = granulab::api::law_schema::law_schemas();
