@@ -269,3 +269,24 @@ fn restitution_closed_forms_constants() {
     assert!(restitution::maxwell(1.0, 1.0, 1e6) > 0.999);
     assert_eq!(restitution::maxwell(1.0, 1.0, 0.4), 0.0);
 }
+
+#[test]
+fn energies_wave_transit_and_hertz_overlap_at_force_against_hand_values() {
+    // Eq. (43): a rebound with 36 % of the impact's kinetic energy has e = 0.6
+    assert!((restitution::from_energies(0.36e-6, 1e-6) - 0.6).abs() < 1e-15);
+    // Eqs. (18–19): γ-Al2O3, d = 1.8 mm, ρ = 1040 kg/m³, E = 14.5 GPa: t_w = 0.48206 µs
+    // (1.8e-3 · √(1040/14.5e9), evaluated by hand), and Eq. (20) is t_el / t_w
+    let t_w = hertz_impact::wave_transit_time(1.8e-3, 1040.0, 14.5e9);
+    assert!(rel_diff(t_w, 4.820_645_256_566e-7) < 1e-12, "{t_w}");
+    let ratio = hertz_impact::critical_time_ratio(5e-6, 0.9e-3, 1040.0, 14.5e9);
+    assert!(rel_diff(ratio, 5e-6 / t_w) < 1e-12, "{ratio}");
+    // inverse of Eq. (6), F = (2/3) E* √R s^{3/2}, at 10 N
+    let (e_star, r) = (3.093e10, 0.9e-3);
+    let s = granulab::contact::hertz::Hertz::new(e_star, r)
+        .unwrap()
+        .overlap_at_force(10.0);
+    assert!(
+        rel_diff(2.0 / 3.0 * e_star * r.sqrt() * s.powf(1.5), 10.0) < 1e-12,
+        "{s}"
+    );
+}

@@ -189,11 +189,6 @@ impl PowerLawPlastic {
         }
     }
 
-    /// Mean pressure on the truncated contact, p_F(δ/δ_ref)^{n−1}, Pa.
-    pub fn mean_pressure(&self, s: Real) -> Real {
-        self.flow_pressure * (s / (REFERENCE_OVERLAP_PER_RADIUS * self.radius)).powf(self.exponent - 1.0)
-    }
-
     /// Eq. (33): contact radius² r² = 2R δ − δ², m².
     pub fn contact_radius_sq(&self, s: Real) -> Real {
         (2.0 * self.radius * s - s * s).max(0.0)

@@ -129,13 +129,3 @@ impl Default for SolverOptions {
         }
     }
 }
-
-impl SolverOptions {
-    /// Options for a method with its defaults.
-    pub fn with_method(method: impl Into<MethodChoice>) -> Self {
-        SolverOptions {
-            method: method.into(),
-            ..Default::default()
-        }
-    }
-}

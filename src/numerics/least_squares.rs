@@ -55,13 +55,6 @@ impl PolynomialFit {
             .collect();
         self.std_of(&w)
     }
-
-    /// Standard deviation of the value at t.
-    pub fn value_std(&self, t: Real) -> Real {
-        let x = t - self.t0;
-        let w: Vec<Real> = (0..self.coefficients.len()).map(|k| x.powi(k as i32)).collect();
-        self.std_of(&w)
-    }
 }
 
 /// Fit a polynomial of `degree` to (t, y) about `t0` by least squares (solved by SVD).
