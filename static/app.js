@@ -1,6 +1,8 @@
-// granulab web page: a form for one impact, built from the server's law table
-// (GET /api/v1/models), and a work-precision tab. Plain JavaScript, no library; charts
-// are the server's SVG.
+// granulab web page, one tab per instrument: an impact form built from the server's law
+// table (GET /api/v1/models), the compression tester's program editor, the free-fall rig
+// (a drop, a series, a sweep), the work-precision charts, the DEM export and the
+// reproduction report (each row's request runnable). Plain JavaScript, no library; charts
+// are the server's SVG; errors are placed at the field their JSON pointer names.
 "use strict";
 
 const $ = (id) => document.getElementById(id);
