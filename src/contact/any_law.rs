@@ -159,6 +159,9 @@ impl NormalLaw for AnyLaw {
     fn force(&self, k: &Kinematics, h: &History) -> Real {
         dispatch!(self, l => l.force(k, h))
     }
+    fn forces_into(&self, overlaps: &[Real], rate: Real, h: &History, out: &mut Vec<Real>) {
+        dispatch!(self, l => l.forces_into(overlaps, rate, h, out))
+    }
     #[inline]
     fn stiffness(&self, k: &Kinematics, h: &History) -> Real {
         dispatch!(self, l => l.stiffness(k, h))

@@ -171,6 +171,17 @@ pub trait NormalLaw {
         }
     }
 
+    /// [`NormalLaw::force`] at each of `overlaps` (m) at one rate (m/s) and one history,
+    /// N, appended to `out`: a whole branch of a curve in one call, so that a wrapper
+    /// ([`AnyLaw`]) chooses the law once, not once a point.
+    #[inline]
+    fn forces_into(&self, overlaps: &[Real], rate: Real, h: &History, out: &mut Vec<Real>)
+    where
+        Self: Sized,
+    {
+        out.extend(overlaps.iter().map(|&s| self.force(&Kinematics::moving(s, rate), h)));
+    }
+
     /// Tangent stiffness dF/ds at fixed rate and history, N/m. At the previous maximum the
     /// sign of the rate selects the branch (loading for `rate >= 0`).
     fn stiffness(&self, k: &Kinematics, h: &History) -> Real;

@@ -405,70 +405,73 @@ struct Branches<'a> {
 fn sample_curves(scene: &ImpactScene, b: &Branches<'_>, n: usize) -> Curves {
     let law = scene.law;
     let (s0, x_max, pieces) = b.loading;
-    let mut c = Curves {
-        time_s: Vec::with_capacity(n),
-        overlap_m: Vec::with_capacity(n),
-        force_n: Vec::with_capacity(n),
-        tangential_force_n: None,
-    };
     let n_load = match b.unloading {
         Some(_) if n >= 3 => n.div_ceil(2),
         Some(_) => 1,
         None => n,
     };
-    // times and overlaps first (arithmetic only), then the forces in one pass
-    if n_load == 1 {
-        push(&mut c, 0.0, s0);
-    } else {
-        let span = 0.5 * PI;
-        let mut t0 = 0.0;
-        let mut left = n_load - 1;
-        for (i, p) in pieces.iter().enumerate() {
-            // intervals of this piece in proportion to its φ-extent, at least one
-            let m = if i + 1 == pieces.len() {
-                left
-            } else {
-                let share = ((p.b - p.a) / span * (n_load - 1) as Real).round() as usize;
-                share.clamp(1, left.saturating_sub(pieces.len() - i - 1).max(1))
-            };
-            left -= m.min(left);
-            let table = cumulative_table(p.rates.len(), m + 1);
-            let (whole, h) = (p.a == 0.0 && p.b == span, 0.5 * (p.b - p.a));
-            for j in (if i == 0 { 0 } else { 1 })..=m {
-                let sin2 = if whole {
-                    table.sin2[j]
-                } else {
-                    (p.a + (p.b - p.a) * j as Real / m as Real).sin().powi(2)
-                };
-                push(&mut c, t0 + h * table.integral(j, &p.rates), s0 + x_max * sin2);
-            }
-            t0 += p.time;
-        }
+    // times and overlaps first (arithmetic only, into the final vectors), then the forces
+    let mut time_s = vec![0.0; n];
+    let mut overlap_m = vec![s0; n];
+    if n_load > 1 {
+        sample_loading(pieces, (s0, x_max), &mut time_s[..n_load], &mut overlap_m[..n_load]);
     }
     if let Some((s_p, x_m, p)) = b.unloading {
         let m = n - n_load;
         let table = cumulative_table(p.rates.len(), m + 1);
-        // from the maximum (j = m, the loading's last point) down to separation (j = 0)
-        for j in (0..m).rev() {
-            let t = b.contact_time - 0.25 * PI * table.integral(j, &p.rates);
-            push(&mut c, t.max(b.t_load), s_p + x_m * table.sin2[j]);
+        // from the maximum (j = m, the loading's last point) down to separation (j = 0):
+        // t = t_c − (π/4) ∫_{−1}^{u_j}
+        let (times, overlaps) = (&mut time_s[n_load..], &mut overlap_m[n_load..]);
+        table.integrals_into((0..m).rev(), &p.rates, b.contact_time, -0.25 * PI, times);
+        for (t, (o, j)) in times.iter_mut().zip(overlaps.iter_mut().zip((0..m).rev())) {
+            *t = t.max(b.t_load);
+            *o = s_p + x_m * table.sin2[j];
         }
     }
-    let (load, unload) = c.overlap_m.split_at(n_load.min(c.overlap_m.len()));
-    let loading = Kinematics::at(0.0);
-    c.force_n.extend(
-        load.iter()
-            .map(|&s| law.force(&Kinematics { overlap: s, ..loading }, &scene.initial_history)),
-    );
-    c.force_n.extend(
-        unload
-            .iter()
-            .map(|&s| law.force(&Kinematics::moving(s, -1.0), &b.unload_history)),
-    );
-    c
+    let (load, unload) = overlap_m.split_at(n_load.min(n));
+    let mut force_n = Vec::with_capacity(n);
+    law.forces_into(load, 0.0, &scene.initial_history, &mut force_n);
+    law.forces_into(unload, -1.0, &b.unload_history, &mut force_n);
+    Curves {
+        time_s,
+        overlap_m,
+        force_n,
+        tangential_force_n: None,
+    }
 }
 
-fn push(c: &mut Curves, t: Real, s: Real) {
-    c.time_s.push(t);
-    c.overlap_m.push(s);
+/// The loading branch's times and overlaps at `time.len()` ≥ 2 points equally spaced in φ
+/// over its pieces (each piece's share in proportion to its φ-extent, at least one
+/// interval), from the contact (t = 0) to the maximum.
+fn sample_loading(pieces: &[Piece], (s0, x_max): (Real, Real), time: &mut [Real], overlap: &mut [Real]) {
+    let span = 0.5 * PI;
+    let intervals = time.len() - 1;
+    let (mut t0, mut left, mut at) = (0.0, intervals, 0);
+    for (i, p) in pieces.iter().enumerate() {
+        let m = if i + 1 == pieces.len() {
+            left
+        } else {
+            let share = ((p.b - p.a) / span * intervals as Real).round() as usize;
+            share.clamp(1, left.saturating_sub(pieces.len() - i - 1).max(1))
+        };
+        left -= m.min(left);
+        let table = cumulative_table(p.rates.len(), m + 1);
+        let first = if i == 0 { 0 } else { 1 };
+        let count = (m + 1 - first).min(time.len() - at);
+        let h = 0.5 * (p.b - p.a);
+        let rows = first..first + count;
+        table.integrals_into(rows.clone(), &p.rates, t0, h, &mut time[at..at + count]);
+        let out = &mut overlap[at..at + count];
+        if p.a == 0.0 && p.b == span {
+            for (o, j) in out.iter_mut().zip(rows) {
+                *o = s0 + x_max * table.sin2[j];
+            }
+        } else {
+            for (o, j) in out.iter_mut().zip(rows) {
+                *o = s0 + x_max * (p.a + (p.b - p.a) * j as Real / m as Real).sin().powi(2);
+            }
+        }
+        at += count;
+        t0 += p.time;
+    }
 }

@@ -57,22 +57,74 @@ impl CumulativeTable {
     #[inline]
     pub fn integral(&self, j: usize, values: &[Real]) -> Real {
         let row = &self.weights[j * self.n..(j + 1) * self.n];
-        // four independent sums: no chain of dependent additions (and room for SIMD)
-        let mut acc = [0.0; 4];
-        let (rows, values4) = (row.chunks_exact(4), values.chunks_exact(4));
-        let tail: Real = rows
-            .remainder()
-            .iter()
-            .zip(values4.remainder())
-            .map(|(w, f)| w * f)
-            .sum();
-        for (w, f) in rows.zip(values4) {
-            for l in 0..4 {
-                acc[l] += w[l] * f[l];
+        match (<&[Real; 24]>::try_from(row), <&[Real; 24]>::try_from(values)) {
+            // the curve's rule (energy-quadrature's 24 nodes): unrolled at compile time
+            (Ok(w), Ok(f)) => dot_fixed(w, f),
+            _ => dot(row, values),
+        }
+    }
+
+    /// t0 + h ∫_{−1}^{u_j} f for j in `rows`, written to `out` in the order of `rows`
+    /// (one pass, no allocation; `out.len()` values).
+    #[inline]
+    pub fn integrals_into(
+        &self,
+        rows: impl Iterator<Item = usize>,
+        values: &[Real],
+        t0: Real,
+        h: Real,
+        out: &mut [Real],
+    ) {
+        const N: usize = 24;
+        match <&[Real; N]>::try_from(values) {
+            // the curve's rule: the rows' length known at compile time, the loop unrolled
+            Ok(f) if self.n == N => {
+                let rows_n = self.weights.as_chunks::<N>().0;
+                for (o, j) in out.iter_mut().zip(rows) {
+                    *o = t0 + h * dot_fixed(&rows_n[j], f);
+                }
+            }
+            _ => {
+                for (o, j) in out.iter_mut().zip(rows) {
+                    *o = t0 + h * self.integral(j, values);
+                }
             }
         }
-        (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
     }
+}
+
+/// Σ w_k f_k with four independent sums (no chain of dependent additions, room for SIMD).
+#[inline]
+fn dot(row: &[Real], values: &[Real]) -> Real {
+    let mut acc = [0.0; 4];
+    let (rows, values4) = (row.chunks_exact(4), values.chunks_exact(4));
+    let tail: Real = rows
+        .remainder()
+        .iter()
+        .zip(values4.remainder())
+        .map(|(w, f)| w * f)
+        .sum();
+    for (w, f) in rows.zip(values4) {
+        for l in 0..4 {
+            acc[l] += w[l] * f[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// Σ w_k f_k for a length known at compile time (a multiple of 4): two pairs of sums, the
+/// lanes of two-wide vector registers (summed pairwise so that no lane is shuffled).
+#[inline(always)]
+fn dot_fixed<const N: usize>(w: &[Real; N], f: &[Real; N]) -> Real {
+    let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+    for i in (0..N).step_by(4) {
+        for l in 0..2 {
+            a[l] += w[i + l] * f[i + l];
+            b[l] += w[i + 2 + l] * f[i + 2 + l];
+        }
+    }
+    let s = [a[0] + b[0], a[1] + b[1]];
+    s[0] + s[1]
 }
 
 /// P_0(x) … P_n(x).
@@ -135,5 +187,20 @@ mod tests {
         let values: Vec<Real> = rule(12).nodes.iter().map(|x| x.powi(11)).collect();
         assert!((t.integral(6, &values) - (0.5f64.powi(12) - 1.0) / 12.0).abs() < 1e-15);
         assert!((t.sin2[8] - 1.0).abs() < 1e-15 && t.sin2[0] == 0.0);
+    }
+
+    #[test]
+    fn the_unrolled_rows_of_the_curve_rule_are_running_integrals() {
+        // 24 nodes (the unrolled path): ∫_{−1}^{u} e^x dx = e^u − e^{−1} on 101 points,
+        // written in reverse order, scaled and offset
+        let t = CumulativeTable::new(24, 101);
+        let values: Vec<Real> = rule(24).nodes.iter().map(|x| x.exp()).collect();
+        let mut out = vec![0.0; 101];
+        t.integrals_into((0..101).rev(), &values, 2.0, -0.5, &mut out);
+        for (i, o) in out.iter().enumerate() {
+            let u = -1.0 + 2.0 * (100 - i) as Real / 100.0;
+            let exact = 2.0 - 0.5 * (u.exp() - (-1.0f64).exp());
+            assert!((o - exact).abs() < 1e-14, "{u}: {o} vs {exact}");
+        }
     }
 }
