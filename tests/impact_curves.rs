@@ -3,10 +3,14 @@
 //! (the energy balance ½m ṡ² = ½m v² − (4/15)E*... written out; integrated here by a
 //! composite Simpson rule of the test's own), and the kinked laws' curves on their laws.
 
+use granulab::contact::elastic_perfectly_plastic::ElasticPerfectlyPlastic;
 use granulab::contact::elastic_plastic::ElasticPlastic;
 use granulab::contact::geometry::sphere_mass;
 use granulab::contact::hertz::Hertz;
+use granulab::contact::plastic::Plastic;
+use granulab::contact::power_law_plastic::{PowerLawPlastic, PowerUnloading};
 use granulab::contact::unloading::Unloading;
+use granulab::contact::walton_braun::WaltonBraun;
 use granulab::contact::yield_point::YieldPoint;
 use granulab::contact::{AnyLaw, History, Kinematics, NormalLaw};
 use granulab::impact::{ImpactScene, MethodChoice, SolverOptions, simulate};
@@ -97,4 +101,104 @@ fn kinked_law_curves_follow_the_law_on_both_branches() {
     // the overlap rises to s_max and falls to the permanent overlap
     assert!((c.overlap_m[99] - r.max_overlap_m).abs() < 1e-15 * r.max_overlap_m);
     assert!((c.overlap_m[199] - r.permanent_overlap_m).abs() < 1e-12 * r.max_overlap_m);
+}
+
+/// The overlaps s(t_i) at the given times by RK4 on m s̈ = −F(s, ṡ, history) (the history
+/// advanced after every step), at most `t_end/steps` a step, landing on each t_i.
+fn rk4_overlaps(law: &AnyLaw, m: f64, v0: f64, times: &[f64], steps: f64) -> Vec<f64> {
+    let dt_max = times[times.len() - 1] / steps;
+    let mut h = History::default();
+    let (mut s, mut v, mut t) = (0.0f64, v0, 0.0f64);
+    let acc = |s: f64, v: f64, h: &History| -law.force(&Kinematics::moving(s, v), h) / m;
+    let mut out = Vec::with_capacity(times.len());
+    for &ti in times {
+        let k = ((ti - t) / dt_max).ceil().max(1.0) as usize;
+        let dt = (ti - t) / k as f64;
+        for _ in 0..k {
+            let (s1, v1) = (s, v);
+            let a1 = acc(s1, v1, &h);
+            let (s2, v2) = (s + 0.5 * dt * v1, v + 0.5 * dt * a1);
+            let a2 = acc(s2, v2, &h);
+            let (s3, v3) = (s + 0.5 * dt * v2, v + 0.5 * dt * a2);
+            let a3 = acc(s3, v3, &h);
+            let (s4, v4) = (s + dt * v3, v + dt * a3);
+            let a4 = acc(s4, v4, &h);
+            s += dt / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+            v += dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+            law.advance(&Kinematics::moving(s, v), &mut h);
+        }
+        t = ti;
+        out.push(s);
+    }
+    out
+}
+
+#[test]
+fn rate_independent_law_curves_follow_an_independent_time_integration() {
+    // Every rate-independent law's 200-point curve against the test's own RK4 in time
+    // (2·10⁵ steps a contact; it agrees to 2e-13 s_max): the overlap at each of the curve's
+    // times within 1e-11 s_max (times 3e-8 late, what 12 nodes a branch leave, show as
+    // 2e-8 to 9e-8 s_max here), and the force on the law's branch at the curve's overlap.
+    let y = YieldPoint::new(E_STAR, R, 700e6).unwrap();
+    let laws = [
+        ("hertz", AnyLaw::Hertz(Hertz::new(E_STAR, R).unwrap())),
+        (
+            "elastic-plastic",
+            AnyLaw::ElasticPlastic(ElasticPlastic::new(y, Unloading::Hertzian).unwrap()),
+        ),
+        (
+            "elastic-perfectly-plastic",
+            AnyLaw::ElasticPerfectlyPlastic(ElasticPerfectlyPlastic::new(y, Unloading::Hertzian).unwrap()),
+        ),
+        (
+            "plastic, linear unloading",
+            AnyLaw::Plastic(Plastic::new(R, 110e6, Unloading::Linear { stiffness: 4e6 }).unwrap()),
+        ),
+        (
+            "walton-braun",
+            AnyLaw::WaltonBraun(WaltonBraun::new(1.819e6, 3.368e6).unwrap()),
+        ),
+        (
+            "power-law plastic, Hertzian unloading",
+            AnyLaw::PowerLawPlastic(
+                PowerLawPlastic::new(
+                    R,
+                    110e6,
+                    1.3,
+                    PowerUnloading::Hertzian {
+                        e_star: E_STAR,
+                        modulus_exponent: 0.0,
+                    },
+                )
+                .unwrap(),
+            ),
+        ),
+    ];
+    let m = sphere_mass(2.0 * R, 1040.0);
+    for (name, law) in laws {
+        let v = 5.0;
+        let scene = ImpactScene::normal(law, m, R, v).unwrap();
+        let r = simulate(&scene, &options(200)).unwrap();
+        assert_eq!(r.solver.method, "energy-quadrature", "{name}");
+        let c = r.curve.as_ref().unwrap();
+        assert!(c.time_s.windows(2).all(|w| w[1] > w[0]), "{name}: times increase");
+        let rk4 = rk4_overlaps(&law, m, v, &c.time_s, 2e5);
+        let mut h = History::default();
+        law.advance(&Kinematics::moving(r.max_overlap_m, -0.0), &mut h);
+        for i in 0..200 {
+            let s = c.overlap_m[i];
+            assert!(
+                (s - rk4[i]).abs() < 1e-11 * r.max_overlap_m,
+                "{name} #{i}: s {s} vs RK4 {} (t = {})",
+                rk4[i],
+                c.time_s[i]
+            );
+            let f = if i < 100 {
+                law.force(&Kinematics::at(s), &History::default())
+            } else {
+                law.force(&Kinematics::moving(s, -1.0), &h)
+            };
+            assert!((c.force_n[i] - f).abs() <= 1e-12 * r.max_force_n, "{name} #{i}");
+        }
+    }
 }
