@@ -3,6 +3,7 @@
 
 pub mod body;
 pub mod compression;
+pub mod compression_analysis;
 pub mod compression_fit;
 pub mod compression_hardening;
 pub mod compute;
@@ -65,7 +66,11 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("post", "/api/v1/work-precision", post(work_precision::post)),
         ("post", "/api/v1/compression", post(compression::post)),
         ("post", "/api/v1/compression/series", post(compression::post_series)),
-        ("post", "/api/v1/compression/analysis", post(compression::post_analysis)),
+        (
+            "post",
+            "/api/v1/compression/analysis",
+            post(compression_analysis::post_analysis),
+        ),
         ("post", "/api/v1/compression/fit", post(compression_fit::post)),
         ("post", "/api/v1/drop", post(drop::post)),
         ("post", "/api/v1/dem-export", post(dem_export::post)),
