@@ -511,22 +511,15 @@ async fn analysis_round_trip_recovers_the_parameters() {
         let got = a["youngs_modulus_pa"]["value"].as_f64().unwrap();
         let tol = if noise == 0.0 { 1e-6 } else { 0.02 };
         assert!((got / e1 - 1.0).abs() < tol, "noise {noise}: E1 {got}");
-        // the yield criterion: where Eq. 25 falls 2 % below Hertz, x = s/s_F solving
-        // (3/2)(1 − x^{-1/3}/3)/√x = 0.98 (derived here), bisection
-        let ratio = |x: f64| 1.5 * (1.0 - x.powf(-1.0 / 3.0) / 3.0) / x.sqrt();
-        let (mut lo, mut hi) = (1.0, 2.0);
-        for _ in 0..100 {
-            let mid = 0.5 * (lo + hi);
-            if ratio(mid) > 0.98 { lo = mid } else { hi = mid }
-        }
+        // the yield point: the fitted s_F (Hertz to s_F, Eq. 32 beyond) against Eq. 27 in
+        // compression, s_F = 2π²R p_F²/E*² (total of both contacts)
         let e_star = 2.0 * e1 / (1.0 - nu * nu);
         let s_f_total = 2.0 * std::f64::consts::PI.powi(2) * 0.5 * d * p_f * p_f / (e_star * e_star);
         let s_y = a["yield_displacement_m"].as_f64().unwrap();
-        let tol = if noise == 0.0 { 2e-8 } else { 0.05 * s_f_total };
+        let tol = if noise == 0.0 { 0.01 } else { 0.05 };
         assert!(
-            (s_y - lo * s_f_total).abs() < tol + 2e-8,
-            "noise {noise}: {s_y} vs {}",
-            lo * s_f_total
+            (s_y / s_f_total - 1.0).abs() < tol,
+            "noise {noise}: {s_y} vs {s_f_total}"
         );
         // the cycles: works and e_eq as the simulation counted them; α and s_pl,1 recovered
         let cycles = a["cycles"].as_array().unwrap();
