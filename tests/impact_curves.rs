@@ -143,11 +143,11 @@ fn rate_independent_law_curves_follow_an_independent_time_integration() {
     let laws = [
         ("hertz", AnyLaw::Hertz(Hertz::new(E_STAR, R).unwrap())),
         (
-            "elastic-plastic",
+            "elastic_plastic",
             AnyLaw::ElasticPlastic(ElasticPlastic::new(y, Unloading::Hertzian).unwrap()),
         ),
         (
-            "elastic-perfectly-plastic",
+            "elastic_perfectly_plastic",
             AnyLaw::ElasticPerfectlyPlastic(ElasticPerfectlyPlastic::new(y, Unloading::Hertzian).unwrap()),
         ),
         (
@@ -155,7 +155,7 @@ fn rate_independent_law_curves_follow_an_independent_time_integration() {
             AnyLaw::Plastic(Plastic::new(R, 110e6, Unloading::Linear { stiffness: 4e6 }).unwrap()),
         ),
         (
-            "walton-braun",
+            "walton_braun",
             AnyLaw::WaltonBraun(WaltonBraun::new(1.819e6, 3.368e6).unwrap()),
         ),
         (
@@ -179,7 +179,7 @@ fn rate_independent_law_curves_follow_an_independent_time_integration() {
         let v = 5.0;
         let scene = ImpactScene::normal(law, m, R, v).unwrap();
         let r = simulate(&scene, &options(200)).unwrap();
-        assert_eq!(r.solver.method, "energy-quadrature", "{name}");
+        assert_eq!(r.solver.method, "energy_quadrature", "{name}");
         let c = r.curve.as_ref().unwrap();
         assert!(c.time_s.windows(2).all(|w| w[1] > w[0]), "{name}: times increase");
         let rk4 = rk4_overlaps(&law, m, v, &c.time_s, 2e5);
