@@ -700,3 +700,123 @@ async fn the_papers_plate_is_too_thin_for_zeolites_at_half_a_metre_per_second() 
             .any(|w| w.as_str().unwrap().starts_with("the plate"))
     );
 }
+
+/// Issue 22, defect 6: the rig's inputs are refused at the field the user sent, with the
+/// reason in words; defaults follow the fields they depend on.
+#[tokio::test]
+async fn the_rigs_inputs_are_refused_at_the_fields_sent() {
+    let cases = [
+        // a fluid denser than the granule (1140 kg/m³): it would float, not fall
+        (
+            json!({"material": "zeolite-4a", "air": {"density_kg_m3": 1900, "viscosity_pa_s": 1e-3}}),
+            "/air/density_kg_m3",
+            "at least as dense as the granule",
+        ),
+        (
+            json!({"material": "zeolite-4a", "impact_velocity_m_per_s": 2, "air": {"density_kg_m3": 1140, "viscosity_pa_s": 1e-3}}),
+            "/air/density_kg_m3",
+            "floats",
+        ),
+        // a viscosity below any gas (the drag's Reynolds number underflowed)
+        (
+            json!({"material": "zeolite-13x-table6", "air": {"density_kg_m3": 5e-324, "viscosity_pa_s": 5e-324}}),
+            "/air/viscosity_pa_s",
+            "out of range",
+        ),
+        // a fluid so viscous that the fall (Stokes settling, 1239 s) misses the flight limit
+        (
+            json!({"material": "zeolite-4a", "air": {"density_kg_m3": 1000, "viscosity_pa_s": 5}}),
+            "/air/viscosity_pa_s",
+            "settles at about",
+        ),
+        // a 10 µm granule settles in the library's air too slowly for a 0.1 m fall
+        (
+            json!({"diameter_m": 1e-5, "density_kg_m3": 2000, "law": {"type": "hertz", "youngs_modulus_pa": 1e9, "poisson_ratio": 0.25}}),
+            "/diameter_m",
+            "settles at about",
+        ),
+        (
+            json!({"material": "gamma-alumina", "height_m": 1e-12}),
+            "/height_m",
+            "air cushion",
+        ),
+        (
+            json!({"material": "gamma-alumina", "impact_velocity_m_per_s": 1e-143}),
+            "/impact_velocity_m_per_s",
+            "air cushion",
+        ),
+        (
+            json!({"material": "gamma-alumina", "camera": {"fps": 1e5, "exposure_s": 1e-4}}),
+            "/camera/exposure_s",
+            "longer than one frame period",
+        ),
+    ];
+    for (body, pointer, words) in cases {
+        let (s, v) = post("/api/v1/drop", &body).await;
+        assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{body}: {v}");
+        assert_eq!(v["errors"][0]["field"], pointer, "{body}: {v}");
+        let message = v["errors"][0]["message"].as_str().unwrap();
+        assert!(message.contains(words), "{body}: {message}");
+    }
+    let (s, v) = post(
+        "/api/v1/drop/sweep",
+        &json!({"material": "zeolite-4a", "sweep": {"velocities_m_per_s": [4.0, 5e-324]}}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(v["errors"][0]["field"], "/sweep/velocities_m_per_s/1");
+    // at 200 000 fps the default exposure is one frame period (5 µs), not a refusal at a
+    // field never sent
+    let (s, v) = post(
+        "/api/v1/drop",
+        &json!({"material": "zeolite-4a", "camera": {"fps": 2e5}, "frames": false, "trajectory_points": 2}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["model"]["camera"]["exposure_s"], 5e-6);
+}
+
+/// A count written `139.0` is the whole number 139 on every drop route, inside the
+/// camera too (schemathesis found `/camera/height_px`, `/camera/fit_frames`, `/max_drops`
+/// refused).
+#[tokio::test]
+async fn whole_numbers_written_with_a_fraction_count_on_the_drop_routes() {
+    let camera = json!({"fit_frames": 10.0, "height_px": 256.0, "width_px": 512.0, "seed": 3.0});
+    let (s, v) = post(
+        "/api/v1/drop",
+        &json!({"material": "zeolite-4a", "camera": camera, "frames": false, "trajectory_points": 2.0}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["model"]["camera"]["fit_frames"], 10);
+    assert_eq!(v["model"]["camera"]["height_px"], 256);
+    let (s, v) = post(
+        "/api/v1/drop/series",
+        &json!({"material": "zeolite-4a", "camera": camera, "valid_drops": 3.0, "max_drops": 30.0}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let (s, v) = post(
+        "/api/v1/drop/sweep",
+        &json!({"material": "zeolite-4a", "camera": camera, "sweep": {"velocities_m_per_s": [1, 2.0]}}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let (s, _, b) = post_json(
+        "/api/v1/drop/frames",
+        &json!({"material": "zeolite-4a", "camera": camera, "frames_png": {"around_impact": 2.0, "tile_px": 64.0}})
+            .to_string(),
+        "application/json",
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    assert!(b.starts_with(b"\x89PNG"));
+    // the wrong shape is named in words
+    let (s, v) = post("/api/v1/drop", &json!({"material": "zeolite-4a", "camera": 5})).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(v["errors"][0]["field"], "/camera");
+    assert_eq!(
+        v["errors"][0]["message"],
+        "must be an object, true or false, got the number 5"
+    );
+}

@@ -22,10 +22,10 @@ pub fn drop_error(e: DropError) -> ApiError {
     match e {
         DropError::Impact(i) => super::impact_request::engine_error(i),
         DropError::Scene(l) => ApiError::field(super::impact_request::law_pointer(l.parameter), l.to_string()),
-        DropError::Flight(why) => ApiError::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "Flight not computed",
-            format!("the flight's integration stopped: {why}"),
+        // only a flight through a fluid is integrated (in vacuum it is a parabola)
+        DropError::Flight(why) => ApiError::field(
+            "/air",
+            format!("the flight through this fluid was not computed: {why}; choose a less viscous or lighter fluid"),
         ),
     }
 }

@@ -2,10 +2,11 @@
 //! checked (every problem at once, each with its JSON pointer), the model sized to the
 //! scene by the rig's effect estimates, and turned into a drop.
 
+use super::drop_fields::{AirChoice, CameraChoice, PlateKind, Target};
 use super::error::{ApiError, FieldError};
 use super::impact_request::{TangentialSpec, law_pointer, preset_by_id};
 use super::law_echo::law_json;
-use super::law_parse::{describe, parse_law};
+use super::law_parse::parse_law;
 use super::validate::Checker;
 use crate::contact::assembly::{Granule, Partner, PresetValues, assemble};
 use crate::contact::geometry::ElasticBody;
@@ -18,6 +19,9 @@ use crate::math::{GRAVITY, Real, readable};
 use crate::rigs::drop::camera::Camera;
 use crate::rigs::drop::effects::{Decision, Effect, Scene, decide, impact_estimates, law_yields, yield_velocity_of};
 use crate::rigs::drop::flight::{Body, Fluid};
+use crate::rigs::drop::inputs::{
+    FluidProblem, MIN_HEIGHT_M, MIN_IMPACT_SPEED_M_PER_S, check_flight, check_fluid, default_exposure_s,
+};
 use crate::rigs::drop::plate::{Plate, PlateMaterial};
 use crate::rigs::drop::presets::calibration;
 use crate::rigs::drop::{Drop, Filming, Release};
@@ -100,15 +104,15 @@ pub struct DropRequest {
     /// Impact speed, m/s (instead of a height: no fall is simulated).
     pub impact_velocity_m_per_s: Option<f64>,
     /// `"air"` (default, the library's), `"vacuum"` or {density_kg_m3, viscosity_pa_s}.
-    pub air: Option<Value>,
+    pub air: Option<AirChoice>,
     /// g, m/s² (default 9.81).
     pub gravity_m_per_s2: Option<f64>,
     /// The target plate.
-    pub target: Option<Value>,
+    pub target: Option<Target>,
     /// Tangential law (default: the preset's fitted μ; frictionless without a preset).
     pub tangential: Option<TangentialSpec>,
     /// The camera, or `false`.
-    pub camera: Option<Value>,
+    pub camera: Option<CameraChoice>,
     /// Relative tolerance of the model's reduction (default 1e-3).
     pub tolerance: Option<f64>,
     /// `reduced` (default) or `full`.
@@ -229,7 +233,7 @@ impl LawSource {
     }
 }
 
-fn air(v: Option<&Value>, c: &mut Checker) -> (Option<Fluid>, Value) {
+fn air(v: Option<&AirChoice>, c: &mut Checker) -> (Option<Fluid>, Value) {
     let lib = &library().air;
     let default = Fluid {
         density: lib.density.value,
@@ -238,47 +242,16 @@ fn air(v: Option<&Value>, c: &mut Checker) -> (Option<Fluid>, Value) {
     let echo = |f: &Fluid, name: &str| json!({"name": name, "density_kg_m3": f.density, "viscosity_pa_s": f.viscosity});
     match v {
         None => (Some(default), echo(&default, "air at 25 °C (the library's, default)")),
-        Some(Value::String(s)) if s == "air" => (Some(default), echo(&default, "air at 25 °C (the library's)")),
-        Some(Value::String(s)) if s == "vacuum" => (None, json!({"name": "vacuum"})),
-        Some(Value::Object(map)) => {
-            for k in map
-                .keys()
-                .filter(|k| !["density_kg_m3", "viscosity_pa_s"].contains(&k.as_str()))
-            {
-                c.push(
-                    &format!("/air/{k}"),
-                    "is not a field of the air; its fields: density_kg_m3, viscosity_pa_s",
-                );
-            }
-            let mut num = |k: &str, lo: f64, hi: f64| match map.get(k) {
-                Some(Value::Number(n)) => c.range(&format!("/air/{k}"), n.as_f64().unwrap_or(f64::NAN), lo, hi, true),
-                Some(other) => {
-                    c.push(
-                        &format!("/air/{k}"),
-                        format!("must be a number, got {}", describe(other)),
-                    );
-                    1.0
-                }
-                None => {
-                    c.push(&format!("/air/{k}"), "is required for a fluid of your own");
-                    1.0
-                }
-            };
+        Some(AirChoice::Air) => (Some(default), echo(&default, "air at 25 °C (the library's)")),
+        Some(AirChoice::Vacuum) => (None, json!({"name": "vacuum"})),
+        Some(AirChoice::Fluid(f)) => {
+            // the rig's plausibility (density below the granule's, viscosity in range)
+            // is checked once the granule is known
             let f = Fluid {
-                density: num("density_kg_m3", 0.0, 2000.0),
-                viscosity: num("viscosity_pa_s", 0.0, 10.0),
+                density: c.range("/air/density_kg_m3", f.density_kg_m3, 0.0, 2000.0, true),
+                viscosity: c.range("/air/viscosity_pa_s", f.viscosity_pa_s, 0.0, 10.0, true),
             };
             (Some(f), echo(&f, "as given"))
-        }
-        Some(other) => {
-            c.push(
-                "/air",
-                format!(
-                    "must be \"air\", \"vacuum\" or an object with density_kg_m3 and viscosity_pa_s, got {}",
-                    describe(other)
-                ),
-            );
-            (None, Value::Null)
         }
     }
 }
@@ -286,7 +259,7 @@ fn air(v: Option<&Value>, c: &mut Checker) -> (Option<Fluid>, Value) {
 /// The target: `{type, inclination_deg, thickness_m, width_m}` with `type` `steel`
 /// (default), `rigid` or an elastic body `{youngs_modulus_pa, poisson_ratio,
 /// density_kg_m3}`; a bare string is the type.
-fn target(v: Option<&Value>, c: &mut Checker) -> (Plate, Partner, Value) {
+fn target(v: Option<&Target>, c: &mut Checker) -> (Plate, Partner, Value) {
     let lib = &library().target;
     let steel = lib.elastic_body();
     let mut plate = Plate {
@@ -300,68 +273,20 @@ fn target(v: Option<&Value>, c: &mut Checker) -> (Plate, Partner, Value) {
     };
     let mut partner = Partner::Wall(steel);
     let mut name = "the rig's hardened steel plate (E = 210 GPa, ν = 0.25, ρ = 7850 kg/m³)".to_string();
-    let map = match v {
-        None => serde_json::Map::new(),
-        Some(Value::String(s)) => {
-            let mut m = serde_json::Map::new();
-            m.insert("type".into(), Value::String(s.clone()));
-            m
-        }
-        Some(Value::Object(m)) => m.clone(),
-        Some(other) => {
-            c.push(
-                "/target",
-                format!("must be an object or \"steel\"/\"rigid\", got {}", describe(other)),
-            );
-            serde_json::Map::new()
-        }
-    };
-    const KNOWN: [&str; 4] = ["type", "inclination_deg", "thickness_m", "width_m"];
-    for k in map.keys().filter(|k| !KNOWN.contains(&k.as_str())) {
-        c.push(
-            &format!("/target/{k}"),
-            "is not a field of the target; its fields: type, inclination_deg, thickness_m, width_m",
-        );
-    }
-    match map.get("type") {
-        None => {}
-        Some(Value::String(s)) if s == "steel" => {}
-        Some(Value::String(s)) if s == "rigid" => {
+    let spec = v.map(|t| t.0).unwrap_or_default();
+    match spec.kind {
+        None | Some(PlateKind::Steel) => {}
+        Some(PlateKind::Rigid) => {
             plate.material = PlateMaterial::Rigid;
             partner = Partner::Rigid;
             name = "a rigid plate".into();
         }
-        Some(Value::Object(body)) => {
-            for k in body
-                .keys()
-                .filter(|k| !["youngs_modulus_pa", "poisson_ratio", "density_kg_m3"].contains(&k.as_str()))
-            {
-                c.push(
-                    &format!("/target/type/{k}"),
-                    "is not a field of an elastic plate; its fields: youngs_modulus_pa, poisson_ratio, density_kg_m3",
-                );
-            }
-            let mut num = |k: &str, lo: f64, hi: f64, open: bool| match body.get(k) {
-                Some(Value::Number(n)) => c.range(
-                    &format!("/target/type/{k}"),
-                    n.as_f64().unwrap_or(f64::NAN),
-                    lo,
-                    hi,
-                    open,
-                ),
-                _ => {
-                    c.push(
-                        &format!("/target/type/{k}"),
-                        "is required for an elastic plate (a number)",
-                    );
-                    1.0
-                }
-            };
+        Some(PlateKind::Elastic(e)) => {
             let b = ElasticBody {
-                youngs_modulus: num("youngs_modulus_pa", 1e6, 1e13, false),
-                poisson_ratio: num("poisson_ratio", 0.0, 0.4999, false),
+                youngs_modulus: c.range("/target/type/youngs_modulus_pa", e.youngs_modulus_pa, 1e6, 1e13, false),
+                poisson_ratio: c.range("/target/type/poisson_ratio", e.poisson_ratio, 0.0, 0.4999, false),
             };
-            let density = num("density_kg_m3", 1.0, 30_000.0, true);
+            let density = c.range("/target/type/density_kg_m3", e.density_kg_m3, 1.0, 30_000.0, true);
             plate.material = PlateMaterial::Elastic { body: b, density };
             partner = Partner::Wall(b);
             name = format!(
@@ -370,29 +295,21 @@ fn target(v: Option<&Value>, c: &mut Checker) -> (Plate, Partner, Value) {
                 readable(b.poisson_ratio)
             );
         }
-        Some(other) => c.push(
-            "/target/type",
-            format!(
-                "must be \"steel\", \"rigid\" or an elastic body object, got {}",
-                describe(other)
-            ),
-        ),
     }
-    let mut num = |k: &str, default: f64, lo: f64, hi: f64, open: bool| match map.get(k) {
-        None => default,
-        Some(Value::Number(n)) => c.range(&format!("/target/{k}"), n.as_f64().unwrap_or(f64::NAN), lo, hi, open),
-        Some(other) => {
-            c.push(
-                &format!("/target/{k}"),
-                format!("must be a number, got {}", describe(other)),
-            );
-            default
-        }
-    };
-    let inclination = num("inclination_deg", 0.0, 0.0, 80.0, false);
+    let inclination = c.range(
+        "/target/inclination_deg",
+        spec.inclination_deg.unwrap_or(0.0),
+        0.0,
+        80.0,
+        false,
+    );
     plate.inclination = inclination.to_radians();
-    plate.thickness = num("thickness_m", plate.thickness, 1e-4, 10.0, false);
-    plate.width = num("width_m", plate.width, 1e-3, 100.0, false);
+    if let Some(t) = spec.thickness_m {
+        plate.thickness = c.range("/target/thickness_m", t, 1e-4, 10.0, false);
+    }
+    if let Some(w) = spec.width_m {
+        plate.width = c.range("/target/width_m", w, 1e-3, 100.0, false);
+    }
     let echo = json!({
         "type": name,
         "inclination_deg": inclination,
@@ -402,29 +319,11 @@ fn target(v: Option<&Value>, c: &mut Checker) -> (Plate, Partner, Value) {
     (plate, partner, echo)
 }
 
-fn camera(v: Option<&Value>, c: &mut Checker) -> Option<(Filming, Value)> {
-    let spec: CameraSpec = match v {
-        None | Some(Value::Bool(true)) => CameraSpec::default(),
-        Some(Value::Bool(false)) => return None,
-        Some(obj @ Value::Object(_)) => match serde_path_to_error::deserialize::<_, CameraSpec>(obj.clone()) {
-            Ok(s) => s,
-            Err(e) => {
-                let path = super::error::pointer(&e.path().to_string());
-                let at = obj.pointer(&path);
-                c.push(
-                    &format!("/camera{path}"),
-                    super::json::plain(&e.inner().to_string(), at.map(super::law_parse::describe)),
-                );
-                return None;
-            }
-        },
-        Some(other) => {
-            c.push(
-                "/camera",
-                format!("must be an object, true or false, got {}", describe(other)),
-            );
-            return None;
-        }
+fn camera(v: Option<&CameraChoice>, c: &mut Checker) -> Option<(Filming, Value)> {
+    let spec = match v {
+        None | Some(CameraChoice::On(true)) => CameraSpec::default(),
+        Some(CameraChoice::On(false)) => return None,
+        Some(CameraChoice::Spec(s)) => *s,
     };
     let d = Camera::default();
     let fps = c.range("/camera/fps", spec.fps.unwrap_or(d.fps), 1.0, 1e6, false);
@@ -455,13 +354,22 @@ fn camera(v: Option<&Value>, c: &mut Checker) -> Option<(Filming, Value)> {
         1e-2,
         false,
     );
-    let exposure = c.range(
-        "/camera/exposure_s",
-        spec.exposure_s.unwrap_or(d.exposure_s),
-        0.0,
-        1.0 / fps.max(1e-300),
-        false,
-    );
+    // the default exposure follows the frame rate (at most one frame period)
+    let exposure = match spec.exposure_s {
+        Some(x) if x > 1.0 / fps && x.is_finite() => {
+            c.push(
+                "/camera/exposure_s",
+                format!(
+                    "{} s is longer than one frame period (1/fps = {} s): an exposure ends before the next frame",
+                    readable(x),
+                    readable(1.0 / fps)
+                ),
+            );
+            x
+        }
+        Some(x) => c.range("/camera/exposure_s", x, 0.0, 1.0, false),
+        None => default_exposure_s(fps),
+    };
     let noise = c.range("/camera/noise", spec.noise.unwrap_or(d.noise), 0.0, 50.0, false);
     // by default the fits span 2.5 ms of flight on each side (10 frames at 4000 fps)
     let fit = spec
@@ -514,6 +422,44 @@ fn camera(v: Option<&Value>, c: &mut Checker) -> Option<(Filming, Value)> {
     ))
 }
 
+/// Why the rig starts at 1 mm, in words.
+pub const HEIGHT_REASON: &str = "below 1 mm the air cushion between the granule and the plate and the granule's own size govern the approach, and the camera sees no fall to fit";
+/// Why the rig starts at 1 cm/s, in words.
+pub const SPEED_REASON: &str =
+    "slower approaches are governed by the air cushion (squeeze film) and adhesion, which the rig does not model";
+
+/// A height or speed of the rig: at least `min` (with the reason), at most 100.
+pub fn at_least(c: &mut Checker, field: &str, v: f64, min: f64, why: &str) -> f64 {
+    if v.is_finite() && v < min {
+        c.push(
+            field,
+            format!("{} is below the rig's smallest, {}: {why}", readable(v), readable(min)),
+        );
+        return v;
+    }
+    c.range(field, v, min, 100.0, false)
+}
+
+/// The rig's refusal of a fluid, at the field the user sent.
+fn fluid_problem(req: &DropRequest, p: FluidProblem) -> ApiError {
+    let own = matches!(req.air, Some(AirChoice::Fluid(_)));
+    let (field, message) = match p {
+        FluidProblem::Density(m) if own => ("/air/density_kg_m3", m),
+        FluidProblem::Viscosity(m) if own => ("/air/viscosity_pa_s", m),
+        FluidProblem::Density(m) | FluidProblem::Viscosity(m) => {
+            let sent = [
+                ("/air", req.air.is_some()),
+                ("/diameter_m", req.diameter_m.is_some()),
+                ("/density_kg_m3", req.density_kg_m3.is_some()),
+                ("/height_m", req.height_m.is_some()),
+            ];
+            let field = sent.iter().find(|(_, s)| *s).map_or("/air", |(f, _)| *f);
+            (field, format!("in the library's air: {m}"))
+        }
+    };
+    ApiError::field(field, message)
+}
+
 /// Validate a request and size the model, without computing.
 pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
     let preset = req.material.as_deref().map(preset_by_id).transpose()?;
@@ -539,9 +485,14 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
         false,
     );
     let release = match (req.height_m, req.impact_velocity_m_per_s) {
-        // below 1 mm a release is no free fall (the granule's size and the air cushion govern)
-        (Some(h), None) => Release::Height(c.range("/height_m", h, 1e-3, 100.0, false)),
-        (None, Some(v)) => Release::Velocity(c.range("/impact_velocity_m_per_s", v, 0.0, 100.0, true)),
+        (Some(h), None) => Release::Height(at_least(&mut c, "/height_m", h, MIN_HEIGHT_M, HEIGHT_REASON)),
+        (None, Some(v)) => Release::Velocity(at_least(
+            &mut c,
+            "/impact_velocity_m_per_s",
+            v,
+            MIN_IMPACT_SPEED_M_PER_S,
+            SPEED_REASON,
+        )),
         (None, None) => Release::Height(0.1),
         (Some(_), Some(_)) => {
             c.push(
@@ -692,6 +643,12 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
         mut report,
         mut warnings,
     } = decide(&scene, tolerance, full);
+    if let Some(f) = &fluid {
+        check_fluid(&body, f).map_err(|p| fluid_problem(req, p))?;
+        if let (false, Release::Height(h)) = (flight.is_ballistic(), release) {
+            check_flight(&body, f, g, h).map_err(|p| fluid_problem(req, p))?;
+        }
+    }
     let law = if target_compliance || rigid.is_none() {
         contact.law
     } else {

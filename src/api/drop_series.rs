@@ -3,12 +3,13 @@
 
 use super::AppState;
 use super::drop::{drop_error, json_response};
-use super::drop_request::{DropRequest, prepare};
+use super::drop_request::{DropRequest, SPEED_REASON, at_least, prepare};
 use super::error::ApiError;
 use super::json::{ApiJson, split_body};
 use super::validate::Checker;
 use crate::math::{Real, readable};
 use crate::rigs::drop::camera::{GrayImage, encode_png, render};
+use crate::rigs::drop::inputs::MIN_IMPACT_SPEED_M_PER_S;
 use crate::rigs::drop::presets::{MAX_VALID_REBOUND_ANGLE_DEG, calibration};
 use crate::rigs::drop::series::{Series, SeriesEnd, Variability, run_series};
 use crate::rigs::drop::sweep::{SweepOver, run_sweep};
@@ -256,7 +257,13 @@ pub async fn post_sweep(State(state): State<AppState>, ApiJson(body): ApiJson<Va
     let over = match (&req.sweep.velocities_m_per_s, &req.sweep.angles_deg) {
         (Some(v), None) => {
             for (i, x) in v.iter().enumerate() {
-                c.range(&format!("/sweep/velocities_m_per_s/{i}"), *x, 0.0, 100.0, true);
+                at_least(
+                    &mut c,
+                    &format!("/sweep/velocities_m_per_s/{i}"),
+                    *x,
+                    MIN_IMPACT_SPEED_M_PER_S,
+                    SPEED_REASON,
+                );
             }
             SweepOver::Velocity(v.clone())
         }

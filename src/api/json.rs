@@ -87,6 +87,9 @@ pub fn plain(message: &str, got: Option<String>) -> String {
             "a list".to_string()
         } else if expected.contains("struct") || expected.contains("map") {
             "an object".to_string()
+        } else if (expected.starts_with("an ") || expected.starts_with("\"")) && !expected.contains("::") {
+            // a field of several shapes states them in words (drop_fields)
+            expected.to_string()
         } else {
             "a value of another type".to_string()
         };

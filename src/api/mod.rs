@@ -9,6 +9,7 @@ pub mod compute;
 pub mod dem_export;
 pub mod drop;
 pub mod drop_analysis;
+pub mod drop_fields;
 pub mod drop_request;
 pub mod drop_series;
 pub mod error;

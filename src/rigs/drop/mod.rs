@@ -4,7 +4,7 @@
 //!
 //! [`flight`] is the fall and the rebound through air, [`plate`] the target, [`run`] one
 //! drop with the engine's impact, [`camera`] the frames, [`tracking`] the granule in a
-//! frame, [`measure`] restitution from a film, [`film`] a user's own film, [`effects`] the model report that sizes
+//! frame, [`measure`] restitution from a film, [`film`] a user's own film, [`inputs`] what the rig can simulate, [`effects`] the model report that sizes
 //! the model to the scene, [`series`] populations of drops, [`sweep`] sweeps over speed
 //! or angle, [`calibration`] and [`presets`] the fitted friction and tilt of the presets.
 
@@ -13,6 +13,7 @@ pub mod camera;
 pub mod effects;
 pub mod film;
 pub mod flight;
+pub mod inputs;
 pub mod measure;
 pub mod plate;
 pub mod presets;

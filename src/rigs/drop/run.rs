@@ -145,7 +145,7 @@ pub fn run(d: &Drop, deadline: Option<std::time::Instant>) -> Result<DropResult,
                 position: [0.0, contact_z + h],
                 velocity: [0.0, 0.0],
             };
-            let t_max = 20.0 * (2.0 * (h + d.body.diameter) / d.flight.gravity).sqrt() + 1.0;
+            let t_max = super::inputs::approach_time_limit_s(h, d.body.diameter, d.flight.gravity);
             fly(&setting, start, 0.0, StopAt::Contact, t_max, deadline)
         }
         Release::Velocity(v) => {
@@ -158,6 +158,11 @@ pub fn run(d: &Drop, deadline: Option<std::time::Instant>) -> Result<DropResult,
     };
     if let FlightEnd::Limit(l) = approach.end {
         return Err(flight_error(l));
+    }
+    if approach.end != FlightEnd::Contact {
+        return Err(DropError::Flight(
+            "the granule did not reach the plate within the flight's time limit (the fluid holds it back)",
+        ));
     }
     let t_contact = approach.end_time;
     let v_in = approach.end_state.velocity;

@@ -144,6 +144,22 @@ impl SeriesResult {
     }
 }
 
+/// A contact normal's tilt, rad: normal with σ = `std`, drawn again while the incidence on
+/// the tilted normal of a plate at `inclination` (rad) would reach 89° (a graze: the
+/// granule slides off, no drop; `inputs::MAX_SERIES_INCIDENCE_RAD`). After 100 draws the
+/// tilt is clamped there.
+fn tilt_below_graze(rng: &mut ChaCha8Rng, std: Real, inclination: Real) -> Real {
+    let max = super::inputs::MAX_SERIES_INCIDENCE_RAD;
+    let mut tilt = 0.0;
+    for _ in 0..100 {
+        tilt = std * standard_normal(rng);
+        if (inclination + tilt).abs() < max {
+            return tilt;
+        }
+    }
+    tilt.clamp(-max - inclination, max - inclination)
+}
+
 /// Run a series, under a deadline.
 pub fn run_series(s: &Series, deadline: Option<std::time::Instant>) -> Result<SeriesResult, DropError> {
     let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
@@ -163,7 +179,7 @@ pub fn run_series(s: &Series, deadline: Option<std::time::Instant>) -> Result<Se
         let [d_lo, d_hi] = v.diameter_range;
         let diameter = d_lo + (d_hi - d_lo) * rng.random::<Real>();
         let factor = (1.0 + v.stiffness_std * standard_normal(&mut rng)).clamp(0.3, 3.0);
-        let tilt = v.tilt_std * standard_normal(&mut rng);
+        let tilt = tilt_below_graze(&mut rng, v.tilt_std, s.drop.plate.inclination);
         let e_factor = 1.0 + v.restitution_std * standard_normal(&mut rng);
         let mut d = s.drop;
         d.body.diameter = diameter;
