@@ -237,6 +237,10 @@ fn steps(v: &Value, at: &str, depth: usize, errors: &mut Vec<FieldError>) -> Vec
                     Some(Value::Number(n)) if n.as_u64().is_some() => {
                         n.as_u64().unwrap_or(0).min(u32::MAX as u64) as u32
                     }
+                    // a whole number written `88.0` (JSON and JSON Schema's integer)
+                    Some(Value::Number(n)) if n.as_f64().is_some_and(|x| x.fract() == 0.0 && x >= 0.0) => {
+                        n.as_f64().unwrap_or(0.0).min(u32::MAX as f64) as u32
+                    }
                     other => {
                         errors.push(FieldError {
                             field: format!("{p}/count"),

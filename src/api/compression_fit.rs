@@ -139,6 +139,9 @@ fn law_request(law: &AnyLaw) -> Value {
     Value::Object(m)
 }
 
+/// The longest a fit runs before it is refused as asking too much (8 s).
+pub const FIT_WALL_TIME: std::time::Duration = std::time::Duration::from_secs(8);
+
 /// `POST /api/v1/compression/fit`.
 pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitRequest>) -> Result<Response, ApiError> {
     let mut c = Checker::default();
@@ -194,6 +197,9 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
     let (result, out_of_time) = state
         .pool
         .run(move |deadline| {
+            // the fit stops early enough that its refusal arrives within the clients'
+            // usual 10 s timeout
+            let deadline = deadline.min(std::time::Instant::now() + FIT_WALL_TIME);
             p.deadline = Some(deadline);
             (fit(&p), std::time::Instant::now() >= deadline)
         })
@@ -202,7 +208,8 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
         return Err(ApiError::field(
             "/rows",
             format!(
-                "the fit's rig runs (up to {MAX_EVALUATIONS}) need more than one request's wall-time budget for these rows: give fewer rows or repeats, or smaller amplitudes"
+                "the fit's rig runs (up to {MAX_EVALUATIONS}) need more than the fit's wall-time budget ({} s) for these rows: give fewer rows or repeats, or smaller amplitudes",
+                FIT_WALL_TIME.as_secs()
             ),
         ));
     }

@@ -147,24 +147,28 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                 force_rate,
                 until,
             } => {
-                match control {
-                    Control::Position if !((1e-9..=1e-2).contains(speed)) => errors.push(err(
+                // both are range-checked whatever the control (a value sent is never ignored
+                // unchecked); each drives the step of its own control
+                let _ = control;
+                if !((1e-9..=1e-2).contains(speed)) {
+                    errors.push(err(
                         i,
                         "speed_m_per_s",
                         format!(
                             "{} m/s is out of range: allowed [1e-9, 0.01] m/s, 1 nm/s to 10 mm/s (the rig moves at 2e-5 m/s)",
                             crate::math::readable(*speed)
                         ),
-                    )),
-                    Control::Force if !(*force_rate > 0.0 && *force_rate <= 1e4) => errors.push(err(
+                    ));
+                }
+                if !(*force_rate > 0.0 && *force_rate <= 1e4) {
+                    errors.push(err(
                         i,
                         "force_rate_n_per_s",
                         format!(
                             "{} N/s is out of range: allowed (0, 10000] N/s",
                             crate::math::readable(*force_rate)
                         ),
-                    )),
-                    _ => {}
+                    ));
                 }
                 check_until(until, i, &err, errors);
             }
