@@ -646,7 +646,7 @@ components:
           properties:
             target_column_px: { type: number, minimum: 0 }
             target_row_px: { type: number, minimum: 0 }
-        exposure_s: { type: number, minimum: 0, maximum: 1, default: 1.0e-5, description: "at most 1/fps; motion blur v·t_exp" }
+        exposure_s: { type: number, minimum: 0, maximum: 1, description: "at most 1/fps; motion blur v·t_exp (default: 1e-5 s, or one frame period 1/fps when that is shorter)" }
         noise: { type: number, minimum: 0, maximum: 50, default: 2, description: "sensor noise, grey levels (of 255)" }
         seed: { type: integer, minimum: 0, default: 1 }
         marker: { type: boolean, default: true, description: "a darker spot on the granule to measure its rotation (Fig. 35)" }
@@ -667,18 +667,18 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the release is no free fall; default 0.1 m)" }
-        impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
+        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the air cushion between granule and plate and the granule's own size govern the approach, and the camera sees no fall to fit; default 0.1 m)" }
+        impact_velocity_m_per_s: { type: number, minimum: 0.01, maximum: 100, description: "instead of height_m: no fall is simulated; at least 1 cm/s (slower approaches are governed by the air cushion and adhesion, which the rig does not model)" }
         air:
-          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
+          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own. The granule must be able to fall through it: a fluid at least as dense as the granule (it floats), or one so viscous that the granule would not reach the plate within the rig''s flight limit (Stokes settling, the limit 20·√(2(h + d)/g) + 1 s) or would need more than 30000 flight steps (the Stokes relaxation time (ρ1 + ½ρ_f)d²/(18η) against the fall time), is refused at this fluid''s field; with the library''s air such a granule (below about 10 µm) is refused at the field you sent (diameter_m, density_kg_m3 or height_m)'
           oneOf:
             - { type: string, enum: [air, vacuum] }
             - type: object
               additionalProperties: false
               required: [density_kg_m3, viscosity_pa_s]
               properties:
-                density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
-                viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
+                density_kg_m3: { type: number, minimum: 0.001, maximum: 2000, description: "kg/m³, from a rough vacuum (about 1 mbar; below it use \"vacuum\") and below the granule's density" }
+                viscosity_pa_s: { type: number, minimum: 1.0e-6, maximum: 10, description: "Pa·s, from below any gas (hydrogen 8.8e-6) to beyond glycerol" }
         gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.81, description: "a free fall needs gravity: at least 0.1 m/s²" }
         target:
           oneOf:
@@ -739,18 +739,18 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the release is no free fall; default 0.1 m)" }
-        impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
+        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the air cushion between granule and plate and the granule's own size govern the approach, and the camera sees no fall to fit; default 0.1 m)" }
+        impact_velocity_m_per_s: { type: number, minimum: 0.01, maximum: 100, description: "instead of height_m: no fall is simulated; at least 1 cm/s (slower approaches are governed by the air cushion and adhesion, which the rig does not model)" }
         air:
-          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
+          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own. The granule must be able to fall through it: a fluid at least as dense as the granule (it floats), or one so viscous that the granule would not reach the plate within the rig''s flight limit (Stokes settling, the limit 20·√(2(h + d)/g) + 1 s) or would need more than 30000 flight steps (the Stokes relaxation time (ρ1 + ½ρ_f)d²/(18η) against the fall time), is refused at this fluid''s field; with the library''s air such a granule (below about 10 µm) is refused at the field you sent (diameter_m, density_kg_m3 or height_m)'
           oneOf:
             - { type: string, enum: [air, vacuum] }
             - type: object
               additionalProperties: false
               required: [density_kg_m3, viscosity_pa_s]
               properties:
-                density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
-                viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
+                density_kg_m3: { type: number, minimum: 0.001, maximum: 2000, description: "kg/m³, from a rough vacuum (about 1 mbar; below it use \"vacuum\") and below the granule's density" }
+                viscosity_pa_s: { type: number, minimum: 1.0e-6, maximum: 10, description: "Pa·s, from below any gas (hydrogen 8.8e-6) to beyond glycerol" }
         gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.81, description: "a free fall needs gravity: at least 0.1 m/s²" }
         target:
           oneOf:
@@ -835,7 +835,7 @@ components:
           minItems: 1
           maxItems: 50
           items: { type: number, exclusiveMinimum: 0, maximum: 100 }
-          description: "the velocity range of the user's simulation, m/s; the first is the check velocity the inputs are fitted at"
+          description: "the velocity range of the user's simulation, m/s; the first is the check velocity the inputs are fitted at; a velocity whose impact energy ½mv² is not a positive number in double precision (it underflows to 0 J) is refused at its index"
         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999, description: "ν1 for the codes' Hertz models (default: the preset's assumed ν1, else 0.25)" }
         measured_restitution: { type: number, exclusiveMinimum: 0, maximum: 1, description: "a restitution measured on the free-fall rig (the drop analysis's e_n), used at every velocity instead of the law's; the law still gives contact time and peak force" }
         svg: { type: boolean, default: false, description: "add the restitution-against-velocity chart of granulab's law and the code's model as chart_svg" }
@@ -949,6 +949,8 @@ components:
           then: { required: [diameter_m, density_kg_m3, law] }
         - if: { required: [height_m] }
           then: { not: { required: [impact_velocity_m_per_s] } }
+        - if: { required: [sweep], properties: { sweep: { required: [velocities_m_per_s] } } }
+          then: { not: { required: [height_m] } }
       type: object
       additionalProperties: false
       required: [sweep]
@@ -957,18 +959,18 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the release is no free fall; default 0.1 m)" }
-        impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
+        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the air cushion between granule and plate and the granule's own size govern the approach, and the camera sees no fall to fit; default 0.1 m)" }
+        impact_velocity_m_per_s: { type: number, minimum: 0.01, maximum: 100, description: "instead of height_m: no fall is simulated; at least 1 cm/s (slower approaches are governed by the air cushion and adhesion, which the rig does not model)" }
         air:
-          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
+          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own. The granule must be able to fall through it: a fluid at least as dense as the granule (it floats), or one so viscous that the granule would not reach the plate within the rig''s flight limit (Stokes settling, the limit 20·√(2(h + d)/g) + 1 s) or would need more than 30000 flight steps (the Stokes relaxation time (ρ1 + ½ρ_f)d²/(18η) against the fall time), is refused at this fluid''s field; with the library''s air such a granule (below about 10 µm) is refused at the field you sent (diameter_m, density_kg_m3 or height_m)'
           oneOf:
             - { type: string, enum: [air, vacuum] }
             - type: object
               additionalProperties: false
               required: [density_kg_m3, viscosity_pa_s]
               properties:
-                density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
-                viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
+                density_kg_m3: { type: number, minimum: 0.001, maximum: 2000, description: "kg/m³, from a rough vacuum (about 1 mbar; below it use \"vacuum\") and below the granule's density" }
+                viscosity_pa_s: { type: number, minimum: 1.0e-6, maximum: 10, description: "Pa·s, from below any gas (hydrogen 8.8e-6) to beyond glycerol" }
         gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.81, description: "a free fall needs gravity: at least 0.1 m/s²" }
         target:
           oneOf:
@@ -1020,7 +1022,7 @@ components:
               then: { not: { required: [angles_deg] } }
               else: { required: [angles_deg] }
           properties:
-            velocities_m_per_s: { type: array, minItems: 1, maxItems: 200, items: { type: number, exclusiveMinimum: 0, maximum: 100 } }
+            velocities_m_per_s: { type: array, minItems: 1, maxItems: 200, items: { type: number, minimum: 0.01, maximum: 100, description: "at least 1 cm/s, as impact_velocity_m_per_s" } }
             angles_deg: { type: array, minItems: 1, maxItems: 200, items: { type: number, minimum: 0, maximum: 80 } }
     DropFramesRequest:
       examples:
@@ -1037,18 +1039,18 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the release is no free fall; default 0.1 m)" }
-        impact_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "instead of height_m: no fall is simulated" }
+        height_m: { type: number, minimum: 0.001, maximum: 100, description: "release height of the granule's lowest point above the plate, at least 1 mm (below it the air cushion between granule and plate and the granule's own size govern the approach, and the camera sees no fall to fit; default 0.1 m)" }
+        impact_velocity_m_per_s: { type: number, minimum: 0.01, maximum: 100, description: "instead of height_m: no fall is simulated; at least 1 cm/s (slower approaches are governed by the air cushion and adhesion, which the rig does not model)" }
         air:
-          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own'
+          description: '"air" (default: the library''s, 1.19 kg/m³, 1.8e-5 Pa s), "vacuum", or a fluid of your own. The granule must be able to fall through it: a fluid at least as dense as the granule (it floats), or one so viscous that the granule would not reach the plate within the rig''s flight limit (Stokes settling, the limit 20·√(2(h + d)/g) + 1 s) or would need more than 30000 flight steps (the Stokes relaxation time (ρ1 + ½ρ_f)d²/(18η) against the fall time), is refused at this fluid''s field; with the library''s air such a granule (below about 10 µm) is refused at the field you sent (diameter_m, density_kg_m3 or height_m)'
           oneOf:
             - { type: string, enum: [air, vacuum] }
             - type: object
               additionalProperties: false
               required: [density_kg_m3, viscosity_pa_s]
               properties:
-                density_kg_m3: { type: number, exclusiveMinimum: 0, maximum: 2000 }
-                viscosity_pa_s: { type: number, exclusiveMinimum: 0, maximum: 10 }
+                density_kg_m3: { type: number, minimum: 0.001, maximum: 2000, description: "kg/m³, from a rough vacuum (about 1 mbar; below it use \"vacuum\") and below the granule's density" }
+                viscosity_pa_s: { type: number, minimum: 1.0e-6, maximum: 10, description: "Pa·s, from below any gas (hydrogen 8.8e-6) to beyond glycerol" }
         gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.81, description: "a free fall needs gravity: at least 0.1 m/s²" }
         target:
           oneOf:
@@ -1095,7 +1097,7 @@ components:
           type: object
           additionalProperties: false
           properties:
-            frame: { type: integer, minimum: 0 }
+            frame: { type: integer, minimum: 0, description: "a frame of the film in which the granule is seen (another frame number is refused, naming the frames that show it)" }
             around_impact: { type: integer, minimum: 0, maximum: 20, default: 4 }
             tile_px: { type: integer, minimum: 16, maximum: 512, default: 96 }
     Velocity:

@@ -33,18 +33,38 @@ STATED_RULES = [
     ("a scene outside the laws' small-strain validity (s_max/R above 0.5)", r"s_max/R"),
     ("without a material preset: diameter, density and law, a breakage force, a series' variability",
      r"without a material preset"),
+    ("the camera: width_px × height_px at most 4194304 px, exposure_s at most 1/fps",
+     r"px is larger than the [0-9]+ px allowed|longer than one frame period"),
+    ("air: a fluid the granule can fall through (lighter than the granule; not so viscous that the fall"
+     " misses the rig's flight limit or step budget)",
+     r"at least as dense as the granule|settles at about .* longer than the rig's flight limit"
+     r"|integration steps .* more than the .* the rig takes"),
+    ("a law's unloading stiffness at least its (plastic) loading stiffness",
+     r"\(the plastic loading stiffness; a softer unloading|>= loading_stiffness_n_per_m"),
+    ("frames_png.frame: a frame of the film in which the granule is seen", r"is not a frame of this film"),
+    ("cycles nest at most 3 deep", r"cycles are nested more than [0-9]+ deep"),
+    ("a velocity whose impact energy ½mv² underflows double precision",
+     r"is not a positive number in double precision"),
     ("a law's parameter the preset has no value for is required",
      r"is required for this law \(the preset has no value for it\)"),
 ]
 # Routes whose refusals read the content of a measured curve or film (stated in the spec:
 # a curve that is not a compression test, a film that is not readable or shows no granule).
+# Fields whose bound the spec states in words from another field (the refusal is a
+# range message at the field): prior_max_overlap_m at most the granule radius / 2.
+FIELD_BOUNDS = {"/prior_max_overlap_m": r"is out of range: allowed \[0, "}
 CONTENT_ROUTES = {"/api/v1/compression/analysis", "/api/v1/drop/analysis", "/api/v1/compression/fit"}
 _PATTERNS = [re.compile(p) for _, p in STATED_RULES]
 
 
 def _unstated(problem):
     errors = problem.get("errors") or [{"field": "", "message": problem.get("detail", "")}]
-    return [e for e in errors if not any(p.search(str(e.get("message", ""))) for p in _PATTERNS)]
+    def stated(e):
+        message = str(e.get("message", ""))
+        bound = FIELD_BOUNDS.get(e.get("field"))
+        return any(p.search(message) for p in _PATTERNS) or bool(bound and re.search(bound, message))
+
+    return [e for e in errors if not stated(e)]
 
 
 @schemathesis.check
