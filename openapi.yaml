@@ -802,7 +802,7 @@ components:
           type: object
           additionalProperties: false
           properties:
-            diameter_range_m: { type: array, items: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }, minItems: 2, maxItems: 2 }
+            diameter_range_m: { type: array, items: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }, minItems: 2, maxItems: 2, description: "smallest and largest diameter, m: the second at least the first" }
             stiffness_std: { type: number, minimum: 0, maximum: 1 }
             tilt_std_deg: { type: number, minimum: 0, maximum: 45 }
             restitution_std: { type: number, minimum: 0, maximum: 0.5, description: "relative spread of a Walton–Braun granule's e (default: Table 7's std over its mean)" }
@@ -1081,9 +1081,9 @@ components:
             friction_coefficient: { type: number, minimum: 0, maximum: 2 }
             stiffness_ratio: { type: number, exclusiveMinimum: 0, maximum: 10 }
         camera:
-          description: "the camera films every drop unless false; defaults from the paper (4000 fps, 512 × 256 px)"
+          description: "the frames need the camera: true or its settings (false is refused); defaults from the paper (4000 fps, 512 × 256 px)"
           oneOf:
-            - { type: boolean }
+            - { type: boolean, const: true }
             - $ref: "#/components/schemas/Camera"
         tolerance: { type: number, exclusiveMinimum: 0, maximum: 1, default: 0.001, description: "an effect is included where its estimated relative size exceeds this" }
         model: { type: string, enum: [reduced, full], default: reduced }

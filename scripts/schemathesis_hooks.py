@@ -23,12 +23,12 @@ STATED_RULES = [
      r"would (record|take) about .*(may|can) (record|take) at most|fixed steps in all .*at most .* per sweep"
      r"|points requested; at most .* per sweep|would execute .* steps .* at most"),
     ("an elastic target: diameter_m and density_kg_m3 together make it a granule, one without the other is refused",
-     r"is required with (density_kg_m3|diameter_m)"),
+     r"is required (with|for a granule partner \(with) (density_kg_m3|diameter_m)"),
     ("s_pl,1 below half the granule diameter", r"below half the granule diameter"),
     ("a preset's route-B modulus needs a target stiff enough for it to come out positive",
      r"^-?[0-9.e+-]+ is out of range: a finite number > 0$"),
     ("a law's option that applies to another unloading (unloading_stiffness_n_per_m with hertzian unloading)",
-     r"applies to linear unloading only"),
+     r"applies to (the )?(linear|power) unloading only"),
     ("max_drops below valid_drops", r"is fewer than valid_drops"),
     ("a scene outside the laws' small-strain validity (s_max/R above 0.5)", r"s_max/R"),
     ("without a material preset: diameter, density and law, a breakage force, a series' variability",
@@ -38,7 +38,7 @@ STATED_RULES = [
     ("air: a fluid the granule can fall through (lighter than the granule; not so viscous that the fall"
      " misses the rig's flight limit or step budget)",
      r"at least as dense as the granule|settles at about .* longer than the rig's flight limit"
-     r"|integration steps .* more than the .* the rig takes"),
+     r"|integration steps .* more than the .* the rig takes|did not reach the plate within the flight's time limit"),
     ("a law's unloading stiffness at least its (plastic) loading stiffness",
      r"\(the plastic loading stiffness; a softer unloading|>= loading_stiffness_n_per_m"),
     ("frames_png.frame: a frame of the film in which the granule is seen", r"is not a frame of this film"),
@@ -52,7 +52,11 @@ STATED_RULES = [
 # a curve that is not a compression test, a film that is not readable or shows no granule).
 # Fields whose bound the spec states in words from another field (the refusal is a
 # range message at the field): prior_max_overlap_m at most the granule radius / 2.
-FIELD_BOUNDS = {"/prior_max_overlap_m": r"is out of range: allowed \[0, "}
+# variability.diameter_range_m: the second at least the first.
+FIELD_BOUNDS = {
+    "/prior_max_overlap_m": r"is out of range: allowed \[0, ",
+    "/variability/diameter_range_m/1": r"is out of range: allowed \[",
+}
 CONTENT_ROUTES = {"/api/v1/compression/analysis", "/api/v1/drop/analysis", "/api/v1/compression/fit"}
 _PATTERNS = [re.compile(p) for _, p in STATED_RULES]
 

@@ -758,6 +758,15 @@ async fn the_rigs_inputs_are_refused_at_the_fields_sent() {
         let message = v["errors"][0]["message"].as_str().unwrap();
         assert!(message.contains(words), "{body}: {message}");
     }
+    // a dense gas at a tenth of a m/s²: Newton's drag holds the granule back (settling at
+    // 0.088 m/s at most, 82 m take 930 s or more against the flight limit of 811 s)
+    let (s, v) = post(
+        "/api/v1/drop/sweep",
+        &json!({"material": "gamma-alumina", "sweep": {"angles_deg": [0.0]}, "air": {"density_kg_m3": 71.3, "viscosity_pa_s": 1e-6}, "gravity_m_per_s2": 0.1, "height_m": 82.3}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(v["errors"][0]["field"], "/air/density_kg_m3", "{v}");
     let (s, v) = post(
         "/api/v1/drop/sweep",
         &json!({"material": "zeolite-4a", "sweep": {"velocities_m_per_s": [4.0, 5e-324]}}),

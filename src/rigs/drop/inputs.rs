@@ -77,13 +77,16 @@ pub const MAX_FLIGHT_STEPS: Real = 30_000.0;
 /// A lower estimate of the steps of the flight through a fluid: an explicit integrator
 /// needs steps no longer than a few Stokes relaxation times τ = (ρ1 + ½ρ_f)d²/(18η)
 /// (Kaskas' drag is at least Stokes' drag, so τ is an upper bound of the drag's time
-/// scale), over the fall time, at least h/v_t with the Stokes terminal speed
-/// v_t = (ρ1 − ρ_f)g d²/(18η) and at least the time of a fall in vacuum, capped at the
+/// scale), over the fall time, at least h/v_t with v_t the smaller of Stokes' terminal
+/// speed (ρ1 − ρ_f)g d²/(18η) and Newton's √(4(ρ1 − ρ_f)g d/(3·0.4ρ_f)) (Kaskas'
+/// c_D = 24/Re + 4/√Re + 0.4 exceeds both terms), and at least the time of a fall in vacuum, capped at the
 /// rig's flight time limit `t_max` (s). Returns (steps, fall time in s).
 pub fn flight_steps(body: &Body, fluid: &Fluid, gravity: Real, height: Real, t_max: Real) -> (Real, Real) {
     let d2 = body.diameter * body.diameter;
     let tau = (body.density + 0.5 * fluid.density) * d2 / (18.0 * fluid.viscosity);
-    let v_t = (body.density - fluid.density) * gravity * d2 / (18.0 * fluid.viscosity);
+    // the terminal speed is below Stokes' and below Newton's with Kaskas' c_D ≥ 0.4
+    let dw = (body.density - fluid.density) * gravity;
+    let v_t = (dw * d2 / (18.0 * fluid.viscosity)).min((4.0 * dw * body.diameter / (3.0 * 0.4 * fluid.density)).sqrt());
     let fall = (height / v_t).max((2.0 * height / gravity).sqrt());
     // DOP853's stability interval is about 6 step lengths per τ
     (fall.min(t_max) / (6.0 * tau), fall)
@@ -101,8 +104,16 @@ pub fn check_flight(body: &Body, fluid: &Fluid, gravity: Real, height: Real) -> 
     let t_max = approach_time_limit_s(height, body.diameter, gravity);
     let (steps, fall) = flight_steps(body, fluid, gravity, height, t_max);
     if fall > t_max {
-        return Err(FluidProblem::Viscosity(format!(
-            "in a fluid of {} Pa·s the granule settles at about {} m/s at most (Stokes) and would take {} s or more to fall {} m, longer than the rig's flight limit of {} s: choose a less viscous fluid or a lower height",
+        // the field whose bound governs: Stokes' (the viscosity) or Newton's (the density)
+        let stokes = (body.density - fluid.density) * gravity * body.diameter.powi(2) / (18.0 * fluid.viscosity);
+        let which: fn(String) -> FluidProblem = if height / fall < stokes {
+            FluidProblem::Density
+        } else {
+            FluidProblem::Viscosity
+        };
+        return Err(which(format!(
+            "in a fluid of {} kg/m³ and {} Pa·s the granule settles at about {} m/s at most (its terminal speed) and would take {} s or more to fall {} m, longer than the rig's flight limit of {} s: choose a lighter or less viscous fluid or a lower height",
+            readable(fluid.density),
             readable(fluid.viscosity),
             readable(height / fall),
             readable(fall),
