@@ -708,24 +708,24 @@ async fn the_rigs_inputs_are_refused_at_the_fields_sent() {
     let cases = [
         // a fluid denser than the granule (1140 kg/m³): it would float, not fall
         (
-            json!({"material": "zeolite-4a", "air": {"density_kg_m3": 1900, "viscosity_pa_s": 1e-3}}),
+            json!({"material": "zeolite_4a", "air": {"density_kg_m3": 1900, "viscosity_pa_s": 1e-3}}),
             "/air/density_kg_m3",
             "at least as dense as the granule",
         ),
         (
-            json!({"material": "zeolite-4a", "impact_velocity_m_per_s": 2, "air": {"density_kg_m3": 1140, "viscosity_pa_s": 1e-3}}),
+            json!({"material": "zeolite_4a", "impact_velocity_m_per_s": 2, "air": {"density_kg_m3": 1140, "viscosity_pa_s": 1e-3}}),
             "/air/density_kg_m3",
             "floats",
         ),
         // a viscosity below any gas (the drag's Reynolds number underflowed)
         (
-            json!({"material": "zeolite-13x-table6", "air": {"density_kg_m3": 5e-324, "viscosity_pa_s": 5e-324}}),
+            json!({"material": "zeolite_13x_table6", "air": {"density_kg_m3": 5e-324, "viscosity_pa_s": 5e-324}}),
             "/air/viscosity_pa_s",
             "out of range",
         ),
         // a fluid so viscous that the fall (Stokes settling, 1239 s) misses the flight limit
         (
-            json!({"material": "zeolite-4a", "air": {"density_kg_m3": 1000, "viscosity_pa_s": 5}}),
+            json!({"material": "zeolite_4a", "air": {"density_kg_m3": 1000, "viscosity_pa_s": 5}}),
             "/air/viscosity_pa_s",
             "settles at about",
         ),
@@ -736,17 +736,17 @@ async fn the_rigs_inputs_are_refused_at_the_fields_sent() {
             "settles at about",
         ),
         (
-            json!({"material": "gamma-alumina", "height_m": 1e-12}),
+            json!({"material": "gamma_alumina", "height_m": 1e-12}),
             "/height_m",
             "air cushion",
         ),
         (
-            json!({"material": "gamma-alumina", "impact_velocity_m_per_s": 1e-143}),
+            json!({"material": "gamma_alumina", "impact_velocity_m_per_s": 1e-143}),
             "/impact_velocity_m_per_s",
             "air cushion",
         ),
         (
-            json!({"material": "gamma-alumina", "camera": {"fps": 1e5, "exposure_s": 1e-4}}),
+            json!({"material": "gamma_alumina", "camera": {"fps": 1e5, "exposure_s": 1e-4}}),
             "/camera/exposure_s",
             "longer than one frame period",
         ),
@@ -762,14 +762,14 @@ async fn the_rigs_inputs_are_refused_at_the_fields_sent() {
     // 0.088 m/s at most, 82 m take 930 s or more against the flight limit of 811 s)
     let (s, v) = post(
         "/api/v1/drop/sweep",
-        &json!({"material": "gamma-alumina", "sweep": {"angles_deg": [0.0]}, "air": {"density_kg_m3": 71.3, "viscosity_pa_s": 1e-6}, "gravity_m_per_s2": 0.1, "height_m": 82.3}),
+        &json!({"material": "gamma_alumina", "sweep": {"angles_deg": [0.0]}, "air": {"density_kg_m3": 71.3, "viscosity_pa_s": 1e-6}, "gravity_m_per_s2": 0.1, "height_m": 82.3}),
     )
     .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
     assert_eq!(v["errors"][0]["field"], "/air/density_kg_m3", "{v}");
     let (s, v) = post(
         "/api/v1/drop/sweep",
-        &json!({"material": "zeolite-4a", "sweep": {"velocities_m_per_s": [4.0, 5e-324]}}),
+        &json!({"material": "zeolite_4a", "sweep": {"velocities_m_per_s": [4.0, 5e-324]}}),
     )
     .await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
@@ -778,7 +778,7 @@ async fn the_rigs_inputs_are_refused_at_the_fields_sent() {
     // field never sent
     let (s, v) = post(
         "/api/v1/drop",
-        &json!({"material": "zeolite-4a", "camera": {"fps": 2e5}, "frames": false, "trajectory_points": 2}),
+        &json!({"material": "zeolite_4a", "camera": {"fps": 2e5}, "frames": false, "trajectory_points": 2}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -793,7 +793,7 @@ async fn whole_numbers_written_with_a_fraction_count_on_the_drop_routes() {
     let camera = json!({"fit_frames": 10.0, "height_px": 256.0, "width_px": 512.0, "seed": 3.0});
     let (s, v) = post(
         "/api/v1/drop",
-        &json!({"material": "zeolite-4a", "camera": camera, "frames": false, "trajectory_points": 2.0}),
+        &json!({"material": "zeolite_4a", "camera": camera, "frames": false, "trajectory_points": 2.0}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -801,19 +801,19 @@ async fn whole_numbers_written_with_a_fraction_count_on_the_drop_routes() {
     assert_eq!(v["model"]["camera"]["height_px"], 256);
     let (s, v) = post(
         "/api/v1/drop/series",
-        &json!({"material": "zeolite-4a", "camera": camera, "valid_drops": 3.0, "max_drops": 30.0}),
+        &json!({"material": "zeolite_4a", "camera": camera, "valid_drops": 3.0, "max_drops": 30.0}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let (s, v) = post(
         "/api/v1/drop/sweep",
-        &json!({"material": "zeolite-4a", "camera": camera, "sweep": {"velocities_m_per_s": [1, 2.0]}}),
+        &json!({"material": "zeolite_4a", "camera": camera, "sweep": {"velocities_m_per_s": [1, 2.0]}}),
     )
     .await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let (s, _, b) = post_json(
         "/api/v1/drop/frames",
-        &json!({"material": "zeolite-4a", "camera": camera, "frames_png": {"around_impact": 2.0, "tile_px": 64.0}})
+        &json!({"material": "zeolite_4a", "camera": camera, "frames_png": {"around_impact": 2.0, "tile_px": 64.0}})
             .to_string(),
         "application/json",
     )
@@ -821,7 +821,7 @@ async fn whole_numbers_written_with_a_fraction_count_on_the_drop_routes() {
     assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
     assert!(b.starts_with(b"\x89PNG"));
     // the wrong shape is named in words
-    let (s, v) = post("/api/v1/drop", &json!({"material": "zeolite-4a", "camera": 5})).await;
+    let (s, v) = post("/api/v1/drop", &json!({"material": "zeolite_4a", "camera": 5})).await;
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
     assert_eq!(v["errors"][0]["field"], "/camera");
     assert_eq!(
