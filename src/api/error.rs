@@ -14,6 +14,16 @@ pub struct FieldError {
     pub message: String,
 }
 
+impl From<crate::contact::field_problem::FieldProblem> for FieldError {
+    /// The core's path of field names as a JSON pointer.
+    fn from(p: crate::contact::field_problem::FieldProblem) -> Self {
+        FieldError {
+            field: p.path.iter().map(|f| format!("/{f}")).collect(),
+            message: p.message,
+        }
+    }
+}
+
 /// A problem report.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ApiError {
@@ -64,6 +74,11 @@ impl ApiError {
             field: field.into(),
             message: message.into(),
         }])
+    }
+
+    /// 422 for the problems of a spec.
+    pub fn problems(ps: Vec<crate::contact::field_problem::FieldProblem>) -> Self {
+        Self::invalid(ps.into_iter().map(FieldError::from).collect())
     }
 
     /// 404 for an unknown resource.

@@ -13,6 +13,7 @@ pub mod cyclic_hardening;
 pub mod elastic_perfectly_plastic;
 pub mod elastic_plastic;
 pub mod error;
+pub mod field_problem;
 pub mod geometry;
 pub mod hertz;
 pub mod hertz_damped;

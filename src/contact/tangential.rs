@@ -39,6 +39,15 @@ impl CundallStrack {
         let nu = in_range("poisson_ratio", poisson_ratio, 0.0, 0.5)?;
         Ok(2.0 * (1.0 - nu) / (2.0 - nu))
     }
+
+    /// Mindlin's ratio of a granule whose ν1 is known (law, preset) or not: ν1 = 0.25,
+    /// the presets' assumption, when it is not (2(1−ν)/(2−ν) = 6/7 ≈ 0.857); the one
+    /// fallback of every route.
+    pub fn mindlin_ratio_or_assumed(poisson_ratio: Option<Real>) -> Real {
+        const ASSUMED_POISSON_RATIO: Real = 0.25;
+        const MINDLIN_AT_ASSUMED: Real = 6.0 / 7.0;
+        Self::mindlin_ratio(poisson_ratio.unwrap_or(ASSUMED_POISSON_RATIO)).unwrap_or(MINDLIN_AT_ASSUMED)
+    }
 }
 
 /// Stick or slip state of the tangential contact.

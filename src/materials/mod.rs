@@ -4,6 +4,7 @@
 
 mod calibration;
 mod derived;
+pub mod granule;
 mod library;
 mod parameter;
 

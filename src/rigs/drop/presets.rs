@@ -87,7 +87,7 @@ fn base_drop(m: &Material, stiffness_ratio: Real) -> Drop {
 }
 
 fn compute(m: &Material) -> DropCalibration {
-    let ratio = CundallStrack::mindlin_ratio(m.poisson_ratio.value).unwrap_or(0.857);
+    let ratio = CundallStrack::mindlin_ratio_or_assumed(Some(m.poisson_ratio.value));
     // the fine sodium benzoate fraction has no drop data: the coarse fraction's
     let coarse = library().get("sodium-benzoate-coarse");
     let borrowed = m.valid_drop_fraction.is_none() && m.id.starts_with("sodium-benzoate");
