@@ -7,6 +7,7 @@ use super::json::{ApiJson, ApiQuery};
 use super::negotiate::{Format, negotiate};
 use crate::charts::{Series, line_chart_svg};
 use crate::impact::ImpactResult;
+use crate::impact::effects::thin_plate_warning;
 use crate::math::{Real, readable};
 use crate::rigs::drop::effects::Effect;
 use crate::rigs::drop::measure::{FilmMeasurement, TrackedFrame};
@@ -225,19 +226,17 @@ pub fn response<'a>(job: &'a DropJob, r: &'a DropResult, wall: Real) -> DropResp
         trajectory.vx_m_per_s.push(s.velocity[0]);
         trajectory.vz_m_per_s.push(s.velocity[1]);
     }
-    let mut warnings = job.warnings.clone();
-    warnings.extend(r.impact.solver.warnings.iter().cloned());
     // the plate's thickness against the contact time that ran (the report's estimate came
     // before it)
     let waves = job.drop.plate.wave_check(r.impact.contact_time_s);
-    warnings.retain(|w| !w.starts_with("the plate ("));
+    let mut warnings: Vec<String> = (job.warnings.iter())
+        .filter(|w| w.code != "plate_thickness")
+        .map(|w| w.message.clone())
+        .collect();
+    warnings.extend(r.impact.solver.warnings.iter().cloned());
     if let Some(w) = waves.filter(|w| !w.thick_enough) {
-        warnings.push(format!(
-            "the plate ({} m) is thinner than Eq. 51's {} m for this contact time ({} s): reflected waves return during the contact (docs/PHYSICS.md §2.6)",
-            readable(job.drop.plate.thickness),
-            readable(w.minimum_thickness_m),
-            readable(r.impact.contact_time_s)
-        ));
+        let (t, tc) = (job.drop.plate.thickness, r.impact.contact_time_s);
+        warnings.push(thin_plate_warning(t, w.minimum_thickness_m, Some(tc)).message);
     }
     if let Some(f) = &r.film
         && f.frames.len() + f.frames_lost >= crate::api::drop_request::MAX_FRAMES

@@ -16,7 +16,9 @@ use crate::impact::SolverOptions;
 use crate::materials::{Material, library};
 use crate::math::{GRAVITY, Real, readable};
 use crate::rigs::drop::camera::Camera;
-use crate::rigs::drop::effects::{Decision, Effect, Scene, decide, impact_estimates, law_yields, yield_velocity_of};
+use crate::rigs::drop::effects::{
+    Decision, Effect, Scene, Warning, decide, impact_estimates, law_yields, yield_velocity_of,
+};
 use crate::rigs::drop::flight::{Body, Fluid};
 use crate::rigs::drop::plate::{Plate, PlateMaterial};
 use crate::rigs::drop::presets::calibration;
@@ -187,8 +189,8 @@ pub struct DropJob {
     pub drop: Drop,
     /// The report.
     pub report: Vec<Effect>,
-    /// Warnings.
-    pub warnings: Vec<String>,
+    /// Warnings, with their codes.
+    pub warnings: Vec<Warning>,
     /// Echo.
     pub model: DropEcho,
     /// Trajectory points.
@@ -644,11 +646,8 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
     let law_yields = law_yields(&contact.law);
     let yield_velocity = yield_velocity_of(&contact.law, preset.map(|m| m.yield_pressure.value), rho);
     // friction: as given, else the preset's fitted μ, else none
-    let nu = contact
-        .poisson_ratio
-        .or(preset.map(|m| m.poisson_ratio.value))
-        .unwrap_or(0.25);
-    let mindlin = CundallStrack::mindlin_ratio(nu).unwrap_or(0.857);
+    let nu = contact.poisson_ratio.or(preset.map(|m| m.poisson_ratio.value));
+    let mindlin = CundallStrack::mindlin_ratio_or_assumed(nu);
     let mut calibrations = Vec::new();
     let tangential = match (&req.tangential, preset) {
         (Some(t), _) => Some((t.friction_coefficient, t.stiffness_ratio.unwrap_or(mindlin), "as given")),
@@ -714,7 +713,10 @@ pub fn prepare(req: &DropRequest) -> Result<DropJob, ApiError> {
         ));
     }
     if contact.law.is_rate_dependent() && gravity_during_contact {
-        warnings.push("gravity during the contact with a rate-dependent law: the engine integrates in time".into());
+        warnings.push(Warning::new(
+            "gravity_rate_dependent",
+            "gravity during the contact with a rate-dependent law: the engine integrates in time",
+        ));
     }
     let model = DropEcho {
         material: req.material.clone(),

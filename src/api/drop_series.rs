@@ -9,6 +9,7 @@ use super::json::{ApiJson, split_body};
 use super::validate::Checker;
 use crate::math::{Real, readable};
 use crate::rigs::drop::camera::{GrayImage, encode_png, render};
+use crate::rigs::drop::effects::Warning;
 use crate::rigs::drop::presets::{MAX_VALID_REBOUND_ANGLE_DEG, calibration};
 use crate::rigs::drop::series::{Series, SeriesEnd, Variability, run_series};
 use crate::rigs::drop::sweep::{SweepOver, run_sweep};
@@ -223,7 +224,7 @@ pub async fn post_series(State(state): State<AppState>, ApiJson(body): ApiJson<V
             "rebound_angle_deg": d.rebound_angle_deg, "valid": d.valid,
         })).collect::<Vec<_>>()),
         "model_report": job.report,
-        "warnings": job.warnings,
+        "warnings": Warning::messages(&job.warnings),
         "model": {"calibrations": calibrations, "drop": job.model},
         "solver": {"wall_time_s": started.elapsed().as_secs_f64()},
     });
@@ -332,7 +333,7 @@ pub async fn post_sweep(State(state): State<AppState>, ApiJson(body): ApiJson<Va
         "points": rows,
         "complete": complete,
         "model_report": job.report,
-        "warnings": job.warnings,
+        "warnings": Warning::messages(&job.warnings),
         "model": job.model,
         "solver": {"wall_time_s": started.elapsed().as_secs_f64()},
     }))

@@ -5,7 +5,7 @@ use super::error::ApiError;
 use super::impact_request::{ImpactJob, ImpactRequest, ModelEcho, engine_error, prepare};
 use super::json::{ApiJson, ApiQuery};
 use super::negotiate::{Format, negotiate};
-use crate::charts::{Series, line_chart_svg};
+use crate::charts::{CURVE_CHART_PX, MICRO, Series, line_chart_svg};
 use crate::impact::{ImpactResult, MethodChoice, SolverOptions, simulate};
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, header};
@@ -20,7 +20,7 @@ struct ImpactResponse<'a> {
     #[serde(flatten)]
     result: &'a ImpactResult,
     model: &'a ModelEcho,
-    model_report: &'a [crate::rigs::drop::effects::Effect],
+    model_report: &'a [crate::impact::effects::Effect],
     #[serde(skip_serializing_if = "Option::is_none")]
     svg: Option<Charts>,
 }
@@ -113,7 +113,7 @@ pub async fn post_impact(
     }
     let mut job = prepare(&req)?;
     if format != Format::Json && job.options.curve_points == 0 {
-        job.options.curve_points = 200;
+        job.options.curve_points = crate::impact::spec::defaults::CURVE_POINTS;
     }
     let ImpactJob {
         scene,
@@ -245,13 +245,17 @@ fn chart_svg(r: &ImpactResult, model: &ModelEcho, chart: &str) -> String {
         (
             "Contact force against time",
             "time, µs",
-            c.time_s.iter().zip(&c.force_n).map(|(t, f)| (t * 1e6, *f)).collect(),
+            c.time_s.iter().zip(&c.force_n).map(|(t, f)| (t * MICRO, *f)).collect(),
         )
     } else {
         (
             "Contact force against overlap",
             "overlap, µm",
-            c.overlap_m.iter().zip(&c.force_n).map(|(s, f)| (s * 1e6, *f)).collect(),
+            c.overlap_m
+                .iter()
+                .zip(&c.force_n)
+                .map(|(s, f)| (s * MICRO, *f))
+                .collect(),
         )
     };
     line_chart_svg(
@@ -261,7 +265,7 @@ fn chart_svg(r: &ImpactResult, model: &ModelEcho, chart: &str) -> String {
         &[Series::new("normal force", pts)],
         false,
         false,
-        640,
-        400,
+        CURVE_CHART_PX.0,
+        CURVE_CHART_PX.1,
     )
 }

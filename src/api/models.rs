@@ -69,7 +69,7 @@ pub async fn list() -> Json<Value> {
                 "adaptive": m.is_adaptive(),
                 "stability_bound_imaginary_axis": imaginary_axis_bound(*m),
                 "parameters": if m.is_adaptive() {
-                    vec![p("rtol", "1", json!(1e-8), "target relative accuracy of e and t_c, in [1e-14, 0.1]")]
+                    vec![p("rtol", "1", json!(crate::impact::spec::defaults::RTOL), "target relative accuracy of e and t_c, in [1e-14, 0.1]")]
                 } else {
                     vec![p("dt_s", "s", json!("estimated contact time / 100"), "fixed step"), p("events", "", json!(true), "locate events and restart the step there")]
                 },

@@ -6,14 +6,18 @@
 //! unstable) with warnings, and an `end_reason` (after argmin's termination reasons).
 
 mod analytic_ends;
+pub mod effects;
 pub mod energy_quadrature;
 mod engine;
 pub mod flight;
 mod guard;
 mod integration;
+mod model_report;
 mod options;
+pub mod plan;
 mod result;
 mod scene;
+pub mod spec;
 mod system;
 pub mod validity;
 pub mod work_precision;

@@ -7,8 +7,8 @@
 //! falling vertically meets it at the impact angle Θ from the normal and slides towards
 //! +x.
 
-use crate::closed_form::waves::{longitudinal_speed, minimum_lateral_size, minimum_thickness, transversal_speed};
 use crate::contact::geometry::ElasticBody;
+use crate::impact::effects::Wall;
 use crate::math::Real;
 
 /// The plate's material.
@@ -38,22 +38,7 @@ pub struct Plate {
     pub width: Real,
 }
 
-/// The plate's wave speeds and the sizes the contact asks of it (Eqs. 51–52).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WaveCheck {
-    /// Longitudinal wave speed v_l (Eq. 52), m/s.
-    pub longitudinal_speed_m_per_s: Real,
-    /// Transversal wave speed v_t (Eq. 52), m/s.
-    pub transversal_speed_m_per_s: Real,
-    /// Eq. 51: δ > v_l t_c/2, m.
-    pub minimum_thickness_m: Real,
-    /// B ≥ v_t t_c (docs/PHYSICS.md row 51), m.
-    pub minimum_width_m: Real,
-    /// Whether the plate is thick enough.
-    pub thick_enough: bool,
-    /// Whether it is wide enough.
-    pub wide_enough: bool,
-}
+pub use crate::impact::effects::WaveCheck;
 
 impl Plate {
     /// Outward unit normal n, lab frame.
@@ -88,21 +73,20 @@ impl Plate {
     /// The wave criteria for a contact lasting `contact_time` (s); `None` for a rigid
     /// plate.
     pub fn wave_check(&self, contact_time: Real) -> Option<WaveCheck> {
-        let PlateMaterial::Elastic { body, density } = self.material else {
-            return None;
-        };
-        let vl = longitudinal_speed(body.youngs_modulus, body.poisson_ratio, density);
-        let vt = transversal_speed(body.youngs_modulus, body.poisson_ratio, density);
-        let dmin = minimum_thickness(vl, contact_time);
-        let bmin = minimum_lateral_size(vt, contact_time);
-        Some(WaveCheck {
-            longitudinal_speed_m_per_s: vl,
-            transversal_speed_m_per_s: vt,
-            minimum_thickness_m: dmin,
-            minimum_width_m: bmin,
-            thick_enough: self.thickness > dmin,
-            wide_enough: self.width >= bmin,
-        })
+        self.wall().map(|w| w.wave_check(contact_time))
+    }
+
+    /// The plate as an elastic target of finite size; `None` for a rigid plate.
+    pub fn wall(&self) -> Option<Wall> {
+        match self.material {
+            PlateMaterial::Elastic { body, density } => Some(Wall {
+                body,
+                density,
+                thickness: self.thickness,
+                width: self.width,
+            }),
+            PlateMaterial::Rigid => None,
+        }
     }
 }
 
