@@ -604,3 +604,48 @@ async fn a_frame_softer_than_any_machine_is_refused_and_the_softest_allowed_ends
     let f_max = v["summary"]["max_force_n"].as_f64().unwrap();
     assert!(f_max < 1e-3 * 1.01, "{f_max}");
 }
+
+/// The plates' compliance in the model report is this granule's (Eq. 4): the lowering of
+/// E* by the rig's steel plates, (1 − ν2²)/E2 over the sum with (1 − ν1²)/E1, from
+/// Table 3's E1 — 6.46 % for γ-Al₂O₃, 1.3 % for zeolite 4A — and rigid plates have none.
+#[tokio::test]
+async fn plate_compliance_is_computed_per_material_and_plates() {
+    let line = |v: &Value| {
+        v["model_report"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|l| l["effect"] == "plate_compliance")
+            .unwrap()
+            .clone()
+    };
+    let steel = 0.9375 / 210e9;
+    for (material, e1) in [("gamma-alumina", 14.5e9), ("zeolite-4a", 2.7e9)] {
+        let body = json!({"material": material, "law": {"type": "hertz"}, "breakage": {"enabled": false}, "program": {"steps": load_unload(1.0)}});
+        let (s, v) = json_of(body.clone()).await;
+        assert_eq!(s, StatusCode::OK, "{v}");
+        let l = line(&v);
+        let expected = steel / (0.9375 / e1 + steel);
+        assert!(
+            (l["estimate"].as_f64().unwrap() / expected - 1.0).abs() < 1e-9,
+            "{material}: {l}"
+        );
+        assert_eq!(l["included"], true);
+        let mut rigid = body;
+        rigid["plates"] = json!("rigid");
+        let (s, v) = json_of(rigid).await;
+        assert_eq!(s, StatusCode::OK, "{v}");
+        let l = line(&v);
+        assert_eq!(
+            (l["estimate"].as_f64(), &l["included"]),
+            (Some(0.0), &json!(false)),
+            "{l}"
+        );
+        let reason = l["reason"].as_str().unwrap();
+        assert!(
+            reason.starts_with("rigid plates: no compliance") && !reason.contains("enters E*"),
+            "{reason}"
+        );
+    }
+    assert!((steel / (0.9375 / 14.5e9 + steel) - 0.0646).abs() < 5e-4);
+}

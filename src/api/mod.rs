@@ -4,7 +4,6 @@
 pub mod body;
 pub mod compression;
 pub mod compression_fit;
-pub mod compression_hardening;
 pub mod compute;
 pub mod dem_export;
 pub mod drop;

@@ -14,11 +14,16 @@ pub mod analysis;
 pub mod creep;
 pub mod fit;
 pub mod hardening;
+pub mod hardening_spec;
 pub mod machine;
+mod model_report;
+pub mod plan;
 pub mod program;
 pub mod result;
 pub mod run;
 pub mod series;
+pub mod series_plan;
+pub mod spec;
 
 pub use machine::{Breakage, Machine};
 pub use program::{Control, Pretest, Program, Step, Until};

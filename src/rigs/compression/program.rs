@@ -73,13 +73,18 @@ pub struct Pretest {
 }
 
 /// A test program.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Program {
     /// Optional pretest.
     pub pretest: Option<Pretest>,
     /// The steps.
     pub steps: Vec<Step>,
 }
+
+/// Punch speed of a load or unload step that names none, m/s (the rig's 0.02 mm/s).
+pub const DEFAULT_SPEED_M_PER_S: Real = 2.0e-5;
+/// Force rate of a force-controlled load that names none, N/s.
+pub const DEFAULT_FORCE_RATE_N_PER_S: Real = 1.0;
 
 /// Largest nesting depth of cycles.
 pub const MAX_NESTING: usize = 3;
@@ -108,6 +113,26 @@ pub struct ProgramError {
     pub field: &'static str,
     /// What is wrong.
     pub message: String,
+}
+
+impl ProgramError {
+    /// The field path of the problem from the spec's top (`program/steps/1/steps/0/count`).
+    pub fn field_path(&self) -> String {
+        if let Some(rest) = self.field.strip_prefix("pretest/") {
+            return format!("program/pretest/{rest}");
+        }
+        let mut p = "program".to_string();
+        for i in &self.path {
+            p.push_str(&format!("/steps/{i}"));
+        }
+        if self.path.is_empty() && self.field == "steps" {
+            p.push_str("/steps");
+        } else if !self.field.is_empty() {
+            p.push('/');
+            p.push_str(self.field);
+        }
+        p
+    }
 }
 
 /// How many steps a block executes, with cycles expanded (saturating).
