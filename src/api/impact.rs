@@ -6,7 +6,8 @@ use super::impact_request::{ImpactJob, ImpactRequest, ModelEcho, engine_error, p
 use super::json::{ApiJson, ApiQuery};
 use super::negotiate::{Format, negotiate};
 use crate::charts::{CURVE_CHART_PX, MICRO, Series, line_chart_svg};
-use crate::impact::{ImpactResult, MethodChoice, SolverOptions, simulate};
+use crate::impact::effects::Effect;
+use crate::impact::{ImpactResult, ImpactScene, MethodChoice, SolverOptions, simulate};
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, header};
 use axum::response::{IntoResponse, Response};
@@ -20,7 +21,7 @@ struct ImpactResponse<'a> {
     #[serde(flatten)]
     result: &'a ImpactResult,
     model: &'a ModelEcho,
-    model_report: &'a [crate::impact::effects::Effect],
+    model_report: &'a [Effect],
     #[serde(skip_serializing_if = "Option::is_none")]
     svg: Option<Charts>,
 }
@@ -96,6 +97,54 @@ pub struct ImpactQuery {
     pub chart: Option<String>,
 }
 
+/// Run a planned impact: inline where its work is bounded, else on the pool under the
+/// budget; a time limit is the server's, not a result.
+async fn compute(state: &AppState, scene: ImpactScene, options: SolverOptions) -> Result<ImpactResult, ApiError> {
+    // Every integration goes to the pool under its budget. Energy-quadrature alone is
+    // computed inline: its work is bounded by construction (at most a few thousand force
+    // evaluations plus ten per curve point, tens of microseconds), less than the hop to
+    // the pool costs.
+    let budget = state.pool.budget;
+    let bounded = matches!(options.method, MethodChoice::Auto | MethodChoice::EnergyQuadrature)
+        && crate::impact::energy_quadrature::not_applicable(&scene).is_none();
+    let result = if bounded {
+        simulate(&scene, &options)
+    } else {
+        let run = move |deadline| {
+            let options = SolverOptions {
+                deadline: Some(deadline),
+                ..options
+            };
+            simulate(&scene, &options)
+        };
+        state.pool.run(run).await?
+    }
+    .map_err(engine_error)?;
+    if result.solver.end_reason == crate::impact::EndReason::TimeLimit {
+        return Err(super::compute::over_budget(budget));
+    }
+    Ok(result)
+}
+
+/// The JSON body: the result, the model, its report and, with `svg`, both charts (so that
+/// a page needs one request per run).
+fn json_response(result: &ImpactResult, model: &ModelEcho, report: &[Effect], svg: bool) -> Result<Response, ApiError> {
+    let svg = svg.then(|| Charts {
+        force_overlap: chart_svg(result, model, "force-overlap"),
+        force_time: chart_svg(result, model, "force-time"),
+    });
+    let body = ImpactResponse {
+        result,
+        model,
+        model_report: report,
+        svg,
+    };
+    let mut r = serde_json::to_vec(&body).map_err(internal)?.into_response();
+    r.headers_mut()
+        .insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
+    Ok(r)
+}
+
 /// The handler.
 pub async fn post_impact(
     State(state): State<AppState>,
@@ -122,33 +171,7 @@ pub async fn post_impact(
         notes,
         report,
     } = job;
-    // Every integration goes to the pool under its budget. Energy-quadrature alone is
-    // computed inline: its work is bounded by construction (at most a few thousand force
-    // evaluations plus ten per curve point, tens of microseconds), less than the hop to
-    // the pool costs.
-    let budget = state.pool.budget;
-    let bounded = matches!(options.method, MethodChoice::Auto | MethodChoice::EnergyQuadrature)
-        && crate::impact::energy_quadrature::not_applicable(&scene).is_none();
-    let mut result = if bounded {
-        simulate(&scene, &options)
-    } else {
-        state
-            .pool
-            .run(move |deadline| {
-                simulate(
-                    &scene,
-                    &SolverOptions {
-                        deadline: Some(deadline),
-                        ..options
-                    },
-                )
-            })
-            .await?
-    }
-    .map_err(engine_error)?;
-    if result.solver.end_reason == crate::impact::EndReason::TimeLimit {
-        return Err(super::compute::over_budget(budget));
-    }
+    let mut result = compute(&state, scene, options).await?;
     result.solver.warnings.extend(notes);
     if !all_finite(&result) {
         return Err(ApiError::field(
@@ -167,24 +190,7 @@ pub async fn post_impact(
                 .insert(header::CONTENT_TYPE, HeaderValue::from_static("image/svg+xml"));
             Ok(resp)
         }
-        Format::Json | Format::Png => {
-            // `svg: true` adds both charts, so that a page needs one request per run
-            let svg = req.svg.unwrap_or(false).then(|| Charts {
-                force_overlap: chart_svg(&result, &model, "force-overlap"),
-                force_time: chart_svg(&result, &model, "force-time"),
-            });
-            let body = serde_json::to_vec(&ImpactResponse {
-                result: &result,
-                model: &model,
-                model_report: &report,
-                svg,
-            })
-            .map_err(internal)?;
-            let mut r = body.into_response();
-            r.headers_mut()
-                .insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
-            Ok(r)
-        }
+        Format::Json | Format::Png => json_response(&result, &model, &report, req.svg.unwrap_or(false)),
     }
 }
 
