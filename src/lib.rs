@@ -31,3 +31,4 @@ pub mod numerics;
 pub mod reproduction;
 pub mod rigs;
 pub mod serve;
+pub mod spelling;
