@@ -261,3 +261,85 @@ impl ResolvedGranule {
         matches!(self.partner, Partner::Wall(b) if b == library().target.elastic_body())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const IMPACT: GranuleRules = GranuleRules {
+        max_diameter: 10.0,
+        density_default: None,
+        compression_law: false,
+    };
+
+    fn paths(p: &Problems) -> Vec<String> {
+        p.0.iter().map(|x| x.path.join("/")).collect()
+    }
+
+    #[test]
+    fn without_a_preset_each_missing_field_is_named_once() {
+        let mut p = Problems::default();
+        GranuleSpec::default().resolve(&IMPACT, &mut p).unwrap();
+        assert_eq!(paths(&p), ["diameter_m", "density_kg_m3", "law"]);
+        assert!(p.0.iter().all(|x| x.message == "is required without a material preset"));
+        // the compression rig assumes a density (it enters only the inertia estimate)
+        let rules = GranuleRules {
+            density_default: Some(1000.0),
+            ..IMPACT
+        };
+        let mut p = Problems::default();
+        let g = GranuleSpec::default().resolve(&rules, &mut p).unwrap();
+        assert_eq!(
+            (paths(&p), g.granule.density),
+            (vec!["diameter_m".into(), "law".into()], 1000.0)
+        );
+    }
+
+    #[test]
+    fn a_preset_fills_the_granule_and_an_unknown_one_is_refused_alone() {
+        let spec = GranuleSpec {
+            material: Some("gamma-alumina".into()),
+            ..Default::default()
+        };
+        let mut p = Problems::default();
+        let g = spec.resolve(&IMPACT, &mut p).unwrap();
+        assert!(p.0.is_empty(), "{p:?}");
+        let m = library().get("gamma-alumina").unwrap();
+        assert_eq!(g.granule.diameter, m.diameter.value);
+        assert!(g.assemble().is_ok());
+        let unknown = GranuleSpec {
+            material: Some("basalt".into()),
+            ..Default::default()
+        };
+        let e = unknown.resolve(&IMPACT, &mut Problems::default()).unwrap_err();
+        assert_eq!(e.path, ["material"]);
+        assert!(
+            e.message.starts_with("unknown preset \"basalt\"; known: gamma-alumina"),
+            "{}",
+            e.message
+        );
+    }
+
+    #[test]
+    fn an_elastic_partner_needs_its_modulus_and_a_diameter_with_its_density() {
+        let partner = PartnerSpec::Elastic {
+            youngs_modulus: None,
+            poisson_ratio: Some(0.3),
+            diameter: None,
+            density: Some(2500.0),
+        };
+        let mut p = Problems::default();
+        let (_, name) = partner.resolve(10.0, &mut p);
+        assert_eq!(paths(&p), ["target/youngs_modulus_pa", "target/diameter_m"]);
+        assert_eq!(name, "");
+        let granule = PartnerSpec::Elastic {
+            youngs_modulus: Some(1e9),
+            poisson_ratio: Some(0.3),
+            diameter: Some(2e-3),
+            density: Some(2500.0),
+        };
+        let mut p = Problems::default();
+        let (partner, name) = granule.resolve(10.0, &mut p);
+        assert!(p.0.is_empty() && name == "granule" && matches!(partner, Partner::Granule { .. }));
+    }
+}
