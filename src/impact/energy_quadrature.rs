@@ -467,8 +467,15 @@ fn sample_loading(pieces: &[Piece], (s0, x_max): (Real, Real), time: &mut [Real]
                 *o = s0 + x_max * table.sin2[j];
             }
         } else {
+            // sin φ_j by rotation from sin φ_first (one sine and cosine a piece, not one a
+            // point; the error grows by ~1 ulp a step), the piece's end exact
+            let step = (p.b - p.a) / m as Real;
+            let (ds, dc) = step.sin_cos();
+            let (mut sin, mut cos) = (p.a + step * first as Real).sin_cos();
             for (o, j) in out.iter_mut().zip(rows) {
-                *o = s0 + x_max * (p.a + (p.b - p.a) * j as Real / m as Real).sin().powi(2);
+                let sin_j = if j == m { p.b.sin() } else { sin };
+                *o = s0 + x_max * sin_j * sin_j;
+                (sin, cos) = (sin * dc + cos * ds, cos * dc - sin * ds);
             }
         }
         at += count;
