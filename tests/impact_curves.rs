@@ -185,12 +185,10 @@ fn rate_independent_law_curves_follow_an_independent_time_integration() {
         let rk4 = rk4_overlaps(&law, m, v, &c.time_s, 2e5);
         let mut h = History::default();
         law.advance(&Kinematics::moving(r.max_overlap_m, -0.0), &mut h);
-        for i in 0..200 {
-            let s = c.overlap_m[i];
+        for (i, (&s, &expected)) in c.overlap_m.iter().zip(&rk4).enumerate() {
             assert!(
-                (s - rk4[i]).abs() < 1e-11 * r.max_overlap_m,
-                "{name} #{i}: s {s} vs RK4 {} (t = {})",
-                rk4[i],
+                (s - expected).abs() < 1e-11 * r.max_overlap_m,
+                "{name} #{i}: s {s} vs RK4 {expected} (t = {})",
                 c.time_s[i]
             );
             let f = if i < 100 {
