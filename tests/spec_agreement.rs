@@ -111,6 +111,22 @@ async fn whole_numbers_written_with_a_fraction_count() {
     let (status, p) = problem("/api/v1/compression", &cycles).await;
     assert_eq!(status, StatusCode::OK, "{p}");
     assert_eq!(p["cycles"].as_array().map(Vec::len), Some(3), "three cycles counted");
+    // the cycle's count alone written 3.0 (schemathesis: `count: 88.0` refused when no other
+    // field of the body took the whole-number pass)
+    let alone = json!({"material": "zeolite-13x", "breakage": {"enabled": false},
+        "program": {"steps": [{"type": "cycle", "count": 3.0, "steps": [
+            {"type": "load", "until": {"force_n": 2}}, {"type": "unload"}]}]}});
+    let (status, p) = problem("/api/v1/compression", &alone).await;
+    assert_eq!(status, StatusCode::OK, "{p}");
+    assert_eq!(p["cycles"].as_array().map(Vec::len), Some(3), "three cycles counted");
+    // a force rate above the schema's maximum is refused under position control too (it
+    // was accepted and ignored)
+    let rate = json!({"material": "zeolite-13x", "breakage": {"enabled": false},
+        "program": {"steps": [{"type": "load", "control": "position", "force_rate_n_per_s": 10001, "until": {"force_n": 2}}]}});
+    assert!(!spec_allows("/api/v1/compression", &rate));
+    let (status, p) = problem("/api/v1/compression", &rate).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{p}");
+    assert_eq!(error_fields(&p), ["/program/steps/0/force_rate_n_per_s"]);
     // a fraction is still refused where a count is wanted
     let (status, p) = problem("/api/v1/work-precision", &json!({"scene": "hertz", "repeats": 1.5})).await;
     assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
