@@ -307,20 +307,32 @@ paths:
       operationId: compression_analysis
       summary: "Analysis of a compression curve (a user's own or a simulated one)"
       description: |
-        E1 from the Hertz part (Eq. 10), the yield point where the curve leaves Hertz (the
-        criteria are stated in the answer), p_F by Eq. 26 and route B, the stiffnesses and
-        κ_A of Table 3, the works and e_eq of every cycle, α and s_pl,1 of a cyclic test
-        (Eq. 57) and breakage, each fitted value with its standard error. The body may be
-        up to 8 MiB (8388608 bytes) on this route (one upload share: twelve times the body
-        plus 16 MiB). Refused with 422 at `/curve`: a curve whose force never rises
-        above zero ("no contact found"), and a Hertz part stiffer than the plates allow
-        (E* above 2/((1 − ν2²)/E2), or not resolvably below it: E1 would be negative or
-        without bound; check the units, or `plates: rigid`).
-      requestBody:
-        required: true
-        content:
-          application/json:
-            schema: { $ref: "#/components/schemas/CompressionAnalysisRequest" }
+        Built for measured curves. The frame's stated compliance is taken out (s − C·F);
+        the contact point, the force baseline, Hertz (Eq. 10) and the yield point are fitted
+        together by least squares over the approach and the first loading up to 5 s_F
+        (Hertz to s_F, Eq. 32 beyond with p_F of Eq. 26), so an approach segment, a zero
+        shift either way and a force offset or preload start do not bias E1; p_F by Eq. 26
+        and route B, k_el = 3F_F/s_F, k_el-pl from the loading samples at 0.94–1.0 of the
+        largest force, κ_A; the cycles split at reversals of the displacement larger than
+        10 times its noise, each with its works, e_eq, residual displacement and k_U (fits
+        of the unloading); α and s_pl,1 of Eq. 57; breakage only as a fall by 50 % of the
+        running peak while the punch advances. Every fitted value comes with its standard
+        error (the least squares' sandwich covariance; over 50 noise seeds of curves with
+        white noise the RMS of (fit − truth)/σ lies in [0.8, 1.25] for E1, F_F, s_F, k_el
+        and k_U). The body is JSON (arrays or CSV text) or a raw `text/csv` body with the
+        other fields as query parameters (`diameter_m`, `poisson_ratio`, `plates`,
+        `frame_compliance_m_per_n`, `displacement_unit`, `force_unit`). CSV: up to 50
+        metadata lines before the header (skipped and echoed in `input.metadata`), `,`,
+        `;` or tab, a decimal comma with `;` or tab, columns found by name (displacement,
+        deformation, position, travel, s; force, load, f) with units from the header
+        (`force [kN]`, `displacement_mm`), a units row under it, or the request (m, mm,
+        µm, um, nm; N, kN, mN, µN, uN). The body may be up to 8 MiB (8388608 bytes) on
+        this route (one upload share: twelve times the body plus 16 MiB). Refused with 422
+        at `/curve`: a curve whose force never rises 20 noise deviations above its baseline
+        ("no contact found"), a Hertz part stiffer than the plates allow (E1 would be
+        negative or without bound; check the units, `plates: rigid` or the frame
+        compliance), and an E1 whose standard error exceeds 30 % (not resolved by the
+        curve). A first loading that never leaves Hertz gives no yield point, with a warning.
       responses:
         "200":
           description: "The analysis."
@@ -2213,7 +2225,7 @@ components:
       type: object
       additionalProperties: false
       required: [diameter_m, poisson_ratio]
-      description: "the curve once, as arrays (curve) or as CSV text (csv, with columns displacement_m and force_n and an optional units row)"
+      description: "the curve once, as arrays (curve) or as CSV text (csv)"
       allOf:
         - if: { required: [curve] }
           then: { not: { required: [csv] } }
@@ -2222,16 +2234,25 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 }
         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
         plates: { type: string, enum: [steel, rigid], default: steel }
+        frame_compliance_m_per_n: { type: number, minimum: 0, maximum: 0.001, default: 0, description: "the machine frame's compliance in series, m/N: its deflection C·F is taken out of the displacement" }
+        units:
+          type: object
+          additionalProperties: false
+          description: "units of curve.displacement and curve.force, or of CSV columns that state none (a CSV column that states another unit is refused)"
+          properties:
+            displacement: { type: string, enum: [m, mm, "µm", "μm", um, nm] }
+            force: { type: string, enum: [N, kN, mN, "µN", "μN", uN] }
         curve:
           type: object
           additionalProperties: false
-          required: [displacement_m, force_n]
-          description: "samples of one test, in order; the three arrays of equal length, at least 10 samples"
+          description: "samples of one test, in order, at least 10: displacement_m and force_n in m and N, or displacement and force in `units`; arrays of equal length"
           properties:
             time_s: { type: array, minItems: 10, maxItems: 2000000, items: { type: number } }
             displacement_m: { type: array, minItems: 10, maxItems: 2000000, items: { type: number } }
             force_n: { type: array, minItems: 10, maxItems: 2000000, items: { type: number } }
-        csv: { type: string, minLength: 1, description: "columns displacement_m and force_n (time_s optional), an optional units row" }
+            displacement: { type: array, minItems: 10, maxItems: 2000000, items: { type: number } }
+            force: { type: array, minItems: 10, maxItems: 2000000, items: { type: number } }
+        csv: { type: string, minLength: 1, description: "the curve as a testing machine exports it: metadata lines, a header with a displacement and a force column, an optional units row, numbers with a decimal point or (with ';' or tab) a decimal comma" }
     Fitted:
       type: [object, "null"]
       required: [value, uncertainty]
@@ -2240,17 +2261,29 @@ components:
         uncertainty: { type: [number, "null"] }
     CompressionAnalysis:
       type: object
-      required: [effective_modulus_paper_pa, youngs_modulus_pa, cycles, criteria]
+      required: [contact_displacement_m, force_offset_n, effective_modulus_paper_pa, youngs_modulus_pa, standard_errors, cycles, noise, reversal_hysteresis_m, warnings, criteria, input]
       properties:
+        contact_displacement_m: { $ref: "#/components/schemas/Fitted", description: "the contact point on the curve's displacement axis (after the frame's deflection is taken out), m; displacements below are from it" }
+        force_offset_n: { $ref: "#/components/schemas/Fitted", description: "the force before contact (sensor offset), N; forces below are above it" }
         effective_modulus_paper_pa: { $ref: "#/components/schemas/Fitted" }
         youngs_modulus_pa: { $ref: "#/components/schemas/Fitted" }
-        yield_displacement_m: { type: [number, "null"] }
+        yield_displacement_m: { type: [number, "null"], description: "s_F, total of both contacts, from contact" }
         yield_force_n: { type: [number, "null"] }
         yield_pressure_eq26_pa: { type: [number, "null"] }
         yield_pressure_route_b_pa: { type: [number, "null"] }
-        stiffness_elastic_n_per_m: { type: [number, "null"] }
+        stiffness_elastic_n_per_m: { type: [number, "null"], description: "k_el,g = 3F_F/s_F (granule stiffness, Table 3)" }
         stiffness_elastic_plastic_n_per_m: { type: [number, "null"] }
         area_coefficient: { type: [number, "null"] }
+        standard_errors:
+          type: object
+          description: "standard errors of the values given as bare numbers (null where the value is)"
+          properties:
+            yield_displacement_m: { type: [number, "null"] }
+            yield_force_n: { type: [number, "null"] }
+            stiffness_elastic_n_per_m: { type: [number, "null"] }
+            stiffness_elastic_plastic_n_per_m: { type: [number, "null"] }
+            yield_pressure_route_b_pa: { type: [number, "null"] }
+            yield_pressure_eq26_pa: { type: [number, "null"] }
         cycles:
           type: array
           items:
@@ -2262,12 +2295,32 @@ components:
               loading_work_j: { type: number }
               elastic_work_j: { type: number }
               equivalent_restitution: { type: number }
-              plastic_displacement_m: { type: number }
+              residual_displacement_m: { $ref: "#/components/schemas/Fitted", description: "where the unloading (Eq. 54's shifted Hertz fitted) reaches zero force, from contact, m" }
+              plastic_displacement_m: { type: number, description: "this cycle's residual displacement less the previous one's, m" }
+              plastic_displacement_std_m: { type: [number, "null"] }
+              unloading_stiffness_n_per_m: { $ref: "#/components/schemas/Fitted", description: "k_U, twice the slope at the start of the unloading (a power law fitted), N/m" }
         first_plastic_displacement_m: { $ref: "#/components/schemas/Fitted" }
         saturation_alpha: { $ref: "#/components/schemas/Fitted" }
         breakage_force_n: { type: [number, "null"] }
         breakage_displacement_m: { type: [number, "null"] }
+        noise:
+          type: object
+          required: [force_n, displacement_m]
+          properties:
+            force_n: { type: number }
+            displacement_m: { type: number }
+        reversal_hysteresis_m: { type: number }
+        warnings: { type: array, items: { type: string } }
         criteria: { type: array, items: { type: string } }
+        input:
+          type: object
+          description: "what the reading found: format, units and, for CSV, the separator, decimal comma and the metadata lines skipped"
+          properties:
+            format: { type: string, enum: [arrays, csv] }
+            separator: { type: string }
+            decimal_comma: { type: boolean }
+            units: { type: object }
+            metadata: { type: array, items: { type: string } }
     Curves:
       type: object
       required: [time_s, overlap_m, force_n]
