@@ -1,5 +1,6 @@
 //! `POST /api/v1/compression/fit`: a law fitted to a user's cyclic test given as per-cycle
-//! rows (the core's `rigs::compression::fit`).
+//! rows or as its curve (arrays or CSV, read and separated into cycles by the analysis;
+//! the core's `rigs::compression::fit`).
 
 use super::AppState;
 use super::error::ApiError;
@@ -50,7 +51,18 @@ pub struct FitRequest {
     /// Uncertainty of e_eq (default 0.01).
     pub restitution_uncertainty: Option<f64>,
     /// The rows, in the order run.
+    #[serde(default)]
     pub rows: Vec<RowSpec>,
+    /// The test as a curve (arrays), instead of rows.
+    pub curve: Option<super::compression_analysis::CurveSpec>,
+    /// The test as CSV text, instead of rows.
+    pub csv: Option<String>,
+    /// Units of the curve (as the analysis takes them).
+    pub units: Option<super::compression_analysis::UnitsSpec>,
+    /// `steel` (default) or `rigid` plates of the curve.
+    pub plates: Option<String>,
+    /// The frame's compliance of the curve, m/N (default 0).
+    pub frame_compliance_m_per_n: Option<f64>,
 }
 
 /// Largest number of rows, and of cycles in all.
@@ -140,7 +152,11 @@ fn law_request(law: &AnyLaw) -> Value {
 }
 
 /// `POST /api/v1/compression/fit`.
-pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitRequest>) -> Result<Response, ApiError> {
+pub async fn post(
+    State(state): State<AppState>,
+    _upload: super::uploads::Upload<super::uploads::Curve>,
+    ApiJson(req): ApiJson<FitRequest, { super::json::CURVE_BODY_LIMIT }>,
+) -> Result<Response, ApiError> {
     let mut c = Checker::default();
     let d = c.range("/diameter_m", req.diameter_m, 1e-6, 0.1, true);
     let rho = c.range(
@@ -178,7 +194,15 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
         1.0,
         false,
     );
-    let rows = rows(&req, &mut c);
+    let from_curve = req.curve.is_some() || req.csv.is_some();
+    if from_curve && !req.rows.is_empty() {
+        c.push("/rows", "give the test once: as rows, or as a curve (curve or csv)");
+    }
+    let (rows, found) = if from_curve {
+        curve_rows(&state, &req, d, &mut c).await?
+    } else {
+        (rows(&req, &mut c), Value::Null)
+    };
     c.finish().map_err(ApiError::invalid)?;
     let problem = Problem {
         rows,
@@ -234,6 +258,7 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
         .collect();
     let dof = result.observations.saturating_sub(result.parameters.len());
     Ok(axum::Json(json!({
+        "rows_from_curve": found,
         "law": law_request(&result.law),
         "parameters": result.parameters.iter().map(|p| json!({"name": p.name, "value": p.value, "std": p.std})).collect::<Vec<_>>(),
         "residuals": residuals,
@@ -244,6 +269,46 @@ pub async fn post(State(state): State<AppState>, ApiJson(req): ApiJson<FitReques
         "warnings": if result.converged { Vec::<String>::new() } else { vec![format!("the fit stopped at its budget of {MAX_EVALUATIONS} rig runs before the simplex converged")] },
     }))
     .into_response())
+}
+
+/// The rows of a test given as a curve: read as the analysis reads it, its cycles found
+/// by the analysis and grouped into rows (`rigs::compression::fit::rows_from_cycles`).
+async fn curve_rows(
+    state: &AppState,
+    req: &FitRequest,
+    d: f64,
+    c: &mut Checker,
+) -> Result<(Vec<Row>, Value), ApiError> {
+    use super::compression_analysis::{CurveSource, read_curve, setup};
+    if !c.errors.is_empty() {
+        return Ok((Vec::new(), Value::Null));
+    }
+    let setup = setup(c, d, 0.25, req.plates.as_deref(), req.frame_compliance_m_per_n);
+    let src = CurveSource {
+        curve: req.curve.as_ref(),
+        csv: req.csv.as_deref(),
+        units: req.units.as_ref(),
+        at: "",
+        unit_fields: ("/units/displacement", "/units/force"),
+    };
+    let curve = read_curve(&src, c);
+    if !c.errors.is_empty() {
+        return Ok((Vec::new(), Value::Null));
+    }
+    let analysis = state
+        .pool
+        .run(move |_| crate::rigs::compression::analysis::analyse(&curve.s, &curve.f, &setup))
+        .await?
+        .map_err(|e| ApiError::field(format!("/{}", e.field), e.message))?;
+    let rows = crate::rigs::compression::fit::rows_from_cycles(&analysis.cycles);
+    let measured = rows.iter().filter(|r| r.plastic_displacement.is_some()).count() + 2 * rows.len();
+    if rows.is_empty() || rows.len() > MAX_ROWS || measured < 4 {
+        let at = if req.curve.is_some() { "/curve" } else { "/csv" };
+        c.push(at, format!("the curve holds {} cycles in {} rows of amplitude; the fit needs 1 to {MAX_ROWS} rows and at least 4 measured values (two cycles of different amplitude, or one with a plastic displacement)", analysis.cycles.len(), rows.len()));
+    }
+    let found = json!({"rows": rows.iter().map(|r| json!({"amplitude_n": r.amplitude, "repeats": r.repeats, "loading_work_j": r.loading_work, "elastic_work_j": r.elastic_work, "plastic_displacement_m": r.plastic_displacement})).collect::<Vec<_>>(),
+        "cycles": analysis.cycles.len(), "warnings": analysis.warnings});
+    Ok((rows, found))
 }
 
 /// 422 when a fitted parameter left its law's range in the law table (the rows are then

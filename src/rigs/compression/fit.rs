@@ -397,3 +397,27 @@ fn invert(mut a: Vec<Vec<Real>>) -> Option<Vec<Vec<Real>>> {
     }
     Some(inv)
 }
+
+/// Amplitudes within this relative difference count as the same row.
+pub const SAME_AMPLITUDE: Real = 0.03;
+
+/// The rows of a cyclic test found in a curve's cycles (the analysis's): consecutive
+/// cycles of the same amplitude (within `SAME_AMPLITUDE`) make one row, measured by its
+/// first cycle's W_L, W_el and plastic displacement.
+pub fn rows_from_cycles(cycles: &[super::analysis::AnalysedCycle]) -> Vec<Row> {
+    let mut rows: Vec<Row> = Vec::new();
+    for c in cycles {
+        match rows.last_mut() {
+            Some(r) if (c.max_force_n / r.amplitude - 1.0).abs() <= SAME_AMPLITUDE => r.repeats += 1,
+            _ => rows.push(Row {
+                amplitude: c.max_force_n,
+                repeats: 1,
+                loading_work: Some(c.loading_work_j),
+                elastic_work: Some(c.elastic_work_j),
+                restitution: None,
+                plastic_displacement: (c.plastic_displacement_m > 0.0).then_some(c.plastic_displacement_m),
+            }),
+        }
+    }
+    rows
+}
