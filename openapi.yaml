@@ -2038,10 +2038,16 @@ components:
         - { diameter_m: 1.62e-3, density_kg_m3: 1150, family: "power-law-plastic-hertzian", saturation_alpha: 2.0, rows: [{ amplitude_n: 2.2, repeats: 5, loading_work_j: 14.7e-6, elastic_work_j: 4.8e-6 }, { amplitude_n: 5.2, repeats: 5, loading_work_j: 49.5e-6, elastic_work_j: 17.5e-6 }, { amplitude_n: 8.2, repeats: 5, loading_work_j: 80.7e-6, elastic_work_j: 29.0e-6 }, { amplitude_n: 11.2, repeats: 5, loading_work_j: 123.7e-6, elastic_work_j: 46.2e-6 }] }
       type: object
       additionalProperties: false
-      required: [diameter_m, family, rows]
+      required: [diameter_m, family]
+      description: "the test once: as per-cycle rows, or as its curve (curve or csv, read and split into cycles as /api/v1/compression/analysis does; consecutive cycles within 3 % of one amplitude make one row, measured by its first cycle's W_L, W_el and plastic displacement; the rows found are echoed in rows_from_curve); up to 8 MiB"
       properties:
         diameter_m: { type: number, exclusiveMinimum: 0.000001, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000, default: 1000, description: "for the mass only" }
+        curve: { $ref: "#/components/schemas/CompressionAnalysisRequest/properties/curve" }
+        csv: { type: string, minLength: 1, description: "the cyclic test as CSV, as /api/v1/compression/analysis reads it" }
+        units: { $ref: "#/components/schemas/CompressionAnalysisRequest/properties/units" }
+        plates: { type: string, enum: [steel, rigid], default: steel, description: "the plates of the curve" }
+        frame_compliance_m_per_n: { type: number, minimum: 0, maximum: 0.001, default: 0, description: "the frame's compliance of the curve, m/N" }
         family: { type: string, enum: [power-law-plastic, power-law-plastic-hertzian] }
         saturation_alpha: { type: number, minimum: 0.1, maximum: 10, description: "α of Eq. 57 for the repeats at an amplitude; absent: the repeats do not harden" }
         relative_uncertainty: { type: number, minimum: 0.0001, maximum: 1, default: 0.05, description: "of the works and displacements (residuals are log ratios over it)" }
@@ -2090,6 +2096,9 @@ components:
             converged: { type: boolean }
         method: { type: string }
         warnings: { type: array, items: { type: string } }
+        rows_from_curve:
+          type: [object, "null"]
+          description: "with a curve: the rows found in it (amplitude, repeats, the first cycle's W_L, W_el, plastic displacement), the number of cycles and the analysis's warnings; null with rows"
     CompressionResponse:
       type: object
       required: [end_reason, end_detail, curve, events, cycles, summary, model_report, model, solver]

@@ -89,6 +89,8 @@ echo "== examples/drop_series.sh against the same server"
 bash examples/drop_series.sh "http://127.0.0.1:$PORT"
 echo "== examples/compression_fit.sh against the same server"
 bash examples/compression_fit.sh "http://127.0.0.1:$PORT"
+echo "== examples/compression_analysis.sh against the same server"
+bash examples/compression_analysis.sh "http://127.0.0.1:$PORT"
 echo "== examples/dem_export.sh against the same server (runs lmp)"
 bash examples/dem_export.sh "http://127.0.0.1:$PORT"
 kill $SERVER 2>/dev/null || true
