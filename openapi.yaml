@@ -515,16 +515,27 @@ paths:
       summary: "A user's own film measured like the simulated ones (frames as PNG, a ZIP, or a frame table)"
       description: |
         `multipart/form-data` with the settings as text fields (`fps`, `pixel_size_m`,
-        optional `inclination_deg`, `plate_row_px`, `diameter_m`, `fit_frames`) and the
-        film as PNG files in `frame` parts (in order), one `frames_zip` part (PNGs sorted by
-        name) or a `frame_table` CSV part (`frame,x_px,y_px`, an optional units row); or
-        `application/json` with the settings and `frames` [{frame, x_px, y_px}]. The
-        granule is tracked by its intensity-weighted centroid (other bright regions, such
-        as a reflection, are ignored), quadratic fits over `fit_frames` frames on each side
-        are evaluated where they touch the plate row (a horizontal plate with
-        `plate_row_px`) or where they meet. Limits: multipart bodies up to 64 MiB
+        optional `inclination_deg`, `plate_row_px`, `diameter_m`, `fit_frames`,
+        `gravity_m_per_s2`, and as JSON arrays `frame_index`, `frame_times_s`, `roi_px`,
+        `masks_px`) and the film as PNG files in `frame` parts (in order), `frames_zip`
+        parts (PNGs in the order of the frame numbers in their names, else of their names)
+        or a `frame_table` CSV part (`frame,x_px,y_px`, an optional units row); or
+        `application/json` with the settings and `frames` [{frame, x_px, y_px}]. PNGs are
+        read at their bit depth (8, or 16 holding 10–16 bits). The background is the
+        per-pixel median of up to 15 frames spread over the film; a pixel is the granule's
+        when it is brighter than the background by 5 times the sensor noise (at least 3
+        levels); the region of interest, the user's rectangles and the pixels below
+        `plate_row_px` are left out; the granule is the region of its size nearest the
+        predicted track, and a frame without one is counted with its reason. Frame times
+        come from `frame_times_s`, `frame_index`, the numbers in the file names or the
+        order of upload; missing frames are reported. Quadratic fits over `fit_frames`
+        frames on each side are evaluated where the granule's lowest point meets the plate
+        row (a horizontal plate with `plate_row_px`), else where they meet, said so in
+        `evaluated`; the fitted gravity and the tracked diameter are compared with the
+        stated settings and a disagreement is a warning with the implied fps or pixel size.
+        Every frame must be of the first frame's size. Limits: multipart bodies up to 64 MiB
         (67108864 bytes), JSON bodies up to 1 MiB (1048576 bytes); a setting at most 256
-        bytes and given once; one `frame_table` of at most 1 MiB; `frame` parts and any
+        bytes (`frame_index`, `frame_times_s`, `masks_px` at most 131072) and given once; one `frame_table` of at most 1 MiB; `frame` parts and any
         number of `frames_zip` parts (taken in order) with at most 4000 frames of at most
         4194304 px each; per request (over all parts) at most 268435456 decoded pixels
         and 256 MiB unzipped, one ZIP entry at most 32 MiB, a ZIP at most 8000 entries.
@@ -557,6 +568,11 @@ paths:
                 plate_row_px: { type: number, minimum: -1000000, maximum: 1000000 }
                 diameter_m: { type: number, minimum: 1.0e-7, maximum: 1 }
                 fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
+                frame_index: { type: array, items: { type: integer, minimum: 0 }, description: "frame number of each frame in order (increasing); overrides the file names' numbers" }
+                frame_times_s: { type: array, items: { type: number }, description: "time of each frame in order (increasing), s" }
+                roi_px: { type: array, items: { type: integer, minimum: 0, maximum: 65535 }, minItems: 4, maxItems: 4, description: "region of interest [x0, y0, x1, y1], px" }
+                masks_px: { type: array, items: { type: array, items: { type: integer, minimum: 0, maximum: 65535 }, minItems: 4, maxItems: 4 }, description: "rectangles [x0, y0, x1, y1] left out of the tracking, px" }
+                gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.80665 }
                 frame: { type: array, minItems: 1, maxItems: 4000, items: { type: string, contentMediaType: image/png } }
                 frames_zip: { type: string, contentMediaType: application/zip }
                 frame_table: { type: string, contentMediaType: text/csv }
@@ -1286,6 +1302,8 @@ components:
         plate_row_px: { type: number, minimum: -1000000, maximum: 1000000 }
         diameter_m: { type: number, minimum: 1.0e-7, maximum: 1 }
         fit_frames: { type: integer, minimum: 4, maximum: 200, default: 10 }
+        frame_times_s: { type: array, items: { type: number }, description: "time of each row in order (increasing), s; default frame/fps" }
+        gravity_m_per_s2: { type: number, minimum: 0.1, maximum: 1000, default: 9.80665 }
         frames:
           type: array
           maxItems: 4000
@@ -1299,15 +1317,41 @@ components:
               y_px: { type: number }
     FilmAnalysis:
       type: object
-      required: [source, frames, frames_tracked, frames_without_granule, frames_with_other_objects, evaluated, warnings, settings, solver]
+      required: [source, frames, frames_tracked, frames_without_granule, frames_without_granule_numbers, frames_without_granule_reasons, frames_with_other_objects, frames_missing, frame_times, evaluated, warnings, settings, solver]
       properties:
         source: { type: string }
         frames: { type: array, items: { $ref: "#/components/schemas/FrameRow" } }
         frames_tracked: { type: integer }
         frames_without_granule: { type: integer }
+        frames_without_granule_numbers: { type: array, items: { type: integer }, description: "the first 100" }
+        frames_without_granule_reasons:
+          type: array
+          items: { type: object, required: [frames, reason], properties: { frames: { type: integer }, reason: { type: string } } }
         frames_with_other_objects: { type: integer }
+        frames_missing:
+          type: array
+          description: "gaps in the frame numbers"
+          items: { type: object, required: [after_frame, missing], properties: { after_frame: { type: integer }, missing: { type: integer } } }
+        frame_times: { type: string, description: "where the frame times came from" }
         radius_px: { type: [number, "null"] }
+        tracked_diameter_m: { type: [number, "null"] }
+        frame_size_px: { type: [array, "null"], items: { type: integer } }
+        bit_depth: { type: [string, "null"] }
+        background:
+          oneOf:
+            - { type: "null" }
+            - type: object
+              required: [frames_sampled, pedestal_level, noise_level, threshold_level]
+              properties:
+                frames_sampled: { type: integer }
+                pedestal_level: { type: number }
+                noise_level: { type: number }
+                threshold_level: { type: number }
         evaluated: { type: string }
+        implied_gravity_m_per_s2:
+          oneOf:
+            - { type: "null" }
+            - { type: object, required: [value, std], properties: { value: { type: number }, std: { type: number } } }
         measurement: { oneOf: [{ type: "null" }, { $ref: "#/components/schemas/FilmMeasurement" }] }
         error: { type: [string, "null"] }
         warnings: { type: array, items: { type: string } }

@@ -120,7 +120,7 @@ async fn csv_svg_and_the_same_bytes_for_the_same_request() {
     assert_eq!(lines.count(), 200);
     let (_, _, b) = post_json("/api/v1/drop?table=frames", &body.to_string(), "text/csv").await;
     let text = String::from_utf8(b).unwrap();
-    assert!(text.starts_with("frame,time_s,x_px,y_px,x_m,z_m\n1,s,px,px,m,m\n"));
+    assert!(text.starts_with("frame,time_s,x_px,y_px,x_m,z_m\n-,s,px,px,m,m\n"));
     for chart in ["trajectory", "restitution"] {
         let (s, ct, b) = post_json(
             &format!("/api/v1/drop?chart={chart}"),
@@ -457,12 +457,8 @@ async fn a_users_film_is_measured_like_a_simulated_one() {
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_schema("FilmAnalysis", &v);
     assert_eq!(v["frames_tracked"].as_u64().unwrap() as usize, pngs.len());
-    // the reflection was seen and ignored
-    assert!(
-        v["frames_with_other_objects"].as_u64().unwrap() > 0,
-        "{}",
-        v["frames_with_other_objects"]
-    );
+    // the reflection lies below the plate row, which is left out of the tracking
+    assert_eq!(v["frames_with_other_objects"], 0, "{}", v["frames_with_other_objects"]);
     let m = &v["measurement"];
     let (e, sigma) = (
         m["restitution"].as_f64().unwrap(),
@@ -472,7 +468,7 @@ async fn a_users_film_is_measured_like_a_simulated_one() {
         (e - e_true).abs() < 3.0 * sigma && sigma < 0.01,
         "{e} ± {sigma} against {e_true}"
     );
-    assert_eq!(v["evaluated"], "where the fits touch the plate row");
+    assert_eq!(v["evaluated"], "where the granule's lowest point meets the plate row");
     // the same frames as a ZIP, and without the plate row (the fits meet each other)
     let mut zip_bytes = Vec::new();
     {

@@ -378,7 +378,7 @@ pub async fn post(
     match format {
         Format::Csv if table == "frames" => Ok(csv_response(
             &["frame", "time_s", "x_px", "y_px", "x_m", "z_m"],
-            &["1", "s", "px", "px", "m", "m"],
+            &["-", "s", "px", "px", "m", "m"],
             body.frames.iter().flatten().map(|f| {
                 vec![
                     f.frame.to_string(),

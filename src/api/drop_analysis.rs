@@ -14,7 +14,10 @@ use super::json::typed;
 use super::uploads::{Film as FilmUpload, Upload, UploadKind};
 use super::validate::Checker;
 use crate::math::Real;
-use crate::rigs::drop::film::{FilmGeometry, Tracked, analyse, from_table};
+use crate::rigs::drop::film::checks::{implied_gravity, warnings as film_warnings};
+use crate::rigs::drop::film::times::{Clock, TimeSource, clock};
+use crate::rigs::drop::film::{FilmGeometry, STANDARD_GRAVITY, Tracked, analyse, from_table};
+use crate::rigs::drop::tracking::mask::Rect;
 use axum::body::Bytes;
 use axum::extract::{Request, State};
 use axum::response::Response;
@@ -42,6 +45,16 @@ pub struct FilmSettings {
     pub diameter_m: Option<f64>,
     /// Frames per fit (default 10).
     pub fit_frames: Option<usize>,
+    /// Frame number of each frame, in order (overrides the numbers in file names).
+    pub frame_index: Option<Vec<u64>>,
+    /// Time of each frame, in order, s (overrides fps for the times).
+    pub frame_times_s: Option<Vec<f64>>,
+    /// Region of interest [x0, y0, x1, y1], px (columns x0..x1, rows y0..y1).
+    pub roi_px: Option<[f64; 4]>,
+    /// Rectangles [x0, y0, x1, y1] left out of the tracking, px.
+    pub masks_px: Option<Vec<[f64; 4]>>,
+    /// Gravity the fitted acceleration is compared with, m/s² (default standard gravity).
+    pub gravity_m_per_s2: Option<f64>,
     /// A frame table (JSON bodies).
     pub frames: Option<Vec<TableRow>>,
 }
@@ -89,7 +102,37 @@ fn geometry(s: &FilmSettings, c: &mut Checker) -> FilmGeometry {
         plate_row_px: s.plate_row_px.map(|r| c.range("/plate_row_px", r, -1e6, 1e6, false)),
         diameter_m: s.diameter_m.map(|d| c.range("/diameter_m", d, 1e-7, 1.0, false)),
         fit_frames: fit,
+        roi_px: s.roi_px.map(|r| rect("/roi_px", r, c)),
+        masks_px: s
+            .masks_px
+            .iter()
+            .flatten()
+            .enumerate()
+            .map(|(k, r)| rect(&format!("/masks_px/{k}"), *r, c))
+            .collect(),
+        gravity: c.range(
+            "/gravity_m_per_s2",
+            s.gravity_m_per_s2.unwrap_or(STANDARD_GRAVITY),
+            0.1,
+            1000.0,
+            false,
+        ),
     }
+}
+
+/// A rectangle [x0, y0, x1, y1] of whole pixels, x0 < x1 and y0 < y1.
+fn rect(field: &str, r: [f64; 4], c: &mut Checker) -> Rect {
+    let ok = r.iter().all(|v| v.fract() == 0.0 && (0.0..=65_535.0).contains(v)) && r[0] < r[2] && r[1] < r[3];
+    if !ok {
+        c.push(
+            field,
+            format!(
+                "[{}, {}, {}, {}] is not a rectangle [x0, y0, x1, y1] of whole pixels from 0 to 65535 with x0 < x1 and y0 < y1",
+                r[0], r[1], r[2], r[3]
+            ),
+        );
+    }
+    r.map(|v| v.clamp(0.0, 65_535.0) as u32)
 }
 
 /// Parse a CSV frame table `frame,x_px,y_px` (a header row; a units row is skipped).
@@ -198,24 +241,63 @@ fn from_json(bytes: &[u8]) -> Result<(FilmSettings, Film), ApiError> {
     Ok((s, Film::Table(table)))
 }
 
+/// The settings' frame times.
+fn timing(s: &FilmSettings) -> super::film_frames::Timing<'_> {
+    super::film_frames::Timing {
+        index: s.frame_index.as_deref(),
+        times: s.frame_times_s.as_deref(),
+    }
+}
+
 /// Track the film (in the pool, under `deadline`).
-fn track(film: Film, g: &FilmGeometry, deadline: std::time::Instant) -> Result<(Tracked, String), ApiError> {
-    let table = |rows: Vec<(u64, Real, Real)>| {
+fn track(
+    film: Film,
+    g: &FilmGeometry,
+    s: &FilmSettings,
+    deadline: std::time::Instant,
+) -> Result<(Tracked, Clock, String), ApiError> {
+    let table = |rows: Vec<(u64, Real, Real)>, field: &'static str| {
+        if let Some(k) = rows.windows(2).position(|w| w[1].0 <= w[0].0) {
+            return Err(ApiError::field(
+                field,
+                format!(
+                    "the frame numbers must increase from row to row: row {} has frame {} after {}",
+                    k + 1,
+                    rows[k + 1].0,
+                    rows[k].0
+                ),
+            ));
+        }
+        let numbers: Vec<Option<u64>> = rows.iter().map(|r| Some(r.0)).collect();
+        let t = timing(s);
+        let mut clk =
+            clock(rows.len(), g.fps, &numbers, None, t.times).map_err(|e| ApiError::field(e.field, e.message))?;
+        if clk.source != TimeSource::FrameTimes {
+            clk.source = TimeSource::Table;
+        }
+        for (given, field) in [
+            (s.frame_index.is_some(), "/frame_index"),
+            (s.roi_px.is_some(), "/roi_px"),
+            (s.masks_px.is_some(), "/masks_px"),
+        ] {
+            if given {
+                return Err(ApiError::field(
+                    field,
+                    "is for PNG frames: a frame table is already tracked and numbers its frames in its frame column",
+                ));
+            }
+        }
         let n = rows.len();
-        (
-            Tracked {
-                frames: from_table(&rows, g),
-                frames_without: 0,
-                frames_with_other_objects: 0,
-                radius_px: None,
-            },
-            format!("a frame table of {n} rows"),
-        )
+        let tracked = Tracked {
+            frames: from_table(&rows, &clk.times, g),
+            ..Tracked::default()
+        };
+        Ok((tracked, clk, format!("a frame table of {n} rows")))
     };
     match film {
-        Film::Files(files) => track_parts(&files, g, deadline),
-        Film::Csv(text) => Ok(table(parse_table(&text)?)),
-        Film::Table(rows) => Ok(table(rows)),
+        Film::Files(files) => track_parts(&files, g, timing(s), deadline),
+        Film::Csv(text) => table(parse_table(&text)?, "/frame_table"),
+        Film::Table(rows) => table(rows, "/frames"),
     }
 }
 
@@ -244,34 +326,64 @@ pub async fn post(
     let mut c = Checker::default();
     let g = geometry(&settings, &mut c);
     c.finish().map_err(ApiError::invalid)?;
-    let (tracked, source) = state.pool.run(move |deadline| track(film, &g, deadline)).await??;
+    let g2 = g.clone();
+    let (tracked, clk, source) = state
+        .pool
+        .run(move |deadline| track(film, &g2, &settings, deadline))
+        .await??;
     let measured = analyse(&tracked.frames, &g, tracked.radius_px);
-    let mut warnings = Vec::new();
+    let mut warnings = film_warnings(&g, &clk, &tracked.frames, measured.as_ref().ok(), tracked.radius_px);
     if tracked.frames_with_other_objects > 0 {
         warnings.push(format!(
-            "{} frames showed more than one bright region; the granule was followed by its predicted position and the others ignored",
+            "{} frames showed more than one bright region; the granule was followed by its size and its predicted position and the others ignored",
             tracked.frames_with_other_objects
         ));
     }
-    json_response(&json!({
+    json_response(&response(&g, &tracked, &clk, &source, &measured, warnings, started))
+}
+
+/// The response's body.
+fn response(
+    g: &FilmGeometry,
+    tracked: &Tracked,
+    clk: &Clock,
+    source: &str,
+    measured: &Result<crate::rigs::drop::measure::FilmMeasurement, crate::rigs::drop::measure::MeasureError>,
+    warnings: Vec<String>,
+    started: std::time::Instant,
+) -> Value {
+    let m = measured.as_ref().ok();
+    json!({
         "source": source,
         "frames": tracked.frames,
         "frames_tracked": tracked.frames.len(),
         "frames_without_granule": tracked.frames_without,
+        "frames_without_granule_numbers": tracked.without_numbers,
+        "frames_without_granule_reasons": tracked.without_reasons.iter().map(|(a, n)| json!({"frames": n, "reason": a.words()})).collect::<Vec<_>>(),
         "frames_with_other_objects": tracked.frames_with_other_objects,
+        "frames_missing": clk.gaps.iter().map(|(n, k)| json!({"after_frame": n, "missing": k})).collect::<Vec<_>>(),
+        "frame_times": clk.source.words(),
         "radius_px": tracked.radius_px,
-        "evaluated": if g.plate_row_px.is_some() && g.inclination == 0.0 && (g.diameter_m.is_some() || tracked.radius_px.is_some()) {
-            "where the fits touch the plate row"
-        } else {
-            "where the fits before and after the impact meet"
+        "tracked_diameter_m": tracked.radius_px.map(|r| 2.0 * r * g.pixel_size_m),
+        "frame_size_px": tracked.frame_size.map(|(w, h)| [w, h]),
+        "bit_depth": tracked.bit_depth,
+        "background": tracked.background,
+        "evaluated": match m {
+            Some(m) => m.evaluated.words(g.pixel_size_m),
+            None => "not evaluated: the film could not be measured".to_string(),
         },
-        "measurement": measured.as_ref().ok().map(Measurement::from),
+        "implied_gravity_m_per_s2": m.map(|m| {
+            let (a, s) = implied_gravity(m);
+            json!({"value": a, "std": s})
+        }),
+        "measurement": m.map(Measurement::from),
         "error": measured.as_ref().err().map(|e| e.to_string()),
         "warnings": warnings,
         "settings": {
             "fps": g.fps, "pixel_size_m": g.pixel_size_m, "inclination_deg": g.inclination.to_degrees(),
             "plate_row_px": g.plate_row_px, "diameter_m": g.diameter_m, "fit_frames": g.fit_frames,
+            "roi_px": g.roi_px, "masks_px": g.masks_px, "gravity_m_per_s2": g.gravity,
         },
         "solver": {"wall_time_s": started.elapsed().as_secs_f64()},
-    }))
+    })
 }

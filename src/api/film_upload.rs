@@ -14,6 +14,8 @@ use serde_json::{Map, Value};
 
 /// Largest text field (a setting), bytes.
 pub const MAX_SETTING_BYTES: usize = 256;
+/// Largest list setting (`frame_index`, `frame_times_s`, `masks_px`: a JSON array), bytes.
+pub const MAX_LIST_SETTING_BYTES: usize = 128 * 1024;
 /// Largest frame table, bytes (4000 rows need about 100 KiB).
 pub const MAX_TABLE_BYTES: usize = 1024 * 1024;
 
@@ -64,6 +66,10 @@ async fn collect(mut part: Field<'_>, field: &str, max: usize, limit: usize) -> 
 fn setting(name: &str, text: &str) -> Value {
     let v = match name {
         "fit_frames" => text.parse::<u64>().map(Value::from).ok(),
+        // lists, written as JSON arrays
+        "frame_index" | "frame_times_s" | "roi_px" | "masks_px" => {
+            serde_json::from_str::<Value>(text).ok().filter(Value::is_array)
+        }
         _ => text
             .parse::<f64>()
             .ok()
@@ -92,8 +98,9 @@ pub async fn read(req: Request, limit: usize) -> Result<FilmParts, ApiError> {
                         format!("a film has at most {MAX_FILM_FRAMES} frames"),
                     ));
                 }
+                let file = part.file_name().map(str::to_string);
                 out.files
-                    .push(FilePart::Png(collect(part, &pointer, limit, limit).await?));
+                    .push(FilePart::Png(collect(part, &pointer, limit, limit).await?, file));
             }
             "frames_zip" => out
                 .files
@@ -112,7 +119,11 @@ pub async fn read(req: Request, limit: usize) -> Result<FilmParts, ApiError> {
                 return Err(ApiError::field(pointer, "is given twice; give each setting once"));
             }
             _ => {
-                let bytes = collect(part, &pointer, MAX_SETTING_BYTES, limit).await?;
+                let max = match name.as_str() {
+                    "frame_index" | "frame_times_s" | "masks_px" => MAX_LIST_SETTING_BYTES,
+                    _ => MAX_SETTING_BYTES,
+                };
+                let bytes = collect(part, &pointer, max, limit).await?;
                 let text = String::from_utf8_lossy(&bytes).trim().to_string();
                 if text.chars().any(char::is_control) {
                     return Err(ApiError::field(

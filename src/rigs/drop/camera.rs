@@ -299,7 +299,7 @@ pub enum PngError {
 }
 
 /// A PNG decoding error in words (the decoder's own messages name its Rust types).
-fn in_words(e: png::DecodingError) -> PngError {
+pub(crate) fn png_error_in_words(e: png::DecodingError) -> PngError {
     use png::DecodingError as D;
     let text = match e {
         D::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
@@ -350,7 +350,7 @@ fn in_words(e: png::DecodingError) -> PngError {
 /// Width and height of a PNG from its header (nothing decoded).
 pub fn png_size(bytes: &[u8]) -> Result<(u32, u32), PngError> {
     let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
-    let header = decoder.read_header_info().map_err(in_words)?;
+    let header = decoder.read_header_info().map_err(png_error_in_words)?;
     Ok((header.width, header.height))
 }
 
@@ -358,19 +358,19 @@ pub fn png_size(bytes: &[u8]) -> Result<(u32, u32), PngError> {
 pub fn decode_png(bytes: &[u8], max_pixels: u64) -> Result<GrayImage, PngError> {
     let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
-    let header = decoder.read_header_info().map_err(in_words)?;
+    let header = decoder.read_header_info().map_err(png_error_in_words)?;
     let (w, h) = (header.width, header.height);
     if w as u64 * h as u64 > max_pixels {
         return Err(PngError::TooLarge(w, h, max_pixels));
     }
-    let mut reader = decoder.read_info().map_err(in_words)?;
+    let mut reader = decoder.read_info().map_err(png_error_in_words)?;
     let mut buf = vec![
         0;
         reader
             .output_buffer_size()
             .ok_or_else(|| PngError::Unreadable("the PNG's image is too large to decode".into()))?
     ];
-    let info = reader.next_frame(&mut buf).map_err(in_words)?;
+    let info = reader.next_frame(&mut buf).map_err(png_error_in_words)?;
     let channels = info.color_type.samples();
     let data = &buf[..info.buffer_size()];
     let pixels: Vec<u8> = data

@@ -82,6 +82,39 @@ pub struct FilmMeasurement {
     pub frames_fitted: (usize, usize),
     /// RMS residual of the fits, m.
     pub rms_residual_m: Real,
+    /// Where the fits were evaluated.
+    pub evaluated: Evaluated,
+    /// Downward acceleration of the fits before and after the impact, each with its
+    /// standard error, m/s² (gravity less or plus the drag).
+    pub downward_acceleration: [(Real, Real); 2],
+}
+
+/// Where the fits were evaluated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Evaluated {
+    /// Where the granule's lowest point meets the plate, each fit at its own time.
+    Plate,
+    /// Where the two fits meet each other (the plate's position was not given).
+    FitsMeet,
+    /// Where the two fits meet each other, because they do not reach the plate between
+    /// the last frame before the impact and the first after it; the granule's lowest point
+    /// is then this far above the plate (negative: below it), m.
+    PlateNotReached(Real),
+}
+
+impl Evaluated {
+    /// In words, for the response.
+    pub fn words(self, pixel_size_m: Real) -> String {
+        match self {
+            Evaluated::Plate => "where the granule's lowest point meets the plate row".into(),
+            Evaluated::FitsMeet => "where the fits before and after the impact meet".into(),
+            Evaluated::PlateNotReached(gap) => format!(
+                "where the fits before and after the impact meet, because they do not reach the stated plate row between the frames around the impact: there the granule's lowest point is {:.1} px {} the stated plate row",
+                (gap / pixel_size_m).abs(),
+                if gap >= 0.0 { "above" } else { "below" }
+            ),
+        }
+    }
 }
 
 /// Why a film could not be measured.
@@ -103,6 +136,10 @@ pub enum MeasureError {
     #[error("the fitted trajectories before and after do not meet: no impact between frames {0} and {1}")]
     NoImpact(u64, u64),
 }
+
+/// Where the fits meet within this fraction of the granule's radius of the plate, they
+/// are taken to meet at the plate (the tracked radius is known no better).
+pub const REACH_TOLERANCE: Real = 0.02;
 
 /// Fewest frames per fit (a quadratic and a residual to estimate its uncertainty).
 pub const MIN_FIT_FRAMES: usize = 4;
@@ -202,15 +239,26 @@ pub fn measure(
         let d = [cp[0] - cq[0], cp[1] - cq[1], cp[2] - cq[2]];
         root_in(d, t0, lo, hi, t0)
     };
-    let (t_in, t_out) = match target {
+    let (t_in, t_out, evaluated) = match target {
         TargetLine::Known(_, radius) => {
             let touch = |c: [Real; 3], near| root_in([c[0] - radius, c[1], c[2]], t0, lo, hi, near);
             match (touch(cp, lo), touch(cq, hi)) {
-                (Some(a), Some(b)) if a <= b => (a, b),
-                _ => meet().map(|t| (t, t)).ok_or_else(fail)?,
+                (Some(a), Some(b)) if a <= b => (a, b, Evaluated::Plate),
+                _ => {
+                    let t = meet().ok_or_else(fail)?;
+                    let x = t - t0;
+                    let gap = cp[0] + cp[1] * x + cp[2] * x * x - radius;
+                    // an instantaneous impact: the fits meet at the plate, within the
+                    // precision of the granule's radius
+                    if gap.abs() <= REACH_TOLERANCE * radius {
+                        (t, t, Evaluated::Plate)
+                    } else {
+                        (t, t, Evaluated::PlateNotReached(gap))
+                    }
+                }
             }
         }
-        TargetLine::Unknown(_) => meet().map(|t| (t, t)).ok_or_else(fail)?,
+        TargetLine::Unknown(_) => meet().map(|t| (t, t, Evaluated::FitsMeet)).ok_or_else(fail)?,
     };
     let (v_in, v_out) = (pre.velocity(t_in), post.velocity(t_out));
     let comp = |v: [Real; 2], u: [Real; 2]| u[0] * v[0] + u[1] * v[1];
@@ -245,6 +293,9 @@ pub fn measure(
         angular_velocity_rad_per_s: spin(&after),
         frames_fitted: (before.len(), after.len()),
         rms_residual_m: rms,
+        evaluated,
+        downward_acceleration: [&pre, &post]
+            .map(|s| (-2.0 * s.z.coefficients[2], 2.0 * s.z.covariance[2][2].max(0.0).sqrt())),
     })
 }
 

@@ -10,8 +10,8 @@
 //! of the granule darker than 80 % of its peak; its angle about the centroid gives the
 //! rotation.
 
-use super::camera::GrayImage;
 use crate::math::Real;
+use crate::rigs::drop::camera::GrayImage;
 
 /// Pixels below this fraction of the peak are background.
 pub const THRESHOLD: Real = 0.2;
