@@ -1174,7 +1174,7 @@ components:
             camera: { type: [number, "null"] }
             camera_uncertainty: { type: [number, "null"] }
             camera_tangential: { type: [number, "null"] }
-            from_heights: { type: [number, "null"], description: "√(h_R/h), biased low by drag" }
+            from_heights: { type: [number, "null"], description: "√(h_R/h), biased low by drag; null on an inclined plate, where it is no measure of e" }
         rebound_height_m: { type: [number, "null"] }
         rebound_angle_deg: { type: number, description: "from the plate normal, positive down-slope" }
         angular_velocity_rad_per_s: { type: number, description: "after the impact, positive rolling down-slope" }

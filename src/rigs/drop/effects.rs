@@ -150,15 +150,22 @@ pub fn decide(s: &Scene, tolerance: Real, full: bool) -> Decision {
     let (drag, drag_basis) = match (s.fluid, s.height) {
         (None, _) => (0.0, "in vacuum".to_string()),
         (Some(f), Some(h)) => (
-            drag_on_fall(&s.body, &f, s.gravity, h),
-            format!("on the impact velocity after a fall of {} m", readable(h)),
+            // the largest of the numbers reported: the rebound height loses twice the
+            // impact speed's relative loss on the fall and at most twice it on the rise
+            // (e from heights half of that, the impact velocity a quarter)
+            4.0 * drag_on_fall(&s.body, &f, s.gravity, h),
+            format!(
+                "on the rebound height after a fall of {} m (4 × the impact speed's relative loss: the largest effect on the numbers reported)",
+                readable(h)
+            ),
         ),
         (Some(f), None) => {
             let h = s.impact_speed.powi(2) / (2.0 * s.gravity);
             (
-                drag_on_fall(&s.body, &f, s.gravity, h),
+                // the rebound height loses twice the rise's relative speed loss
+                2.0 * drag_on_fall(&s.body, &f, s.gravity, h),
                 format!(
-                    "on the rebound's flight (at most the impact speed, rising up to {} m)",
+                    "on the rebound height (2 × the rise's relative speed loss; the rise at most the impact speed, up to {} m)",
                     readable(h)
                 ),
             )

@@ -92,7 +92,8 @@ pub struct DropResult {
     pub angular_velocity: Real,
     /// Height of the apex of the rebound above the contact point, m (a rising rebound).
     pub rebound_height: Option<Real>,
-    /// √(h_R/h) (a height drop with a rising rebound).
+    /// √(h_R/h) (a height drop onto a horizontal plate with a rising rebound; `None` on an
+    /// inclined plate, where it is no measure of e).
     pub restitution_from_heights: Option<Real>,
     /// Time of contact after the release (height drops; 0 for a given speed), s.
     pub contact_start_s: Real,
@@ -204,8 +205,10 @@ pub fn run(d: &Drop, deadline: Option<std::time::Instant>) -> Result<DropResult,
     let (vn_in_p, vt_in_p) = (dot(v_in, pn), dot(v_in, pt));
     let (vn_out_p, vt_out_p) = (dot(v_out, pn), dot(v_out, pt));
     let rebound_height = (rebound.end == FlightEnd::Apex).then(|| rebound.end_state.position[1] - start.position[1]);
+    // √(h_R/h) measures e only on a horizontal plate: on an inclined one the rebound
+    // keeps the tangential velocity and loses height to it (0.37 at 30° against e_n 0.74)
     let from_heights = match (d.release, rebound_height) {
-        (Release::Height(h), Some(hr)) if h > 0.0 => Some((hr / h).max(0.0).sqrt()),
+        (Release::Height(h), Some(hr)) if h > 0.0 && d.plate.inclination == 0.0 => Some((hr / h).max(0.0).sqrt()),
         _ => None,
     };
     let film = d
