@@ -548,3 +548,29 @@ async fn frames_of_another_size_and_zips_without_pngs_are_refused_at_their_field
     assert_eq!(v["errors"][0]["field"], "/frames_zip", "{v}");
     assert!(v["errors"][0]["message"].as_str().unwrap().contains("no PNG"), "{v}");
 }
+
+/// The stated σ of e covers the error on independent films at 4 kfps, 60 µm per pixel,
+/// noise of 3 levels: the RMS of (e − e_true)/σ over 20 seeds lies in [0.8, 1.25] (with
+/// 20 seeds the RMS of a true unit normal scatters by ±0.16; the seeds are fixed, so the
+/// test is deterministic). Only this frame rate and pixel size are covered here.
+#[tokio::test]
+async fn the_stated_sigma_covers_the_error_on_independent_films_at_4_kfps() {
+    let mut zs = Vec::new();
+    for seed in 1..=20u64 {
+        let look = Look {
+            seed,
+            noise: 3.0,
+            ..Look::default()
+        };
+        let frames = film(&look, &DROP, &[]);
+        let (_, v) = analyse_zip(
+            &[("fps", "4000"), ("pixel_size_m", "6e-5"), ("plate_row_px", ROW)],
+            &frames,
+        )
+        .await;
+        let (e, s) = e_of(&v);
+        zs.push((e - E_TRUE) / s);
+    }
+    let rms = (zs.iter().map(|z| z * z).sum::<f64>() / zs.len() as f64).sqrt();
+    assert!((0.8..=1.25).contains(&rms), "RMS of the normalised error {rms}: {zs:?}");
+}
