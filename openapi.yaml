@@ -440,14 +440,21 @@ paths:
         its impact engine on the law at each velocity (the calibration), fits the code's two
         inputs (a stiffness and a damping) so that the code's own force law — with its
         conventions for a wall's radius and mass, its damping definitions and its quirks —
-        gives the calibrated restitution and contact time at the first (check) velocity, and
+        gives the calibrated restitution and contact time: by default in the least-squares
+        sense over every velocity of the range (the relative errors of e and t_c at each
+        velocity, all weighted equally; the order of the list does not matter), or with
+        `fit: check_velocity` exactly at the check velocity (default the slowest), and
         answers the code's parameters in its names, a complete input that prints
         `granulab_check e=<value> tc=<value>`, the step to use, what the code will compute at
         every velocity (`predicted`), the mismatch between the code's model and granulab's law,
         each convention with its size, and a warning for each above 1e-3. Verified by running
         Debian's lammps 20220106, liggghts 3.8.0 and yade 2023.02a (tests/dem_codes.rs).
         Models: lammps `hertz_tsuji`, `hertz_viscoelastic`, `hooke`; liggghts `hertz`, `hooke`, `thornton_ning`, `hooke_hysteresis`;
-        yade `viscoelastic`, `hertz_mindlin`.
+        yade `viscoelastic`, `hertz_mindlin`. LIGGGHTS `edinburgh` (the code that runs the
+        power-law-plastic law's family) is refused with a 422 at /model: its inputs are not
+        checked against the code; the power-law-plastic law itself is exported to every model
+        above, fitted to its impacts. A fit that cannot reach its target is a 422 naming the
+        cause (measured_restitution, law, diameter_m or material) and its value.
       requestBody:
         required: true
         content:
@@ -835,7 +842,9 @@ components:
           minItems: 1
           maxItems: 50
           items: { type: number, exclusiveMinimum: 0, maximum: 100 }
-          description: "the velocity range of the user's simulation, m/s; the first is the check velocity the inputs are fitted at"
+          description: "the velocity range of the user's simulation, m/s; the inputs are fitted over all of them (fit: range) in any order"
+        check_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "the check input's velocity, one of velocities_m_per_s (default: the slowest); with fit: check_velocity the inputs are fitted exactly there" }
+        fit: { type: string, enum: [range, check_velocity], default: range, description: "range: least squares of the relative errors of e and t_c at every velocity, all weighted equally; check_velocity: exact at the check velocity" }
         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999, description: "ν1 for the codes' Hertz models (default: the preset's assumed ν1, else 0.25)" }
         measured_restitution: { type: number, exclusiveMinimum: 0, maximum: 1, description: "a restitution measured on the free-fall rig (the drop analysis's e_n), used at every velocity instead of the law's; the law still gives contact time and peak force" }
         svg: { type: boolean, default: false, description: "add the restitution-against-velocity chart of granulab's law and the code's model as chart_svg" }
@@ -851,12 +860,22 @@ components:
     DemExportResponse:
       type: object
       additionalProperties: false
-      required: [code, code_version, model, model_description, calibration, parameters, input, check, timestep_s, timestep, predicted, mismatch, conventions, warnings, fit_iterations]
+      required: [code, code_version, model, model_description, stiffness_note, calibration, fit, parameters, input, check, timestep_s, timestep, predicted, mismatch, conventions, warnings, fit_iterations]
       properties:
         code: { type: string }
         code_version: { type: string, description: "the version whose behaviour granulab models (and CI runs)" }
         model: { type: string }
         model_description: { type: string }
+        stiffness_note: { type: string, description: "one line on why the exported stiffness input (E, k_n or tc) is not the granule's own modulus" }
+        fit:
+          type: object
+          additionalProperties: false
+          required: [mode, weights, check_velocity_m_per_s, iterations]
+          properties:
+            mode: { type: string, enum: [range, check_velocity] }
+            weights: { type: string }
+            check_velocity_m_per_s: { type: number }
+            iterations: { type: integer }
         calibration:
           type: object
           additionalProperties: false
@@ -896,21 +915,38 @@ components:
             file_name: { type: string }
             command: { type: string }
             prints: { type: string }
-        timestep_s: { type: number, description: "the step to use in production: the shortest contact time of the range / 50" }
+        timestep_s: { type: number, description: "the step to use in production: the shortest contact time of the range / 50, at most the stability limit over minimum_stability_margin (5)" }
         timestep:
           type: object
           additionalProperties: false
-          required: [timestep_s, critical_timestep_s, stability_margin, restitution_error_at_timestep, contact_time_error_at_timestep, basis]
+          required: [timestep_s, critical_timestep_s, stability_margin, restitution_error_at_timestep, contact_time_error_at_timestep, restitution_error_order, contact_time_error_order, limited_by_stability, minimum_stability_margin, coarser, basis]
           properties:
             timestep_s: { type: number }
             critical_timestep_s: { type: number, description: "velocity Verlet's stability limit 2/ω at the stiffest point of the range" }
-            stability_margin: { type: number }
-            restitution_error_at_timestep: { type: number, description: "relative" }
-            contact_time_error_at_timestep: { type: number, description: "relative" }
+            stability_margin: { type: number, description: "critical_timestep_s / timestep_s, at least minimum_stability_margin" }
+            restitution_error_at_timestep: { type: number, description: "relative, signed: velocity Verlet on the code's force law at the check velocity against the accurate collision" }
+            contact_time_error_at_timestep: { type: number, description: "relative, signed; the contact time counted in steps, as the check input counts it" }
+            restitution_error_order: { type: [number, "null"], description: "p of err ∝ dt^p, log2 of the error at twice the step over the error at the step (null below 1e-9)" }
+            contact_time_error_order: { type: [number, "null"] }
+            limited_by_stability: { type: boolean, description: "the stability limit, not the contact time / 50, set the step" }
+            minimum_stability_margin: { type: number }
+            coarser:
+              type: array
+              description: "the errors at 1, 2, 5 and 10 times the recommended step"
+              items:
+                type: object
+                additionalProperties: false
+                required: [multiple, timestep_s, stability_margin, restitution_error, contact_time_error]
+                properties:
+                  multiple: { type: number }
+                  timestep_s: { type: number }
+                  stability_margin: { type: number, description: "below 1 the step is unstable" }
+                  restitution_error: { type: [number, "null"], description: "null: the stepped impact did not end" }
+                  contact_time_error: { type: [number, "null"] }
             basis: { type: string }
         predicted:
           type: array
-          description: "what the code will compute with the exported inputs at each velocity of the range (the first is the check)"
+          description: "what the code will compute with the exported inputs at each velocity of the range, in the request's order"
           items: { $ref: "#/components/schemas/DemPoint" }
         mismatch:
           type: array

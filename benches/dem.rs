@@ -1,4 +1,5 @@
-//! Time of a DEM export (γ-Al₂O₃'s preset law on the steel plate, five velocities, the
+//! Time of a DEM export (γ-Al₂O₃'s preset law on the steel plate, five velocities, fitted
+//! over the range and at the check velocity side by side, the
 //! calibration computed once outside the timing), per code model, and of one impact on a
 //! code's force law as granulab simulates it. benches/dem_compare.sh runs the code itself
 //! on the exported check input beside it.
@@ -8,7 +9,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use granulab::dem::codes::{GranuleData, Model, Setup};
 use granulab::dem::collision::collide_law;
-use granulab::dem::{Reference, export};
+use granulab::dem::{FitMode, Reference, export};
 use granulab::impact::{ImpactScene, SolverOptions, simulate};
 use granulab::materials::library;
 use std::hint::black_box;
@@ -42,10 +43,12 @@ fn bench(c: &mut Criterion) {
         .collect();
     let mut g = c.benchmark_group("dem-export");
     for model in Model::ALL {
-        let name = format!("{} {}", model.code().name(), model.name());
-        g.bench_function(&name, |b| {
-            b.iter(|| export(black_box(model), &setup, &refs, None).unwrap())
-        });
+        for (mode, label) in [(FitMode::Range, "range"), (FitMode::CheckVelocity, "check velocity")] {
+            let name = format!("{} {} ({label} fit)", model.code().name(), model.name());
+            g.bench_function(&name, |b| {
+                b.iter(|| export(black_box(model), &setup, &refs, mode, None).unwrap())
+            });
+        }
     }
     g.finish();
     let mut g = c.benchmark_group("dem-impact");
@@ -54,7 +57,7 @@ fn bench(c: &mut Criterion) {
         Model::LiggghtsThorntonNing,
         Model::YadeViscoelastic,
     ] {
-        let x = export(model, &setup, &refs, None).unwrap();
+        let x = export(model, &setup, &refs, FitMode::Range, None).unwrap();
         let law = model.law(&setup, x.inputs);
         let name = format!("{} {}", model.code().name(), model.name());
         g.bench_function(&name, |b| {

@@ -42,9 +42,12 @@ async fn the_calibration_is_the_impact_routes_result_at_the_check_velocity() {
         ("liggghts", "hertz"),
         ("yade", "hertz_mindlin"),
     ] {
-        let x =
-            export(json!({"material": "zeolite-4a", "code": code, "model": model, "velocities_m_per_s": [3.0, 1.0]}))
-                .await;
+        // fitted exactly at the check velocity: the code's model gives the impact route's
+        // restitution and contact time there
+        let x = export(json!({"material": "zeolite-4a", "code": code, "model": model, "velocities_m_per_s": [3.0, 1.0], "fit": "check_velocity", "check_velocity_m_per_s": 3.0}))
+            .await;
+        assert_eq!(x["fit"]["mode"], "check_velocity");
+        assert_eq!(x["check"]["velocity_m_per_s"], 3.0);
         let (_, imp) = post(
             "/api/v1/impact",
             &json!({"material": "zeolite-4a", "velocity_m_per_s": 3.0}),
@@ -235,7 +238,7 @@ async fn lammps_hertz_material_poisson_quirk_sized() {
 /// e² = W_unloading/W_loading; and its unloading against Thornton's (1997) e(v/v_y).
 #[tokio::test]
 async fn liggghts_thornton_ning_in_closed_form() {
-    let x = export(json!({"material": "zeolite-13x", "law": {"type": "elastic-plastic"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [4.0, 2.0, 5.0]})).await;
+    let x = export(json!({"material": "zeolite-13x", "law": {"type": "elastic-plastic"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [4.0, 2.0, 5.0], "check_velocity_m_per_s": 4.0})).await;
     let m = x["calibration"]["mass_kg"].as_f64().unwrap();
     let rho = x["calibration"]["density_kg_m3"].as_f64().unwrap();
     let r = x["calibration"]["diameter_m"].as_f64().unwrap() / 2.0;
@@ -362,10 +365,19 @@ async fn bad_requests_name_their_fields() {
             json!({"code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1]}),
             "/law",
         ),
-        // Tsuji's polynomial stops at α = 1.27: LAMMPS' tsuji damping cannot go this low
+        // Tsuji's polynomial stops at α = 1.27: LAMMPS' tsuji damping cannot go this low;
+        // the cause is the restitution asked for
         (
             json!({"material": "gamma-alumina", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [1], "measured_restitution": 0.05}),
-            "/model",
+            "/measured_restitution",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, 2], "check_velocity_m_per_s": 3}),
+            "/check_velocity_m_per_s",
+        ),
+        (
+            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, 2], "fit": "first"}),
+            "/fit",
         ),
     ];
     for (body, field) in cases {
@@ -375,4 +387,202 @@ async fn bad_requests_name_their_fields() {
         let text = v.to_string();
         assert!(!text.contains("f64") && !text.contains("Option<"), "{text}");
     }
+}
+
+/// Defect 3: the fit used the first velocity only. Over the range (the default), the
+/// parameters do not depend on the order of the list, for every code.
+#[tokio::test]
+async fn reordering_the_velocities_does_not_change_the_parameters() {
+    for (code, model) in [
+        ("lammps", "hertz_tsuji"),
+        ("lammps", "hooke"),
+        ("liggghts", "hooke"),
+        ("liggghts", "thornton_ning"),
+        ("yade", "viscoelastic"),
+    ] {
+        let a = export(json!({"material": "gamma-alumina", "code": code, "model": model, "velocities_m_per_s": [1.0, 3.0, 5.0, 8.0]})).await;
+        let b = export(json!({"material": "gamma-alumina", "code": code, "model": model, "velocities_m_per_s": [8.0, 1.0, 5.0, 3.0]})).await;
+        assert_eq!(a["parameters"], b["parameters"], "{code} {model}");
+        assert_eq!(a["input"], b["input"], "{code} {model}");
+        assert_eq!(a["fit"]["mode"], "range");
+        // the check velocity is the slowest of the range unless given
+        assert_eq!(a["check"]["velocity_m_per_s"], 1.0);
+    }
+}
+
+/// Defect 3: an elastic law exported to thornton_ning yielded just above the check
+/// velocity (e = 0.60 at 8 m/s where the law gives 1). Fitted over the range it stays
+/// elastic at every velocity of the range; fitted at the check velocity only it does not.
+#[tokio::test]
+async fn an_elastic_law_exported_to_thornton_ning_stays_elastic_over_the_range() {
+    let body = |fit: &str| json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [1.0, 2.0, 4.0, 8.0], "fit": fit});
+    let x = export(body("range")).await;
+    for m in x["mismatch"].as_array().unwrap() {
+        assert!(rel(m["granulab"]["restitution"].as_f64().unwrap(), 1.0) < 1e-6, "{m}");
+        assert!(
+            m["restitution_relative_difference"].as_f64().unwrap().abs() < 1e-6,
+            "{m}"
+        );
+        assert!(
+            m["contact_time_relative_difference"].as_f64().unwrap().abs() < 1e-3,
+            "{m}"
+        );
+    }
+    let old = export(body("check_velocity")).await;
+    assert!(
+        old["predicted"][3]["restitution"].as_f64().unwrap() < 0.9,
+        "{}",
+        old["predicted"]
+    );
+}
+
+/// The weights stated: LAMMPS hooke's linear spring-dashpot gives a restitution and a
+/// contact time that do not depend on the velocity, and any pair of them, so the least
+/// squares of the relative errors have closed forms: e* = Σ(1/e_i)/Σ(1/e_i²), the same
+/// for t_c. granulab's elastic-plastic law makes e_i and t_c,i vary over the range.
+#[tokio::test]
+async fn lammps_hooke_range_fit_is_the_least_squares_closed_form() {
+    let x = export(json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "code": "lammps", "model": "hooke", "velocities_m_per_s": [0.5, 2.0, 4.0, 10.0]})).await;
+    let ls = |key: &str| {
+        let v: Vec<f64> = x["mismatch"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| m["granulab"][key].as_f64().unwrap())
+            .collect();
+        v.iter().map(|a| 1.0 / a).sum::<f64>() / v.iter().map(|a| 1.0 / (a * a)).sum::<f64>()
+    };
+    let (e_ls, tc_ls) = (ls("restitution"), ls("contact_time_s"));
+    let spread = x["mismatch"][0]["granulab"]["restitution"].as_f64().unwrap()
+        / x["mismatch"][3]["granulab"]["restitution"].as_f64().unwrap();
+    assert!(spread > 1.05, "the law's restitution varies over the range: {spread}");
+    for p in x["predicted"].as_array().unwrap() {
+        assert!(
+            rel(p["restitution"].as_f64().unwrap(), e_ls) < 1e-6,
+            "{p} against {e_ls}"
+        );
+        assert!(
+            rel(p["contact_time_s"].as_f64().unwrap(), tc_ls) < 1e-6,
+            "{p} against {tc_ls}"
+        );
+    }
+    assert!(x["fit"]["weights"].as_str().unwrap().contains("weighted equally"));
+}
+
+/// Defect 4: hooke_hysteresis with a measured restitution of 0.01 recommended a step
+/// 2.7 times its own stability limit. The step is now at most the limit over the stated
+/// margin, and the coarser steps are tabulated.
+#[tokio::test]
+async fn the_recommended_step_keeps_its_stability_margin() {
+    let x = export(json!({"material": "gamma-alumina", "code": "liggghts", "model": "hooke_hysteresis", "velocities_m_per_s": [1.0, 2.0], "measured_restitution": 0.01})).await;
+    let t = &x["timestep"];
+    let margin = t["minimum_stability_margin"].as_f64().unwrap();
+    assert!(margin >= 2.0, "{t}");
+    assert!(t["stability_margin"].as_f64().unwrap() >= margin * (1.0 - 1e-12), "{t}");
+    assert_eq!(t["limited_by_stability"], true, "{t}");
+    assert!(
+        x["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w.as_str().unwrap().contains("stability limit")),
+        "{}",
+        x["warnings"]
+    );
+    let rows = t["coarser"].as_array().unwrap();
+    let multiples: Vec<f64> = rows.iter().map(|r| r["multiple"].as_f64().unwrap()).collect();
+    assert_eq!(multiples, [1.0, 2.0, 5.0, 10.0]);
+    for r in rows {
+        let k = r["multiple"].as_f64().unwrap();
+        assert!(rel(r["timestep_s"].as_f64().unwrap(), k * t["timestep_s"].as_f64().unwrap()) < 1e-12);
+    }
+}
+
+/// Defect 4: the stated errors of a step are velocity Verlet's. For LAMMPS hooke (a
+/// linear spring-dashpot with tension) the test steps the impact itself — velocity
+/// Verlet with the force at the half-step velocity, the contact counted as the steps
+/// with a force — at each tabulated step, and compares; the contact time's error is
+/// warned when it exceeds 1e-3, with its measured order.
+#[tokio::test]
+async fn the_step_errors_are_velocity_verlets_on_the_codes_law() {
+    let x = export(
+        json!({"material": "gamma-alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [1.0, 2.0]}),
+    )
+    .await;
+    let m = x["calibration"]["mass_kg"].as_f64().unwrap();
+    let (k, eta) = (param(&x, "k_n"), param(&x, "η_n0"));
+    let c = eta * m;
+    let pi = std::f64::consts::PI;
+    let gamma = c / (2.0 * m);
+    let wd = (k / m - gamma * gamma).sqrt();
+    let (e_exact, tc_exact) = ((-gamma * pi / wd).exp(), pi / wd);
+    let verlet = |h: f64| {
+        let (mut x, mut v, mut a, mut n) = (0.0_f64, 1.0_f64, 0.0_f64, 0u64);
+        loop {
+            let vh = v + 0.5 * h * a;
+            x += h * vh;
+            let f = if x > 0.0 { k * x + c * vh } else { 0.0 };
+            a = -f / m;
+            v = vh + 0.5 * h * a;
+            if x < 0.0 && v < 0.0 {
+                return (-v, n as f64 * h);
+            }
+            if f != 0.0 {
+                n += 1;
+            }
+        }
+    };
+    let t = &x["timestep"];
+    for r in t["coarser"].as_array().unwrap() {
+        let h = r["timestep_s"].as_f64().unwrap();
+        let (e, tc) = verlet(h);
+        let de = r["restitution_error"].as_f64().unwrap();
+        let dtc = r["contact_time_error"].as_f64().unwrap();
+        assert!((de - (e / e_exact - 1.0)).abs() < 1e-9, "{r}: {}", e / e_exact - 1.0);
+        assert!(
+            (dtc - (tc / tc_exact - 1.0)).abs() < 1e-9,
+            "{r}: {}",
+            tc / tc_exact - 1.0
+        );
+    }
+    let tc_err = t["contact_time_error_at_timestep"].as_f64().unwrap();
+    if tc_err.abs() > 1e-3 {
+        assert!(
+            x["warnings"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|w| w.as_str().unwrap().contains("contact time by")),
+            "{}",
+            x["warnings"]
+        );
+    }
+    assert!(t["contact_time_error_order"].is_number(), "{t}");
+}
+
+/// Defect 5: the exported moduli are not the granule's, and the response says why in
+/// one line; a fit that cannot reach its target names the field and the value.
+#[tokio::test]
+async fn the_response_says_why_the_moduli_differ_and_failures_name_their_cause() {
+    for (code, model) in [
+        ("lammps", "hertz_tsuji"),
+        ("yade", "hertz_mindlin"),
+        ("liggghts", "hertz"),
+    ] {
+        let x = export(json!({"material": "gamma-alumina", "code": code, "model": model, "velocities_m_per_s": [1.0]}))
+            .await;
+        let note = x["stiffness_note"].as_str().unwrap();
+        assert!(
+            note.contains("not the granule's Young's modulus") && !note.contains('\n'),
+            "{note}"
+        );
+    }
+    let (s, v) = post(
+        "/api/v1/dem-export",
+        &json!({"material": "gamma-alumina", "code": "liggghts", "model": "hooke", "velocities_m_per_s": [1.0], "measured_restitution": 0.02}),
+    )
+    .await;
+    assert_eq!(s, 422, "{v}");
+    assert!(error_fields(&v).contains(&"/measured_restitution"), "{v}");
+    assert!(v["detail"].as_str().unwrap().contains("0.02"), "{v}");
 }

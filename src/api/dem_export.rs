@@ -12,10 +12,9 @@ use crate::charts::{Series, line_chart_svg};
 use crate::contact::assembly::Partner;
 use crate::dem::codes::{Code, Convention, Model, Parameter};
 use crate::dem::collision::CollisionError;
-use crate::dem::export::{Mismatch, Reference, Timestep};
+use crate::dem::export::{Mismatch, Reference, StepError, Timestep};
 use crate::dem::fit::FitError;
-use crate::dem::{Export, ExportError, GranuleData, Setup, export};
-use crate::impact::{EndReason, SolverOptions, simulate};
+use crate::dem::{Export, ExportError, FitMode, GranuleData, Plan, PlanError, Setup};
 use crate::math::PI;
 use crate::numerics::ode::Limit;
 use axum::Json;
@@ -34,8 +33,12 @@ pub struct DemRequest {
     pub code: String,
     /// The code's model family.
     pub model: String,
-    /// The velocity range of the user's simulation, m/s; the first is the check velocity.
+    /// The velocity range of the user's simulation, m/s.
     pub velocities_m_per_s: Vec<f64>,
+    /// The check script's velocity, one of the range's (default: the slowest).
+    pub check_velocity_m_per_s: Option<f64>,
+    /// `range` (least squares over the range, the default) or `check_velocity`.
+    pub fit: Option<String>,
     /// ν1 for the code's Hertz models (default: the preset's assumed ν1, else 0.25).
     pub poisson_ratio: Option<f64>,
     /// A restitution measured on the free-fall rig (the drop analysis's e_n), used at
@@ -45,10 +48,12 @@ pub struct DemRequest {
     pub svg: Option<bool>,
 }
 
-const OWN: [&str; 6] = [
+const OWN: [&str; 8] = [
     "code",
     "model",
     "velocities_m_per_s",
+    "check_velocity_m_per_s",
+    "fit",
     "poisson_ratio",
     "measured_restitution",
     "svg",
@@ -87,7 +92,29 @@ struct TimestepOut {
     stability_margin: f64,
     restitution_error_at_timestep: f64,
     contact_time_error_at_timestep: f64,
+    restitution_error_order: Option<f64>,
+    contact_time_error_order: Option<f64>,
+    limited_by_stability: bool,
+    minimum_stability_margin: f64,
+    coarser: Vec<StepErrorOut>,
     basis: &'static str,
+}
+
+#[derive(Serialize)]
+struct StepErrorOut {
+    multiple: f64,
+    timestep_s: f64,
+    stability_margin: f64,
+    restitution_error: Option<f64>,
+    contact_time_error: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct FitOut {
+    mode: &'static str,
+    weights: &'static str,
+    check_velocity_m_per_s: f64,
+    iterations: u32,
 }
 
 #[derive(Serialize)]
@@ -130,7 +157,9 @@ struct ExportOut {
     code_version: &'static str,
     model: &'static str,
     model_description: &'static str,
+    stiffness_note: &'static str,
     calibration: CalibrationOut,
+    fit: FitOut,
     parameters: Vec<ParameterOut>,
     input: String,
     check: CheckOut,
@@ -172,7 +201,22 @@ fn timestep_out(t: &Timestep) -> TimestepOut {
         stability_margin: t.stability_margin,
         restitution_error_at_timestep: t.restitution_error,
         contact_time_error_at_timestep: t.contact_time_error,
-        basis: "the shortest contact time of the range / 50; critical: velocity Verlet's 2/ω at the tangent stiffness of the largest overlap of the fastest impact; errors: granulab's velocity Verlet on the code's force law at that step, at the check velocity",
+        restitution_error_order: t.restitution_order,
+        contact_time_error_order: t.contact_time_order,
+        limited_by_stability: t.limited_by_stability,
+        minimum_stability_margin: crate::dem::export::MIN_STABILITY_MARGIN,
+        coarser: t.coarser.iter().map(step_error_out).collect(),
+        basis: "the shortest contact time of the range / 50, at most the critical step over the minimum stability margin; critical: velocity Verlet's 2/ω at the tangent stiffness of the largest overlap of the fastest impact; errors: granulab's velocity Verlet on the code's force law at that step (and at 2, 5 and 10 times it), at the check velocity, against the accurate collision; orders: log2 of the error at twice the step over the error at the step",
+    }
+}
+
+fn step_error_out(s: &StepError) -> StepErrorOut {
+    StepErrorOut {
+        multiple: s.multiple,
+        timestep_s: s.timestep_s,
+        stability_margin: s.stability_margin,
+        restitution_error: s.restitution_error,
+        contact_time_error: s.contact_time_error,
     }
 }
 
@@ -208,8 +252,8 @@ const NOT_USED: [(&str, &str); 10] = [
     ("solver", "the calibration runs the impact engine's auto method"),
 ];
 
-/// Check the export's own fields.
-fn check(req: &DemRequest, body: &Value) -> Result<Model, ApiError> {
+/// Check the export's own fields: the model, the fit's mode and the check velocity.
+fn check(req: &DemRequest, body: &Value) -> Result<(Model, FitMode, f64), ApiError> {
     let mut c = Checker::default();
     for (field, why) in NOT_USED {
         if body.get(field).is_some() {
@@ -251,12 +295,31 @@ fn check(req: &DemRequest, body: &Value) -> Result<Model, ApiError> {
     if n == 0 || n > MAX_VELOCITIES {
         c.push(
             "/velocities_m_per_s",
-            format!("has {n} velocities: give 1 to {MAX_VELOCITIES} (the first is the check velocity)"),
+            format!("has {n} velocities: give 1 to {MAX_VELOCITIES}"),
         );
     }
     for (i, v) in req.velocities_m_per_s.iter().enumerate().take(MAX_VELOCITIES) {
         c.range(&format!("/velocities_m_per_s/{i}"), *v, 0.0, 100.0, true);
     }
+    let slowest = req.velocities_m_per_s.iter().copied().fold(f64::INFINITY, f64::min);
+    let check_speed = req.check_velocity_m_per_s.unwrap_or(slowest);
+    if req.check_velocity_m_per_s.is_some() && !req.velocities_m_per_s.contains(&check_speed) {
+        c.push(
+            "/check_velocity_m_per_s",
+            format!("{check_speed} m/s is not one of velocities_m_per_s: the check runs at a velocity of the range"),
+        );
+    }
+    let mode = match req.fit.as_deref() {
+        None | Some("range") => FitMode::Range,
+        Some("check_velocity") => FitMode::CheckVelocity,
+        Some(other) => {
+            c.push(
+                "/fit",
+                format!("{other:?} is not a fit: \"range\" (least squares over every velocity) or \"check_velocity\" (exact at the check velocity)"),
+            );
+            FitMode::Range
+        }
+    };
     if let Some(nu) = req.poisson_ratio {
         c.range("/poisson_ratio", nu, 0.0, 0.4999, false);
     }
@@ -264,7 +327,7 @@ fn check(req: &DemRequest, body: &Value) -> Result<Model, ApiError> {
         c.range("/measured_restitution", e, 0.0, 1.0, true);
     }
     c.finish().map_err(ApiError::invalid)?;
-    Ok(model.expect("checked above"))
+    Ok((model.expect("checked above"), mode, check_speed))
 }
 
 /// The wall of the export, from the impact route's target.
@@ -282,58 +345,98 @@ fn wall(imp: &ImpactRequest) -> Result<Option<crate::contact::geometry::ElasticB
     }
 }
 
-fn export_error(e: ExportError, model: Model, cause: &str, aim: &Reference, budget: std::time::Duration) -> ApiError {
-    match e {
-        ExportError::Fit(FitError::TooLow { lowest, asked }) => ApiError::field(
-            "/model",
+fn plan_error(
+    e: PlanError,
+    model: Model,
+    cause: &Cause,
+    refs: Option<&Reference>,
+    budget: std::time::Duration,
+) -> ApiError {
+    let fit_failed = |why: &str| {
+        let aim = refs.map_or(String::new(), |a| {
             format!(
-                "{} {} cannot reach the calibrated restitution {asked:.4} at the check velocity: its lowest is {lowest:.4}; choose another model",
+                " (restitution {:.4}, contact time {:.3e} s at {} m/s)",
+                a.restitution, a.contact_time_s, a.speed
+            )
+        });
+        ApiError::field(
+            &cause.field,
+            format!(
+                "{} = {}: {} {} cannot be fitted to this calibration{aim}: {why}; the same request fails the same way on every retry: give another value, another law or another model",
+                cause.field,
+                cause.value,
                 model.code().name(),
                 model.name()
             ),
-        ),
-        ExportError::Fit(FitError::NoConvergence) => ApiError::field(
-            "/velocities_m_per_s/0",
-            "the code's inputs could not be fitted to the calibration at this velocity",
-        ),
+        )
+    };
+    match e {
+        PlanError::Engine { index, error } => {
+            let mut err = engine_error(error);
+            for f in &mut err.errors {
+                if f.field == "/velocity_m_per_s" {
+                    f.field = format!("/velocities_m_per_s/{index}");
+                }
+            }
+            err
+        }
+        PlanError::OutOfTime => super::compute::over_budget(budget),
+        PlanError::Export(ExportError::Fit(FitError::TooLow { lowest, asked })) => fit_failed(&format!(
+            "the model's lowest restitution is {lowest:.4}, the calibration asks for {asked:.4}"
+        )),
+        PlanError::Export(ExportError::Fit(FitError::NoConvergence)) => {
+            fit_failed("the alternation of the damping and stiffness inputs did not settle")
+        }
         // the wall-clock budget: the server's limit; the shutdown: its own answer
-        ExportError::Fit(FitError::Budget(CollisionError::Budget(Limit::Time)))
-        | ExportError::Budget(CollisionError::Budget(Limit::Time)) => super::compute::over_budget(budget),
+        PlanError::Export(ExportError::Fit(FitError::Budget(CollisionError::Budget(Limit::Time))))
+        | PlanError::Export(ExportError::Budget(CollisionError::Budget(Limit::Time))) => {
+            super::compute::over_budget(budget)
+        }
         // a step limit, a vanishing step or a blow-up: the same on every retry
-        ExportError::Fit(FitError::Budget(CollisionError::Budget(limit)))
-        | ExportError::Budget(CollisionError::Budget(limit)) => unfittable(cause, model, aim, limit),
+        PlanError::Export(ExportError::Fit(FitError::Budget(CollisionError::Budget(limit))))
+        | PlanError::Export(ExportError::Budget(CollisionError::Budget(limit))) => fit_failed(&format!(
+            "a collision of the code's force law at a trial input {}, so the model cannot reproduce a restitution this low or a contact this short",
+            why_limit(limit)
+        )),
     }
 }
 
-/// Where a calibration the code's model cannot follow comes from: the measured
-/// restitution if given, else the law, else the preset.
-fn cause_of(req: &DemRequest, imp: &ImpactRequest) -> &'static str {
-    match (req.measured_restitution, &imp.law) {
-        (Some(_), _) => "/measured_restitution",
-        (None, Some(_)) => "/law",
-        (None, None) => "/material",
+/// The field a calibration the code's model cannot follow comes from, with its value:
+/// the measured restitution if given, else the law, else the preset (its diameter when
+/// the request gives one).
+struct Cause {
+    field: String,
+    value: String,
+}
+
+fn cause_of(req: &DemRequest, imp: &ImpactRequest) -> Cause {
+    match (req.measured_restitution, &imp.law, imp.diameter_m, &imp.material) {
+        (Some(e), _, _, _) => Cause {
+            field: "/measured_restitution".into(),
+            value: format!("{e}"),
+        },
+        (None, Some(law), _, _) => Cause {
+            field: "/law".into(),
+            value: law.to_string(),
+        },
+        (None, None, Some(d), _) => Cause {
+            field: "/diameter_m".into(),
+            value: format!("{d} m"),
+        },
+        (None, None, None, m) => Cause {
+            field: "/material".into(),
+            value: format!("{:?}", m.as_deref().unwrap_or("")),
+        },
     }
 }
 
-/// 422 for a fit whose trial collisions of the code's model never end: deterministic.
-fn unfittable(cause: &str, model: Model, aim: &Reference, limit: Limit) -> ApiError {
-    let why = match limit {
+fn why_limit(limit: Limit) -> &'static str {
+    match limit {
         Limit::Steps => "did not end within its step limit",
         Limit::StepTooSmall => "needed ever smaller steps",
         Limit::BlowUp => "blew up",
         Limit::Time => "ran out of time",
-    };
-    ApiError::field(
-        cause,
-        format!(
-            "{} {} cannot be fitted to this calibration (restitution {:.4}, contact time {:.3e} s at {} m/s): a collision of the code's force law at a trial input {why}, so the model cannot reproduce a restitution this low or a contact this short; the same request fails the same way on every retry: give a higher restitution, another law or another model",
-            model.code().name(),
-            model.name(),
-            aim.restitution,
-            aim.contact_time_s,
-            aim.speed
-        ),
-    )
+    }
 }
 
 /// The handler.
@@ -342,7 +445,7 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         return Err(ApiError::field("", "the request must be a JSON object"));
     }
     let (req, imp): (DemRequest, ImpactRequest) = split_body(&body, &OWN)?;
-    let model = check(&req, &body)?;
+    let (model, mode, check_speed) = check(&req, &body)?;
     let wall = wall(&imp)?;
     let mut jobs = Vec::with_capacity(req.velocities_m_per_s.len());
     for v in &req.velocities_m_per_s {
@@ -354,20 +457,33 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         jobs.push(prepare(&r)?);
     }
     let echo = jobs[0].model.clone();
-    let (setup, poisson_ratio_source) = setup_of(&req, &imp, &echo, wall);
-    let measured = req.measured_restitution;
+    let (setup, poisson_ratio_source) = setup_of(&req, &imp, &echo, wall, check_speed);
+    let plan = Plan {
+        model,
+        setup,
+        scenes: jobs.iter().map(|j| (j.scene, j.options)).collect(),
+        measured_restitution: req.measured_restitution,
+        fit: mode,
+    };
     let budget = state.pool.budget;
-    let scenes: Vec<_> = jobs.iter().map(|j| (j.scene, j.options)).collect();
     let cause = cause_of(&req, &imp);
     let outcome = state
         .pool
         .run(move |deadline| -> Result<Export, ApiError> {
-            let refs = calibrate(&scenes, measured, deadline, budget)?;
-            export(model, &setup, &refs, Some(deadline)).map_err(|e| export_error(e, model, cause, &refs[0], budget))
+            let refs = crate::dem::plan::calibrate(&plan, Some(deadline))
+                .map_err(|e| plan_error(e, model, &cause, None, budget))?;
+            let check = refs.iter().find(|r| r.speed == check_speed).copied();
+            crate::dem::export(model, &plan.setup, &refs, mode, Some(deadline))
+                .map_err(|e| plan_error(e.into(), model, &cause, check.as_ref(), budget))
         })
         .await??;
-    let mut out = response(&req, &imp, &echo, &setup, poisson_ratio_source, &outcome);
-    out.calibration.model_report = jobs[0].report.clone();
+    let mut out = response(&req, &imp, &echo, &setup, poisson_ratio_source, mode, &outcome);
+    let check_job = req
+        .velocities_m_per_s
+        .iter()
+        .position(|v| *v == check_speed)
+        .unwrap_or(0);
+    out.calibration.model_report = jobs[check_job].report.clone();
     Ok(Json(serde_json::to_value(out).map_err(|_| {
         ApiError::field("", "the export produced a number that JSON cannot carry")
     })?))
@@ -379,6 +495,7 @@ fn setup_of(
     imp: &ImpactRequest,
     echo: &super::impact_request::ModelEcho,
     wall: Option<crate::contact::geometry::ElasticBody>,
+    check_speed: f64,
 ) -> (Setup, &'static str) {
     let preset = imp
         .material
@@ -398,47 +515,9 @@ fn setup_of(
             poisson_ratio,
         },
         wall,
-        reference_speed: req.velocities_m_per_s[0],
+        reference_speed: check_speed,
     };
     (setup, source)
-}
-
-/// granulab's impact engine at each velocity: the calibration.
-fn calibrate(
-    scenes: &[(crate::impact::ImpactScene, SolverOptions)],
-    measured: Option<f64>,
-    deadline: std::time::Instant,
-    budget: std::time::Duration,
-) -> Result<Vec<Reference>, ApiError> {
-    let mut refs = Vec::with_capacity(scenes.len());
-    for (i, (scene, options)) in scenes.iter().enumerate() {
-        let r = simulate(
-            scene,
-            &SolverOptions {
-                deadline: Some(deadline),
-                ..*options
-            },
-        )
-        .map_err(|e| {
-            let mut err = engine_error(e);
-            for f in &mut err.errors {
-                if f.field == "/velocity_m_per_s" {
-                    f.field = format!("/velocities_m_per_s/{i}");
-                }
-            }
-            err
-        })?;
-        if r.solver.end_reason == EndReason::TimeLimit {
-            return Err(super::compute::over_budget(budget));
-        }
-        refs.push(Reference {
-            speed: scene.velocity,
-            restitution: measured.unwrap_or(r.restitution),
-            contact_time_s: r.contact_time_s,
-            max_force_n: r.max_force_n,
-        });
-    }
-    Ok(refs)
 }
 
 /// The response body.
@@ -448,6 +527,7 @@ fn response(
     echo: &super::impact_request::ModelEcho,
     setup: &Setup,
     poisson_ratio_source: &'static str,
+    mode: FitMode,
     outcome: &Export,
 ) -> ExportOut {
     let model = outcome.model;
@@ -458,6 +538,21 @@ fn response(
         code_version: model.code().version(),
         model: model.name(),
         model_description: model.description(),
+        stiffness_note: model.stiffness_note(),
+        fit: FitOut {
+            mode: match mode {
+                FitMode::Range => "range",
+                FitMode::CheckVelocity => "check_velocity",
+            },
+            weights: match mode {
+                FitMode::Range => {
+                    "least squares of the relative errors of the restitution and of the contact time at every velocity of the range, all weighted equally"
+                }
+                FitMode::CheckVelocity => "the restitution and the contact time at the check velocity, exactly",
+            },
+            check_velocity_m_per_s: outcome.check.speed,
+            iterations: outcome.fit_iterations,
+        },
         calibration: CalibrationOut {
             source: match (&imp.material, imp.law.is_some()) {
                 (Some(m), false) => format!("the preset {m}'s drop-rig law"),

@@ -1,11 +1,13 @@
-//! One export: the code's inputs fitted to granulab's calibration at the check velocity,
-//! the check script, the step to use, what the code will compute across the user's
-//! velocity range, and the mismatch between the code's model and granulab's law there.
+//! One export: the code's inputs fitted to granulab's calibration (over the velocity
+//! range by least squares, or exactly at the check velocity), the check script, the step
+//! to use with its errors, what the code will compute across the user's velocity range,
+//! and the mismatch between the code's model and granulab's law there.
 
 use super::codes::{self, CheckRun, Convention, Inputs, Model, Parameter, Setup};
 use super::collision::{Collision, CollisionError, collide_law, collide_law_verlet};
 use super::conventions::conventions;
 use super::fit::{Aim, FitError, fit};
+use super::range_fit::fit_range;
 use crate::math::Real;
 use std::time::Instant;
 
@@ -14,6 +16,21 @@ use std::time::Instant;
 pub const CHECK_STEPS_PER_CONTACT: f64 = 10000.0;
 /// Steps per shortest contact time of the recommended production step.
 pub const PRODUCTION_STEPS_PER_CONTACT: f64 = 50.0;
+/// The recommended step is at most the stability limit over this margin.
+pub const MIN_STABILITY_MARGIN: f64 = 5.0;
+/// The coarser steps whose errors are tabulated, as multiples of the recommended step.
+pub const COARSER_STEPS: [f64; 4] = [1.0, 2.0, 5.0, 10.0];
+
+/// How the code's two inputs are fitted to the calibration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FitMode {
+    /// Least squares over every velocity of the range (relative errors of e and t_c,
+    /// all weighted equally): `crate::dem::range_fit`.
+    Range,
+    /// Exactly at the check velocity (e and t_c there to 1e-12); the rest of the range
+    /// follows the model.
+    CheckVelocity,
+}
 /// A convention is a warning when it changes a number by more than this.
 pub const WARNING_THRESHOLD: f64 = 1e-3;
 
@@ -31,7 +48,7 @@ pub struct Reference {
 }
 
 /// The step a production run should use.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Timestep {
     /// Recommended step: the shortest contact time over the range / 50, s.
     pub timestep_s: Real,
@@ -45,6 +62,32 @@ pub struct Timestep {
     pub restitution_error: Real,
     /// The same for the contact time.
     pub contact_time_error: Real,
+    /// Whether the stability limit set the step (shorter than the contact time / 50).
+    pub limited_by_stability: bool,
+    /// The errors at the multiples [`COARSER_STEPS`] of the recommended step.
+    pub coarser: Vec<StepError>,
+    /// The order p of the restitution's error in the step (err ∝ dt^p), measured
+    /// between the recommended step and twice it; `None` when the error is below 1e-9.
+    pub restitution_order: Option<Real>,
+    /// The same for the contact time.
+    pub contact_time_order: Option<Real>,
+}
+
+/// The errors of one step, stepped by velocity Verlet on the code's force law at the
+/// check velocity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepError {
+    /// Multiple of the recommended step.
+    pub multiple: Real,
+    /// Step, s.
+    pub timestep_s: Real,
+    /// Stability limit over this step.
+    pub stability_margin: Real,
+    /// Relative error of the restitution (`None`: the stepped collision blew up or
+    /// never ended).
+    pub restitution_error: Option<Real>,
+    /// Relative error of the contact time.
+    pub contact_time_error: Option<Real>,
 }
 
 /// The code's model against granulab's law at one velocity.
@@ -103,25 +146,24 @@ fn reference(speed: Real, c: &Collision) -> Reference {
     }
 }
 
-/// Export `model` for `setup`, calibrated on `references` (the first is the check
-/// velocity; `setup.reference_speed` must be its speed).
+/// Export `model` for `setup`, calibrated on `references` (in the user's order;
+/// `setup.reference_speed`, the check velocity, must be one of their speeds).
 pub fn export(
     model: Model,
     setup: &Setup,
     references: &[Reference],
+    mode: FitMode,
     deadline: Option<Instant>,
 ) -> Result<Export, ExportError> {
-    let first = references[0];
-    let fitted = fit(
-        model,
-        setup,
-        Aim {
-            speed: first.speed,
-            restitution: first.restitution,
-            contact_time_s: first.contact_time_s,
-        },
-        deadline,
-    )?;
+    let aims: Vec<Aim> = references.iter().map(aim).collect();
+    let check_ref = *references
+        .iter()
+        .find(|r| r.speed == setup.reference_speed)
+        .expect("the check velocity is one of the range's");
+    let fitted = match mode {
+        FitMode::Range => fit_range(model, setup, &aims, deadline)?,
+        FitMode::CheckVelocity => fit(model, setup, aim(&check_ref), deadline)?,
+    };
     let inputs = fitted.inputs;
     let law = model.law(setup, inputs);
     let m = setup.granule.mass;
@@ -134,31 +176,19 @@ pub fn export(
         .zip(&predicted)
         .map(|(g, c)| Mismatch { granulab: *g, code: *c })
         .collect::<Vec<_>>();
-    // the step
-    let tc_min = predicted
-        .iter()
-        .map(|p| p.contact_time_s)
-        .fold(Real::INFINITY, Real::min);
-    let v_max = predicted.iter().map(|p| p.speed).fold(0.0, Real::max);
-    let k_max = law.max_tangent_stiffness(law.max_overlap_bound(m, v_max));
-    let critical = 2.0 * (m / k_max).sqrt();
-    let dt = tc_min / PRODUCTION_STEPS_PER_CONTACT;
-    let stepped = collide_law_verlet(&law, m, first.speed, dt, deadline)?;
-    let timestep = Timestep {
-        timestep_s: dt,
-        critical_timestep_s: critical,
-        stability_margin: critical / dt,
-        restitution_error: stepped.restitution / fitted.collision.restitution - 1.0,
-        contact_time_error: stepped.contact_time_s / fitted.collision.contact_time_s - 1.0,
-    };
-    let check_dt = fitted.collision.contact_time_s / CHECK_STEPS_PER_CONTACT;
+    let at_check = collide_law(&law, m, check_ref.speed, deadline)?;
+    let timestep = timestep(&law, m, &predicted, check_ref.speed, &at_check, deadline)?;
+    let check_dt = at_check.contact_time_s / CHECK_STEPS_PER_CONTACT;
     let check = CheckRun {
-        speed: first.speed,
+        speed: check_ref.speed,
         dt: check_dt,
         steps: (1.5 * CHECK_STEPS_PER_CONTACT).ceil() as u64,
     };
-    let conventions = conventions(model, setup, inputs, first.speed, deadline)?;
-    let warnings = warnings(&conventions, &fitted.collision, &first, &mismatch, &timestep);
+    let conventions = conventions(model, setup, inputs, check_ref.speed, deadline)?;
+    let mut warnings = warnings(&conventions, &mismatch, &timestep);
+    if let Some(w) = undamped_end(model, inputs, &mismatch) {
+        warnings.insert(0, w);
+    }
     Ok(Export {
         model,
         inputs,
@@ -174,13 +204,92 @@ pub fn export(
     })
 }
 
-fn warnings(
-    conventions: &[Convention],
-    fitted: &Collision,
-    aim: &Reference,
-    mismatch: &[Mismatch],
-    timestep: &Timestep,
-) -> Vec<String> {
+fn aim(r: &Reference) -> Aim {
+    Aim {
+        speed: r.speed,
+        restitution: r.restitution,
+        contact_time_s: r.contact_time_s,
+    }
+}
+
+/// A warning when the damping input sits at its undamped end and the calibration asks
+/// for more restitution than the model gives there.
+fn undamped_end(model: Model, inputs: Inputs, mismatch: &[Mismatch]) -> Option<String> {
+    let at_end = match model.damping_range() {
+        codes::DampingRange::Coefficient => inputs.damping == 0.0,
+        codes::DampingRange::StiffnessRatio => inputs.damping == 1.0,
+        codes::DampingRange::Restitution { .. } => inputs.damping >= 1.0,
+        codes::DampingRange::YieldRatio => false,
+    };
+    let short = mismatch
+        .iter()
+        .find(|m| m.code.restitution < m.granulab.restitution * (1.0 - 1e-9))?;
+    at_end.then(|| {
+        format!(
+            "the model cannot give the calibrated restitution {:.4} at {} m/s (its undamped end gives {:.4}); the export uses its undamped end",
+            short.granulab.restitution, short.granulab.speed, short.code.restitution
+        )
+    })
+}
+
+/// The recommended step, its stability margin and its errors (and those of coarser
+/// steps), stepped by velocity Verlet on the code's law at the check velocity.
+fn timestep(
+    law: &super::law::CodeLaw,
+    m: Real,
+    predicted: &[Reference],
+    speed: Real,
+    accurate: &Collision,
+    deadline: Option<Instant>,
+) -> Result<Timestep, CollisionError> {
+    let tc_min = predicted
+        .iter()
+        .map(|p| p.contact_time_s)
+        .fold(Real::INFINITY, Real::min);
+    let v_max = predicted.iter().map(|p| p.speed).fold(0.0, Real::max);
+    let k_max = law.max_tangent_stiffness(law.max_overlap_bound(m, v_max));
+    let critical = 2.0 * (m / k_max).sqrt();
+    let by_contact = tc_min / PRODUCTION_STEPS_PER_CONTACT;
+    let dt = by_contact.min(critical / MIN_STABILITY_MARGIN);
+    let mut coarser = Vec::with_capacity(COARSER_STEPS.len());
+    for k in COARSER_STEPS {
+        let h = k * dt;
+        let (de, dtc) = match collide_law_verlet(law, m, speed, h, deadline) {
+            Ok(c) => (
+                Some(c.restitution / accurate.restitution - 1.0),
+                Some(c.contact_time_s / accurate.contact_time_s - 1.0),
+            ),
+            Err(CollisionError::Budget(crate::numerics::ode::Limit::Time)) => {
+                return Err(CollisionError::Budget(crate::numerics::ode::Limit::Time));
+            }
+            Err(_) => (None, None),
+        };
+        coarser.push(StepError {
+            multiple: k,
+            timestep_s: h,
+            stability_margin: critical / h,
+            restitution_error: de,
+            contact_time_error: dtc,
+        });
+    }
+    let order = |f: &dyn Fn(&StepError) -> Option<Real>| -> Option<Real> {
+        let (a, b) = (f(&coarser[0])?, f(&coarser[1])?);
+        (a.abs() > 1e-9 && b.abs() > 1e-9).then(|| (b / a).abs().log2())
+    };
+    Ok(Timestep {
+        timestep_s: dt,
+        critical_timestep_s: critical,
+        stability_margin: critical / dt,
+        restitution_error: coarser[0].restitution_error.unwrap_or(Real::NAN),
+        contact_time_error: coarser[0].contact_time_error.unwrap_or(Real::NAN),
+        limited_by_stability: dt < by_contact,
+        restitution_order: order(&|s| s.restitution_error),
+        contact_time_order: order(&|s| s.contact_time_error),
+        coarser,
+    })
+}
+
+fn warnings(conventions: &[Convention], mismatch: &[Mismatch], timestep: &Timestep) -> Vec<String> {
     let mut w: Vec<String> = conventions
         .iter()
         .filter(|c| c.relative_size.abs() > WARNING_THRESHOLD)
@@ -198,13 +307,6 @@ fn warnings(
             )
         })
         .collect();
-    let e_miss = fitted.restitution / aim.restitution - 1.0;
-    if e_miss.abs() > 1e-9 {
-        w.push(format!(
-            "the model cannot give the calibrated restitution {:.4} (the undamped end gives {:.4}); the export uses its undamped end",
-            aim.restitution, fitted.restitution
-        ));
-    }
     let worst = |f: &dyn Fn(&Mismatch) -> Real| {
         mismatch.iter().map(|m| (f(m), m.granulab.speed)).fold(
             (0.0, 0.0),
@@ -229,11 +331,38 @@ fn warnings(
             parts.join(", ")
         ));
     }
-    if timestep.restitution_error.abs() > WARNING_THRESHOLD {
+    w.extend(step_warnings(timestep));
+    w
+}
+
+/// What the recommended step does to e and t_c, in words.
+fn step_warnings(t: &Timestep) -> Vec<String> {
+    let mut w = Vec::new();
+    if t.limited_by_stability {
         w.push(format!(
-            "at the recommended step velocity Verlet changes the restitution by {:+.2} %; a smaller step reduces it as dt²",
-            100.0 * timestep.restitution_error
+            "the recommended step {:.3e} s is the stability limit {:.3e} s over a margin of {MIN_STABILITY_MARGIN} (the contact time / {PRODUCTION_STEPS_PER_CONTACT} would be above it)",
+            t.timestep_s, t.critical_timestep_s
         ));
+    }
+    let order = |p: Option<Real>| match p {
+        Some(p) => format!("it scales as dt^{p:.1} (measured between the step and twice it)"),
+        None => "its order could not be measured".into(),
+    };
+    for (name, err, p) in [
+        ("restitution", t.restitution_error, t.restitution_order),
+        ("contact time", t.contact_time_error, t.contact_time_order),
+    ] {
+        if !err.is_finite() {
+            w.push(format!(
+                "at the recommended step velocity Verlet does not complete the impact; its {name} is not defined there: use a smaller step"
+            ));
+        } else if err.abs() > WARNING_THRESHOLD {
+            w.push(format!(
+                "at the recommended step velocity Verlet changes the {name} by {:+.2} %; {}; see timestep.coarser",
+                100.0 * err,
+                order(p)
+            ));
+        }
     }
     w
 }

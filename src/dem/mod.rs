@@ -13,8 +13,11 @@ pub mod export;
 pub mod fit;
 pub mod hysteresis;
 pub mod law;
+pub mod plan;
+pub mod range_fit;
 pub mod rate_independent;
 pub mod thornton_ning;
 
 pub use codes::{Code, GranuleData, Inputs, Model, Setup};
-pub use export::{Export, ExportError, Reference, export};
+pub use export::{Export, ExportError, FitMode, Reference, export};
+pub use plan::{Plan, PlanError};

@@ -381,3 +381,26 @@ pub fn run_and_print(steps: u64) -> String {
 pub fn num(x: Real) -> String {
     format!("{x:.11e}")
 }
+
+impl Model {
+    /// Why the exported stiffness input is not the granule's own modulus, in one line.
+    pub fn stiffness_note(self) -> &'static str {
+        match self {
+            Model::LammpsHertzTsuji | Model::LammpsHertzViscoelastic => {
+                "E is not the granule's Young's modulus: it is fitted so that LAMMPS' Hertz spring (which writes E/(2(1−ν)) and gives the wall the granule's E and ν) and its dashpot give granulab's contact time, which an elastic-plastic granule lengthens beyond an elastic Hertz contact at its true modulus"
+            }
+            Model::LammpsHooke => {
+                "k_n is a linear spring fitted to granulab's contact time; a granule has no linear stiffness of its own"
+            }
+            Model::LiggghtsHertz | Model::LiggghtsHooke | Model::LiggghtsHysteresis | Model::LiggghtsThorntonNing => {
+                "youngsModulus is not the granule's Young's modulus: it is fitted so that LIGGGHTS' spring (with the wall's material in Y*) gives granulab's contact time, which an elastic-plastic granule lengthens beyond an elastic contact at its true modulus"
+            }
+            Model::YadeViscoelastic => {
+                "tc is the force duration of Yade's linear spring-dashpot, fitted to granulab's contact time; Yade's ViscElMat has no Young's modulus"
+            }
+            Model::YadeHertzMindlin => {
+                "young is not the granule's Young's modulus: it is fitted so that Yade's Hertz spring (with Yade's own effective radius and modulus of a wall contact) gives granulab's contact time, which an elastic-plastic granule lengthens beyond an elastic Hertz contact at its true modulus"
+            }
+        }
+    }
+}
