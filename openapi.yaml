@@ -926,7 +926,7 @@ components:
             stability_margin: { type: number, description: "critical_timestep_s / timestep_s, at least minimum_stability_margin" }
             restitution_error_at_timestep: { type: number, description: "relative, signed: velocity Verlet on the code's force law at the check velocity against the accurate collision" }
             contact_time_error_at_timestep: { type: number, description: "relative, signed; the contact time counted in steps, as the check input counts it" }
-            restitution_error_order: { type: [number, "null"], description: "p of err ∝ dt^p, log2 of the error at twice the step over the error at the step (null below 1e-9)" }
+            restitution_error_order: { type: [number, "null"], description: "p of err ∝ dt^p: the slope of ln|err| against ln dt over the coarser rows with a stability margin above 2 (null with fewer than two rows above 1e-9)" }
             contact_time_error_order: { type: [number, "null"] }
             limited_by_stability: { type: boolean, description: "the stability limit, not the contact time / 50, set the step" }
             minimum_stability_margin: { type: number }

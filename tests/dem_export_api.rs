@@ -557,6 +557,27 @@ async fn the_step_errors_are_velocity_verlets_on_the_codes_law() {
             x["warnings"]
         );
     }
+    // the order: the slope of ln|error| against ln dt over the stable rows, from the
+    // test's own stepping
+    let pts: Vec<(f64, f64)> = t["coarser"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["stability_margin"].as_f64().unwrap() > 2.0)
+        .map(|r| {
+            let h = r["timestep_s"].as_f64().unwrap();
+            (h.ln(), (verlet(h).0 / e_exact - 1.0).abs().ln())
+        })
+        .collect();
+    let n = pts.len() as f64;
+    let (mx, my) = (
+        pts.iter().map(|p| p.0).sum::<f64>() / n,
+        pts.iter().map(|p| p.1).sum::<f64>() / n,
+    );
+    let slope =
+        pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum::<f64>() / pts.iter().map(|p| (p.0 - mx).powi(2)).sum::<f64>();
+    let order = t["restitution_error_order"].as_f64().unwrap();
+    assert!((order - slope).abs() < 1e-6, "{order} against {slope}");
     assert!(t["contact_time_error_order"].is_number(), "{t}");
 }
 

@@ -206,7 +206,7 @@ fn timestep_out(t: &Timestep) -> TimestepOut {
         limited_by_stability: t.limited_by_stability,
         minimum_stability_margin: crate::dem::export::MIN_STABILITY_MARGIN,
         coarser: t.coarser.iter().map(step_error_out).collect(),
-        basis: "the shortest contact time of the range / 50, at most the critical step over the minimum stability margin; critical: velocity Verlet's 2/ω at the tangent stiffness of the largest overlap of the fastest impact; errors: granulab's velocity Verlet on the code's force law at that step (and at 2, 5 and 10 times it), at the check velocity, against the accurate collision; orders: log2 of the error at twice the step over the error at the step",
+        basis: "the shortest contact time of the range / 50, at most the critical step over the minimum stability margin; critical: velocity Verlet's 2/ω at the tangent stiffness of the largest overlap of the fastest impact; errors: granulab's velocity Verlet on the code's force law at that step (and at 2, 5 and 10 times it), at the check velocity, against the accurate collision; orders: the slope of ln|error| against ln dt over the tabulated steps with a stability margin above 2 (t_c counted in steps jumps by whole steps)",
     }
 }
 

@@ -66,8 +66,9 @@ pub struct Timestep {
     pub limited_by_stability: bool,
     /// The errors at the multiples [`COARSER_STEPS`] of the recommended step.
     pub coarser: Vec<StepError>,
-    /// The order p of the restitution's error in the step (err ∝ dt^p), measured
-    /// between the recommended step and twice it; `None` when the error is below 1e-9.
+    /// The order p of the restitution's error in the step (err ∝ dt^p): the slope of
+    /// ln|err| against ln dt over the tabulated steps with a stability margin above 2;
+    /// `None` with fewer than two such rows above 1e-9.
     pub restitution_order: Option<Real>,
     /// The same for the contact time.
     pub contact_time_order: Option<Real>,
@@ -272,9 +273,25 @@ fn timestep(
             contact_time_error: dtc,
         });
     }
+    // the slope of ln|error| against ln dt over the stable rows (t_c counted in steps
+    // jumps by whole steps, so two rows alone can show any slope)
     let order = |f: &dyn Fn(&StepError) -> Option<Real>| -> Option<Real> {
-        let (a, b) = (f(&coarser[0])?, f(&coarser[1])?);
-        (a.abs() > 1e-9 && b.abs() > 1e-9).then(|| (b / a).abs().log2())
+        let pts: Vec<(Real, Real)> = coarser
+            .iter()
+            .filter(|r| r.stability_margin > 2.0)
+            .filter_map(|r| f(r).filter(|e| e.abs() > 1e-9).map(|e| (r.multiple.ln(), e.abs().ln())))
+            .collect();
+        if pts.len() < 2 {
+            return None;
+        }
+        let n = pts.len() as Real;
+        let (mx, my) = (
+            pts.iter().map(|p| p.0).sum::<Real>() / n,
+            pts.iter().map(|p| p.1).sum::<Real>() / n,
+        );
+        let sxx: Real = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+        let sxy: Real = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+        Some(sxy / sxx)
     };
     Ok(Timestep {
         timestep_s: dt,
@@ -345,7 +362,7 @@ fn step_warnings(t: &Timestep) -> Vec<String> {
         ));
     }
     let order = |p: Option<Real>| match p {
-        Some(p) => format!("it scales as dt^{p:.1} (measured between the step and twice it)"),
+        Some(p) => format!("it scales as dt^{p:.1} (measured over the tabulated steps)"),
         None => "its order could not be measured".into(),
     };
     for (name, err, p) in [
