@@ -182,6 +182,26 @@ paths:
           content:
             application/json:
               schema: { $ref: "#/components/schemas/Reproduction" }
+  /api/v1/reproduction/rows/{id}:
+    get:
+      operationId: reproduction_row
+      summary: "One row of the reproduction report, computed now (the page's \"run\")"
+      description: |
+        Sends the row's request to this API, reads its pointer and applies the row's
+        transform to the paper's quantity and unit, and judges it against the row's stated
+        tolerance, exactly as `cargo run --release --bin reproduce` does.
+      parameters:
+        - name: id
+          in: path
+          required: true
+          schema: { type: string, examples: ["table7-gamma-alumina-e-n"] }
+      responses:
+        "200":
+          description: "The row."
+          content:
+            application/json:
+              schema: { $ref: "#/components/schemas/ReproductionRow" }
+        "404": { $ref: "#/components/responses/Problem" }
   /api/v1/impact:
     post:
       operationId: impact
@@ -601,36 +621,47 @@ components:
   schemas:
     Reproduction:
       type: object
-      required: [title, generated_by, statuses, rows]
+      required: [title, generated_by, summary, statuses, rows]
       properties:
         title: { type: string }
         generated_by: { type: string }
+        summary:
+          type: object
+          required: [rows, predictions, by_class]
+          description: "The headline counts predictions only; by_class counts every class × status."
+          properties:
+            rows: { type: integer }
+            predictions: { type: object, additionalProperties: { type: integer } }
+            by_class: { type: object, additionalProperties: { type: object, additionalProperties: { type: integer } } }
         statuses: { type: object, additionalProperties: { type: integer } }
         rows:
           type: array
-          items:
-            type: object
-            required: [id, section, source, quantity, unit, paper, granulab, relative_difference, tolerance, status, note, request]
-            properties:
-              id: { type: string }
-              section: { type: string }
-              source: { type: string, description: "Table 3, Eq. 17, Fig. 14, …" }
-              quantity: { type: string }
-              unit: { type: string }
-              paper: { type: number, description: "as printed" }
-              granulab: { type: number }
-              relative_difference: { type: number }
-              tolerance: { type: number, description: "stated before computing" }
-              status: { type: string, enum: [reproduced, paper_inconsistent, not_reproducible, assumption, not_reproduced] }
-              note: { type: string }
-              request:
-                type: object
-                required: [method, route, pointer]
-                properties:
-                  method: { type: string, enum: [GET, POST] }
-                  route: { type: string }
-                  body: {}
-                  pointer: { type: string }
+          items: { $ref: "#/components/schemas/ReproductionRow" }
+    ReproductionRow:
+      type: object
+      required: [id, section, source, quantity, unit, paper, granulab, relative_difference, tolerance, class, status, note, figure, request]
+      properties:
+        id: { type: string }
+        section: { type: string }
+        source: { type: string, description: "Table 3, Eq. 17, Fig. 14, …" }
+        quantity: { type: string }
+        unit: { type: string }
+        paper: { type: number, description: "as printed" }
+        granulab: { type: number }
+        relative_difference: { type: number }
+        tolerance: { type: number, description: "stated before computing: the paper's printed precision or its ±" }
+        class: { type: string, enum: [prediction, calibration, identity, paper_check] }
+        status: { type: string, enum: [reproduced, not_reproduced, not_reproducible, paper_inconsistent] }
+        note: { type: string }
+        figure: { type: [string, "null"], description: "an SVG of docs/figures/ drawn for this row" }
+        request:
+          type: object
+          required: [method, route, pointer]
+          properties:
+            method: { type: string, enum: [GET, POST] }
+            route: { type: string }
+            body: {}
+            pointer: { type: string }
     Camera:
       type: object
       additionalProperties: false

@@ -18,29 +18,59 @@ function showTab(name) {
   if (name === "repro" && !$("r-tables").dataset.loaded) loadReproduction();
 }
 
-// The reproduction report: one table per section, the status coloured, each row's
-// request runnable.
+// The reproduction report: the headline (predictions), one table per section, the status
+// coloured, the why visible under every row not reproduced, filters by status and class,
+// and each row runnable (recomputed by the server: its request, its transform).
 let reproRows = [];
+function escapeHtml(t) {
+  return String(t).replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;");
+}
+
 async function loadReproduction() {
   const doc = await fetch("/api/v1/reproduction").then((r) => r.json());
   reproRows = doc.rows;
-  $("r-summary").textContent = Object.entries(doc.statuses).filter(([, n]) => n > 0).map(([s, n]) => `${n} ${s}`).join(" · ");
+  const p = doc.summary.predictions;
+  const byClass = Object.entries(doc.summary.by_class).map(([c, m]) => `${c}: ${Object.entries(m).filter(([, n]) => n > 0).map(([s, n]) => `${n} ${s}`).join(", ")}`).join(" · ");
+  $("r-summary").innerHTML = `<strong>Predictions: ${p.reproduced} reproduced, ${p.not_reproduced} not reproduced, ${p.not_reproducible} not reproducible</strong> (of ${doc.summary.rows} rows). ${escapeHtml(byClass)}`;
   const sections = [...new Set(doc.rows.map((r) => r.section))];
-  $("r-tables").innerHTML = sections.map((s) => `<h3>${s}</h3><table class="repro"><thead><tr><th>source</th><th>quantity</th><th>unit</th><th>paper</th><th>granulab</th><th>difference</th><th>tolerance</th><th>status</th><th></th></tr></thead><tbody>${
-    doc.rows.map((r, i) => [r, i]).filter(([r]) => r.section === s).map(([r, i]) => `<tr class="status-${r.status}" title="${r.note.replace(/"/g, "&quot;")}"><td>${r.source}</td><td>${r.quantity}</td><td>${r.unit}</td><td>${r.paper}</td><td>${r.granulab}</td><td>${(100 * r.relative_difference).toFixed(2)} %</td><td>${(100 * r.tolerance).toFixed(1)} %</td><td class="status">${r.status}</td><td><button type="button" class="r-run" data-row="${i}">run</button> <span class="r-value" id="r-value-${i}"></span></td></tr>`).join("")
+  const head = "<thead><tr><th>source</th><th>quantity</th><th>unit</th><th>paper</th><th>granulab</th><th>difference</th><th>tolerance</th><th>class</th><th>status</th><th></th></tr></thead>";
+  const line = (r, i) => {
+    const why = r.status === "reproduced" ? "" : `<tr class="r-why status-${r.status}" data-row="${i}" data-status="${r.status}" data-class="${r.class}"><td colspan="10" class="why">Why: ${escapeHtml(r.note)}</td></tr>`;
+    return `<tr class="r-row status-${r.status}" data-row="${i}" data-id="${r.id}" data-status="${r.status}" data-class="${r.class}"><td>${escapeHtml(r.source)}</td><td>${escapeHtml(r.quantity)}</td><td>${r.unit}</td><td class="r-paper">${r.paper}</td><td class="r-granulab">${r.granulab}</td><td>${(100 * r.relative_difference).toFixed(2)} %</td><td>±${(100 * r.tolerance).toPrecision(3)} %</td><td class="class">${r.class}</td><td class="status">${r.status}</td><td><button type="button" class="r-run" data-row="${i}">run</button> <span class="r-value" id="r-value-${i}"></span></td></tr>${why}`;
+  };
+  $("r-tables").innerHTML = sections.map((s) => `<h3>${s}</h3><table class="repro">${head}<tbody>${
+    doc.rows.map((r, i) => [r, i]).filter(([r]) => r.section === s).map(([r, i]) => line(r, i)).join("")
   }</tbody></table>`).join("");
   $("r-tables").dataset.loaded = "true";
+  filterReproduction();
+}
+
+function filterReproduction() {
+  const st = $("r-filter-status").value;
+  const cl = $("r-filter-class").value;
+  let shown = 0;
+  for (const tr of document.querySelectorAll("#r-tables tr[data-row]")) {
+    const keep = (!st || tr.dataset.status === st) && (!cl || tr.dataset.class === cl);
+    tr.hidden = !keep;
+    if (keep && tr.classList.contains("r-row")) shown += 1;
+  }
+  $("r-shown").textContent = `${shown} of ${reproRows.length} rows shown`;
 }
 
 async function runReproductionRow(ev) {
   const i = ev.target.dataset.row;
-  if (i === undefined) return;
-  const r = reproRows[Number(i)].request;
-  const resp = r.method === "GET" ? await fetch(r.route) : await post(r.route, r.body, "application/json");
-  const data = await resp.json();
-  let v = data;
-  for (const k of r.pointer.split("/").slice(1)) v = v === undefined || v === null ? v : v[k];
-  $(`r-value-${i}`).textContent = resp.ok ? `→ ${r.pointer} = ${v}` : `→ ${resp.status}`;
+  if (i === undefined || !ev.target.classList.contains("r-run")) return;
+  const row = reproRows[Number(i)];
+  const out = $(`r-value-${i}`);
+  out.textContent = "…";
+  const resp = await fetch(`/api/v1/reproduction/rows/${encodeURIComponent(row.id)}`);
+  if (!resp.ok) {
+    out.textContent = `→ ${resp.status}`;
+    return;
+  }
+  const r = await resp.json();
+  out.textContent = `→ ${r.granulab} ${r.unit} (paper ${r.paper}) ${r.status}`;
+  out.dataset.value = String(r.granulab);
 }
 
 function currentPreset() {
@@ -564,6 +594,8 @@ async function init() {
   $("c-form").addEventListener("submit", runCompression);
   $("d-form").addEventListener("submit", runDrop);
   $("r-tables").addEventListener("click", runReproductionRow);
+  $("r-filter-status").addEventListener("change", filterReproduction);
+  $("r-filter-class").addEventListener("change", filterReproduction);
   $("d-series-run").addEventListener("click", runSeries);
   $("d-sweep-run").addEventListener("click", runSweep);
   $("x-form").addEventListener("submit", runDemExport);

@@ -86,7 +86,10 @@ fn the_specs_law_schemas_are_the_core_law_table() {
 #[tokio::test]
 async fn every_documented_route_answers() {
     for (method, path, _) in routes() {
-        let concrete = path.replace("{id}", "zeolite-4a").replace("{file}", "app.js");
+        let concrete = path
+            .replace("/reproduction/rows/{id}", "/reproduction/rows/table7-gamma-alumina-e-n")
+            .replace("{id}", "zeolite-4a")
+            .replace("{file}", "app.js");
         let (status, _, body) = if method == "get" {
             get(&concrete).await
         } else {

@@ -25,6 +25,7 @@ pub mod law_schema;
 pub mod materials;
 pub mod models;
 pub mod negotiate;
+pub mod reproduction_row;
 pub mod static_files;
 pub mod uploads;
 pub mod validate;
@@ -61,6 +62,7 @@ pub fn routes() -> Vec<(&'static str, &'static str, MethodRouter<AppState>)> {
         ("get", "/api/v1/materials/{id}", get(materials::get_one)),
         ("get", "/api/v1/models", get(models::list)),
         ("get", "/api/v1/reproduction", get(static_files::reproduction)),
+        ("get", "/api/v1/reproduction/rows/{id}", get(reproduction_row::get_one)),
         ("post", "/api/v1/impact", post(impact::post_impact)),
         ("post", "/api/v1/work-precision", post(work_precision::post)),
         ("post", "/api/v1/compression", post(compression::post)),

@@ -246,7 +246,7 @@ await check("the reproduction tab shows every row coloured by its status and run
   await page.click("#tab-repro");
   await page.waitForSelector("table.repro tbody tr", { timeout: 15000 });
   const doc = await page.evaluate(() => fetch("/api/v1/reproduction").then((r) => r.json()));
-  const rows = await page.locator("table.repro tbody tr").count();
+  const rows = await page.locator("table.repro tbody tr.r-row").count();
   assert(rows === doc.rows.length, `${rows} rows shown of ${doc.rows.length}`);
   const bg = await page.evaluate(() => getComputedStyle(document.querySelector("tr.status-reproduced td.status")).backgroundColor);
   assert(bg === "rgb(212, 237, 218)", "reproduced rows are green: " + bg);
