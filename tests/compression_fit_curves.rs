@@ -59,7 +59,7 @@ fn parameter(v: &Value, name: &str) -> (f64, f64) {
 #[tokio::test]
 async fn the_fit_recovers_a_power_law_granule_from_a_curve_written_independently() {
     let (s, f) = curve(&[2.0, 5.0, 8.0, 11.0], 1500);
-    let body = json!({"diameter_m": D, "density_kg_m3": 1150, "family": "power-law-plastic", "plates": "rigid",
+    let body = json!({"diameter_m": D, "density_kg_m3": 1150, "family": "power_law_plastic", "plates": "rigid",
         "curve": {"displacement_m": s, "force_n": f}});
     let (st, _, b) = post_json("/api/v1/compression/fit", &body.to_string(), "application/json").await;
     let v: Value = serde_json::from_slice(&b).unwrap();
@@ -88,7 +88,7 @@ async fn the_fit_recovers_a_power_law_granule_from_a_curve_written_independently
 
 #[tokio::test]
 async fn round_trip_the_rigs_own_cyclic_curve_gives_back_its_law() {
-    let law = json!({"type": "power-law-plastic", "flow_pressure_pa": P_F, "flow_exponent": N, "unloading": "power", "plasticity_ratio": LAMBDA});
+    let law = json!({"type": "power_law_plastic", "flow_pressure_pa": P_F, "flow_exponent": N, "unloading": "power", "plasticity_ratio": LAMBDA});
     let steps: Vec<Value> = [2.0, 5.0, 8.0, 11.0]
         .iter()
         .flat_map(|a| {
@@ -102,7 +102,7 @@ async fn round_trip_the_rigs_own_cyclic_curve_gives_back_its_law() {
     let (st, _, b) = post_json("/api/v1/compression", &sim.to_string(), "application/json").await;
     let v: Value = serde_json::from_slice(&b).unwrap();
     assert_eq!(st, StatusCode::OK, "{v}");
-    let body = json!({"diameter_m": D, "density_kg_m3": 1150, "family": "power-law-plastic", "plates": "rigid",
+    let body = json!({"diameter_m": D, "density_kg_m3": 1150, "family": "power_law_plastic", "plates": "rigid",
         "curve": {"displacement_m": v["curve"]["displacement_m"], "force_n": v["curve"]["force_n"]}});
     let (st, _, b) = post_json("/api/v1/compression/fit", &body.to_string(), "application/json").await;
     let fit: Value = serde_json::from_slice(&b).unwrap();

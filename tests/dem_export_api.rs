@@ -44,7 +44,7 @@ async fn the_calibration_is_the_impact_routes_result_at_the_check_velocity() {
     ] {
         // fitted exactly at the check velocity: the code's model gives the impact route's
         // restitution and contact time there
-        let x = export(json!({"material": "zeolite-4a", "code": code, "model": model, "velocities_m_per_s": [3.0, 1.0], "fit": "check_velocity", "check_velocity_m_per_s": 3.0}))
+        let x = export(json!({"material": "zeolite_4a", "code": code, "model": model, "velocities_m_per_s": [3.0, 1.0], "fit": "check_velocity", "check_velocity_m_per_s": 3.0}))
             .await;
         assert_eq!(x["fit"]["mode"], "check_velocity");
         assert_eq!(x["check"]["velocity_m_per_s"], 3.0);
@@ -238,7 +238,7 @@ async fn lammps_hertz_material_poisson_quirk_sized() {
 /// e² = W_unloading/W_loading; and its unloading against Thornton's (1997) e(v/v_y).
 #[tokio::test]
 async fn liggghts_thornton_ning_in_closed_form() {
-    let x = export(json!({"material": "zeolite-13x", "law": {"type": "elastic-plastic"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [4.0, 2.0, 5.0], "check_velocity_m_per_s": 4.0})).await;
+    let x = export(json!({"material": "zeolite_13x", "law": {"type": "elastic_plastic"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [4.0, 2.0, 5.0], "check_velocity_m_per_s": 4.0})).await;
     let m = x["calibration"]["mass_kg"].as_f64().unwrap();
     let rho = x["calibration"]["density_kg_m3"].as_f64().unwrap();
     let r = x["calibration"]["diameter_m"].as_f64().unwrap() / 2.0;
@@ -368,15 +368,15 @@ async fn bad_requests_name_their_fields() {
         // Tsuji's polynomial stops at α = 1.27: LAMMPS' tsuji damping cannot go this low;
         // the cause is the restitution asked for
         (
-            json!({"material": "gamma-alumina", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [1], "measured_restitution": 0.05}),
+            json!({"material": "gamma_alumina", "code": "lammps", "model": "hertz_tsuji", "velocities_m_per_s": [1], "measured_restitution": 0.05}),
             "/measured_restitution",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, 2], "check_velocity_m_per_s": 3}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, 2], "check_velocity_m_per_s": 3}),
             "/check_velocity_m_per_s",
         ),
         (
-            json!({"material": "gamma-alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, 2], "fit": "first"}),
+            json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1, 2], "fit": "first"}),
             "/fit",
         ),
     ];
@@ -400,8 +400,8 @@ async fn reordering_the_velocities_does_not_change_the_parameters() {
         ("liggghts", "thornton_ning"),
         ("yade", "viscoelastic"),
     ] {
-        let a = export(json!({"material": "gamma-alumina", "code": code, "model": model, "velocities_m_per_s": [1.0, 3.0, 5.0, 8.0]})).await;
-        let b = export(json!({"material": "gamma-alumina", "code": code, "model": model, "velocities_m_per_s": [8.0, 1.0, 5.0, 3.0]})).await;
+        let a = export(json!({"material": "gamma_alumina", "code": code, "model": model, "velocities_m_per_s": [1.0, 3.0, 5.0, 8.0]})).await;
+        let b = export(json!({"material": "gamma_alumina", "code": code, "model": model, "velocities_m_per_s": [8.0, 1.0, 5.0, 3.0]})).await;
         assert_eq!(a["parameters"], b["parameters"], "{code} {model}");
         assert_eq!(a["input"], b["input"], "{code} {model}");
         assert_eq!(a["fit"]["mode"], "range");
@@ -415,7 +415,7 @@ async fn reordering_the_velocities_does_not_change_the_parameters() {
 /// elastic at every velocity of the range; fitted at the check velocity only it does not.
 #[tokio::test]
 async fn an_elastic_law_exported_to_thornton_ning_stays_elastic_over_the_range() {
-    let body = |fit: &str| json!({"material": "gamma-alumina", "law": {"type": "hertz"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [1.0, 2.0, 4.0, 8.0], "fit": fit});
+    let body = |fit: &str| json!({"material": "gamma_alumina", "law": {"type": "hertz"}, "code": "liggghts", "model": "thornton_ning", "velocities_m_per_s": [1.0, 2.0, 4.0, 8.0], "fit": fit});
     let x = export(body("range")).await;
     for m in x["mismatch"].as_array().unwrap() {
         assert!(rel(m["granulab"]["restitution"].as_f64().unwrap(), 1.0) < 1e-6, "{m}");
@@ -442,7 +442,7 @@ async fn an_elastic_law_exported_to_thornton_ning_stays_elastic_over_the_range()
 /// for t_c. granulab's elastic-plastic law makes e_i and t_c,i vary over the range.
 #[tokio::test]
 async fn lammps_hooke_range_fit_is_the_least_squares_closed_form() {
-    let x = export(json!({"material": "gamma-alumina", "law": {"type": "elastic-plastic"}, "code": "lammps", "model": "hooke", "velocities_m_per_s": [0.5, 2.0, 4.0, 10.0]})).await;
+    let x = export(json!({"material": "gamma_alumina", "law": {"type": "elastic_plastic"}, "code": "lammps", "model": "hooke", "velocities_m_per_s": [0.5, 2.0, 4.0, 10.0]})).await;
     let ls = |key: &str| {
         let v: Vec<f64> = x["mismatch"]
             .as_array()
@@ -474,7 +474,7 @@ async fn lammps_hooke_range_fit_is_the_least_squares_closed_form() {
 /// margin, and the coarser steps are tabulated.
 #[tokio::test]
 async fn the_recommended_step_keeps_its_stability_margin() {
-    let x = export(json!({"material": "gamma-alumina", "code": "liggghts", "model": "hooke_hysteresis", "velocities_m_per_s": [1.0, 2.0], "measured_restitution": 0.01})).await;
+    let x = export(json!({"material": "gamma_alumina", "code": "liggghts", "model": "hooke_hysteresis", "velocities_m_per_s": [1.0, 2.0], "measured_restitution": 0.01})).await;
     let t = &x["timestep"];
     let margin = t["minimum_stability_margin"].as_f64().unwrap();
     assert!(margin >= 2.0, "{t}");
@@ -506,7 +506,7 @@ async fn the_recommended_step_keeps_its_stability_margin() {
 #[tokio::test]
 async fn the_step_errors_are_velocity_verlets_on_the_codes_law() {
     let x = export(
-        json!({"material": "gamma-alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [1.0, 2.0]}),
+        json!({"material": "gamma_alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [1.0, 2.0]}),
     )
     .await;
     let m = x["calibration"]["mass_kg"].as_f64().unwrap();
@@ -590,7 +590,7 @@ async fn the_response_says_why_the_moduli_differ_and_failures_name_their_cause()
         ("yade", "hertz_mindlin"),
         ("liggghts", "hertz"),
     ] {
-        let x = export(json!({"material": "gamma-alumina", "code": code, "model": model, "velocities_m_per_s": [1.0]}))
+        let x = export(json!({"material": "gamma_alumina", "code": code, "model": model, "velocities_m_per_s": [1.0]}))
             .await;
         let note = x["stiffness_note"].as_str().unwrap();
         assert!(
@@ -600,7 +600,7 @@ async fn the_response_says_why_the_moduli_differ_and_failures_name_their_cause()
     }
     let (s, v) = post(
         "/api/v1/dem-export",
-        &json!({"material": "gamma-alumina", "code": "liggghts", "model": "hooke", "velocities_m_per_s": [1.0], "measured_restitution": 0.02}),
+        &json!({"material": "gamma_alumina", "code": "liggghts", "model": "hooke", "velocities_m_per_s": [1.0], "measured_restitution": 0.02}),
     )
     .await;
     assert_eq!(s, 422, "{v}");

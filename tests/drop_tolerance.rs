@@ -18,7 +18,7 @@ async fn drop(body: Value) -> Value {
 #[tokio::test]
 async fn every_reported_number_is_within_the_tolerance_of_the_full_model() {
     for (tol, h) in [(0.01, 0.02), (0.01, 0.05), (0.003, 0.02), (0.001, 0.3)] {
-        for id in ["gamma-alumina", "sodium-benzoate-fine"] {
+        for id in ["gamma_alumina", "sodium_benzoate_fine"] {
             let body =
                 |model: &str| json!({"material": id, "height_m": h, "camera": false, "model": model, "tolerance": tol});
             let reduced = drop(body("reduced")).await;
@@ -43,10 +43,10 @@ async fn every_reported_number_is_within_the_tolerance_of_the_full_model() {
 #[tokio::test]
 async fn e_from_heights_is_not_reported_on_an_inclined_plate() {
     let v =
-        drop(json!({"material": "gamma-alumina", "height_m": 0.1, "camera": false, "target": {"inclination_deg": 30}}))
+        drop(json!({"material": "gamma_alumina", "height_m": 0.1, "camera": false, "target": {"inclination_deg": 30}}))
             .await;
     assert!(v["restitution"]["from_heights"].is_null(), "{}", v["restitution"]);
     assert!(v["restitution"]["true"].as_f64().unwrap() > 0.5);
-    let v = drop(json!({"material": "gamma-alumina", "height_m": 0.1, "camera": false})).await;
+    let v = drop(json!({"material": "gamma_alumina", "height_m": 0.1, "camera": false})).await;
     assert!(v["restitution"]["from_heights"].as_f64().is_some());
 }

@@ -299,13 +299,13 @@ mod tests {
     #[test]
     fn a_preset_fills_the_granule_and_an_unknown_one_is_refused_alone() {
         let spec = GranuleSpec {
-            material: Some("gamma-alumina".into()),
+            material: Some("gamma_alumina".into()),
             ..Default::default()
         };
         let mut p = Problems::default();
         let g = spec.resolve(&IMPACT, &mut p).unwrap();
         assert!(p.0.is_empty(), "{p:?}");
-        let m = library().get("gamma-alumina").unwrap();
+        let m = library().get("gamma_alumina").unwrap();
         assert_eq!(g.granule.diameter, m.diameter.value);
         assert!(g.assemble().is_ok());
         let unknown = GranuleSpec {
