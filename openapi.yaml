@@ -333,6 +333,20 @@ paths:
         negative or without bound; check the units, `plates: rigid` or the frame
         compliance), and an E1 whose standard error exceeds 30 % (not resolved by the
         curve). A first loading that never leaves Hertz gives no yield point, with a warning.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: { $ref: "#/components/schemas/CompressionAnalysisRequest" }
+          text/csv:
+            schema: { type: string, description: "the curve as a testing machine exports it (see above); the other fields as query parameters" }
+      parameters:
+        - { name: diameter_m, in: query, required: false, description: "with a text/csv body: granule diameter, m (required then)", schema: { type: number, exclusiveMinimum: 1.0e-6, maximum: 0.1 } }
+        - { name: poisson_ratio, in: query, required: false, description: "with a text/csv body: ν1 (required then)", schema: { type: number, minimum: 0, maximum: 0.4999 } }
+        - { name: plates, in: query, required: false, description: "with a text/csv body", schema: { type: string, enum: [steel, rigid], default: steel } }
+        - { name: frame_compliance_m_per_n, in: query, required: false, description: "with a text/csv body: the frame's compliance, m/N", schema: { type: number, minimum: 0, maximum: 0.001, default: 0 } }
+        - { name: displacement_unit, in: query, required: false, description: "with a text/csv body: the displacement column's unit when the CSV states none", schema: { type: string, enum: [m, mm, "µm", um, nm] } }
+        - { name: force_unit, in: query, required: false, description: "with a text/csv body: the force column's unit when the CSV states none", schema: { type: string, enum: [N, kN, mN, "µN", uN] } }
       responses:
         "200":
           description: "The analysis."
@@ -2043,9 +2057,9 @@ components:
       properties:
         diameter_m: { type: number, exclusiveMinimum: 0.000001, maximum: 0.1 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000, default: 1000, description: "for the mass only" }
-        curve: { $ref: "#/components/schemas/CompressionAnalysisRequest/properties/curve" }
+        curve: { type: object, description: "the cyclic test's samples, as CompressionAnalysisRequest's curve (displacement_m and force_n, or displacement and force in units)" }
         csv: { type: string, minLength: 1, description: "the cyclic test as CSV, as /api/v1/compression/analysis reads it" }
-        units: { $ref: "#/components/schemas/CompressionAnalysisRequest/properties/units" }
+        units: { type: object, description: "as CompressionAnalysisRequest's units (displacement: m, mm, µm, um, nm; force: N, kN, mN, µN, uN)" }
         plates: { type: string, enum: [steel, rigid], default: steel, description: "the plates of the curve" }
         frame_compliance_m_per_n: { type: number, minimum: 0, maximum: 0.001, default: 0, description: "the frame's compliance of the curve, m/N" }
         family: { type: string, enum: [power-law-plastic, power-law-plastic-hertzian] }
