@@ -22,8 +22,7 @@ async fn the_committed_report_is_current_served_and_honest() {
         "docs/REPRODUCTION.md is stale: run `cargo run --release --bin reproduce`"
     );
     // the rows expected to reproduce that fell outside their tolerance are exactly the
-    // known two: the analysis route's yield criterion on 120 points of zeolite 13X's
-    // curve finds F_F 12 % high (s_F = 10 µm is about 12 samples), and the spin of
+    // known one (the analysis route's fitted yield point now finds 13X's F_F): the spin of
     // γ-Al₂O₃ peaks at 35° where Fig. 37b has 50° (μ is fitted to Fig. 36's e_t minimum);
     // any other is a regression
     let failed: Vec<&str> = rows
@@ -31,11 +30,7 @@ async fn the_committed_report_is_current_served_and_honest() {
         .filter(|r| r.status == "not_reproduced")
         .map(|r| r.id.as_str())
         .collect();
-    assert_eq!(
-        failed,
-        ["table3-zeolite-13x-analysis-f-f", "fig37-spin-maximum"],
-        "rows outside their tolerance"
-    );
+    assert_eq!(failed, ["fig37-spin-maximum"], "rows outside their tolerance");
     for r in &rows {
         assert!(r.granulab.is_finite(), "{}: no value read", r.id);
         if r.status == "reproduced" || r.status == "not_reproduced" {
