@@ -204,7 +204,7 @@ pub(super) fn table3_analysis() -> Vec<RowSpec> {
             ff,
             pm(ff, pms[1]),
             CALIBRATION,
-            "a round trip through the analysis route: the rig's curve is made with Table 3's F_F, and the route's yield criterion (in its answer) finds where the curve of about 120 points leaves Hertz; unlike a fitted value it can miss: when s_F spans few samples (zeolite 13X: s_F = 10 µm, about 12 samples) the criterion finds the departure late",
+            "a round trip through the analysis route: the rig's curve is made with Table 3's F_F, and the route fits Hertz and the yield point together (Eq. 10 up to s_F, Eq. 32 beyond) to the curve of about 120 points; it can miss where s_F spans few samples, and the yield point carries its standard error in the answer",
             (m, &r, b, &p),
             same,
         ));

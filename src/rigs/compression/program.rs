@@ -173,8 +173,9 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                 until,
             } => {
                 // both are range-checked whatever the control (a value sent is never ignored
-                // unchecked); each drives the step of its own control
-                let _ = control;
+                // unchecked; the API fills an absent one with its default); each drives the
+                // step of its own control, and a position-controlled step built in code may
+                // leave the force rate at 0 (no rate)
                 if !((1e-9..=1e-2).contains(speed)) {
                     errors.push(err(
                         i,
@@ -185,7 +186,8 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                         ),
                     ));
                 }
-                if !(*force_rate > 0.0 && *force_rate <= 1e4) {
+                let rate_used = matches!(control, Control::Force) || *force_rate != 0.0;
+                if rate_used && !(*force_rate > 0.0 && *force_rate <= 1e4) {
                     errors.push(err(
                         i,
                         "force_rate_n_per_s",
