@@ -132,21 +132,149 @@ fn oblique(
     scene.spin = spin;
     let opts = SolverOptions {
         method: method.into(),
-        rtol: 1e-10,
+        rtol: RTOL,
         curve_points: points,
         ..Default::default()
     };
     simulate(&scene, &opts).unwrap()
 }
 
+/// Impulse per unit mass of the tension a law that ends at zero overlap pulls with,
+/// ∫max(−F_n, 0)dt/m, m/s: by the test's own RK4 of the normal motion m s̈ = −F_n(s, ṡ)
+/// (independent of the tangential one) with `steps` steps over the contact time `tc`, the
+/// end s = 0 interpolated within the last step.
+fn tension_impulse(law: &AnyLaw, vn: f64, tc: f64, steps: usize) -> f64 {
+    use granulab::contact::{History, Kinematics};
+    let (h, m, dt) = (History::default(), mass(), tc / steps as f64);
+    // [s, ṡ, ∫max(−F, 0)dt/m]
+    let rhs = |y: [f64; 3]| {
+        let f = law.raw_force(&Kinematics::moving(y[0].max(0.0), y[1]), &h) / m;
+        [y[1], -f, (-f).max(0.0)]
+    };
+    let mut y = [0.0, vn, 0.0];
+    for _ in 0..4 * steps {
+        let at = |k: [f64; 3], c: f64| [0, 1, 2].map(|i| y[i] + c * dt * k[i]);
+        let k1 = rhs(y);
+        let k2 = rhs(at(k1, 0.5));
+        let k3 = rhs(at(k2, 0.5));
+        let k4 = rhs(at(k3, 1.0));
+        let next = [0, 1, 2].map(|i| y[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        if next[0] <= 0.0 {
+            let w = y[0] / (y[0] - next[0]);
+            return y[2] + w * (next[2] - y[2]);
+        }
+        y = next;
+    }
+    panic!("the test's RK4 found no end of the contact")
+}
+
+/// The engine's tolerance rtol (see `oblique`).
+const RTOL: f64 = 1e-10;
+
+/// Stick at a damped contact's start that the engine still calls sliding throughout: a
+/// normal impulse up to this fraction of the whole (the engine's `NEGLIGIBLE_STICK`).
+const NEGLIGIBLE_STICK: f64 = 1e-6;
+
+/// One scene of the property: Err with the failed claim, Ok(None) where the scene does not
+/// separate (not a case), else Ok(Some(x)) with x the error of e_t against gross sliding's
+/// (NaN where the contact point can stop).
+#[allow(clippy::too_many_arguments)]
+fn coulomb_case(
+    index: usize,
+    damping: f64,
+    v: f64,
+    deg: f64,
+    mu: f64,
+    kappa: f64,
+    spin_ratio: f64,
+    dop853: bool,
+) -> Result<Option<f64>, String> {
+    let law = law_of(index, damping);
+    let method = if dop853 { Method::Dop853 } else { Method::Dopri5 };
+    let vn = v * deg.to_radians().cos();
+    let vt = v * deg.to_radians().sin();
+    let spin = spin_ratio * vt / R;
+    let pulls = law.contact_end() == ContactEnd::ZeroOverlap;
+    let r = oblique(law, v, deg, mu, kappa, spin, method, if pulls { 200 } else { 0 });
+    if r.solver.end_reason != EndReason::Separated {
+        return Ok(None);
+    }
+    let t = r.tangential.unwrap();
+    let jt = (vt - t.tangential_rebound_velocity_m_per_s).abs();
+    let jn = (1.0 + r.restitution) * vn;
+    if pulls {
+        let c = r.curve.as_ref().unwrap();
+        for (fn_, ft) in c.force_n.iter().zip(c.tangential_force_n.as_ref().unwrap()) {
+            if ft.abs() > mu * fn_.max(0.0) * (1.0 + 1e-9) + 1e-15 {
+                return Err(format!("|F_t| = {ft} beyond μF_n = {}", mu * fn_));
+            }
+        }
+    } else if jt > mu * jn * (1.0 + 1e-9) {
+        return Err(format!("{}: Δv_t = {jt} > μ(1 + e_n)v_n = {}", law.name(), mu * jn));
+    }
+    // contact-point speed u + Rω at impact (ω in the engine's sign: rolling is −v_t/R)
+    let vc = vt - R * spin;
+    let cannot_stop = vc.abs() > 3.5 * mu * jn * 1.001 && kappa * vc.abs() > 1.001 * mu * vn;
+    if cannot_stop && !law.is_rate_dependent() && !t.sliding_throughout {
+        return Err(format!("{}: not sliding throughout", law.name()));
+    }
+    if !(cannot_stop && t.sliding_throughout) {
+        return Ok(Some(f64::NAN));
+    }
+    // Gross sliding: Coulomb's limit is μ·max(F_n, 0), so the tangential impulse per unit
+    // mass is μ∫max(F_n, 0)dt/m = μ[(1 + e_n)v_n + ∫max(−F_n, 0)dt/m]: the net normal
+    // impulse (1 + e_n)v_n·m (e_n where the contact ends) plus the tension a law that ends
+    // at zero overlap pulls with before the overlap closes (the hertz-damped term
+    // (3/2)A√s ṡ outweighs s^{3/2} for s < (3/2)A|ṡ|, Kelvin–Voigt's cṡ for s < c|ṡ|/k),
+    // which carries no friction. Laws clipped at zero force have no tension.
+    let tension = if pulls {
+        tension_impulse(&law, vn, r.contact_time_s, 100_000)
+    } else {
+        0.0
+    };
+    let slid = mu * (jn + tension);
+    let et = 1.0 - vc.signum() * slid / vt;
+    // "Sliding throughout" admits a stick at contact start (a damped force's friction
+    // exceeds the spring before the overlap grows) with up to NEGLIGIBLE_STICK of the normal
+    // impulse; friction withheld there reduces |Δu| by at most μ times that impulse. So
+    // sign(v_c)(e_t − et) lies in [0, NEGLIGIBLE_STICK·μ(1 + e_n)v_n/v_t], up to the
+    // integration error: at rtol 1e-10 e_t moves by ≤ 3e-9 from rtol 1e-12 (the two regression
+    // cases), so 100·rtol = 1e-8 is allowed either side (the test's RK4 of the tension, 1e5
+    // steps, agrees with 1e6 to 1e-10).
+    let err = vc.signum() * (t.tangential_restitution.unwrap() - et);
+    let allowed = NEGLIGIBLE_STICK * mu * jn / vt;
+    if !(-100.0 * RTOL..=allowed + 100.0 * RTOL).contains(&err) {
+        return Err(format!(
+            "{}: e_t {} vs {et} (sliding takes μ[(1 + e_n)v_n + tension] = {slid}, tension {tension})",
+            law.name(),
+            t.tangential_restitution.unwrap()
+        ));
+    }
+    Ok(Some(err))
+}
+
+/// The property's configuration: a fixed seed (CI runs the same cases every time; set
+/// PROPTEST_RNG_SEED to explore others) and 160 cases unless PROPTEST_CASES says otherwise.
+fn property_config() -> ProptestConfig {
+    let mut config = ProptestConfig::default();
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        config.cases = 160;
+    }
+    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
+        config.rng_seed = proptest::test_runner::RngSeed::Fixed(0x6772_616e_756c_6162);
+    }
+    config
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(160))]
+    #![proptest_config(property_config())]
 
     /// Over random oblique scenes of every law (damping, angle, μ, κ, spin): the
     /// tangential impulse m|Δu| never exceeds μ times the normal impulse m(1 + e_n)v_n
     /// (laws that pull before the overlap closes are checked point by point instead, as
     /// their net normal impulse is below the compressive one that bounds friction), and
-    /// where the contact point cannot stop, e_t = 1 − μ(1 + e_n)cot Θ.
+    /// where the contact point cannot stop, e_t = 1 − μ∫max(F_n, 0)dt/(m v_t) (see
+    /// `coulomb_case`).
     #[test]
     fn friction_never_exceeds_coulombs_limit(
         index in 0usize..64,
@@ -158,34 +286,87 @@ proptest! {
         spin_ratio in prop_oneof![Just(0.0), -1.0f64..1.0],
         dop853 in any::<bool>(),
     ) {
-        let law = law_of(index, damping);
-        let method = if dop853 { Method::Dop853 } else { Method::Dopri5 };
-        let vn = v * deg.to_radians().cos();
-        let vt = v * deg.to_radians().sin();
-        let spin = spin_ratio * vt / R;
-        let pulls = law.contact_end() == ContactEnd::ZeroOverlap;
-        let r = oblique(law, v, deg, mu, kappa, spin, method, if pulls { 200 } else { 0 });
-        prop_assume!(r.solver.end_reason == EndReason::Separated);
-        let t = r.tangential.unwrap();
-        let jt = (vt - t.tangential_rebound_velocity_m_per_s).abs();
-        let jn = (1.0 + r.restitution) * vn;
-        if pulls {
-            let c = r.curve.as_ref().unwrap();
-            for (fn_, ft) in c.force_n.iter().zip(c.tangential_force_n.as_ref().unwrap()) {
-                prop_assert!(ft.abs() <= mu * fn_.max(0.0) * (1.0 + 1e-9) + 1e-15, "|F_t| = {ft} beyond μF_n = {}", mu * fn_);
-            }
-        } else {
-            prop_assert!(jt <= mu * jn * (1.0 + 1e-9), "{}: Δv_t = {jt} > μ(1 + e_n)v_n = {}", law.name(), mu * jn);
+        let case = coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, dop853);
+        prop_assert!(case.is_ok(), "{}", case.as_ref().unwrap_err());
+        let err = case.unwrap();
+        prop_assume!(err.is_some());
+        if std::env::var_os("COULOMB_REPORT").is_some() && err.is_some_and(|e| !e.is_nan()) {
+            println!("e_t error {:e} (index {index})", err.unwrap());
         }
-        // contact-point speed u + Rω at impact (ω in the engine's sign: rolling is −v_t/R)
-        let vc = vt - R * spin;
-        let cannot_stop = vc.abs() > 3.5 * mu * jn * 1.001 && kappa * vc.abs() > 1.001 * mu * vn;
-        if cannot_stop && !law.is_rate_dependent() {
-            prop_assert!(t.sliding_throughout, "{}", law.name());
-        }
-        if cannot_stop && t.sliding_throughout {
-            let et = 1.0 - vc.signum() * mu * (1.0 + r.restitution) * vn / vt;
-            prop_assert!((t.tangential_restitution.unwrap() - et).abs() < 1e-6, "{}: e_t {} vs {et}", law.name(), t.tangential_restitution.unwrap());
-        }
+    }
+}
+
+/// The two scenes random seeds found failing with the net normal impulse in e_t (both
+/// hertz-damped ending at zero overlap, by Dopri5): e_t 0.7676594 and 0.8872607 where
+/// 1 − μ(1 + e_n)v_n/v_t gives 0.7676612 and 0.8872623; the tension's 1.78e-6 and 1.62e-6.
+#[test]
+fn hertz_damped_tension_carries_no_friction_in_gross_sliding() {
+    let cases = [
+        (
+            47,
+            0.308231345344947,
+            1.7317238732390472,
+            69.42735321778096,
+            0.31319373046819726,
+            1.1198732233178033,
+        ),
+        (
+            15,
+            0.31099945289252634,
+            3.392121823542946,
+            57.25351078618532,
+            0.08898145981008268,
+            0.7866372506583876,
+        ),
+    ];
+    for (index, damping, v, deg, mu, kappa) in cases {
+        let err = coulomb_case(index, damping, v, deg, mu, kappa, 0.0, false)
+            .unwrap()
+            .unwrap();
+        assert!(!err.is_nan(), "case {index} is not gross sliding");
+    }
+}
+
+/// Two more seeds' scenes (Kelvin–Voigt ending at zero overlap, heavily damped, by
+/// DOP853), whose contacts stuck on into tension, |F_t| up to 0.05 N with F_n < 0:
+/// 1. slip turned to stick with the spring set to the limit, where the stick-to-slip
+///    margin is exactly zero, so a step from there past the end of the stick crossed no
+///    sign change (e_t 0.619 where Dopri5 gives 0.551);
+/// 2. with spin, the spring passed through zero in tension, where μ·max(F_n, 0) − |τ|
+///    touches zero, and the root finder took that touch, after the real crossing in the
+///    same step, for the event (e_t 0.99999999997 where Dopri5 gives 0.9982).
+#[test]
+fn a_stick_ends_where_the_force_falls_below_the_spring() {
+    let cases = [
+        (
+            12,
+            0.8584122178661897,
+            0.5,
+            10.551250406619568,
+            0.23935099589682052,
+            0.5295665441669716,
+            0.0,
+        ),
+        (
+            60,
+            0.25510310858350105,
+            0.5,
+            16.54167587761084,
+            0.8359481262399281,
+            1.3128299560416046,
+            0.9422486787286134,
+        ),
+    ];
+    for (index, damping, v, deg, mu, kappa, spin_ratio) in cases {
+        coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, true)
+            .unwrap()
+            .unwrap();
+        let spin = spin_ratio * v * f64::to_radians(deg).sin() / R;
+        let e_t = |method| {
+            let r = oblique(law_of(index, damping), v, deg, mu, kappa, spin, method, 0);
+            r.tangential.unwrap().tangential_restitution.unwrap()
+        };
+        let (a, b) = (e_t(Method::Dop853), e_t(Method::Dopri5));
+        assert!((a - b).abs() < 1e-8, "case {index}: e_t {a} by DOP853, {b} by Dopri5");
     }
 }

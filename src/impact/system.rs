@@ -198,14 +198,17 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
             Event::Separation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history),
             Event::NearSeparation => self.scene.law.separation_gap(&Self::kinematics(y), &self.history) - self.end_gap,
             Event::StickToSlip => {
-                let margin = self.friction_limit(self.contact_force(y)) - y[TAU].abs();
-                // At contact start both are zero: positive, so that the first step that
-                // builds a spring force beyond the limit is an event.
-                if margin == 0.0 && y[TAU] == 0.0 {
-                    Real::MIN_POSITIVE
-                } else {
-                    margin
-                }
+                // μF_n, not Coulomb's limit μ·max(F_n, 0): the same zero crossing, but in
+                // tension the function stays negative instead of touching zero where the
+                // spring passes through zero, a zero the root finder took for the event
+                // when one DOP853 step spanned both (the contact stuck on into tension).
+                let margin = self.friction() * self.contact_force(y) - y[TAU].abs();
+                // Exactly at the limit the stick phase has just begun: at contact start
+                // (both zero) or from slip, where the spring is set to the limit. Positive,
+                // so that the first step that takes the spring beyond the limit is an
+                // event (a zero start is no crossing: a step that went from there past the
+                // end of the stick, as DOP853's long steps did, stuck on into tension).
+                if margin == 0.0 { Real::MIN_POSITIVE } else { margin }
             }
             Event::SlipToStick => {
                 let SlipState::Slip(sigma) = self.slip else { return 1.0 };
