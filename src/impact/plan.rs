@@ -170,9 +170,8 @@ fn solver(spec: &SolverSpec, p: &mut Problems) -> (MethodChoice, Real, OnUnstabl
         Some(name) => MethodChoice::from_name(name).unwrap_or_else(|| {
             p.push(
                 "solver/method",
-                crate::spelling::respelled(name, MethodChoice::names()).unwrap_or_else(|| {
-                    format!("unknown method {name:?}; known: {}", MethodChoice::names().join(", "))
-                }),
+                crate::spelling::respelled(name, MethodChoice::names())
+                    .unwrap_or_else(|| format!("unknown method {name:?}; known: {}", MethodChoice::names().join(", "))),
             );
             MethodChoice::Auto
         }),
