@@ -4,7 +4,6 @@
 //! every field is read with the body's own rules (whole numbers written `139.0` count,
 //! unknown fields are refused at their pointer).
 
-use super::drop_request::CameraSpec;
 use serde::de::{self, Deserializer, MapAccess, Visitor};
 use serde::{Deserialize, de::value::MapAccessDeserializer};
 use std::fmt;
@@ -146,3 +145,43 @@ name_or_object!(
     object: |m| TargetSpec::deserialize(MapAccessDeserializer::new(m)).map(Target),
     bool: |_| None
 );
+
+/// The camera of a request.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraSpec {
+    /// Frames per second (default 4000).
+    pub fps: Option<f64>,
+    /// Width, px (default 512).
+    pub width_px: Option<u64>,
+    /// Height, px (default 256).
+    pub height_px: Option<u64>,
+    /// Pixel size in the object plane, m (default 60 µm).
+    pub pixel_size_m: Option<f64>,
+    /// Where the impact point is in the frame.
+    pub field_of_view: Option<FieldOfView>,
+    /// Exposure, s (default 10 µs).
+    pub exposure_s: Option<f64>,
+    /// Sensor noise, grey levels (default 2).
+    pub noise: Option<f64>,
+    /// Seed of the noise and the trigger phase (default 1).
+    pub seed: Option<u64>,
+    /// A marker on the granule (default true).
+    pub marker: Option<bool>,
+    /// Frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at
+    /// 4000 fps).
+    pub fit_frames: Option<usize>,
+    /// Film only this many frames on each side of the impact (default: every frame in
+    /// the field of view).
+    pub frames_around_impact: Option<usize>,
+}
+
+/// The image position of the impact point.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FieldOfView {
+    /// Column, px (default: the middle).
+    pub target_column_px: Option<f64>,
+    /// Row, px (default: 85 % of the height, the plate in the lower part).
+    pub target_row_px: Option<f64>,
+}

@@ -3,6 +3,7 @@
 //! scene by the rig's effect estimates, and turned into a drop.
 
 use super::drop_fields::{AirChoice, CameraChoice, PlateKind, Target};
+pub use super::drop_fields::{CameraSpec, FieldOfView};
 use super::error::{ApiError, FieldError};
 use super::impact_request::{TangentialSpec, law_pointer, preset_by_id};
 use super::law_echo::law_json;
@@ -38,46 +39,6 @@ pub const MAX_FRAMES: usize = 5000;
 pub const FIT_WINDOW_S: f64 = 2.5e-3;
 /// Most trajectory points.
 pub const MAX_TRAJECTORY_POINTS: usize = 10_000;
-
-/// The camera of a request.
-#[derive(Clone, Copy, Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CameraSpec {
-    /// Frames per second (default 4000).
-    pub fps: Option<f64>,
-    /// Width, px (default 512).
-    pub width_px: Option<u64>,
-    /// Height, px (default 256).
-    pub height_px: Option<u64>,
-    /// Pixel size in the object plane, m (default 60 µm).
-    pub pixel_size_m: Option<f64>,
-    /// Where the impact point is in the frame.
-    pub field_of_view: Option<FieldOfView>,
-    /// Exposure, s (default 10 µs).
-    pub exposure_s: Option<f64>,
-    /// Sensor noise, grey levels (default 2).
-    pub noise: Option<f64>,
-    /// Seed of the noise and the trigger phase (default 1).
-    pub seed: Option<u64>,
-    /// A marker on the granule (default true).
-    pub marker: Option<bool>,
-    /// Frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at
-    /// 4000 fps).
-    pub fit_frames: Option<usize>,
-    /// Film only this many frames on each side of the impact (default: every frame in
-    /// the field of view).
-    pub frames_around_impact: Option<usize>,
-}
-
-/// The image position of the impact point.
-#[derive(Clone, Copy, Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FieldOfView {
-    /// Column, px (default: the middle).
-    pub target_column_px: Option<f64>,
-    /// Row, px (default: 85 % of the height, the plate in the lower part).
-    pub target_row_px: Option<f64>,
-}
 
 /// Solver of the impact.
 #[derive(Clone, Debug, Default, Deserialize)]

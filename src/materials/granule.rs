@@ -315,7 +315,7 @@ mod tests {
         let e = unknown.resolve(&IMPACT, &mut Problems::default()).unwrap_err();
         assert_eq!(e.path, ["material"]);
         assert!(
-            e.message.starts_with("unknown preset \"basalt\"; known: gamma-alumina"),
+            e.message.starts_with("unknown preset \"basalt\"; known: gamma_alumina"),
             "{}",
             e.message
         );

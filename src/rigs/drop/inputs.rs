@@ -184,9 +184,11 @@ mod tests {
             density: 2000.0,
         };
         let (steps, fall) = flight_steps(&heavy, &honey, 9.81, 0.1, 1e9);
-        // Stokes: v_t = 600·9.81·1e-6/180 = 3.27e-5 m/s, 0.1 m in 3058 s; τ = 1.5e-8 s
+        // Stokes: v_t = 600·9.81·1e-6/180 = 3.27e-5 m/s, 0.1 m in 3058 s;
+        // τ = (2000 + 700)·1e-6/180 = 1.5e-5 s, so 3058/(6τ) = 3.4e7 steps
         assert!((fall - 0.1 / (600.0 * 9.81 * 1e-6 / 180.0)).abs() < 1e-6 * fall);
-        assert!(steps > 1e9, "{steps}");
+        let tau = 2700.0 * 1e-6 / 180.0;
+        assert!((steps - fall / (6.0 * tau)).abs() < 1e-9 * steps, "{steps}");
         let air = Fluid {
             density: 1.18,
             viscosity: 1.8e-5,
