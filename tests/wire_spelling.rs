@@ -182,9 +182,11 @@ fn every_enum_value_of_the_spec_is_snake_case() {
     assert!(values.len() > 100, "only {} enum values found", values.len());
     // not enum values of the wire: file names of the page and HTTP methods
     let exempt = ["app.js", "style.css", "index.html", "GET", "POST"];
+    // nor unit symbols (`mm`, `µm`, `kN`), which keep their SI spelling
     let bad: Vec<_> = values
         .iter()
         .filter(|(_, s)| !exempt.contains(&s.as_str()))
+        .filter(|(at, s)| !at.contains("/units/") && !UNIT_SYMBOLS.contains(&s.as_str()))
         .filter(|(_, s)| {
             !s.chars()
                 .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
@@ -192,6 +194,9 @@ fn every_enum_value_of_the_spec_is_snake_case() {
         .collect();
     assert!(bad.is_empty(), "not snake_case: {bad:#?}");
 }
+
+/// Unit symbols of the analysis's `units` (body field or query parameter): SI spelling.
+const UNIT_SYMBOLS: &[&str] = &["m", "mm", "µm", "μm", "um", "nm", "N", "kN", "mN", "µN", "μN", "uN"];
 
 #[tokio::test]
 async fn responses_spell_methods_and_end_reasons_in_snake_case() {

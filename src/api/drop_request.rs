@@ -396,7 +396,12 @@ pub fn at_least(c: &mut Checker, field: &str, v: f64, min: f64, why: &str) -> f6
     if v.is_finite() && v < min {
         c.push(
             field,
-            format!("{} is below the rig's smallest, {}: {why}", readable(v), readable(min)),
+            format!(
+                "{} is out of range: allowed [{}, 100], the rig's smallest being {}: {why}",
+                readable(v),
+                readable(min),
+                readable(min)
+            ),
         );
         return v;
     }
