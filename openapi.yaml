@@ -2376,8 +2376,8 @@ components:
           additionalProperties: false
           description: "units of curve.displacement and curve.force, or of CSV columns that state none (a CSV column that states another unit is refused)"
           properties:
-            displacement: { type: string, enum: [m, mm, "µm", "μm", um, nm] }
-            force: { type: string, enum: [N, kN, mN, "µN", "μN", uN] }
+            displacement: { type: string, enum: [m, mm, "µm", um, nm], description: "µm with the micro sign; the Greek μ is read as the same unit" }
+            force: { type: string, enum: [N, kN, mN, "µN", uN], description: "µN with the micro sign; the Greek μ is read as the same unit" }
         curve:
           type: object
           additionalProperties: false
