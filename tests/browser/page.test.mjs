@@ -1,39 +1,10 @@
 // The web page in a real headless Chromium (Debian's /usr/bin/chromium via
 // playwright-core). Usage: node page.test.mjs http://127.0.0.1:PORT
 // Prints "N passed, N failed" and exits non-zero on failure.
-import { chromium } from "playwright-core";
+import { assert, baseUrl, launch } from "./harness.mjs";
 
-const base = process.argv[2];
-if (!base) {
-  console.error("usage: node page.test.mjs BASE_URL");
-  process.exit(2);
-}
-const executablePath = process.env.CHROMIUM || "/usr/bin/chromium";
-const browser = await chromium.launch({
-  executablePath,
-  headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-    "--disable-component-update", "--disable-sync"],
-});
-let passed = 0;
-let failed = 0;
-async function check(name, fn) {
-  const page = await browser.newPage();
-  const consoleErrors = [];
-  page.on("console", (m) => { if (m.type() === "error") consoleErrors.push(m.text()); });
-  page.on("pageerror", (e) => consoleErrors.push(String(e)));
-  try {
-    await fn(page, consoleErrors);
-    console.log(`ok - ${name}`);
-    passed++;
-  } catch (e) {
-    console.log(`FAILED - ${name}: ${e.message}`);
-    failed++;
-  } finally {
-    await page.close();
-  }
-}
-function assert(cond, msg) { if (!cond) throw new Error(msg); }
+const base = baseUrl("page.test.mjs");
+const { check, finish } = await launch();
 
 await check("the page loads without console errors and fills the preset", async (page, errors) => {
   await page.goto(base + "/");
@@ -284,6 +255,4 @@ await check("the DEM export tab fits a Yade model, shows the mismatch and offers
   await page.waitForFunction(() => document.querySelector('#panel-dem .err[data-for="/velocities_m_per_s"]').textContent.includes("out of range"), null, { timeout: 15000 });
 });
 
-await browser.close();
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+await finish();

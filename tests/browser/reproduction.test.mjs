@@ -3,27 +3,13 @@
 // and class, and "run" recomputing every row to the value the report prints.
 // Usage: node reproduction.test.mjs http://127.0.0.1:PORT
 // Prints "N passed, N failed" and exits non-zero on failure.
-import { chromium } from "playwright-core";
+import { assert, baseUrl, launch } from "./harness.mjs";
 
-const base = process.argv[2];
-if (!base) {
-  console.error("usage: node reproduction.test.mjs BASE_URL");
-  process.exit(2);
-}
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-    "--disable-component-update", "--disable-sync"],
-});
-let passed = 0;
-let failed = 0;
-async function check(name, fn) {
-  const page = await browser.newPage();
-  const errors = [];
-  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
-  page.on("pageerror", (e) => errors.push(String(e)));
-  try {
+const base = baseUrl("reproduction.test.mjs");
+const harness = await launch();
+/** A check on the Reproduction tab, opened, with the report's document. */
+function check(name, fn) {
+  return harness.check(name, async (page, errors) => {
     await page.goto(base + "/");
     await page.waitForSelector("body[data-ready=true]", { timeout: 15000 });
     await page.click("#tab-repro");
@@ -31,16 +17,8 @@ async function check(name, fn) {
     const doc = await page.evaluate(() => fetch("/api/v1/reproduction").then((r) => r.json()));
     await fn(page, doc);
     assert(errors.length === 0, "console errors: " + errors.join("; "));
-    console.log(`ok - ${name}`);
-    passed++;
-  } catch (e) {
-    console.log(`FAILED - ${name}: ${e.message}`);
-    failed++;
-  } finally {
-    await page.close();
-  }
+  });
 }
-function assert(cond, msg) { if (!cond) throw new Error(msg); }
 
 const visibleRows = (page) => page.evaluate(() => [...document.querySelectorAll("tr.r-row")].filter((tr) => tr.offsetParent !== null).map((tr) => ({ status: tr.dataset.status, cls: tr.dataset.class })));
 
@@ -112,6 +90,4 @@ await check("run recomputes every row to the printed value, its own quantity bes
   });
 });
 
-await browser.close();
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+await harness.finish();
