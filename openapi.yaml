@@ -501,6 +501,13 @@ paths:
         checked against the code; the power-law-plastic law itself is exported to every model
         above, fitted to its impacts. A fit that cannot reach its target is a 422 naming the
         cause (measured_restitution, law, diameter_m or material) and its value.
+        `contacts` (default both): `wall` at the top level, `particle` under `particle`,
+        each with its own fitted inputs, since the codes' pair styles read the same inputs
+        differently (LAMMPS pair_style granular writes E/(2(1−ν²)), R/2, m/2 where its
+        wall writes E/(2(1−ν)), R, m; Yade's ViscElMat realises about tc and en
+        sphere–sphere but √2·tc against a wall). The particle calibration is granulab's
+        granule-on-granule impact of two identical granules at the relative approach speed;
+        each code's pair check input (two granules head-on) is run in CI.
       requestBody:
         required: true
         content:
@@ -921,6 +928,14 @@ components:
         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999, description: "ν1 for the codes' Hertz models (default: the preset's assumed ν1, else 0.25)" }
         measured_restitution: { type: number, exclusiveMinimum: 0, maximum: 1, description: "a restitution measured on the free-fall rig (the drop analysis's e_n), used at every velocity instead of the law's; the law still gives contact time and peak force" }
         svg: { type: boolean, default: false, description: "add the restitution-against-velocity chart of granulab's law and the code's model as chart_svg" }
+        contacts:
+          type: array
+          minItems: 1
+          maxItems: 2
+          uniqueItems: true
+          items: { type: string, enum: [wall, particle] }
+          default: [wall, particle]
+          description: "wall: the granule against the wall (fix wall/gran, utils.wall), at the top level of the response; particle: two identical granules (LAMMPS pair_style granular, LIGGGHTS pair_style gran, Yade sphere–sphere) calibrated on granulab's granule-on-granule impact at the relative approach speed and fitted with its own inputs, under particle. Each is listed once"
     DemPoint:
       type: object
       additionalProperties: false
@@ -933,7 +948,8 @@ components:
     DemExportResponse:
       type: object
       additionalProperties: false
-      required: [code, code_version, model, model_description, stiffness_note, calibration, fit, parameters, input, check, timestep_s, timestep, predicted, mismatch, conventions, warnings, fit_iterations]
+      required: [code, code_version, model, model_description, stiffness_note, calibration, fit, contacts]
+      description: "the granule–wall export (contacts has wall) at the top level: its fields are those of DemContactExport; the granule–granule export under particle (contacts has particle)"
       properties:
         code: { type: string }
         code_version: { type: string, description: "the version whose behaviour granulab models (and CI runs)" }
@@ -952,7 +968,7 @@ components:
         calibration:
           type: object
           additionalProperties: false
-          required: [source, law, target, diameter_m, density_kg_m3, mass_kg, poisson_ratio, poisson_ratio_source, restitution_source, model_report]
+          required: [source, law, target, diameter_m, density_kg_m3, mass_kg, poisson_ratio, poisson_ratio_source, restitution_source, particle_partner, model_report]
           properties:
             source: { type: string }
             law: { type: object, description: "granulab's law with its effective constants" }
@@ -963,93 +979,121 @@ components:
             poisson_ratio: { type: number }
             poisson_ratio_source: { type: string }
             restitution_source: { type: string }
+            particle_partner: { type: string, description: "the second granule of the granule–granule calibration" }
             model_report: { $ref: "#/components/schemas/ModelReport" }
-        parameters:
-          type: array
-          description: "the code's inputs in its own names and SI units"
-          items:
-            type: object
-            additionalProperties: false
-            required: [name, value, unit, meaning]
-            properties:
-              name: { type: string }
-              value: { type: number }
-              unit: { type: string }
-              meaning: { type: string }
-        input: { type: string, description: "a complete input for one granule hitting the wall at the check velocity; prints granulab_check e=<value> tc=<value>, tc the duration of the wall force (the steps with a force times the step)" }
-        check:
-          type: object
-          additionalProperties: false
-          required: [velocity_m_per_s, timestep_s, steps, file_name, command, prints]
-          properties:
-            velocity_m_per_s: { type: number }
-            timestep_s: { type: number, description: "the check input's step (contact time / 10000)" }
-            steps: { type: integer }
-            file_name: { type: string }
-            command: { type: string }
-            prints: { type: string }
+        contacts: { type: array, items: { type: string, enum: [wall, particle] }, description: "the contacts exported, in the request's order" }
+        particle: { $ref: "#/components/schemas/DemContactExport" }
+        parameters: { $ref: "#/components/schemas/DemParameters" }
+        input: { type: string, description: "a complete input for one granule hitting the wall (particle: two granules colliding head-on at the relative speed) at the check velocity; prints granulab_check e=<value> tc=<value>, tc the duration of the contact force on granule 1 (the steps with a force times the step)" }
+        check: { $ref: "#/components/schemas/DemCheck" }
         timestep_s: { type: number, description: "the step to use in production: the shortest contact time of the range / 50, at most the stability limit over minimum_stability_margin (5)" }
-        timestep:
-          type: object
-          additionalProperties: false
-          required: [timestep_s, critical_timestep_s, stability_margin, restitution_error_at_timestep, contact_time_error_at_timestep, restitution_error_order, contact_time_error_order, limited_by_stability, minimum_stability_margin, coarser, basis]
-          properties:
-            timestep_s: { type: number }
-            critical_timestep_s: { type: number, description: "velocity Verlet's stability limit 2/ω at the stiffest point of the range" }
-            stability_margin: { type: number, description: "critical_timestep_s / timestep_s, at least minimum_stability_margin" }
-            restitution_error_at_timestep: { type: number, description: "relative, signed: velocity Verlet on the code's force law at the check velocity against the accurate collision" }
-            contact_time_error_at_timestep: { type: number, description: "relative, signed; the contact time counted in steps, as the check input counts it" }
-            restitution_error_order: { type: [number, "null"], description: "p of err ∝ dt^p: the slope of ln|err| against ln dt over the coarser rows with a stability margin above 2 (null with fewer than two rows above 1e-9)" }
-            contact_time_error_order: { type: [number, "null"] }
-            limited_by_stability: { type: boolean, description: "the stability limit, not the contact time / 50, set the step" }
-            minimum_stability_margin: { type: number }
-            coarser:
-              type: array
-              description: "the errors at 1, 2, 5 and 10 times the recommended step"
-              items:
-                type: object
-                additionalProperties: false
-                required: [multiple, timestep_s, stability_margin, restitution_error, contact_time_error]
-                properties:
-                  multiple: { type: number }
-                  timestep_s: { type: number }
-                  stability_margin: { type: number, description: "below 1 the step is unstable" }
-                  restitution_error: { type: [number, "null"], description: "null: the stepped impact did not end" }
-                  contact_time_error: { type: [number, "null"] }
-            basis: { type: string }
+        timestep: { $ref: "#/components/schemas/DemTimestep" }
         predicted:
           type: array
           description: "what the code will compute with the exported inputs at each velocity of the range, in the request's order"
           items: { $ref: "#/components/schemas/DemPoint" }
-        mismatch:
-          type: array
-          description: "the code's model against granulab's law at each velocity"
-          items:
-            type: object
-            additionalProperties: false
-            required: [velocity_m_per_s, granulab, code, restitution_relative_difference, contact_time_relative_difference, max_force_relative_difference]
-            properties:
-              velocity_m_per_s: { type: number }
-              granulab: { $ref: "#/components/schemas/DemPoint" }
-              code: { $ref: "#/components/schemas/DemPoint" }
-              restitution_relative_difference: { type: number }
-              contact_time_relative_difference: { type: number }
-              max_force_relative_difference: { type: number }
-        conventions:
-          type: array
-          description: "each convention of the code that changes a number, with its relative size for this export (the code's value over the textbook reading's, minus 1)"
-          items:
-            type: object
-            additionalProperties: false
-            required: [name, description, relative_size, compensated]
-            properties:
-              name: { type: string }
-              description: { type: string }
-              relative_size: { type: number }
-              compensated: { type: boolean, description: "whether the exported inputs already make up for it" }
+        mismatch: { $ref: "#/components/schemas/DemMismatch" }
+        conventions: { $ref: "#/components/schemas/DemConventions" }
         warnings: { type: array, items: { type: string }, description: "every convention above 1e-3, the mismatch across the range, a step error above 1e-3" }
         fit_iterations: { type: integer }
         chart_svg: { type: string, description: "with svg: true" }
+    DemContactExport:
+      type: object
+      additionalProperties: false
+      required: [parameters, input, check, timestep_s, timestep, predicted, mismatch, conventions, warnings, fit_iterations]
+      description: "one contact's export: the code's inputs, its check input, the step and what the code will compute"
+      properties:
+        parameters: { $ref: "#/components/schemas/DemParameters" }
+        input: { type: string, description: "a complete input for one granule hitting the wall (particle: two granules colliding head-on at the relative speed) at the check velocity; prints granulab_check e=<value> tc=<value>, tc the duration of the contact force on granule 1 (the steps with a force times the step)" }
+        check: { $ref: "#/components/schemas/DemCheck" }
+        timestep_s: { type: number, description: "the step to use in production: the shortest contact time of the range / 50, at most the stability limit over minimum_stability_margin (5)" }
+        timestep: { $ref: "#/components/schemas/DemTimestep" }
+        predicted:
+          type: array
+          description: "what the code will compute with the exported inputs at each velocity of the range, in the request's order"
+          items: { $ref: "#/components/schemas/DemPoint" }
+        mismatch: { $ref: "#/components/schemas/DemMismatch" }
+        conventions: { $ref: "#/components/schemas/DemConventions" }
+        warnings: { type: array, items: { type: string }, description: "every convention above 1e-3, the mismatch across the range, a step error above 1e-3" }
+        fit_iterations: { type: integer }
+        chart_svg: { type: string, description: "with svg: true" }
+    DemParameters:
+      type: array
+      description: "the code's inputs in its own names and SI units"
+      items:
+        type: object
+        additionalProperties: false
+        required: [name, value, unit, meaning]
+        properties:
+          name: { type: string }
+          value: { type: number }
+          unit: { type: string }
+          meaning: { type: string }
+    DemCheck:
+      type: object
+      additionalProperties: false
+      required: [velocity_m_per_s, timestep_s, steps, file_name, command, prints]
+      properties:
+        velocity_m_per_s: { type: number }
+        timestep_s: { type: number, description: "the check input's step (contact time / 10000)" }
+        steps: { type: integer }
+        file_name: { type: string }
+        command: { type: string }
+        prints: { type: string }
+    DemTimestep:
+      type: object
+      additionalProperties: false
+      required: [timestep_s, critical_timestep_s, stability_margin, restitution_error_at_timestep, contact_time_error_at_timestep, restitution_error_order, contact_time_error_order, limited_by_stability, minimum_stability_margin, coarser, basis]
+      properties:
+        timestep_s: { type: number }
+        critical_timestep_s: { type: number, description: "velocity Verlet's stability limit 2/ω at the stiffest point of the range" }
+        stability_margin: { type: number, description: "critical_timestep_s / timestep_s, at least minimum_stability_margin" }
+        restitution_error_at_timestep: { type: number, description: "relative, signed: velocity Verlet on the code's force law at the check velocity against the accurate collision" }
+        contact_time_error_at_timestep: { type: number, description: "relative, signed; the contact time counted in steps, as the check input counts it" }
+        restitution_error_order: { type: [number, "null"], description: "p of err ∝ dt^p: the slope of ln|err| against ln dt over the coarser rows with a stability margin above 2 (null with fewer than two rows above 1e-9)" }
+        contact_time_error_order: { type: [number, "null"] }
+        limited_by_stability: { type: boolean, description: "the stability limit, not the contact time / 50, set the step" }
+        minimum_stability_margin: { type: number }
+        coarser:
+          type: array
+          description: "the errors at 1, 2, 5 and 10 times the recommended step"
+          items:
+            type: object
+            additionalProperties: false
+            required: [multiple, timestep_s, stability_margin, restitution_error, contact_time_error]
+            properties:
+              multiple: { type: number }
+              timestep_s: { type: number }
+              stability_margin: { type: number, description: "below 1 the step is unstable" }
+              restitution_error: { type: [number, "null"], description: "null: the stepped impact did not end" }
+              contact_time_error: { type: [number, "null"] }
+        basis: { type: string }
+    DemMismatch:
+      type: array
+      description: "the code's model against granulab's law at each velocity"
+      items:
+        type: object
+        additionalProperties: false
+        required: [velocity_m_per_s, granulab, code, restitution_relative_difference, contact_time_relative_difference, max_force_relative_difference]
+        properties:
+          velocity_m_per_s: { type: number }
+          granulab: { $ref: "#/components/schemas/DemPoint" }
+          code: { $ref: "#/components/schemas/DemPoint" }
+          restitution_relative_difference: { type: number }
+          contact_time_relative_difference: { type: number }
+          max_force_relative_difference: { type: number }
+    DemConventions:
+      type: array
+      description: "each convention of the code that changes a number, with its relative size for this export (the code's value over the textbook reading's, minus 1)"
+      items:
+        type: object
+        additionalProperties: false
+        required: [name, description, relative_size, compensated]
+        properties:
+          name: { type: string }
+          description: { type: string }
+          relative_size: { type: number }
+          compensated: { type: boolean, description: "whether the exported inputs already make up for it" }
     DropSweepRequest:
       examples:
         - { material: "gamma_alumina", camera: false, sweep: { angles_deg: [0, 20, 40, 60] } }

@@ -7,7 +7,7 @@
 //!     cargo bench --bench dem
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use granulab::dem::codes::{GranuleData, Model, Setup};
+use granulab::dem::codes::{Contact, GranuleData, Model, Setup};
 use granulab::dem::collision::collide_law;
 use granulab::dem::{FitMode, Reference, export};
 use granulab::impact::{ImpactScene, SolverOptions, simulate};
@@ -27,6 +27,7 @@ fn bench(c: &mut Criterion) {
         },
         wall: Some(library().target.elastic_body()),
         reference_speed: 1.0,
+        contact: Contact::Wall,
     };
     let refs: Vec<Reference> = [1.0, 2.0, 3.0, 4.0, 5.0]
         .iter()

@@ -1,8 +1,9 @@
 //! The DEM exports verified by running the codes: for every preset and every model of
 //! LAMMPS, LIGGGHTS and Yade (Debian's packages, installed by scripts/test.sh), the
-//! exported check input is run at three velocities of the range with the exported
-//! parameters, and the `granulab_check e=… tc=…` it prints must agree with the export's
-//! `predicted` within 1e-3 relative. granulab computes `predicted` from its own model of
+//! exported check inputs — a granule hitting the wall, and two granules colliding
+//! head-on in the code's pair style — are run at three velocities of the range with the
+//! exported parameters, and the `granulab_check e=… tc=…` each prints must agree with
+//! the export's `predicted` (the wall's, and `particle.predicted`) within 1e-3 relative. granulab computes `predicted` from its own model of
 //! each code's force law; the codes compute theirs — the comparison is independent.
 
 use serde_json::{Value, json};
@@ -82,22 +83,26 @@ async fn every_exported_input_gives_the_predicted_restitution_and_contact_time()
     for material in PRESETS {
         for (code, model) in MODELS {
             let x = export(material, code, model).await;
-            let dir = root.join(format!("{material}-{code}-{model}"));
-            std::fs::create_dir_all(&dir).unwrap();
-            let file = x["check"]["file_name"].as_str().unwrap().to_string();
-            std::fs::write(dir.join(&file), x["input"].as_str().unwrap()).unwrap();
-            for (i, v) in VELOCITIES.iter().enumerate() {
-                let p = &x["predicted"][i];
-                assert_eq!(p["velocity_m_per_s"].as_f64().unwrap(), *v);
-                jobs.push((
-                    format!("{material} {code} {model} at {v} m/s"),
-                    code,
-                    dir.clone(),
-                    file.clone(),
-                    *v,
-                    p["restitution"].as_f64().unwrap(),
-                    p["contact_time_s"].as_f64().unwrap(),
-                ));
+            // the granule–wall contact at the top level, the granule–granule one under
+            // "particle" (two granules colliding head-on in the code's pair style)
+            for (part, contact) in [(&x, "wall"), (&x["particle"], "particle")] {
+                let dir = root.join(format!("{material}-{code}-{model}-{contact}"));
+                std::fs::create_dir_all(&dir).unwrap();
+                let file = part["check"]["file_name"].as_str().unwrap().to_string();
+                std::fs::write(dir.join(&file), part["input"].as_str().unwrap()).unwrap();
+                for (i, v) in VELOCITIES.iter().enumerate() {
+                    let p = &part["predicted"][i];
+                    assert_eq!(p["velocity_m_per_s"].as_f64().unwrap(), *v);
+                    jobs.push((
+                        format!("{material} {code} {model} {contact} at {v} m/s"),
+                        code,
+                        dir.clone(),
+                        file.clone(),
+                        *v,
+                        p["restitution"].as_f64().unwrap(),
+                        p["contact_time_s"].as_f64().unwrap(),
+                    ));
+                }
             }
         }
     }
@@ -120,7 +125,7 @@ async fn every_exported_input_gives_the_predicted_restitution_and_contact_time()
             .collect();
         handles.into_iter().flat_map(|h| h.join().unwrap()).collect()
     });
-    assert_eq!(results.len(), PRESETS.len() * MODELS.len() * VELOCITIES.len());
+    assert_eq!(results.len(), 2 * PRESETS.len() * MODELS.len() * VELOCITIES.len());
     let mut worst = (0.0_f64, String::new());
     let mut failures = Vec::new();
     for (name, e, e_code, tc, tc_code) in &results {

@@ -5,7 +5,7 @@
 //! tests/dem_codes.rs runs the packages on every export.
 
 use granulab::contact::geometry::ElasticBody;
-use granulab::dem::codes::{GranuleData, Inputs, Model, Setup};
+use granulab::dem::codes::{Contact, GranuleData, Inputs, Model, Setup};
 use granulab::dem::collision::collide_law;
 use granulab::math::PI;
 
@@ -20,6 +20,7 @@ fn setup(wall: Option<ElasticBody>) -> Setup {
         },
         wall,
         reference_speed: 1.0,
+        contact: Contact::Wall,
     }
 }
 

@@ -8,14 +8,12 @@ use super::error::ApiError;
 use super::impact_request::{ImpactRequest, engine_error, prepare, target};
 use super::json::{ApiJson, split_body};
 use super::validate::Checker;
-use crate::charts::{Series, line_chart_svg};
 use crate::contact::assembly::Partner;
-use crate::dem::codes::{Code, Convention, Model, Parameter};
+use crate::dem::codes::{Code, Contact, Convention, Model, Parameter};
 use crate::dem::collision::CollisionError;
 use crate::dem::export::{Mismatch, Reference, StepError, Timestep};
 use crate::dem::fit::FitError;
-use crate::dem::{Export, ExportError, FitMode, GranuleData, Plan, PlanError, Setup};
-use crate::math::PI;
+use crate::dem::{Export, ExportError, FitMode, Plan, PlanError, Setup};
 use crate::numerics::ode::Limit;
 use axum::Json;
 use axum::extract::State;
@@ -46,9 +44,12 @@ pub struct DemRequest {
     pub measured_restitution: Option<f64>,
     /// Add the mismatch chart (SVG).
     pub svg: Option<bool>,
+    /// The contacts exported: `wall`, `particle` (default both).
+    pub contacts: Option<Vec<String>>,
 }
 
-const OWN: [&str; 8] = [
+const OWN: [&str; 9] = [
+    "contacts",
     "code",
     "model",
     "velocities_m_per_s",
@@ -146,6 +147,7 @@ struct CalibrationOut {
     poisson_ratio: f64,
     poisson_ratio_source: &'static str,
     restitution_source: &'static str,
+    particle_partner: &'static str,
     /// The effects of the calibration's impact (at the check velocity) and whether the
     /// engine modelled them.
     model_report: Vec<crate::rigs::drop::effects::Effect>,
@@ -160,6 +162,17 @@ struct ExportOut {
     stiffness_note: &'static str,
     calibration: CalibrationOut,
     fit: FitOut,
+    contacts: Vec<&'static str>,
+    /// The granule–wall contact, at the top level.
+    #[serde(flatten)]
+    wall: Option<ContactOut>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    particle: Option<ContactOut>,
+}
+
+/// One contact's export.
+#[derive(Serialize)]
+struct ContactOut {
     parameters: Vec<ParameterOut>,
     input: String,
     check: CheckOut,
@@ -252,9 +265,11 @@ const NOT_USED: [(&str, &str); 10] = [
     ("solver", "the calibration runs the impact engine's auto method"),
 ];
 
-/// Check the export's own fields: the model, the fit's mode and the check velocity.
-fn check(req: &DemRequest, body: &Value) -> Result<(Model, FitMode, f64), ApiError> {
+/// Check the export's own fields: the model, the fit's mode, the check velocity and the
+/// contacts.
+fn check(req: &DemRequest, body: &Value) -> Result<(Model, FitMode, f64, Vec<Contact>), ApiError> {
     let mut c = Checker::default();
+    let contacts = contacts(req.contacts.as_deref(), &mut c);
     for (field, why) in NOT_USED {
         if body.get(field).is_some() {
             c.push(&format!("/{field}"), format!("is not used by the DEM export: {why}"));
@@ -327,7 +342,29 @@ fn check(req: &DemRequest, body: &Value) -> Result<(Model, FitMode, f64), ApiErr
         c.range("/measured_restitution", e, 0.0, 1.0, true);
     }
     c.finish().map_err(ApiError::invalid)?;
-    Ok((model.expect("checked above"), mode, check_speed))
+    Ok((model.expect("checked above"), mode, check_speed, contacts))
+}
+
+/// `contacts`: "wall" and/or "particle", each once (default both).
+fn contacts(asked: Option<&[String]>, c: &mut Checker) -> Vec<Contact> {
+    let Some(asked) = asked else {
+        return vec![Contact::Wall, Contact::Particle];
+    };
+    let mut out = Vec::new();
+    for (i, name) in asked.iter().enumerate() {
+        match [Contact::Wall, Contact::Particle].into_iter().find(|k| k.name() == name) {
+            Some(k) if !out.contains(&k) => out.push(k),
+            Some(_) => c.push(&format!("/contacts/{i}"), format!("{name:?} is listed twice")),
+            None => c.push(
+                &format!("/contacts/{i}"),
+                format!("{name:?} is not a contact: \"wall\" (granule–wall) or \"particle\" (granule–granule)"),
+            ),
+        }
+    }
+    if asked.is_empty() {
+        c.push("/contacts", "is empty: give \"wall\", \"particle\" or both");
+    }
+    out
 }
 
 /// The wall of the export, from the impact route's target.
@@ -445,79 +482,81 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         return Err(ApiError::field("", "the request must be a JSON object"));
     }
     let (req, imp): (DemRequest, ImpactRequest) = split_body(&body, &OWN)?;
-    let (model, mode, check_speed) = check(&req, &body)?;
+    let (model, mode, check_speed, contacts) = check(&req, &body)?;
     let wall = wall(&imp)?;
-    let mut jobs = Vec::with_capacity(req.velocities_m_per_s.len());
-    for v in &req.velocities_m_per_s {
-        let r = ImpactRequest {
-            velocity_m_per_s: Some(*v),
-            curve_points: Some(0),
-            ..imp.clone()
-        };
-        jobs.push(prepare(&r)?);
-    }
+    let jobs = jobs_of(&req, &imp, None)?;
     let echo = jobs[0].model.clone();
-    let (setup, poisson_ratio_source) = setup_of(&req, &imp, &echo, wall, check_speed);
-    let plan = Plan {
-        model,
-        setup,
-        scenes: jobs.iter().map(|j| (j.scene, j.options)).collect(),
-        measured_restitution: req.measured_restitution,
-        fit: mode,
-    };
+    let preset = imp.material.as_deref().and_then(|id| crate::materials::library().get(id));
+    let dims = (echo.diameter_m, echo.density_kg_m3);
+    let (setup, poisson_ratio_source) = crate::dem::plan::setup_of(req.poisson_ratio, preset, dims, wall, check_speed);
+    let mut plans = Vec::new();
+    for contact in &contacts {
+        let scenes = match contact {
+            Contact::Wall => jobs.iter().map(|j| (j.scene, j.options)).collect(),
+            Contact::Particle => {
+                let twin = twin(&imp, preset, &setup, crate::contact::assembly::uses_modulus(&jobs[0].scene.law))?;
+                let pair = jobs_of(&req, &imp, Some(twin))?;
+                pair.iter().map(|j| (j.scene, j.options)).collect()
+            }
+        };
+        plans.push(Plan {
+            model,
+            setup: setup.with_contact(*contact),
+            scenes,
+            measured_restitution: req.measured_restitution,
+            fit: mode,
+        });
+    }
     let budget = state.pool.budget;
     let cause = cause_of(&req, &imp);
     let outcome = state
         .pool
-        .run(move |deadline| -> Result<Export, ApiError> {
-            let refs = crate::dem::plan::calibrate(&plan, Some(deadline))
-                .map_err(|e| plan_error(e, model, &cause, None, budget))?;
-            let check = refs.iter().find(|r| r.speed == check_speed).copied();
-            crate::dem::export(model, &plan.setup, &refs, mode, Some(deadline))
-                .map_err(|e| plan_error(e.into(), model, &cause, check.as_ref(), budget))
+        .run(move |deadline| -> Result<Vec<Export>, ApiError> {
+            let mut out = Vec::new();
+            for plan in &plans {
+                let (_, x) = crate::dem::plan::run_contact(plan, Some(deadline)).map_err(|(refs, e)| {
+                    let check = refs.iter().find(|r| r.speed == check_speed).copied();
+                    plan_error(e, model, &cause, check.as_ref(), budget)
+                })?;
+                out.push(x);
+            }
+            Ok(out)
         })
         .await??;
     let mut out = response(&req, &imp, &echo, &setup, poisson_ratio_source, mode, &outcome);
-    let check_job = req
-        .velocities_m_per_s
-        .iter()
-        .position(|v| *v == check_speed)
-        .unwrap_or(0);
+    let check_job = req.velocities_m_per_s.iter().position(|v| *v == check_speed).unwrap_or(0);
     out.calibration.model_report = jobs[check_job].report.clone();
     Ok(Json(serde_json::to_value(out).map_err(|_| {
         ApiError::field("", "the export produced a number that JSON cannot carry")
     })?))
 }
 
-/// The granule and wall as the codes see them, and where ν1 came from.
-fn setup_of(
+/// The impact route's job at each velocity, against the request's target or `twin`.
+fn jobs_of(
     req: &DemRequest,
     imp: &ImpactRequest,
-    echo: &super::impact_request::ModelEcho,
-    wall: Option<crate::contact::geometry::ElasticBody>,
-    check_speed: f64,
-) -> (Setup, &'static str) {
-    let preset = imp
-        .material
-        .as_deref()
-        .and_then(|id| crate::materials::library().get(id));
-    let (poisson_ratio, source) = match (req.poisson_ratio, preset) {
-        (Some(nu), _) => (nu, "the request"),
-        (None, Some(m)) => (m.poisson_ratio.value, "the preset's assumed ν1"),
-        (None, None) => (0.25, "assumed 0.25 (give poisson_ratio)"),
-    };
-    let (d, rho) = (echo.diameter_m, echo.density_kg_m3);
-    let setup = Setup {
-        granule: GranuleData {
-            radius: 0.5 * d,
-            density: rho,
-            mass: PI / 6.0 * d.powi(3) * rho,
-            poisson_ratio,
-        },
-        wall,
-        reference_speed: check_speed,
-    };
-    (setup, source)
+    twin: Option<Value>,
+) -> Result<Vec<super::impact_request::ImpactJob>, ApiError> {
+    req.velocities_m_per_s
+        .iter()
+        .map(|v| {
+            prepare(&ImpactRequest {
+                velocity_m_per_s: Some(*v),
+                curve_points: Some(0),
+                target: twin.clone().or(imp.target.clone()),
+                ..imp.clone()
+            })
+        })
+        .collect()
+}
+
+/// The second granule of the granule–granule calibration: the same granule.
+fn twin(imp: &ImpactRequest, preset: Option<&crate::materials::Material>, setup: &Setup, e_star: bool) -> Result<Value, ApiError> {
+    let law = |k: &str| imp.law.as_ref().and_then(|l| l.get(k)).and_then(Value::as_f64);
+    let body = crate::dem::plan::twin_body(preset, (law("youngs_modulus_pa"), law("poisson_ratio")), setup, e_star);
+    let msg = "the granule–granule calibration needs the granule's Young's modulus for its partner granule: give law.youngs_modulus_pa, or leave \"particle\" out of contacts";
+    let (body, d) = body.ok_or_else(|| ApiError::field("/contacts", msg))?;
+    Ok(serde_json::json!({"youngs_modulus_pa": body.youngs_modulus, "poisson_ratio": body.poisson_ratio, "diameter_m": d, "density_kg_m3": setup.granule.density}))
 }
 
 /// The response body.
@@ -528,11 +567,13 @@ fn response(
     setup: &Setup,
     poisson_ratio_source: &'static str,
     mode: FitMode,
-    outcome: &Export,
+    outcome: &[Export],
 ) -> ExportOut {
-    let model = outcome.model;
+    let first = &outcome[0];
+    let model = first.model;
     let measured = req.measured_restitution;
     let (d, rho, poisson_ratio) = (echo.diameter_m, echo.density_kg_m3, setup.granule.poisson_ratio);
+    let of = |k: Contact| outcome.iter().find(|x| x.contact == k).map(|x| contact_out(req, x));
     ExportOut {
         code: model.code().name(),
         code_version: model.code().version(),
@@ -550,8 +591,8 @@ fn response(
                 }
                 FitMode::CheckVelocity => "the restitution and the contact time at the check velocity, exactly",
             },
-            check_velocity_m_per_s: outcome.check.speed,
-            iterations: outcome.fit_iterations,
+            check_velocity_m_per_s: first.check.speed,
+            iterations: first.fit_iterations,
         },
         calibration: CalibrationOut {
             source: match (&imp.material, imp.law.is_some()) {
@@ -571,52 +612,36 @@ fn response(
             } else {
                 "granulab's impact engine on the law at each velocity"
             },
+            particle_partner: "an identical granule (its E1, ν1, diameter and density; E1 from the law, else the preset's Table 3 value, else route B's): granulab's granule-on-granule impact at the relative approach speed, m* = m/2, R* = R/2",
             model_report: Vec::new(),
         },
-        parameters: outcome.parameters.iter().map(parameter_out).collect(),
-        input: outcome.script.clone(),
-        check: CheckOut {
-            velocity_m_per_s: outcome.check.speed,
-            timestep_s: outcome.check.dt,
-            steps: outcome.check.steps,
-            file_name: model.code().input_file(),
-            command: model.code().run_command(model.code().input_file()),
-            prints: "granulab_check e=<restitution> tc=<contact time, s>",
-        },
-        timestep_s: outcome.timestep.timestep_s,
-        timestep: timestep_out(&outcome.timestep),
-        predicted: outcome.predicted.iter().map(point).collect(),
-        mismatch: outcome.mismatch.iter().map(mismatch_out).collect(),
-        conventions: outcome.conventions.iter().map(convention_out).collect(),
-        warnings: outcome.warnings.clone(),
-        fit_iterations: outcome.fit_iterations,
-        chart_svg: req.svg.unwrap_or(false).then(|| chart(outcome)),
+        contacts: outcome.iter().map(|x| x.contact.name()).collect(),
+        wall: of(Contact::Wall),
+        particle: of(Contact::Particle),
     }
 }
 
-/// Restitution against velocity: granulab's law and the code's model.
-fn chart(x: &Export) -> String {
-    let g: Vec<_> = x
-        .mismatch
-        .iter()
-        .map(|m| (m.granulab.speed, m.granulab.restitution))
-        .collect();
-    let c: Vec<_> = x.mismatch.iter().map(|m| (m.code.speed, m.code.restitution)).collect();
-    line_chart_svg(
-        &format!(
-            "Restitution: granulab's law and {} {}",
-            x.model.code().name(),
-            x.model.name()
-        ),
-        "impact velocity, m/s",
-        "restitution e",
-        &[
-            Series::new("granulab (calibration)", g),
-            Series::new(format!("{} {}", x.model.code().name(), x.model.name()), c),
-        ],
-        false,
-        false,
-        640,
-        400,
-    )
+/// One contact's export.
+fn contact_out(req: &DemRequest, x: &Export) -> ContactOut {
+    let code = x.model.code();
+    ContactOut {
+        parameters: x.parameters.iter().map(parameter_out).collect(),
+        input: x.script.clone(),
+        check: CheckOut {
+            velocity_m_per_s: x.check.speed,
+            timestep_s: x.check.dt,
+            steps: x.check.steps,
+            file_name: code.input_file(x.contact),
+            command: code.run_command(code.input_file(x.contact)),
+            prints: "granulab_check e=<restitution> tc=<contact time, s>",
+        },
+        timestep_s: x.timestep.timestep_s,
+        timestep: timestep_out(&x.timestep),
+        predicted: x.predicted.iter().map(point).collect(),
+        mismatch: x.mismatch.iter().map(mismatch_out).collect(),
+        conventions: x.conventions.iter().map(convention_out).collect(),
+        warnings: x.warnings.clone(),
+        fit_iterations: x.fit_iterations,
+        chart_svg: req.svg.unwrap_or(false).then(|| crate::dem::chart::mismatch_chart(x)),
+    }
 }

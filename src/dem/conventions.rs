@@ -2,7 +2,7 @@
 //! against the value the textbook reading of the same inputs would give, both computed
 //! by [`collide`] at the check speed.
 
-use super::codes::{Convention, Inputs, Model, Setup, lammps};
+use super::codes::{Contact, Convention, Inputs, Model, Setup, lammps};
 use super::collision::{Collision, CollisionError, collide};
 use super::dashpot::PowerDashpot;
 use super::law::CodeLaw;
@@ -19,7 +19,7 @@ pub fn conventions(
     speed: Real,
     deadline: Option<Instant>,
 ) -> Result<Vec<Convention>, CollisionError> {
-    let m = setup.granule.mass;
+    let m = setup.contact_mass();
     let law = match model.law(setup, inputs) {
         CodeLaw::Dashpot(l) => l,
         CodeLaw::ThorntonNing(l) => return thornton_ning(&l, setup, speed, deadline),
@@ -46,6 +46,10 @@ pub fn conventions(
         deadline,
     };
     let mut out = vec![tension(&c.law, &c.code, |l| c.run(l))?];
+    if setup.contact == Contact::Particle {
+        out.extend(pair(&c));
+        return Ok(out);
+    }
     out.extend(match model {
         Model::LammpsHertzTsuji | Model::LammpsHertzViscoelastic => lammps_hertz(&c)?,
         Model::LiggghtsHertz | Model::LiggghtsHooke => liggghts_dashpot(&c)?,
@@ -70,8 +74,32 @@ struct Context<'a> {
 impl Context<'_> {
     /// The impact under another reading of the law.
     fn run(&self, l: &PowerDashpot) -> Result<Collision, CollisionError> {
-        collide(l, self.setup.granule.mass, self.speed, self.deadline)
+        collide(l, self.setup.contact_mass(), self.speed, self.deadline)
     }
+}
+
+/// A granule–granule contact: the code's pair conventions (E/(2(1−ν²)), R/2, m/2) are
+/// Hertz' own, so only the damping inputs' readings remain.
+fn pair(c: &Context) -> Vec<Convention> {
+    let (name, what) = match c.model {
+        Model::LammpsHertzTsuji => ("tsuji_restitution", "damping tsuji's e turned into α(e)"),
+        Model::LiggghtsHertz | Model::LiggghtsHooke => ("restitution_formula", "coefficientRestitution (1–1)"),
+        Model::YadeViscoelastic => (
+            "restitution_sphere_sphere",
+            "ViscElMat's en on a sphere–sphere contact whose force is clipped at zero",
+        ),
+        Model::YadeHertzMindlin => ("thornton_restitution", "Ip2's en turned into β_n by Thornton et al.'s fit"),
+        _ => return Vec::new(),
+    };
+    vec![Convention {
+        name,
+        description: format!(
+            "granule–granule contact: {what}; e = {:.6} in the input gives {:.6}; the exported value is chosen for the realised one",
+            c.inputs.damping, c.code.restitution
+        ),
+        relative_size: c.code.restitution / c.inputs.damping - 1.0,
+        compensated: true,
+    }]
 }
 
 /// LAMMPS' hertz/material: its (1−ν), the wall without a material, Tsuji's polynomial.
@@ -224,8 +252,12 @@ fn thornton_ning(
     speed: Real,
     deadline: Option<Instant>,
 ) -> Result<Vec<Convention>, CollisionError> {
-    let code = super::rate_independent::collide(law, setup.granule.mass, speed, deadline)?;
-    let v_y = thornton_yield_velocity(law.yield_stress(), law.modulus, setup.granule.density);
+    let code = super::rate_independent::collide(law, setup.contact_mass(), speed, deadline)?;
+    // Thornton's v_y is written for a sphere on a wall; a pair is the same impact of the
+    // body of m* and R*, whose density is m*/((4/3)πR*³)
+    let r = setup.contact_radius();
+    let density = setup.contact_mass() / (4.0 / 3.0 * crate::math::PI * r * r * r);
+    let v_y = thornton_yield_velocity(law.yield_stress(), law.modulus, density);
     let textbook = thornton(speed, v_y);
     Ok(vec![
         Convention {

@@ -3,7 +3,7 @@
 //! to use with its errors, what the code will compute across the user's velocity range,
 //! and the mismatch between the code's model and granulab's law there.
 
-use super::codes::{self, CheckRun, Convention, Inputs, Model, Parameter, Setup};
+use super::codes::{self, CheckRun, Contact, Convention, Inputs, Model, Parameter, Setup};
 use super::collision::{Collision, CollisionError, collide_law, collide_law_verlet};
 use super::conventions::conventions;
 use super::fit::{Aim, FitError, fit};
@@ -105,6 +105,8 @@ pub struct Mismatch {
 pub struct Export {
     /// The model.
     pub model: Model,
+    /// The contact.
+    pub contact: Contact,
     /// The fitted inputs.
     pub inputs: Inputs,
     /// The code's parameters in its names.
@@ -167,7 +169,7 @@ pub fn export(
     };
     let inputs = fitted.inputs;
     let law = model.law(setup, inputs);
-    let m = setup.granule.mass;
+    let m = setup.contact_mass();
     let mut predicted = Vec::with_capacity(references.len());
     for r in references {
         predicted.push(reference(r.speed, &collide_law(&law, m, r.speed, deadline)?));
@@ -192,6 +194,7 @@ pub fn export(
     }
     Ok(Export {
         model,
+        contact: setup.contact,
         inputs,
         parameters: codes::parameters(model, setup, inputs, &check),
         script: codes::script(model, setup, inputs, &check),

@@ -58,7 +58,7 @@ pub fn fit(model: Model, setup: &Setup, aim: Aim, deadline: Option<Instant>) -> 
     for iteration in 1..=60 {
         let damping = solve_damping(model, setup, stiffness, aim, deadline)?;
         let inputs = Inputs { stiffness, damping };
-        let c = collide_law(&model.law(setup, inputs), setup.granule.mass, aim.speed, deadline)?;
+        let c = collide_law(&model.law(setup, inputs), setup.contact_mass(), aim.speed, deadline)?;
         let ratio = c.contact_time_s / aim.contact_time_s;
         if (ratio - 1.0).abs() < 1e-12 && iteration > 1 {
             return Ok(Fitted {
@@ -89,7 +89,7 @@ fn restitution(
     speed: Real,
     deadline: Option<Instant>,
 ) -> Result<Real, CollisionError> {
-    Ok(collide_law(&model.law(setup, inputs), setup.granule.mass, speed, deadline)?.restitution)
+    Ok(collide_law(&model.law(setup, inputs), setup.contact_mass(), speed, deadline)?.restitution)
 }
 
 /// The damping input giving the aim's restitution at this stiffness; at the undamped end
@@ -176,7 +176,7 @@ fn bracket(
                 )
                 .dashpot()
                 .expect("a damping coefficient belongs to a spring-dashpot");
-            let m = setup.granule.mass;
+            let m = setup.contact_mass();
             let s_max = undamped_max_overlap(&law1, m, aim.speed);
             let c1 = law1.damping
                 * if law1.damping_exponent == 0.0 {
@@ -213,7 +213,7 @@ fn bracket(
         DampingRange::YieldRatio => {
             // above the contact radius of the elastic impact nothing yields (e = 1)
             let e1 = setup.effective_modulus(stiffness);
-            let (m, r, v) = (setup.granule.mass, setup.granule.radius, aim.speed);
+            let (m, r, v) = (setup.contact_mass(), setup.contact_radius(), aim.speed);
             let s_hertz = (15.0 * m * v * v / (16.0 * e1 * r.sqrt())).powf(0.4);
             let hi = 1.001 * (r * s_hertz).sqrt() / r;
             if aim.restitution >= 1.0 - 1e-12 {

@@ -5,6 +5,7 @@
 //!
 //! Drives the core; knows nothing of HTTP or JSON.
 
+pub mod chart;
 pub mod codes;
 pub mod collision;
 pub mod collision_common;
@@ -19,6 +20,6 @@ pub mod range_fit;
 pub mod rate_independent;
 pub mod thornton_ning;
 
-pub use codes::{Code, GranuleData, Inputs, Model, Setup};
+pub use codes::{Code, Contact, GranuleData, Inputs, Model, Setup};
 pub use export::{Export, ExportError, FitMode, Reference, export};
 pub use plan::{Plan, PlanError};

@@ -79,7 +79,7 @@ impl Problem<'_> {
         let law = self.model.law(self.setup, self.inputs(x));
         let mut r = Vec::with_capacity(2 * self.aims.len());
         for a in &self.aims {
-            let c = collide_law(&law, self.setup.granule.mass, a.speed, self.deadline)?;
+            let c = collide_law(&law, self.setup.contact_mass(), a.speed, self.deadline)?;
             r.push(c.restitution / a.restitution - 1.0);
             r.push(c.contact_time_s / a.contact_time_s - 1.0);
         }
@@ -214,7 +214,7 @@ pub fn fit_range(model: Model, setup: &Setup, aims: &[Aim], deadline: Option<Ins
         }
     }
     let inputs = p.inputs(&point.0);
-    let collision = collide_law(&model.law(setup, inputs), setup.granule.mass, p.aims[0].speed, deadline)?;
+    let collision = collide_law(&model.law(setup, inputs), setup.contact_mass(), p.aims[0].speed, deadline)?;
     Ok(Fitted {
         inputs,
         collision,

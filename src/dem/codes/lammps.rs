@@ -9,8 +9,12 @@
 //! * `damping viscoelastic`: η = η_n0·m·√(Rδ); `damping mass_velocity`: η = η_n0·m.
 //! * m is the granule's mass (a wall is immovable); the dashpot may pull before the
 //!   overlap closes (no `limit_damping` in this version).
+//!
+//! `pair_style granular` (`pair_granular.cpp`) for two identical granules writes Hertz'
+//! own E_eff = E/(2(1−ν²)) (k = (4/3)E_eff), R* = R/2 and m* = m/2 in the spring and
+//! every dashpot; `hooke`'s k_n is the spring itself.
 
-use super::{CheckRun, Inputs, Model, Parameter, Setup, num, run_and_print};
+use super::{CheckRun, Contact, Inputs, Model, Parameter, Setup, num, run_and_print};
 use crate::dem::dashpot::PowerDashpot;
 use crate::math::Real;
 
@@ -25,10 +29,16 @@ pub fn hertz_material_k(e: Real, nu: Real) -> Real {
     e / (2.0 * (1.0 - nu)) * 4.0 / 3.0
 }
 
-/// The force law of a LAMMPS model.
+/// k of `pair_style granular hertz/material` for two granules of E and ν, Pa:
+/// (4/3)·E/(2(1−ν²)).
+pub fn pair_material_k(e: Real, nu: Real) -> Real {
+    e / (2.0 * (1.0 - nu * nu)) * 4.0 / 3.0
+}
+
+/// The force law of a LAMMPS model (the wall's or the pair style's, by `setup.contact`).
 pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> PowerDashpot {
     let g = &setup.granule;
-    let (m, r) = (g.mass, g.radius);
+    let (m, r) = (setup.contact_mass(), setup.contact_radius());
     match model {
         Model::LammpsHooke => PowerDashpot {
             stiffness: inputs.stiffness,
@@ -38,7 +48,10 @@ pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> PowerDashpot {
             no_tension: false,
         },
         _ => {
-            let k = hertz_material_k(inputs.stiffness, g.poisson_ratio);
+            let k = match setup.contact {
+                Contact::Wall => hertz_material_k(inputs.stiffness, g.poisson_ratio),
+                Contact::Particle => pair_material_k(inputs.stiffness, g.poisson_ratio),
+            };
             let (damping, q) = if model == Model::LammpsHertzTsuji {
                 (tsuji_alpha(inputs.damping) * (m * k * r.sqrt()).sqrt(), 0.25)
             } else {
@@ -105,11 +118,10 @@ pub fn parameters(model: Model, setup: &Setup, inputs: Inputs) -> Vec<Parameter>
     }
 }
 
-/// The check input.
-pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> String {
+/// The normal model's arguments (`fix wall/gran granular …` and `pair_coeff * * …` alike).
+pub fn normal_args(model: Model, setup: &Setup, inputs: Inputs) -> String {
     let g = &setup.granule;
-    let d = 2.0 * g.radius;
-    let normal = match model {
+    match model {
         Model::LammpsHooke => format!(
             "hooke {} {} damping mass_velocity",
             num(inputs.stiffness),
@@ -127,7 +139,17 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
             num(inputs.damping),
             num(g.poisson_ratio)
         ),
-    };
+    }
+}
+
+/// The check input.
+pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> String {
+    let g = &setup.granule;
+    let d = 2.0 * g.radius;
+    let normal = normal_args(model, setup, inputs);
+    if setup.contact == Contact::Particle {
+        return pair_script(model, setup, &normal, check);
+    }
     format!(
         "# granulab export: {desc}\n\
          # {version}; one granule hits the wall z = 0 at {v} m/s (no gravity, frictionless).\n\
@@ -153,7 +175,7 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
          {check}",
         desc = model.description(),
         version = model.code().version(),
-        run = model.code().run_command(model.code().input_file()),
+        run = model.code().run_command(model.code().input_file(setup.contact)),
         v = num(check.speed),
         d = num(d),
         rho = num(g.density),
@@ -164,6 +186,51 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
         cut = num(0.5 * d),
         skin = num(0.1 * d),
         dt = num(check.dt),
-        check = run_and_print(check.steps),
+        check = run_and_print(check.steps, Contact::Wall),
+    )
+}
+
+/// The check input of two granules colliding head-on.
+fn pair_script(model: Model, setup: &Setup, normal: &str, check: &CheckRun) -> String {
+    let g = &setup.granule;
+    let d = 2.0 * g.radius;
+    format!(
+        "# granulab export (granule–granule): pair_style granular {normal}\n\
+         # {version}; two granules collide head-on at the relative speed {v} m/s (no gravity, frictionless).\n\
+         # Run: {run}   (another velocity: add -var v <m/s>; the run is long enough for faster impacts)\n\
+         units si\n\
+         atom_style sphere\n\
+         atom_modify map array\n\
+         comm_modify vel yes\n\
+         boundary f f f\n\
+         region box block {lo} {hi} {lo} {hi} {lo} {hi}\n\
+         create_box 1 box\n\
+         variable d equal {d}\n\
+         variable R equal v_d/2\n\
+         variable v index {v}\n\
+         variable vh equal 0.5*${{v}}\n\
+         create_atoms 1 single 0 0 -${{R}}\n\
+         create_atoms 1 single 0 0 ${{R}}\n\
+         set atom * diameter ${{d}} density {rho}\n\
+         group one id 1\n\
+         group two id 2\n\
+         velocity one set 0 0 ${{vh}}\n\
+         velocity two set 0 0 -${{vh}}\n\
+         pair_style granular\n\
+         pair_coeff * * {normal} tangential linear_nohistory 0 0\n\
+         neighbor {skin} bin\n\
+         fix integrate all nve/sphere\n\
+         timestep {dt}\n\
+         {check}",
+        version = model.code().version(),
+        run = model.code().run_command(model.code().input_file(setup.contact)),
+        v = num(check.speed),
+        d = num(d),
+        rho = num(g.density),
+        lo = num(-3.0 * d),
+        hi = num(3.0 * d),
+        skin = num(0.1 * d),
+        dt = num(check.dt),
+        check = run_and_print(check.steps, Contact::Particle),
     )
 }

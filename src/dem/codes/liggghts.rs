@@ -8,8 +8,10 @@
 //! * `hooke`: k_n = (16/15)√R·Y*·(15 m V²/(16√R Y*))^(1/5) with V the
 //!   `characteristicVelocity`, γ_n = √(4 m k_n/(1 + (π/ln e)²)).
 //! * The dashpot may pull before the overlap closes (`limitForce` is off by default).
+//! * Two granules (`pair gran`): the same formulas with Y* = Y/(2(1−ν²)),
+//!   R* = R/2 and m* = m/2.
 
-use super::{CheckRun, Inputs, Model, Parameter, Setup, num, run_and_print};
+use super::{CheckRun, Contact, Inputs, Model, Parameter, Setup, num, run_and_print};
 use crate::dem::dashpot::PowerDashpot;
 use crate::dem::hysteresis::Hysteresis;
 use crate::dem::law::CodeLaw;
@@ -22,7 +24,7 @@ pub const PLASTICITY_DEPTH: Real = 0.05;
 
 /// k_n of `model hooke` (and hooke/hysteresis), N/m.
 pub fn hooke_stiffness(setup: &Setup, youngs_modulus: Real) -> Real {
-    let (m, r) = (setup.granule.mass, setup.granule.radius);
+    let (m, r) = (setup.contact_mass(), setup.contact_radius());
     let y = setup.effective_modulus(youngs_modulus);
     let v = setup.reference_speed;
     16.0 / 15.0 * r.sqrt() * y * (15.0 * m * v * v / (16.0 * r.sqrt() * y)).powf(0.2)
@@ -39,8 +41,7 @@ pub fn beta(e: Real) -> Real {
 
 /// The force law of a LIGGGHTS model.
 pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> CodeLaw {
-    let g = &setup.granule;
-    let (m, r) = (g.mass, g.radius);
+    let (m, r) = (setup.contact_mass(), setup.contact_radius());
     let y = setup.effective_modulus(inputs.stiffness);
     let e = inputs.damping;
     match model {
@@ -218,7 +219,7 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
     };
     format!(
         "# granulab export: {desc}\n\
-         # {version}; one granule (type 1) hits the wall z = 0 (type 2) at {v} m/s (no gravity, frictionless).\n\
+         # {version}; {scene} at {v} m/s (no gravity, frictionless).\n\
          # Run: {run}   (another velocity: add -var v <m/s>; the run is long enough for faster impacts)\n\
          atom_style granular\n\
          atom_modify map array\n\
@@ -239,31 +240,63 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
          pair_style gran model {name} tangential history\n\
          pair_coeff * *\n\
          timestep {dt}\n\
-         fix wall all wall/gran model {name} tangential history primitive type 2 zplane 0.0\n\
-         variable d equal {d}\n\
-         variable R equal v_d/2\n\
-         variable v index {v}\n\
-         create_atoms 1 single 0 0 ${{R}}\n\
-         set atom 1 diameter ${{d}} density {rho}\n\
-         velocity all set 0 0 -${{v}}\n\
+         {bodies}\
          fix integrate all nve/sphere\n\
          {check}",
         desc = model.description(),
+        scene = match setup.contact {
+            Contact::Wall => "one granule (type 1) hits the wall z = 0 (type 2)",
+            Contact::Particle => "two granules (type 1) collide head-on (pair gran) at the relative speed",
+        },
         version = model.code().version(),
-        run = model.code().run_command(model.code().input_file()),
+        run = model.code().run_command(model.code().input_file(setup.contact)),
         v = num(check.speed),
-        d = num(d),
-        rho = num(g.density),
-        lo = num(-2.0 * d),
-        hi = num(2.0 * d),
-        zlo = num(-d),
+        lo = num(-3.0 * d),
+        hi = num(3.0 * d),
+        zlo = num(-3.0 * d),
         zhi = num(3.0 * d),
         skin = num(0.1 * d),
         dt = num(check.dt),
-        check = run_and_print(check.steps),
+        check = run_and_print(check.steps, setup.contact),
+        bodies = bodies(setup, name, check.speed),
         y1 = num(inputs.stiffness),
         y2 = num(w.youngs_modulus),
         nu1 = num(g.poisson_ratio),
         nu2 = num(w.poisson_ratio),
     )
+}
+
+/// The wall and the granule, or the two granules, with their velocities.
+fn bodies(setup: &Setup, name: &str, speed: Real) -> String {
+    let g = &setup.granule;
+    let head = format!(
+        "variable d equal {d}\n\
+         variable R equal v_d/2\n\
+         variable v index {v}\n",
+        d = num(2.0 * g.radius),
+        v = num(speed)
+    );
+    match setup.contact {
+        Contact::Wall => format!(
+            "fix wall all wall/gran model {name} tangential history primitive type 2 zplane 0.0\n\
+             {head}\
+             create_atoms 1 single 0 0 ${{R}}\n\
+             set atom 1 diameter ${{d}} density {rho}\n\
+             velocity all set 0 0 -${{v}}\n",
+            rho = num(g.density)
+        ),
+        Contact::Particle => format!(
+            "{head}\
+             variable vh equal 0.5*${{v}}\n\
+             create_atoms 1 single 0 0 -${{R}}\n\
+             create_atoms 1 single 0 0 ${{R}}\n\
+             set atom 1 diameter ${{d}} density {rho}\n\
+             set atom 2 diameter ${{d}} density {rho}\n\
+             group one id 1\n\
+             group two id 2\n\
+             velocity one set 0 0 ${{vh}}\n\
+             velocity two set 0 0 -${{vh}}\n",
+            rho = num(g.density)
+        ),
+    }
 }

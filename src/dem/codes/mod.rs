@@ -61,12 +61,13 @@ impl Code {
         }
     }
 
-    /// File name of the check input.
-    pub fn input_file(self) -> &'static str {
-        match self {
-            Code::Lammps => "in.granulab_check",
-            Code::Liggghts => "in.granulab_check",
-            Code::Yade => "granulab_check.py",
+    /// File name of the check input of a contact.
+    pub fn input_file(self, contact: Contact) -> &'static str {
+        match (self, contact) {
+            (Code::Yade, Contact::Wall) => "granulab_check.py",
+            (Code::Yade, Contact::Particle) => "granulab_pair_check.py",
+            (_, Contact::Wall) => "in.granulab_check",
+            (_, Contact::Particle) => "in.granulab_pair_check",
         }
     }
 
@@ -220,7 +221,7 @@ impl Model {
     pub fn stiffness_guess(self, setup: &Setup, tc: Real, speed: Real) -> Real {
         // the Hertz modulus E* (usual) that gives tc for this granule on a rigid wall:
         // t_c = 2.94328·s_max/v with s_max = (15 m v²/(16 E* √R))^(2/5)
-        let (m, r) = (setup.granule.mass, setup.granule.radius);
+        let (m, r) = (setup.contact_mass(), setup.contact_radius());
         let s_max = tc * speed / 2.943_275;
         let e_usual = 15.0 * m * speed * speed / (16.0 * r.sqrt() * s_max.powf(2.5));
         let nu = setup.granule.poisson_ratio;
@@ -230,7 +231,8 @@ impl Model {
                 m * (PI / tc).powi(2)
             }
             Model::YadeViscoelastic => tc,
-            // E of the granule (same material for the wall) giving E_eff = E*
+            // E of the granule (same material for the wall or the other granule) giving
+            // E_eff = E*
             _ => 2.0 * (1.0 - nu * nu) * e_usual,
         }
     }
@@ -267,6 +269,28 @@ pub struct GranuleData {
     pub poisson_ratio: Real,
 }
 
+/// Which contact an export is for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Contact {
+    /// The granule against the wall (LAMMPS `fix wall/gran`, LIGGGHTS `fix wall/gran`,
+    /// Yade `utils.wall`): the code's wall conventions, m* = m, the wall's R.
+    Wall,
+    /// Two identical granules (LAMMPS `pair_style granular`, LIGGGHTS `pair_style gran`,
+    /// Yade sphere–sphere): E/(2(1−ν²)), R* = R/2, m* = m/2, at the relative approach
+    /// speed.
+    Particle,
+}
+
+impl Contact {
+    /// API name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Contact::Wall => "wall",
+            Contact::Particle => "particle",
+        }
+    }
+}
+
 /// The granule and the wall.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Setup {
@@ -276,9 +300,33 @@ pub struct Setup {
     pub wall: Option<ElasticBody>,
     /// The check velocity, m/s (LIGGGHTS' hooke takes it as `characteristicVelocity`).
     pub reference_speed: Real,
+    /// The contact exported.
+    pub contact: Contact,
 }
 
 impl Setup {
+    /// m* of the contact, kg: the granule's m against a wall, m/2 for two granules.
+    pub fn contact_mass(&self) -> Real {
+        match self.contact {
+            Contact::Wall => self.granule.mass,
+            Contact::Particle => 0.5 * self.granule.mass,
+        }
+    }
+
+    /// R* of the contact as LAMMPS and LIGGGHTS see it, m: the granule's R against a
+    /// wall, R/2 for two granules.
+    pub fn contact_radius(&self) -> Real {
+        match self.contact {
+            Contact::Wall => self.granule.radius,
+            Contact::Particle => 0.5 * self.granule.radius,
+        }
+    }
+
+    /// The same granule in a contact of another kind.
+    pub fn with_contact(&self, contact: Contact) -> Setup {
+        Setup { contact, ..*self }
+    }
+
     /// The wall as a material for codes that take one: a rigid wall becomes a wall a
     /// million times stiffer than the granule's stiffness input.
     pub fn wall_body(&self, granule_modulus: Real) -> ElasticBody {
@@ -288,11 +336,18 @@ impl Setup {
         })
     }
 
-    /// The usual (Hertz) effective modulus of granule and wall with the granule's
-    /// modulus `e1`, Pa: 1/((1−ν1²)/E1 + (1−ν2²)/E2).
+    /// The usual (Hertz) effective modulus of the contact with the granule's modulus
+    /// `e1`, Pa: 1/((1−ν1²)/E1 + (1−ν2²)/E2) with the wall's E2 and ν2, or E1 and ν1 of
+    /// the second granule (E1/(2(1−ν1²))).
     pub fn effective_modulus(&self, e1: Real) -> Real {
-        let w = self.wall_body(e1);
         let nu1 = self.granule.poisson_ratio;
+        let w = match self.contact {
+            Contact::Wall => self.wall_body(e1),
+            Contact::Particle => ElasticBody {
+                youngs_modulus: e1,
+                poisson_ratio: nu1,
+            },
+        };
         1.0 / ((1.0 - nu1 * nu1) / e1 + (1.0 - w.poisson_ratio * w.poisson_ratio) / w.youngs_modulus)
     }
 }
@@ -362,17 +417,22 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
 }
 
 /// The end of a LAMMPS or LIGGGHTS check input: run `steps` steps counting those with a
-/// wall force, then print the restitution and that count times the step.
-pub fn run_and_print(steps: u64) -> String {
+/// contact force on granule 1, then print the restitution (granule 1's rebound over the
+/// impact speed against a wall; the relative rebound of granules 2 and 1 for a pair) and
+/// that count times the step.
+pub fn run_and_print(steps: u64, contact: Contact) -> String {
+    let e = match contact {
+        Contact::Wall => "vz[1]/v_v",
+        Contact::Particle => "(vz[2]-vz[1])/v_v",
+    };
     format!(
-        "# the contact time: the steps with a wall force (fz ≠ 0) times the step\n\
+        "# the contact time: the steps with a contact force on granule 1 (fz ≠ 0) times the step\n\
          variable on equal \"fz[1] != 0.0\"\n\
          fix contact all ave/time 1 {steps} {steps} v_on\n\
          thermo {steps}\n\
          run {steps}\n\
-         variable vz equal vz[1]\n\
          variable tc equal f_contact*{steps}*dt\n\
-         variable e equal v_vz/v_v\n\
+         variable e equal {e}\n\
          print \"granulab_check e=${{e}} tc=${{tc}}\"\n"
     )
 }

@@ -9,8 +9,12 @@
 //!   k_no = (4/3)E*√R*, where a wall contributes the sphere's radius, so R* = R/2;
 //!   the dashpot 2β_n√(m k_n) with β_n from Thornton et al. (2013), Eqs. B6–B7; the
 //!   force is clipped at zero.
+//! * Two spheres of one material: ViscElMat's k and c are computed with
+//!   2m1m2/(m1+m2) = m for each and put in series, k = (m/2)(π² + ln²en)/tc², on the
+//!   reduced mass m/2 — so a sphere–sphere contact realises tc and en (up to the clip);
+//!   MindlinPhys has E* = E/(2(1−ν²)), R* = R/2 and the dashpot's mass m/2.
 
-use super::{CheckRun, Inputs, Model, Parameter, Setup, num};
+use super::{CheckRun, Contact, Inputs, Model, Parameter, Setup, num};
 use crate::dem::dashpot::PowerDashpot;
 use crate::math::{PI, Real};
 
@@ -45,10 +49,11 @@ pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> PowerDashpot {
         _ => {
             let e_star = setup.effective_modulus(inputs.stiffness);
             let kno = 4.0 / 3.0 * e_star * (0.5 * g.radius).sqrt();
+            let m_bar = setup.contact_mass();
             PowerDashpot {
                 stiffness: kno,
                 exponent: 1.5,
-                damping: 2.0 * thornton_beta(inputs.damping) * (m * 1.5 * kno).sqrt(),
+                damping: 2.0 * thornton_beta(inputs.damping) * (m_bar * 1.5 * kno).sqrt(),
                 damping_exponent: 0.25,
                 no_tension: true,
             }
@@ -147,14 +152,13 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
     };
     format!(
         "# granulab export: {desc}\n\
-         # {version}; one sphere hits utils.wall z = 0 at {v} m/s (no gravity, frictionless).\n\
+         # {version}; {scene} at {v} m/s (no gravity, frictionless).\n\
          # Run: {run}   (another velocity: add it after the file name, in m/s)\n\
          import sys\n\
          R = {r}\n\
          v = float(sys.argv[1]) if len(sys.argv) > 1 else {v}\n\
          {materials}\
-         wall = O.bodies.append(utils.wall(0.0, axis=2, sense=1, material=wall_mat))\n\
-         ball = O.bodies.append(utils.sphere((0, 0, R), R, material=mat))\n\
+         {bodies}\
          # the contact time: the steps with a wall force times the step\n\
          steps_with_force = [0]\n\
          def count_force():\n\
@@ -168,14 +172,29 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
          \x20   NewtonIntegrator(damping=0, gravity=(0, 0, 0)),\n\
          ]\n\
          O.dt = {dt}\n\
-         O.bodies[ball].state.vel = (0, 0, -v)\n\
+         {start}\
          O.run({steps}, True)\n\
-         s = O.bodies[ball].state\n\
          tc = steps_with_force[0] * O.dt\n\
-         print(\"granulab_check e=%.15g tc=%.15g\" % (s.vel[2] / v, tc))\n",
+         print(\"granulab_check e=%.15g tc=%.15g\" % ({e}, tc))\n",
         desc = model.description(),
+        scene = match setup.contact {
+            Contact::Wall => "one sphere hits utils.wall z = 0",
+            Contact::Particle => "two spheres of the material collide head-on at the relative speed",
+        },
+        bodies = match setup.contact {
+            Contact::Wall => "wall = O.bodies.append(utils.wall(0.0, axis=2, sense=1, material=wall_mat))\nball = O.bodies.append(utils.sphere((0, 0, R), R, material=mat))\n",
+            Contact::Particle => "ball = O.bodies.append(utils.sphere((0, 0, -R), R, material=mat))\nother = O.bodies.append(utils.sphere((0, 0, R), R, material=mat))\n",
+        },
+        start = match setup.contact {
+            Contact::Wall => "O.bodies[ball].state.vel = (0, 0, -v)\n",
+            Contact::Particle => "O.bodies[ball].state.vel = (0, 0, 0.5 * v)\nO.bodies[other].state.vel = (0, 0, -0.5 * v)\n",
+        },
+        e = match setup.contact {
+            Contact::Wall => "O.bodies[ball].state.vel[2] / v",
+            Contact::Particle => "(O.bodies[other].state.vel[2] - O.bodies[ball].state.vel[2]) / v",
+        },
         version = model.code().version(),
-        run = model.code().run_command(model.code().input_file()),
+        run = model.code().run_command(model.code().input_file(setup.contact)),
         r = num(g.radius),
         v = num(check.speed),
         dt = num(check.dt),
