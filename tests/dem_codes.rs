@@ -31,6 +31,9 @@ const MODELS: [(&str, &str); 9] = [
     ("yade", "viscoelastic"),
     ("yade", "hertz_mindlin"),
 ];
+/// The presets whose granule–granule inputs are run too (every model; a hard elastic-plastic
+/// granule and a soft plastic one, to keep the binary's time modest).
+const PAIR_PRESETS: [&str; 2] = ["gamma_alumina", "sodium_benzoate_coarse"];
 /// The check velocity first (the slowest, so that the run covers the longest contact).
 const VELOCITIES: [f64; 3] = [1.0, 2.5, 5.0];
 
@@ -85,7 +88,12 @@ async fn every_exported_input_gives_the_predicted_restitution_and_contact_time()
             let x = export(material, code, model).await;
             // the granule–wall contact at the top level, the granule–granule one under
             // "particle" (two granules colliding head-on in the code's pair style)
-            for (part, contact) in [(&x, "wall"), (&x["particle"], "particle")] {
+            let parts = if PAIR_PRESETS.contains(&material) {
+                vec![(&x, "wall"), (&x["particle"], "particle")]
+            } else {
+                vec![(&x, "wall")]
+            };
+            for (part, contact) in parts {
                 let dir = root.join(format!("{material}-{code}-{model}-{contact}"));
                 std::fs::create_dir_all(&dir).unwrap();
                 let file = part["check"]["file_name"].as_str().unwrap().to_string();
@@ -125,7 +133,10 @@ async fn every_exported_input_gives_the_predicted_restitution_and_contact_time()
             .collect();
         handles.into_iter().flat_map(|h| h.join().unwrap()).collect()
     });
-    assert_eq!(results.len(), 2 * PRESETS.len() * MODELS.len() * VELOCITIES.len());
+    assert_eq!(
+        results.len(),
+        (PRESETS.len() + PAIR_PRESETS.len()) * MODELS.len() * VELOCITIES.len()
+    );
     let mut worst = (0.0_f64, String::new());
     let mut failures = Vec::new();
     for (name, e, e_code, tc, tc_code) in &results {

@@ -607,3 +607,64 @@ async fn the_response_says_why_the_moduli_differ_and_failures_name_their_cause()
     assert!(error_fields(&v).contains(&"/measured_restitution"), "{v}");
     assert!(v["detail"].as_str().unwrap().contains("0.02"), "{v}");
 }
+
+/// The granule–granule calibration is the impact of two identical granules: for a Hertz
+/// granule of E1 = 2 GPa, ν1 = 0.25, the usual E* = E1/(2(1−ν1²)), R* = R/2, m* = m/2 and
+/// t_c = 2.943·(15m*/(16E*√R*))^(2/5)·v^(−1/5), e = 1 (Hertz' closed form, written here).
+/// LAMMPS' pair `hooke` then follows the linear dashpot on m* = m/2: ω_d² = k_n/m* − (η/2)².
+#[tokio::test]
+async fn particle_contact_is_two_identical_granules() {
+    let (e1, nu) = (2e9, 0.25);
+    let law = json!({"type": "hertz", "youngs_modulus_pa": e1, "poisson_ratio": nu});
+    let x = export(json!({"material": "gamma_alumina", "law": law, "code": "lammps", "model": "hooke", "velocities_m_per_s": [1.0, 3.0], "contacts": ["particle"]})).await;
+    assert_eq!(x["contacts"], json!(["particle"]));
+    assert!(
+        x.get("parameters").is_none() && x.get("input").is_none(),
+        "no wall export asked"
+    );
+    let p = &x["particle"];
+    let m = x["calibration"]["mass_kg"].as_f64().unwrap();
+    let r = 0.5 * x["calibration"]["diameter_m"].as_f64().unwrap();
+    let (m_star, r_star, e_star) = (0.5 * m, 0.5 * r, e1 / (2.0 * (1.0 - nu * nu)));
+    for row in p["mismatch"].as_array().unwrap() {
+        let v = row["velocity_m_per_s"].as_f64().unwrap();
+        let g = &row["granulab"];
+        let s_max = (15.0 * m_star * v * v / (16.0 * e_star * r_star.sqrt())).powf(0.4);
+        let tc = 2.943_275 * s_max / v;
+        assert!(
+            rel(g["contact_time_s"].as_f64().unwrap(), tc) < 1e-4,
+            "{row} against {tc}"
+        );
+        assert!((g["restitution"].as_f64().unwrap() - 1.0).abs() < 1e-6, "{row}");
+    }
+    let (k, eta) = (param(p, "k_n"), param(p, "η_n0"));
+    let wd = (k / m_star - eta * eta / 4.0).sqrt();
+    for q in p["predicted"].as_array().unwrap() {
+        assert!(
+            rel(q["contact_time_s"].as_f64().unwrap(), std::f64::consts::PI / wd) < 1e-8,
+            "{q}"
+        );
+        assert!(
+            rel(
+                q["restitution"].as_f64().unwrap(),
+                (-eta / 2.0 * std::f64::consts::PI / wd).exp()
+            ) < 1e-8
+        );
+    }
+    assert!(p["input"].as_str().unwrap().contains("pair_style granular"));
+    assert_eq!(p["check"]["file_name"], "in.granulab_pair_check");
+}
+
+#[tokio::test]
+async fn contacts_are_checked_at_their_index() {
+    for (contacts, field) in [
+        (json!(["wall", "wall"]), "/contacts/1"),
+        (json!(["floor"]), "/contacts/0"),
+        (json!([]), "/contacts"),
+    ] {
+        let body = json!({"material": "gamma_alumina", "code": "yade", "model": "viscoelastic", "velocities_m_per_s": [1], "contacts": contacts});
+        let (s, v) = post("/api/v1/dem-export", &body).await;
+        assert_eq!(s, 422, "{v}");
+        assert_eq!(error_fields(&v), vec![field], "{v}");
+    }
+}

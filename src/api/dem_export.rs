@@ -352,7 +352,10 @@ fn contacts(asked: Option<&[String]>, c: &mut Checker) -> Vec<Contact> {
     };
     let mut out = Vec::new();
     for (i, name) in asked.iter().enumerate() {
-        match [Contact::Wall, Contact::Particle].into_iter().find(|k| k.name() == name) {
+        match [Contact::Wall, Contact::Particle]
+            .into_iter()
+            .find(|k| k.name() == name)
+        {
             Some(k) if !out.contains(&k) => out.push(k),
             Some(_) => c.push(&format!("/contacts/{i}"), format!("{name:?} is listed twice")),
             None => c.push(
@@ -486,7 +489,10 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
     let wall = wall(&imp)?;
     let jobs = jobs_of(&req, &imp, None)?;
     let echo = jobs[0].model.clone();
-    let preset = imp.material.as_deref().and_then(|id| crate::materials::library().get(id));
+    let preset = imp
+        .material
+        .as_deref()
+        .and_then(|id| crate::materials::library().get(id));
     let dims = (echo.diameter_m, echo.density_kg_m3);
     let (setup, poisson_ratio_source) = crate::dem::plan::setup_of(req.poisson_ratio, preset, dims, wall, check_speed);
     let mut plans = Vec::new();
@@ -494,7 +500,12 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         let scenes = match contact {
             Contact::Wall => jobs.iter().map(|j| (j.scene, j.options)).collect(),
             Contact::Particle => {
-                let twin = twin(&imp, preset, &setup, crate::contact::assembly::uses_modulus(&jobs[0].scene.law))?;
+                let twin = twin(
+                    &imp,
+                    preset,
+                    &setup,
+                    crate::contact::assembly::uses_modulus(&jobs[0].scene.law),
+                )?;
                 let pair = jobs_of(&req, &imp, Some(twin))?;
                 pair.iter().map(|j| (j.scene, j.options)).collect()
             }
@@ -524,7 +535,11 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         })
         .await??;
     let mut out = response(&req, &imp, &echo, &setup, poisson_ratio_source, mode, &outcome);
-    let check_job = req.velocities_m_per_s.iter().position(|v| *v == check_speed).unwrap_or(0);
+    let check_job = req
+        .velocities_m_per_s
+        .iter()
+        .position(|v| *v == check_speed)
+        .unwrap_or(0);
     out.calibration.model_report = jobs[check_job].report.clone();
     Ok(Json(serde_json::to_value(out).map_err(|_| {
         ApiError::field("", "the export produced a number that JSON cannot carry")
@@ -551,12 +566,19 @@ fn jobs_of(
 }
 
 /// The second granule of the granule–granule calibration: the same granule.
-fn twin(imp: &ImpactRequest, preset: Option<&crate::materials::Material>, setup: &Setup, e_star: bool) -> Result<Value, ApiError> {
+fn twin(
+    imp: &ImpactRequest,
+    preset: Option<&crate::materials::Material>,
+    setup: &Setup,
+    e_star: bool,
+) -> Result<Value, ApiError> {
     let law = |k: &str| imp.law.as_ref().and_then(|l| l.get(k)).and_then(Value::as_f64);
     let body = crate::dem::plan::twin_body(preset, (law("youngs_modulus_pa"), law("poisson_ratio")), setup, e_star);
     let msg = "the granule–granule calibration needs the granule's Young's modulus for its partner granule: give law.youngs_modulus_pa, or leave \"particle\" out of contacts";
     let (body, d) = body.ok_or_else(|| ApiError::field("/contacts", msg))?;
-    Ok(serde_json::json!({"youngs_modulus_pa": body.youngs_modulus, "poisson_ratio": body.poisson_ratio, "diameter_m": d, "density_kg_m3": setup.granule.density}))
+    Ok(
+        serde_json::json!({"youngs_modulus_pa": body.youngs_modulus, "poisson_ratio": body.poisson_ratio, "diameter_m": d, "density_kg_m3": setup.granule.density}),
+    )
 }
 
 /// The response body.

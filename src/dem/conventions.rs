@@ -88,7 +88,10 @@ fn pair(c: &Context) -> Vec<Convention> {
             "restitution_sphere_sphere",
             "ViscElMat's en on a sphere–sphere contact whose force is clipped at zero",
         ),
-        Model::YadeHertzMindlin => ("thornton_restitution", "Ip2's en turned into β_n by Thornton et al.'s fit"),
+        Model::YadeHertzMindlin => (
+            "thornton_restitution",
+            "Ip2's en turned into β_n by Thornton et al.'s fit",
+        ),
         _ => return Vec::new(),
     };
     vec![Convention {

@@ -215,7 +215,7 @@ fn bracket(
             let e1 = setup.effective_modulus(stiffness);
             let (m, r, v) = (setup.contact_mass(), setup.contact_radius(), aim.speed);
             let s_hertz = (15.0 * m * v * v / (16.0 * e1 * r.sqrt())).powf(0.4);
-            let hi = 1.001 * (r * s_hertz).sqrt() / r;
+            let hi = 1.001 * (r * s_hertz).sqrt() / setup.granule.radius;
             if aim.restitution >= 1.0 - 1e-12 {
                 return Ok(Bracket::At(hi));
             }

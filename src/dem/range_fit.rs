@@ -214,7 +214,12 @@ pub fn fit_range(model: Model, setup: &Setup, aims: &[Aim], deadline: Option<Ins
         }
     }
     let inputs = p.inputs(&point.0);
-    let collision = collide_law(&model.law(setup, inputs), setup.contact_mass(), p.aims[0].speed, deadline)?;
+    let collision = collide_law(
+        &model.law(setup, inputs),
+        setup.contact_mass(),
+        p.aims[0].speed,
+        deadline,
+    )?;
     Ok(Fitted {
         inputs,
         collision,

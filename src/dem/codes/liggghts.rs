@@ -67,10 +67,12 @@ pub fn law(model: Model, setup: &Setup, inputs: Inputs) -> CodeLaw {
             PLASTICITY_DEPTH,
             r,
         )),
+        // the yield contact radius is coefficientYieldRatio times the granule's radius,
+        // against a wall and another granule alike (tests/dem_codes.rs)
         Model::LiggghtsThorntonNing => CodeLaw::ThorntonNing(ThorntonNing {
             modulus: y,
             radius: r,
-            yield_radius: inputs.damping * r,
+            yield_radius: inputs.damping * setup.granule.radius,
         }),
         _ => CodeLaw::Dashpot(PowerDashpot {
             stiffness: 4.0 / 3.0 * y * r.sqrt(),

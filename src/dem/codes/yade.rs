@@ -182,12 +182,15 @@ pub fn script(model: Model, setup: &Setup, inputs: Inputs, check: &CheckRun) -> 
             Contact::Particle => "two spheres of the material collide head-on at the relative speed",
         },
         bodies = match setup.contact {
-            Contact::Wall => "wall = O.bodies.append(utils.wall(0.0, axis=2, sense=1, material=wall_mat))\nball = O.bodies.append(utils.sphere((0, 0, R), R, material=mat))\n",
-            Contact::Particle => "ball = O.bodies.append(utils.sphere((0, 0, -R), R, material=mat))\nother = O.bodies.append(utils.sphere((0, 0, R), R, material=mat))\n",
+            Contact::Wall =>
+                "wall = O.bodies.append(utils.wall(0.0, axis=2, sense=1, material=wall_mat))\nball = O.bodies.append(utils.sphere((0, 0, R), R, material=mat))\n",
+            Contact::Particle =>
+                "ball = O.bodies.append(utils.sphere((0, 0, -R), R, material=mat))\nother = O.bodies.append(utils.sphere((0, 0, R), R, material=mat))\n",
         },
         start = match setup.contact {
             Contact::Wall => "O.bodies[ball].state.vel = (0, 0, -v)\n",
-            Contact::Particle => "O.bodies[ball].state.vel = (0, 0, 0.5 * v)\nO.bodies[other].state.vel = (0, 0, -0.5 * v)\n",
+            Contact::Particle =>
+                "O.bodies[ball].state.vel = (0, 0, 0.5 * v)\nO.bodies[other].state.vel = (0, 0, -0.5 * v)\n",
         },
         e = match setup.contact {
             Contact::Wall => "O.bodies[ball].state.vel[2] / v",
