@@ -8,12 +8,14 @@ use super::error::ApiError;
 use super::impact_request::{ImpactRequest, engine_error, prepare, target};
 use super::json::{ApiJson, split_body};
 use super::validate::Checker;
+use crate::contact::AnyLaw;
 use crate::contact::assembly::Partner;
 use crate::dem::codes::{Code, Contact, Convention, Model, Parameter};
 use crate::dem::collision::CollisionError;
 use crate::dem::export::{Mismatch, Reference, StepError, Timestep};
 use crate::dem::fit::FitError;
 use crate::dem::{Export, ExportError, FitMode, Plan, PlanError, Setup};
+use crate::materials::{Material, library};
 use crate::numerics::ode::Limit;
 use axum::Json;
 use axum::extract::State;
@@ -489,10 +491,7 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
     let wall = wall(&imp)?;
     let jobs = jobs_of(&req, &imp, None)?;
     let echo = jobs[0].model.clone();
-    let preset = imp
-        .material
-        .as_deref()
-        .and_then(|id| crate::materials::library().get(id));
+    let preset = imp.material.as_deref().and_then(|id| library().get(id));
     let dims = (echo.diameter_m, echo.density_kg_m3);
     let (setup, poisson_ratio_source) = crate::dem::plan::setup_of(req.poisson_ratio, preset, dims, wall, check_speed);
     let mut plans = Vec::new();
@@ -500,13 +499,7 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         let scenes = match contact {
             Contact::Wall => jobs.iter().map(|j| (j.scene, j.options)).collect(),
             Contact::Particle => {
-                let twin = twin(
-                    &imp,
-                    preset,
-                    &setup,
-                    crate::contact::assembly::uses_modulus(&jobs[0].scene.law),
-                )?;
-                let pair = jobs_of(&req, &imp, Some(twin))?;
+                let pair = jobs_of(&req, &imp, Some(twin(&imp, preset, &setup, &jobs[0].scene.law)?))?;
                 pair.iter().map(|j| (j.scene, j.options)).collect()
             }
         };
@@ -535,12 +528,8 @@ pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) 
         })
         .await??;
     let mut out = response(&req, &imp, &echo, &setup, poisson_ratio_source, mode, &outcome);
-    let check_job = req
-        .velocities_m_per_s
-        .iter()
-        .position(|v| *v == check_speed)
-        .unwrap_or(0);
-    out.calibration.model_report = jobs[check_job].report.clone();
+    let at_check = jobs.iter().find(|j| j.scene.velocity == check_speed);
+    out.calibration.model_report = at_check.unwrap_or(&jobs[0]).report.clone();
     Ok(Json(serde_json::to_value(out).map_err(|_| {
         ApiError::field("", "the export produced a number that JSON cannot carry")
     })?))
@@ -566,19 +555,14 @@ fn jobs_of(
 }
 
 /// The second granule of the granule–granule calibration: the same granule.
-fn twin(
-    imp: &ImpactRequest,
-    preset: Option<&crate::materials::Material>,
-    setup: &Setup,
-    e_star: bool,
-) -> Result<Value, ApiError> {
+fn twin(imp: &ImpactRequest, preset: Option<&Material>, setup: &Setup, wall_law: &AnyLaw) -> Result<Value, ApiError> {
     let law = |k: &str| imp.law.as_ref().and_then(|l| l.get(k)).and_then(Value::as_f64);
+    let e_star = crate::contact::assembly::uses_modulus(wall_law);
     let body = crate::dem::plan::twin_body(preset, (law("youngs_modulus_pa"), law("poisson_ratio")), setup, e_star);
     let msg = "the granule–granule calibration needs the granule's Young's modulus for its partner granule: give law.youngs_modulus_pa, or leave \"particle\" out of contacts";
     let (body, d) = body.ok_or_else(|| ApiError::field("/contacts", msg))?;
-    Ok(
-        serde_json::json!({"youngs_modulus_pa": body.youngs_modulus, "poisson_ratio": body.poisson_ratio, "diameter_m": d, "density_kg_m3": setup.granule.density}),
-    )
+    let (e, nu, rho) = (body.youngs_modulus, body.poisson_ratio, setup.granule.density);
+    Ok(serde_json::json!({"youngs_modulus_pa": e, "poisson_ratio": nu, "diameter_m": d, "density_kg_m3": rho}))
 }
 
 /// The response body.
