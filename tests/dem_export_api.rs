@@ -668,3 +668,27 @@ async fn contacts_are_checked_at_their_index() {
         assert_eq!(error_fields(&v), vec![field], "{v}");
     }
 }
+
+/// LIGGGHTS and Yade hold one modulus per granule type or material: the particle export
+/// says that the wall and pair sets do not combine; LAMMPS takes them separately.
+#[tokio::test]
+async fn the_particle_export_says_how_it_sits_beside_the_wall_export() {
+    for (code, model, says) in [
+        ("liggghts", "hertz", "one youngsModulus per atom type"),
+        ("yade", "viscoelastic", "same sphere material"),
+        (
+            "lammps",
+            "hertz_tsuji",
+            "LAMMPS takes the wall's (fix wall/gran) separately",
+        ),
+    ] {
+        let x =
+            export(json!({"material": "zeolite_13x", "code": code, "model": model, "velocities_m_per_s": [1.0, 2.0]}))
+                .await;
+        assert_eq!(x["contacts"], json!(["wall", "particle"]));
+        let w = x["particle"]["warnings"].as_array().unwrap();
+        assert!(w.iter().any(|s| s.as_str().unwrap().contains(says)), "{code}: {w:?}");
+        // the wall export's own inputs differ from the pair's (the codes' conventions differ)
+        assert_ne!(x["parameters"], x["particle"]["parameters"], "{code}");
+    }
+}

@@ -192,6 +192,9 @@ pub fn export(
     if let Some(w) = undamped_end(model, inputs, &mismatch) {
         warnings.insert(0, w);
     }
+    if setup.contact == Contact::Particle {
+        warnings.push(pair_note(model).into());
+    }
     Ok(Export {
         model,
         contact: setup.contact,
@@ -213,6 +216,21 @@ fn aim(r: &Reference) -> Aim {
         speed: r.speed,
         restitution: r.restitution,
         contact_time_s: r.contact_time_s,
+    }
+}
+
+/// How the particle export's inputs sit beside the wall export's in one simulation.
+fn pair_note(model: Model) -> &'static str {
+    match model.code() {
+        codes::Code::Lammps => {
+            "these are the pair_coeff inputs; LAMMPS takes the wall's (fix wall/gran) separately, so the wall export's inputs go there unchanged"
+        }
+        codes::Code::Liggghts => {
+            "these inputs are fitted for granule–granule contacts; LIGGGHTS has one youngsModulus per atom type for the pair and the wall contact, so with the wall export's type-1 modulus the pair contact departs from these numbers (and with these the wall contact from the wall export's): choose which contact to match, or give the wall its own type whose modulus restores the wall export's Y*; granulab does not combine the two sets yet"
+        }
+        codes::Code::Yade => {
+            "these inputs are fitted for sphere–sphere contacts; Yade's wall contact uses the same sphere material, so with these the wall contact departs from the wall export's numbers: choose which contact to match, or set the wall contact's values per material pair (MatchMaker); granulab does not combine the two sets yet"
+        }
     }
 }
 
