@@ -2006,7 +2006,7 @@ components:
         height_m: { type: array, items: { type: number } }
         velocity_m_per_s: { type: array, items: { type: number } }
     CompressionStep:
-      description: "one step of a program, chosen by `type`: load, unload, hold, cycle (count repetitions of its own steps; cycles nest at most 3 deep) or rotate (the granule turned between tests)"
+      description: "one step of a program, chosen by `type`: load, unload, hold, cycle (count repetitions of its own steps; cycles nest at most 3 deep) or rotate (the granule turned between tests). Before running, each step's target is checked against the state it starts from (422 at the step's field, in words): a load whose force_n is below the force it starts from (after a pretest: the trigger force) or whose displacement_m is behind the punch, an unload whose force_n is above it or with nothing loaded (`/type`), a rotate under load (`/type`), a load until break with breakage off (`/until`), and a target the law reaches only with each contact pressed past 0.5 of the granule radius (s/d > 0.5, the law table's small-strain limit; a target beyond the breakage force ends at the breakage and is checked there). A test whose largest displacement exceeds s/d = 0.05 runs with a warning naming the ratio."
       oneOf:
         - $ref: "#/components/schemas/LoadStep"
         - $ref: "#/components/schemas/UnloadStep"
@@ -2036,16 +2036,18 @@ components:
       type: object
       additionalProperties: false
       required: [type]
-      description: "withdraw the punch at speed_m_per_s until the end criterion (default: the force is 0)"
+      description: "withdraw the punch at speed_m_per_s (control position) or lower the force at force_rate_n_per_s on the unloading branch (control force) until the end criterion (default: the force is 0); the machine pauses machine.reversal_pause_s before it"
       properties:
         type: { type: string, const: unload }
+        control: { type: string, enum: [position, force], default: position }
         speed_m_per_s: { type: number, minimum: 1.0e-9, maximum: 0.01, default: 2.0e-5 }
+        force_rate_n_per_s: { type: number, exclusiveMinimum: 0, maximum: 10000, default: 1 }
         until: { $ref: "#/components/schemas/UnloadEnd" }
     HoldStep:
       type: object
       additionalProperties: false
       required: [type, duration_s]
-      description: "hold the position (control position) or the force (control force) for duration_s; creep as the route says"
+      description: "hold the position (control position) or the force (control force, 0 N included: an unloaded granule's recovery moves the punch, the force stays) for duration_s; creep as the route says"
       properties:
         type: { type: string, const: hold }
         duration_s: { type: number, exclusiveMinimum: 0, maximum: 3600 }
@@ -2153,6 +2155,7 @@ components:
         force_noise_n: { type: number, minimum: 0, maximum: 100, default: 0 }
         force_resolution_n: { type: number, minimum: 0, maximum: 10, default: 0 }
         seed: { type: integer, minimum: 0, default: 1 }
+        reversal_pause_s: { type: number, minimum: 0, maximum: 60, default: 0, description: "the punch stands still this long at each reversal from loading to unloading (the paper's machine needs about 10 s, Fig. 20); the granule creeps at the held position meanwhile (docs/PHYSICS.md §5.15), so the force relaxes after each peak. Default 0: an instant reversal" }
     BreakDetection:
       description: "breakage is detected when the force falls by drop_percent_of_peak % of its peak, once it has exceeded activation_force_n"
       type: object

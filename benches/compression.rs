@@ -63,7 +63,9 @@ fn bench(c: &mut Criterion) {
                 steps: vec![
                     load(Until::Force(7.0)),
                     Step::Unload {
+                        control: Control::Position,
                         speed: 2e-5,
+                        force_rate: 0.0,
                         until: Until::Force(0.0),
                     },
                 ],

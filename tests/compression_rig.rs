@@ -45,7 +45,9 @@ fn load_unload(f: f64) -> Program {
                 until: Until::Force(f),
             },
             Step::Unload {
+                control: Control::Position,
                 speed: V,
+                force_rate: 0.0,
                 until: Until::Force(0.0),
             },
         ],
@@ -276,7 +278,9 @@ fn bad_programs_are_refused_with_the_step_and_field() {
     }]);
     assert_eq!((e[0].path.clone(), e[0].field), (vec![0], "count"));
     let e = refused(vec![Step::Unload {
+        control: Control::Position,
         speed: V,
+        force_rate: 0.0,
         until: Until::Break,
     }]);
     assert_eq!(e[0].field, "until");
@@ -365,7 +369,9 @@ fn holds_creep_with_the_stated_fraction_and_time() {
         steps: vec![
             load,
             Step::Unload {
+                control: Control::Position,
                 speed: V,
+                force_rate: 0.0,
                 until: Until::Force(0.0),
             },
             Step::Hold {

@@ -97,7 +97,9 @@ fn stepped_program() -> Vec<ExecutedStep> {
                     until: Until::Force(a),
                 },
                 Step::Unload {
+                    control: Control::Position,
                     speed: 2e-5,
+                    force_rate: 0.0,
                     until: Until::Force(0.0),
                 },
             ],

@@ -28,6 +28,8 @@ pub struct MachineSpec {
     pub force_resolution_n: Option<f64>,
     /// Seed of the noise.
     pub seed: Option<u64>,
+    /// Pause at each reversal, s.
+    pub reversal_pause_s: Option<f64>,
 }
 
 /// Breakage of a request.
@@ -40,6 +42,10 @@ pub struct BreakageSpec {
     pub force_n: Option<f64>,
     /// Seed of the draw.
     pub seed: Option<u64>,
+    /// Fall time of the force at breakage, s.
+    pub fall_time_s: Option<f64>,
+    /// Residual force after breakage, fraction of F_B.
+    pub residual_fraction: Option<f64>,
 }
 
 /// Break detection of a request.
@@ -131,6 +137,7 @@ impl From<MachineSpec> for core::MachineSpec {
             force_noise: m.force_noise_n,
             force_resolution: m.force_resolution_n,
             seed: m.seed,
+            reversal_pause: m.reversal_pause_s,
         }
     }
 }
@@ -179,6 +186,8 @@ pub fn compression_spec(req: &CompressionRequest, errors: &mut Vec<FieldError>) 
             enabled: b.enabled,
             force: b.force_n,
             seed: b.seed,
+            fall_time: b.fall_time_s,
+            residual_fraction: b.residual_fraction,
         },
         detection: req.break_detection.unwrap_or_default().into(),
         program: read_program(&req.program, true, errors),
@@ -255,7 +264,7 @@ fn until(v: Option<&Value>, at: &str, errors: &mut Vec<FieldError>) -> Until {
 fn step_fields(ty: &str) -> Option<&'static [&'static str]> {
     Some(match ty {
         "load" => &["type", "control", "speed_m_per_s", "force_rate_n_per_s", "until"],
-        "unload" => &["type", "speed_m_per_s", "until"],
+        "unload" => &["type", "control", "speed_m_per_s", "force_rate_n_per_s", "until"],
         "hold" => &["type", "duration_s", "control"],
         "cycle" => &["type", "count", "steps"],
         "rotate" => &["type"],
@@ -286,11 +295,14 @@ fn steps(v: &Value, at: &str, depth: usize, errors: &mut Vec<FieldError>) -> Vec
         };
         let ty = o.get("type").and_then(Value::as_str).unwrap_or("");
         let Some(allowed) = step_fields(ty) else {
-            push(
-                errors,
-                format!("{p}/type"),
-                "is required: one of load, unload, hold, cycle, rotate".into(),
-            );
+            let message = match o.get("type") {
+                None => "is required: one of load, unload, hold, cycle, rotate".into(),
+                Some(t) => format!(
+                    "{} is not a step type: one of load, unload, hold, cycle, rotate",
+                    describe(t)
+                ),
+            };
+            push(errors, format!("{p}/type"), message);
             continue;
         };
         for k in o.keys().filter(|k| !allowed.contains(&k.as_str())) {
@@ -346,7 +358,9 @@ fn step(o: &Map<String, Value>, ty: &str, p: &str, depth: usize, errors: &mut Ve
             until: until(o.get("until"), p, errors),
         },
         "unload" => Step::Unload {
+            control,
             speed,
+            force_rate: rate,
             until: o.get("until").map_or(Until::Force(0.0), |u| until(Some(u), p, errors)),
         },
         "hold" => Step::Hold { duration, control },

@@ -130,7 +130,9 @@ pub fn program(rows: &[Row]) -> Vec<ExecutedStep> {
                     until: Until::Force(r.amplitude),
                 },
                 Step::Unload {
+                    control: Control::Position,
                     speed: 2e-5,
+                    force_rate: 0.0,
                     until: Until::Force(0.0),
                 },
             ],

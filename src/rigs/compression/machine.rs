@@ -18,6 +18,10 @@ pub struct Machine {
     pub force_resolution: Real,
     /// Seed of the noise.
     pub seed: u64,
+    /// Pause of the punch at each reversal from loading to unloading, s (default 0: an
+    /// instant reversal). The paper's machine needs about 10 s (Fig. 20); the granule
+    /// creeps at the held position meanwhile (creep.rs), so the force relaxes at each peak.
+    pub reversal_pause: Real,
 }
 
 impl Default for Machine {
@@ -28,6 +32,7 @@ impl Default for Machine {
             force_noise: 0.0,
             force_resolution: 0.0,
             seed: 1,
+            reversal_pause: 0.0,
         }
     }
 }
@@ -41,6 +46,36 @@ pub struct Breakage {
     pub drop_percent_of_peak: Real,
     /// Detection is armed once the force exceeds this, N.
     pub activation_force: Real,
+    /// Time the force takes to fall from F_B to the residual force, s (default 2 ms).
+    pub fall_time: Real,
+    /// Force the fragments still carry after the fall, as a fraction of F_B (default 0.02).
+    pub residual_fraction: Real,
+}
+
+/// Fall time of the force at breakage by default, s.
+pub const DEFAULT_FALL_TIME_S: Real = 2.0e-3;
+/// Residual force after breakage by default, as a fraction of F_B.
+pub const DEFAULT_RESIDUAL_FRACTION: Real = 0.02;
+
+impl Breakage {
+    /// The true force `dt` (s) after the breakage: a linear fall from F_B over the fall
+    /// time to the residual force, N.
+    pub fn after_break(&self, dt: Real) -> Real {
+        let fb = self.force.unwrap_or(0.0);
+        let r = self.residual_fraction;
+        let u = if self.fall_time > 0.0 {
+            (dt / self.fall_time).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        fb * (r + (1.0 - r) * (1.0 - u))
+    }
+
+    /// Whether the detection can fire on the true force after the fall (the residual
+    /// below the drop threshold).
+    pub fn detectable(&self) -> bool {
+        self.residual_fraction < 1.0 - self.drop_percent_of_peak / 100.0
+    }
 }
 
 impl Default for Breakage {
@@ -49,6 +84,8 @@ impl Default for Breakage {
             force: None,
             drop_percent_of_peak: 80.0,
             activation_force: 0.1,
+            fall_time: DEFAULT_FALL_TIME_S,
+            residual_fraction: DEFAULT_RESIDUAL_FRACTION,
         }
     }
 }

@@ -12,6 +12,7 @@
 
 pub mod analysis;
 pub mod creep;
+pub mod dry_run;
 pub mod fit;
 pub mod hardening;
 pub mod hardening_spec;

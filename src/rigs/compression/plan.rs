@@ -3,11 +3,14 @@
 //! the breakage policy, the program expanded and sized against the budget, the model
 //! report and the echo of what will run.
 
+use super::dry_run::DryRun;
 use super::hardening_spec::HardeningReport;
 use super::machine::draw_breakage_force;
 use super::program::{ExecutedStep, Program, Step, Until};
 use super::run::{MAX_SAMPLES, estimate_pretest_steps, estimate_samples_breaking};
-use super::spec::{CompressionSpec, DENSITY_WITHOUT_PRESET_KG_M3, MAX_BREAKAGE_FORCE_N, MAX_DIAMETER_M};
+use super::spec::{
+    CompressionSpec, DENSITY_WITHOUT_PRESET_KG_M3, MAX_BREAKAGE_FORCE_N, MAX_DIAMETER_M, MAX_FALL_TIME_S,
+};
 use super::{Breakage, Machine, Specimen};
 use crate::contact::AnyLaw;
 use crate::contact::field_problem::{FieldProblem, Problems};
@@ -83,6 +86,12 @@ pub fn plan(spec: &CompressionSpec) -> Result<CompressionPlan, Vec<FieldProblem>
     if let Some(f) = spec.breakage.force {
         p.range("breakage/force_n", f, 0.0, MAX_BREAKAGE_FORCE_N, true);
     }
+    let fall_time = (spec.breakage.fall_time).map_or(detection.fall_time, |t| {
+        p.range("breakage/fall_time_s", t, 0.0, MAX_FALL_TIME_S, false)
+    });
+    let residual_fraction = (spec.breakage.residual_fraction).map_or(detection.residual_fraction, |r| {
+        p.range("breakage/residual_fraction", r, 0.0, 0.99, false)
+    });
     let steps = expand(&spec.program, &mut p);
     if !p.0.is_empty() || spec.granule.law == LawSpec::Unreadable {
         return Err(p.0);
@@ -91,6 +100,8 @@ pub fn plan(spec: &CompressionSpec) -> Result<CompressionPlan, Vec<FieldProblem>
     let d = g.granule.diameter;
     let breakage = Breakage {
         force: breakage_force(spec, g.preset)?,
+        fall_time,
+        residual_fraction,
         ..detection
     };
     let first_force = force_criteria(&spec.program.steps, "").first().map(|c| c.1);
@@ -103,6 +114,14 @@ pub fn plan(spec: &CompressionSpec) -> Result<CompressionPlan, Vec<FieldProblem>
         mass: sphere_mass(d, g.granule.density),
         hardening,
     };
+    let dry = DryRun {
+        breakage_on: breakage.force.is_some(),
+        breakage_force: breakage.force,
+        specimen: Some(&specimen),
+        trigger_force: spec.program.pretest.map(|p| p.trigger_force),
+    };
+    dry.check(&steps)
+        .map_err(|e| vec![FieldProblem::at(&e.field_path(), e.message)])?;
     within_budget(&specimen, &spec.program, &steps, &machine, &breakage).map_err(|e| vec![e])?;
     if !enabled(spec, g.preset) {
         above_breakage(&spec.program, g.preset).map_err(|e| vec![e])?;

@@ -45,10 +45,14 @@ pub enum Step {
         /// What is held.
         control: Control,
     },
-    /// Move the punch back.
+    /// Move the punch back (position control) or lower the force (force control).
     Unload {
-        /// Punch speed, m/s.
+        /// Position or force control.
+        control: Control,
+        /// Punch speed, m/s (position control).
         speed: Real,
+        /// Force rate, N/s (force control; 0 in a position-controlled step built in code).
+        force_rate: Real,
         /// End criterion (force 0: the granule is unloaded).
         until: Until,
     },
@@ -199,7 +203,23 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                 }
                 check_until(until, i, &err, errors);
             }
-            Step::Unload { speed, until } => {
+            Step::Unload {
+                control,
+                speed,
+                force_rate,
+                until,
+            } => {
+                let rate_used = matches!(control, Control::Force) || *force_rate != 0.0;
+                if rate_used && !(*force_rate > 0.0 && *force_rate <= 1e4) {
+                    errors.push(err(
+                        i,
+                        "force_rate_n_per_s",
+                        format!(
+                            "{} N/s is out of range: allowed (0, 10000] N/s",
+                            crate::math::readable(*force_rate)
+                        ),
+                    ));
+                }
                 if !((1e-9..=1e-2).contains(speed)) {
                     errors.push(err(
                         i,

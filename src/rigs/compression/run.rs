@@ -8,6 +8,7 @@ use super::machine::{Breakage, Machine, Sensor};
 use super::program::{Control, ExecutedStep, Pretest, Step, Until};
 use super::result::{CompressionResult, Curve, CycleRow, EndReason, Event, EventKind, Summary};
 use crate::contact::{AnyLaw, Compressed, History, Kinematics, NormalLaw};
+use crate::impact::validity::{MAX_STRAIN, WARN_STRAIN};
 use crate::math::Real;
 use crate::numerics::roots::brent;
 
@@ -50,6 +51,8 @@ struct State {
     h: History,
     /// Whether the granule has broken.
     broken: bool,
+    /// Time of the breakage, s.
+    t_break: Real,
 }
 
 /// Drives one test.
@@ -89,6 +92,10 @@ struct Rig<'a> {
     reload_pending: bool,
     /// How the result may be wrong.
     warnings: Vec<String>,
+    /// Whether the pretest's approach is under way.
+    in_pretest: bool,
+    /// Work on the granule during the pretest (before the first cycle), J.
+    pretest_work: Real,
 
     deadline: Option<std::time::Instant>,
 }
@@ -121,6 +128,7 @@ pub fn run(
             f: 0.0,
             h: History::default(),
             broken: false,
+            t_break: 0.0,
         },
         curve: Curve::default(),
         events: Vec::new(),
@@ -143,6 +151,8 @@ pub fn run(
         z: 0,
         reload_pending: false,
         warnings: Vec::new(),
+        in_pretest: false,
+        pretest_work: 0.0,
         deadline,
     };
     if pretest.is_none() {
@@ -154,11 +164,24 @@ pub fn run(
     );
     if let Some(p) = pretest {
         rig.recording = false;
+        rig.in_pretest = true;
         let e = rig.load_position(p.speed, Until::Force(p.trigger_force));
-        rig.recording = true;
-        rig.st.t = 0.0;
-        rig.sample();
-        if let StepEnd::Test(e) = e {
+        rig.in_pretest = false;
+        // a granule broken during the approach started the recording at its breakage
+        if !rig.recording {
+            rig.recording = true;
+            rig.st.t = 0.0;
+            rig.sample();
+        }
+        if let StepEnd::Test(mut e) = e {
+            if let (true, Some(fb)) = (rig.st.broken, breakage.force) {
+                e.1 = format!(
+                    "the granule broke during the pretest, at {} N below the trigger force of {} N (recording started at the breakage); {}",
+                    crate::math::readable(fb),
+                    crate::math::readable(p.trigger_force),
+                    e.1
+                );
+            }
             end = e;
         }
     }
@@ -173,6 +196,7 @@ pub fn run(
         }
     }
     rig.close_cycle();
+    rig.warn_strain(spec);
     rig.summary.max_force_n = rig.curve.force_n.iter().copied().fold(0.0, Real::max);
     rig.summary.max_contact_diameter_m = rig.law.contact_diameter(rig.s_max);
     CompressionResult {
@@ -189,6 +213,20 @@ pub fn run(
 }
 
 impl Rig<'_> {
+    /// A warning where the largest displacement leaves the law's small-strain range:
+    /// each contact pressed by s/2 against the radius d/2, above [`WARN_STRAIN`].
+    fn warn_strain(&mut self, spec: &Specimen) {
+        let strain = self.s_max / spec.diameter;
+        if strain > WARN_STRAIN {
+            self.warnings.push(format!(
+                "the largest displacement, {} m, presses each contact by s/R = {} of the granule radius, above {WARN_STRAIN}: the small-strain {} law is used beyond its range of validity (warned above {WARN_STRAIN}, refused above {MAX_STRAIN})",
+                crate::math::readable(self.s_max),
+                crate::math::readable(strain),
+                spec.law.name()
+            ));
+        }
+    }
+
     fn dt(&self) -> Real {
         1.0 / self.machine.sampling_hz
     }
@@ -247,7 +285,12 @@ impl Rig<'_> {
     fn move_to(&mut self, t: Real, x: Real, s: Real, rate: Real) {
         let f_before = self.st.f;
         let s_before = self.st.s;
-        let mut f = self.force_at(s, rate);
+        // the fragments of a broken granule: the fall to the residual force
+        let mut f = if self.st.broken {
+            self.breakage.after_break(t - self.st.t_break)
+        } else {
+            self.force_at(s, rate)
+        };
         if let (Some(h), Some(c)) = (self.hardening, self.cycle)
             && c.top.is_none()
             && f > self.f_hist * (1.0 + 1e-9)
@@ -275,6 +318,9 @@ impl Rig<'_> {
         } else {
             0.5 * (f + f_before) * (s - s_before)
         };
+        if self.in_pretest {
+            self.pretest_work += dw;
+        }
         if let Some(c) = self.open_cycle.as_mut() {
             if dw > 0.0 {
                 c.loading_work_j += dw;
@@ -399,8 +445,9 @@ impl Rig<'_> {
             applied = target;
             self.shift_permanent(step);
             match control {
-                Control::Force if f0 > 0.0 => {
-                    // the force stays, the punch advances by the creep
+                Control::Force => {
+                    // the force stays (0 N included: unloaded, the punch follows the
+                    // granule's recovery), the punch advances by the creep
                     let s = self.st.s + step;
                     self.move_to(t, s + f0 * c, s, 0.0);
                 }
@@ -410,6 +457,14 @@ impl Rig<'_> {
                     self.move_to(t, x0, s, -1.0);
                 }
             }
+        }
+    }
+
+    /// The machine's pause at a reversal under load: the punch stands still for
+    /// [`Machine::reversal_pause`] and the granule creeps (the force relaxes).
+    fn reversal_pause(&mut self) {
+        if self.machine.reversal_pause > 0.0 && self.st.f > 0.0 && !self.st.broken {
+            self.hold(self.machine.reversal_pause, Control::Position);
         }
     }
 
@@ -502,7 +557,12 @@ impl Rig<'_> {
                     Control::Force => self.load_force(force_rate, until),
                 }
             }
-            Step::Unload { speed, until } => {
+            Step::Unload {
+                control,
+                speed,
+                force_rate,
+                until,
+            } => {
                 self.event(EventKind::Reversal, self.st.t, self.st.s, self.st.f);
                 if let (Some(h), Some(c)) = (self.hardening, self.cycle.as_mut())
                     && c.top.is_none()
@@ -515,7 +575,11 @@ impl Rig<'_> {
                 {
                     self.reverse_first_cycle(h);
                 }
-                self.unload(speed, until)
+                self.reversal_pause();
+                match control {
+                    Control::Position => self.unload(speed, until),
+                    Control::Force => self.unload_force(force_rate, until),
+                }
             }
             Step::Hold { duration, control } => {
                 self.event(EventKind::HoldStart, self.st.t, self.st.s, self.st.f);
@@ -555,17 +619,25 @@ impl Rig<'_> {
         }
         let sb = self.solve_force(fb, 1.0).unwrap_or(s).min(s);
         let xb = sb + fb * self.compliance();
-        let tb = t_of(xb.min(x));
+        // broken during the pretest: the recording starts at the breakage
+        let tb = if self.recording {
+            t_of(xb.min(x))
+        } else {
+            self.recording = true;
+            0.0
+        };
         self.move_to(tb, xb.min(x), sb, 1.0);
         self.summary.breakage_force_n = Some(fb);
         self.summary.breakage_displacement_m = Some(sb);
         self.summary.breakage_contact_diameter_m = self.law.contact_diameter(sb);
         self.summary.work_to_breakage_j = Some(
-            self.cycles.iter().map(|c| c.loading_work_j).sum::<Real>()
+            self.pretest_work
+                + self.cycles.iter().map(|c| c.loading_work_j).sum::<Real>()
                 + self.open_cycle.as_ref().map_or(0.0, |c| c.loading_work_j),
         );
         self.event(EventKind::Break, tb, sb, fb);
         self.st.broken = true;
+        self.st.t_break = tb;
         true
     }
 
@@ -589,6 +661,12 @@ impl Rig<'_> {
 
     fn load_position(&mut self, speed: Real, until: Until) -> StepEnd {
         let dt = self.dt();
+        if let Until::Force(f) = until
+            && self.st.f >= f
+        {
+            // already there (a position hold may relax the force only below it)
+            return StepEnd::Done;
+        }
         loop {
             let (t0, x0) = (self.st.t, self.st.x);
             let mut x = x0 + speed * dt;
@@ -645,6 +723,9 @@ impl Rig<'_> {
             Until::Force(f) => f,
             _ => Real::INFINITY,
         };
+        if self.st.f >= target {
+            return StepEnd::Done;
+        }
         loop {
             let f = (self.st.f + rate * dt).min(target);
             if let Some(fb) = self.breakage.force
@@ -686,6 +767,46 @@ impl Rig<'_> {
         }
     }
 
+    /// A force-controlled unload: the force falls at `rate` (N/s) on the unloading branch
+    /// until the criterion (force, or the punch back at a displacement).
+    fn unload_force(&mut self, rate: Real, until: Until) -> StepEnd {
+        let dt = self.dt();
+        let f_end = match until {
+            Until::Force(f) => f,
+            _ => 0.0,
+        };
+        if self.st.f <= f_end && f_end > 0.0 {
+            return StepEnd::Done;
+        }
+        let c = self.compliance();
+        loop {
+            let f = (self.st.f - rate * dt).max(f_end);
+            let s = if f > 0.0 {
+                self.solve_force(f, -1.0).unwrap_or(self.st.s).min(self.st.s)
+            } else {
+                self.permanent().min(self.st.s)
+            };
+            let t = self.st.t + (self.st.f - f) / rate;
+            self.move_to(t, s + f * c, s, -1.0);
+            if let Until::Displacement(d) = until
+                && self.st.x <= d
+            {
+                return StepEnd::Done;
+            }
+            if f <= f_end {
+                if f_end == 0.0 {
+                    self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
+                    self.close_cycle();
+                    self.fully_unloaded();
+                }
+                return StepEnd::Done;
+            }
+            if let Some(end) = self.over_budget() {
+                return StepEnd::Test(end);
+            }
+        }
+    }
+
     fn unload(&mut self, speed: Real, until: Until) -> StepEnd {
         let dt = self.dt();
         let f_end = match until {
@@ -696,6 +817,10 @@ impl Rig<'_> {
             Until::Displacement(d) => d,
             _ => Real::NEG_INFINITY,
         };
+        if f_end > 0.0 && self.st.f <= f_end {
+            // already at or below the target: the punch does not move back
+            return StepEnd::Done;
+        }
         loop {
             let (t0, x0) = (self.st.t, self.st.x);
             let x = (x0 - speed * dt).max(x_end).max(0.0);
@@ -769,10 +894,14 @@ pub fn estimate_samples_breaking(
     let x_max = 0.5 * spec.diameter;
     let virgin = |f: Real| virgin_displacement(spec, machine, f);
     let fb = breakage.force.filter(|f| f.is_finite() && *f > 0.0);
-    let ends = fb.is_some_and(|f| f > breakage.activation_force);
+    let ends = fb.is_some_and(|f| f > breakage.activation_force) && breakage.detectable();
+    // the samples of the force's fall after a breakage
+    let fall = breakage.fall_time * machine.sampling_hz + 2.0;
     let hz = machine.sampling_hz;
     // the first sample, at contact
     let mut total = 1.0;
+    // an upper bound of the force when a step starts, N
+    let mut peak: Real = 0.0;
     for es in steps {
         // the force this loading step reaches, if it reaches the breakage force
         let broken = match (&es.step, fb) {
@@ -790,6 +919,9 @@ pub fn estimate_samples_breaking(
             ) if *t >= f => Some(f),
             _ => None,
         };
+        // a breakage the detection cannot see (the residual force above its threshold):
+        // the punch runs on to the position limit
+        let undetected = broken.is_some() && !breakage.detectable();
         total += match (&es.step, broken) {
             (
                 Step::Load {
@@ -797,8 +929,16 @@ pub fn estimate_samples_breaking(
                     speed,
                     ..
                 },
+                Some(_),
+            ) if undetected => x_max / speed * hz + fall,
+            (
+                Step::Load {
+                    control: Control::Position,
+                    speed,
+                    ..
+                },
                 Some(f),
-            ) => virgin(f) / speed * hz + 2.0,
+            ) => virgin(f) / speed * hz + fall,
             (
                 Step::Load {
                     control: Control::Force,
@@ -806,14 +946,47 @@ pub fn estimate_samples_breaking(
                     ..
                 },
                 Some(f),
-            ) => f / force_rate * hz + 2.0,
+            ) => f / force_rate * hz + fall,
+            (
+                Step::Unload {
+                    control: Control::Force,
+                    force_rate,
+                    ..
+                },
+                _,
+            ) => peak / force_rate * hz + 1.0,
             _ => step_samples(&es.step, x_max, hz, &virgin),
         };
+        peak = peak_after(&es.step, peak, spec, fb);
+        if matches!(es.step, Step::Unload { .. }) {
+            // the machine's pause at the reversal
+            total += machine.reversal_pause * hz;
+        }
         if broken.is_some() && ends {
             break;
         }
     }
     total
+}
+
+/// An upper bound of the force after a step that started below `peak` (N): a load's
+/// target, the virgin curve at a displacement target, the breakage force.
+fn peak_after(step: &Step, peak: Real, spec: &Specimen, fb: Option<Real>) -> Real {
+    let law = Compressed(spec.law);
+    let virgin = |s: Real| law.force(&Kinematics::at(s.min(0.5 * spec.diameter)), &History::default());
+    let reached = match *step {
+        Step::Load {
+            until: Until::Force(f), ..
+        } => f,
+        Step::Load {
+            until: Until::Displacement(d),
+            ..
+        } => virgin(d),
+        Step::Load { .. } => fb.unwrap_or_else(|| virgin(0.5 * spec.diameter)),
+        Step::Rotate => return 0.0,
+        _ => 0.0,
+    };
+    peak.max(reached)
 }
 
 /// Upper bound of the samples of one step on an unbroken specimen.

@@ -2,6 +2,7 @@
 //! breakage on) applied and its size refused before running beyond the samples of one
 //! request (each granule as drawn, to its own breakage force).
 
+use super::dry_run::DryRun;
 use super::plan::expand;
 use super::program::ExecutedStep;
 use super::run::{MAX_SAMPLES, estimate_samples_breaking};
@@ -53,6 +54,14 @@ pub fn plan_series(spec: &SeriesSpec) -> Result<SeriesPlan, Vec<FieldProblem>> {
         detection,
         breakage: spec.breakage.unwrap_or(true),
     };
+    let dry = DryRun {
+        breakage_on: plan.breakage,
+        breakage_force: None,
+        specimen: None,
+        trigger_force: None,
+    };
+    dry.check(&plan.steps)
+        .map_err(|e| vec![FieldProblem::at(&e.field_path(), e.message)])?;
     within_budget(&plan).map_err(|e| vec![e])?;
     Ok(plan)
 }

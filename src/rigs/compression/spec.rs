@@ -21,6 +21,8 @@ pub const FRAME_STIFFNESS_RANGE_N_PER_M: (Real, Real) = (1.0, 1.0e12);
 pub const MAX_FORCE_NOISE_N: Real = 100.0;
 /// Largest force resolution, N.
 pub const MAX_FORCE_RESOLUTION_N: Real = 10.0;
+/// Longest pause of the punch at a reversal, s.
+pub const MAX_REVERSAL_PAUSE_S: Real = 60.0;
 /// Largest breakage force, N.
 pub const MAX_BREAKAGE_FORCE_N: Real = 1.0e4;
 /// Largest activation force of the break detection, N.
@@ -45,6 +47,8 @@ pub struct MachineSpec {
     pub force_resolution: Option<Real>,
     /// Seed of the noise.
     pub seed: Option<u64>,
+    /// Pause at each reversal, s.
+    pub reversal_pause: Option<Real>,
 }
 
 /// Breakage as asked.
@@ -56,7 +60,14 @@ pub struct BreakageSpec {
     pub force: Option<Real>,
     /// Seed of the draw.
     pub seed: Option<u64>,
+    /// Fall time of the force at breakage, s.
+    pub fall_time: Option<Real>,
+    /// Residual force after breakage, fraction of F_B.
+    pub residual_fraction: Option<Real>,
 }
+
+/// Longest fall time of the force at breakage, s.
+pub const MAX_FALL_TIME_S: Real = 1.0;
 
 /// Break detection as asked.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -130,6 +141,13 @@ impl MachineSpec {
                 false,
             ),
             seed: self.seed.unwrap_or(d.seed),
+            reversal_pause: p.range(
+                "machine/reversal_pause_s",
+                self.reversal_pause.unwrap_or(d.reversal_pause),
+                0.0,
+                MAX_REVERSAL_PAUSE_S,
+                false,
+            ),
         }
     }
 }
@@ -142,6 +160,8 @@ impl DetectionSpec {
         let activation = self.activation_force.unwrap_or(d.activation_force);
         Breakage {
             force: None,
+            fall_time: d.fall_time,
+            residual_fraction: d.residual_fraction,
             drop_percent_of_peak: p.range("break_detection/drop_percent_of_peak", drop, 0.0, 100.0, true),
             activation_force: p.range(
                 "break_detection/activation_force_n",
