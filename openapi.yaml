@@ -306,6 +306,9 @@ paths:
         Each granule is drawn from the preset's variability (diameter uniform in its range;
         yield force and displacement, or plastic stiffness, and breakage force normal with
         Table 3's means and standard deviations; seeded) and tested with the same program.
+        Every per-specimen value (F_B, s_B, F_F, s_F, W_B, k_el, k_el-pl, κ_A, the contact
+        diameter at breakage) has its statistic; `Accept: text/csv` gives the specimens,
+        one row a granule, in SI or lab units (`units`).
       requestBody:
         required: true
         content:
@@ -313,11 +316,14 @@ paths:
             schema: { $ref: "#/components/schemas/CompressionSeriesRequest" }
       responses:
         "200":
-          description: "The statistics of the series."
+          description: "The statistics of the series (JSON), or one row a granule (CSV: a header, a units row, then the specimens; an empty cell where a granule has no value)."
           content:
             application/json:
               schema: { $ref: "#/components/schemas/CompressionSeriesResponse" }
+            text/csv:
+              schema: { type: string }
         "400": { $ref: "#/components/responses/Problem" }
+        "406": { $ref: "#/components/responses/Problem" }
         "413": { $ref: "#/components/responses/Problem" }
         "415": { $ref: "#/components/responses/Problem" }
         "422": { $ref: "#/components/responses/Problem" }
@@ -2120,6 +2126,8 @@ components:
             enabled: { type: boolean, description: "default: true with a preset or a force_n" }
             force_n: { type: number, exclusiveMinimum: 0, maximum: 10000, description: "default: drawn from the preset's mean and std (Table 3), seeded" }
             seed: { type: integer, minimum: 0, default: 1 }
+            fall_time_s: { type: number, minimum: 0, maximum: 1, default: 0.002, description: "at breakage the force falls linearly from F_B to the residual force over this time, s (0: at once); the break detection sees the fall sample by sample" }
+            residual_fraction: { type: number, minimum: 0, maximum: 0.99, default: 0.02, description: "the force the fragments still carry after the fall, as a fraction of F_B; at or above 1 − drop_percent_of_peak/100 the break detection never fires and the punch runs on" }
         break_detection: { $ref: "#/components/schemas/BreakDetection" }
         program:
           type: object
@@ -2271,6 +2279,7 @@ components:
               accumulated_plastic_displacement_m: { type: number }
               reload_stiffness_n_per_m: { type: [number, "null"], description: "Eqs. 55/60: the elastic stiffness at the start of a hardening reload, ¼E*√(d Σ_{i<z} s_pl,i) (N/m); null for first cycles" }
         warnings: { type: array, items: { type: string }, description: "how the result may be wrong (absent when there is nothing to say)" }
+        results: { $ref: "#/components/schemas/SpecimenResults" }
         summary:
           type: object
           required: [max_force_n]
@@ -2326,6 +2335,7 @@ components:
           properties:
             steps: { type: array, minItems: 1, items: { $ref: "#/components/schemas/CompressionStep" } }
         include_granules: { type: boolean, default: false }
+        units: { type: string, enum: [si, lab], default: si, description: "units of the CSV of the specimens (Accept: text/csv): si, or lab (mm, µm, N, mJ, N/mm; the column names carry the unit). Lab units with a JSON answer are refused" }
     Statistic:
       type: object
       required: [mean, std, n]
@@ -2358,6 +2368,35 @@ components:
         first_cycle_equivalent_restitution: { type: [number, "null"], description: "e_eq of its first cycle (Eq. 61)" }
         first_cycle_plastic_displacement_m: { type: [number, "null"], description: "plastic displacement of its first cycle, m" }
         work_to_breakage_j: { type: [number, "null"], description: "its work to breakage, J" }
+        yield_force_n: { type: [number, "null"], description: "F_F of its model's yield point, N" }
+        yield_displacement_m: { type: [number, "null"], description: "s_F, both contacts, m" }
+        breakage_displacement_m: { type: [number, "null"], description: "s_B, both contacts, m (null: not broken)" }
+        elastic_stiffness_n_per_m: { type: [number, "null"], description: "k_el,g: twice the slope of the rig's curve just below the yield point (the granule's stiffness, Table 3), N/m" }
+        elastic_plastic_stiffness_n_per_m: { type: [number, "null"], description: "k_el-pl,g: twice the slope of the loading at 0.98 F_B, N/m" }
+        area_coefficient_at_breakage: { type: [number, "null"], description: "κ_A at 0.98 s_B (Eq. 23)" }
+        breakage_contact_diameter_m: { type: [number, "null"], description: "diameter of each contact at breakage, m" }
+        cycles: { type: array, items: { $ref: "#/components/schemas/SpecimenCycle" }, description: "e_eq and s_pl of every cycle" }
+    SpecimenCycle:
+      type: object
+      required: [equivalent_restitution, plastic_displacement_m]
+      properties:
+        equivalent_restitution: { type: number, description: "Eq. 61" }
+        plastic_displacement_m: { type: number, description: "permanent displacement added in the cycle, m" }
+    SpecimenResults:
+      type: object
+      description: "the specimen's results as a lab reports them (Table 3's columns): null where the test did not reach the value or the law has none"
+      required: [breakage_force_n, breakage_displacement_m, yield_force_n, yield_displacement_m, work_to_breakage_j, elastic_stiffness_n_per_m, elastic_plastic_stiffness_n_per_m, area_coefficient_at_breakage, breakage_contact_diameter_m, cycles]
+      properties:
+        breakage_force_n: { type: [number, "null"], description: "F_B, N" }
+        breakage_displacement_m: { type: [number, "null"], description: "s_B, both contacts, m" }
+        yield_force_n: { type: [number, "null"], description: "F_F of the model's yield point, N" }
+        yield_displacement_m: { type: [number, "null"], description: "s_F, both contacts, m" }
+        work_to_breakage_j: { type: [number, "null"], description: "W_B, J" }
+        elastic_stiffness_n_per_m: { type: [number, "null"], description: "k_el,g: twice the slope of the rig's curve just below the yield point, N/m" }
+        elastic_plastic_stiffness_n_per_m: { type: [number, "null"], description: "k_el-pl,g: twice the slope of the loading at 0.98 F_B, N/m" }
+        area_coefficient_at_breakage: { type: [number, "null"], description: "κ_A at 0.98 s_B (Eq. 23)" }
+        breakage_contact_diameter_m: { type: [number, "null"], description: "diameter of each contact at breakage, m" }
+        cycles: { type: array, items: { $ref: "#/components/schemas/SpecimenCycle" } }
     CompressionAnalysisRequest:
       examples:
         - { diameter_m: 0.0018, poisson_ratio: 0.25, curve: { displacement_m: [0.0, 1.0e-07, 2.0e-07, 3.0e-07, 4.0e-07, 5.0e-07, 6.0e-07, 7.0e-07, 8.0e-07, 9.0e-07, 1.0e-06, 1.1e-06, 1.2e-06, 1.3e-06, 1.4e-06, 1.5e-06, 1.6e-06, 1.7e-06, 1.8e-06, 1.9e-06, 2.0e-06, 2.1e-06, 2.2e-06, 2.3e-06, 2.4e-06, 2.5e-06, 2.6e-06, 2.7e-06, 2.8e-06, 2.9e-06, 3.0e-06, 3.1e-06, 3.2e-06, 3.3e-06, 3.4e-06, 3.5e-06, 3.6e-06, 3.7e-06, 3.8e-06, 3.9e-06, 4.0e-06, 4.1e-06, 4.2e-06, 4.3e-06, 4.4e-06, 4.5e-06, 4.6e-06, 4.7e-06, 4.8e-06, 4.9e-06], force_n: [0.0, 0.0316228, 0.0894427, 0.164317, 0.252982, 0.353553, 0.464758, 0.585662, 0.715542, 0.853815, 1.0, 1.15369, 1.31453, 1.48223, 1.6565, 1.83712, 2.02386, 2.21653, 2.41495, 2.61897, 2.82843, 3.04319, 3.26313, 3.48812, 3.71806, 3.95285, 4.19237, 4.43655, 4.6853, 4.93852, 5.19615, 5.45811, 5.72433, 5.99475, 6.26929, 6.5479, 6.83052, 7.11709, 7.40756, 7.70188, 8.0, 8.30187, 8.60744, 8.91667, 9.22952, 9.54594, 9.8659, 10.1894, 10.5163, 10.8466] } }

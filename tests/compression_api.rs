@@ -352,12 +352,13 @@ async fn bad_programs_are_refused_with_their_pointers() {
     assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
     assert_eq!(v["errors"][0]["field"], "/program");
     assert!(v["detail"].as_str().unwrap().contains("samples"), "{v}");
-    // an unreachable criterion ends at the rig's position limit, never a runaway
+    // a criterion past the law's validity (each contact pressed past half the radius) is
+    // refused before running, never run to the rig's position limit
     let body = json!({"material": "sodium_benzoate_coarse", "breakage": {"enabled": false}, "program": {"steps": [{"type": "load", "speed_m_per_s": 1e-3, "until": {"displacement_m": 0.01}}]}});
     let (s, v) = json_of(body).await;
-    assert_eq!(s, StatusCode::OK, "{v}");
-    assert_eq!(v["end_reason"], "position_limit");
-    assert!(v["end_detail"].as_str().unwrap().contains("half the granule diameter"));
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(v["errors"][0]["field"], "/program/steps/0/until/displacement_m");
+    assert!(v["detail"].as_str().unwrap().contains("half of the granule's"), "{v}");
 }
 
 #[tokio::test]
@@ -641,4 +642,140 @@ async fn plate_compliance_is_computed_per_material_and_plates() {
         );
     }
     assert!((steel / (0.9375 / 14.5e9 + steel) - 0.0646).abs() < 5e-4);
+}
+
+#[tokio::test]
+async fn per_specimen_results_follow_route_b_closed_forms() {
+    // γ-Al₂O₃ broken at Table 3's mean 39 N. Below the yield point the rig's curve is
+    // Hertz through (s_F, F_F): k_el,g = 2·(3/2)F_F/s_F. Beyond it Eq. 32 with p_F
+    // continuous there: F = (3/2)(F_F/s_F)·s·κ_A(s), κ_A = 1 − (1/3)(s_F/s)^{1/3} (Eq. 23),
+    // so k_el-pl,g = 2 dF/ds = (3F_F/s_F)(1 − (2/9)(s_F/s)^{1/3}) at F = 0.98 F_B
+    let fb = 39.0;
+    let body = json!({"material": "gamma_alumina", "breakage": {"force_n": fb}, "program": {"steps": [{"type": "load", "until": {"break": true}}]}});
+    let (s, v) = json_of(body).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let r = &v["results"];
+    let num = |k: &str| r[k].as_f64().unwrap_or_else(|| panic!("{k} in {r}"));
+    let (ff, sf, sb) = (
+        num("yield_force_n"),
+        num("yield_displacement_m"),
+        num("breakage_displacement_m"),
+    );
+    // the preset's yield point (Table 3: 8.5 N at 12.5 µm)
+    assert!((ff - 8.5).abs() < 1e-9 && (sf - 12.5e-6).abs() < 1e-15, "{ff} {sf}");
+    assert_eq!(num("breakage_force_n"), fb);
+    let k_el = 3.0 * ff / sf;
+    assert!((num("elastic_stiffness_n_per_m") / k_el - 1.0).abs() < 1e-5, "{r}");
+    let kappa = 1.0 - (sf / (0.98 * sb)).cbrt() / 3.0;
+    assert!((num("area_coefficient_at_breakage") - kappa).abs() < 1e-12, "{r}");
+    // Table 3: κ_A = 0.79 (route B: 0.787)
+    assert!((kappa - 0.79).abs() < 0.01, "{kappa}");
+    let force = |s: f64| 1.5 * ff / sf * s * (1.0 - (sf / s).cbrt() / 3.0);
+    let (mut lo, mut hi) = (sf, sb);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if force(mid) < 0.98 * fb { lo = mid } else { hi = mid }
+    }
+    let s98 = 0.5 * (lo + hi);
+    let k_el_pl = k_el * (1.0 - 2.0 / 9.0 * (sf / s98).cbrt());
+    assert!(
+        (num("elastic_plastic_stiffness_n_per_m") / k_el_pl - 1.0).abs() < 1e-4,
+        "{r} vs {k_el_pl}"
+    );
+    // Table 3: 1819 N/mm measured, 1750 by route B (docs: 3.8 % apart)
+    assert!((k_el_pl / 1.75e6 - 1.0).abs() < 0.01, "{k_el_pl}");
+    assert_eq!(r["cycles"].as_array().unwrap().len(), 1);
+}
+
+#[tokio::test]
+async fn a_series_reports_every_per_specimen_value_and_its_csv_in_si_or_lab_units() {
+    let req = |units: Option<&str>| {
+        let mut b = json!({"material": "gamma_alumina", "repeats": 20, "seed": 5, "include_granules": true,
+                           "program": {"steps": [{"type": "load", "speed_m_per_s": 1e-4, "until": {"break": true}}]}});
+        if let Some(u) = units {
+            b["units"] = json!(u);
+        }
+        b.to_string()
+    };
+    let (s, _, body) = post_json("/api/v1/compression/series", &req(None), "application/json").await;
+    assert_eq!(s, StatusCode::OK);
+    let v: Value = serde_json::from_slice(&body).unwrap();
+    assert_schema("CompressionSeriesResponse", &v);
+    for k in [
+        "yield_force_n",
+        "yield_displacement_m",
+        "breakage_displacement_m",
+        "elastic_stiffness_n_per_m",
+        "elastic_plastic_stiffness_n_per_m",
+        "area_coefficient_at_breakage",
+        "breakage_contact_diameter_m",
+        "work_to_breakage_j",
+    ] {
+        assert_eq!(v["statistics"][k]["n"], 20, "{k}: {}", v["statistics"]);
+    }
+    let granules = v["granules"].as_array().unwrap();
+    for g in granules {
+        let k = g["elastic_stiffness_n_per_m"].as_f64().unwrap();
+        let (ff, sf) = (
+            g["yield_force_n"].as_f64().unwrap(),
+            g["yield_displacement_m"].as_f64().unwrap(),
+        );
+        assert!((k / (3.0 * ff / sf) - 1.0).abs() < 1e-5, "{g}");
+    }
+    // the CSV of the specimens: header, units row, one row a granule, the same numbers
+    let (s, ct, body) = post_json("/api/v1/compression/series", &req(None), "text/csv").await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(ct.starts_with("text/csv"), "{ct}");
+    let text = String::from_utf8(body).unwrap();
+    let rows: Vec<Vec<&str>> = text.lines().map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 22);
+    let col = |rows: &Vec<Vec<&str>>, name: &str| {
+        rows[0]
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("{name}"))
+    };
+    let d = col(&rows, "diameter_m");
+    assert_eq!(rows[1][d], "m");
+    for (i, g) in granules.iter().enumerate() {
+        assert_eq!(
+            rows[i + 2][d].parse::<f64>().unwrap(),
+            g["diameter_m"].as_f64().unwrap()
+        );
+    }
+    // lab units: mm, µm, N, mJ, N/mm
+    let (s, _, body) = post_json("/api/v1/compression/series", &req(Some("lab")), "text/csv").await;
+    assert_eq!(s, StatusCode::OK);
+    let text = String::from_utf8(body).unwrap();
+    let lab: Vec<Vec<&str>> = text.lines().map(|l| l.split(',').collect()).collect();
+    let (d, w, sb, k) = (
+        col(&lab, "diameter_mm"),
+        col(&lab, "work_to_breakage_mj"),
+        col(&lab, "breakage_displacement_um"),
+        col(&lab, "elastic_stiffness_n_per_mm"),
+    );
+    assert_eq!(
+        (lab[1][d], lab[1][w], lab[1][sb], lab[1][k]),
+        ("mm", "mJ", "µm", "N/mm")
+    );
+    for (i, g) in granules.iter().enumerate() {
+        let close = |cell: &str, si: &Value, factor: f64| {
+            let x: f64 = cell.parse().unwrap();
+            assert!(
+                (x / (si.as_f64().unwrap() * factor) - 1.0).abs() < 1e-12,
+                "{cell} vs {si}"
+            );
+        };
+        close(lab[i + 2][d], &g["diameter_m"], 1e3);
+        close(lab[i + 2][w], &g["work_to_breakage_j"], 1e3);
+        close(lab[i + 2][sb], &g["breakage_displacement_m"], 1e6);
+        close(lab[i + 2][k], &g["elastic_stiffness_n_per_m"], 1e-3);
+    }
+    // lab units in JSON, or an unknown unit system, are refused at /units
+    let (s, _, body) = post_json("/api/v1/compression/series", &req(Some("lab")), "application/json").await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    let v: Value = serde_json::from_slice(&body).unwrap();
+    assert_eq!(error_fields(&v), ["/units"]);
+    let (s, _, _) = post_json("/api/v1/compression/series", &req(Some("imperial")), "text/csv").await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
 }

@@ -119,6 +119,8 @@ pub struct SeriesRequest {
     pub program: Value,
     /// Return every granule's results too.
     pub include_granules: Option<bool>,
+    /// Units of the CSV of the specimens: `si` (default) or `lab` (mm, µm, N, mJ, N/mm).
+    pub units: Option<String>,
 }
 
 /// Breakage of a series.

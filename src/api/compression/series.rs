@@ -6,18 +6,25 @@ use super::super::AppState;
 use super::super::error::{ApiError, FieldError};
 use super::super::impact_request::merged;
 use super::super::json::ApiJson;
+use super::super::negotiate::{Format, negotiate};
 use super::request::{SeriesRequest, series_spec};
+use super::test::{CSV, with_type};
 use crate::rigs::compression::series::series;
 use crate::rigs::compression::series_plan::plan_series;
+use crate::rigs::compression::series_table::{lab_units, series_table, table_csv};
 use axum::extract::State;
+use axum::http::HeaderMap;
 use axum::response::{IntoResponse, Response};
 use serde_json::{Value, json};
 
 /// `POST /api/v1/compression/series`.
 pub async fn post_series(
     State(state): State<AppState>,
+    headers: HeaderMap,
     ApiJson(req): ApiJson<SeriesRequest>,
 ) -> Result<Response, ApiError> {
+    let format = negotiate(&headers, &[Format::Json, Format::Csv])?;
+    let lab = lab_units(req.units.as_deref(), format == Format::Csv).map_err(|m| ApiError::field("/units", m))?;
     let mut errors: Vec<FieldError> = Vec::new();
     let spec = series_spec(&req, &mut errors);
     let plan = plan_series(&spec).map_err(|ps| merged(ps, &errors))?;
@@ -44,6 +51,9 @@ pub async fn post_series(
         .await?;
     if result.repeats < plan.repeats {
         return Err(super::super::compute::over_budget(state.pool.budget));
+    }
+    if format == Format::Csv {
+        return Ok(with_type(table_csv(&series_table(&result.granules, lab)), CSV));
     }
     let statistics: serde_json::Map<String, Value> = result
         .statistics

@@ -14,6 +14,7 @@ use super::view::{ReportLine, hardening_json};
 use crate::charts::{CURVE_CHART_PX, MICRO, Series, line_chart_svg};
 use crate::math::readable;
 use crate::rigs::compression::plan::{CompressionEcho, CompressionPlan, plan};
+use crate::rigs::compression::specimen_results::{SpecimenResults, specimen_results};
 use crate::rigs::compression::{CompressionResult, EndReason, run};
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
@@ -26,6 +27,7 @@ use serde_json::{Value, json};
 struct CompressionResponse<'a> {
     #[serde(flatten)]
     result: &'a CompressionResult,
+    results: SpecimenResults,
     model_report: Vec<ReportLine>,
     model: Value,
     solver: Value,
@@ -100,7 +102,11 @@ fn chart(r: &CompressionResult, model: &Value, which: &str) -> String {
     line_chart_svg(&title, xl, "force, N", &[Series::new("force", pts)], false, false, w, h)
 }
 
-fn with_type(body: impl IntoResponse, content_type: &'static str) -> Response {
+/// The content type of CSV answers.
+pub const CSV: &str = "text/csv; charset=utf-8";
+
+/// A body with its content type.
+pub fn with_type(body: impl IntoResponse, content_type: &'static str) -> Response {
     let mut r = body.into_response();
     r.headers_mut()
         .insert(header::CONTENT_TYPE, HeaderValue::from_static(content_type));
@@ -126,6 +132,7 @@ fn json_body(result: &CompressionResult, plan: &CompressionPlan, svg: bool) -> R
     });
     let body = CompressionResponse {
         result,
+        results: specimen_results(&plan.specimen, result),
         model_report: plan.report.iter().map(ReportLine::from).collect(),
         solver: json!({"wall_time_s": result.wall_time_s, "samples": result.samples, "method": "quasi-static force equilibrium at every sample"}),
         model,

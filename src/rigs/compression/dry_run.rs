@@ -187,7 +187,7 @@ impl DryRun<'_> {
                     es,
                     "until/displacement_m",
                     format!(
-                        "a displacement of {} m is more than half the granule diameter ({} m){at}: each contact would be pressed past {MAX_STRAIN} of the granule radius, beyond the {} law's validity (small strain: warned above s/R = 0.05, refused above {MAX_STRAIN}); ask for at most {} m",
+                        "a displacement of {} m is more than half of the granule's {} m diameter{at}: each contact would be pressed past {MAX_STRAIN} of the granule radius, beyond the {} law's validity (small strain: warned above s/R = 0.05, refused above {MAX_STRAIN}); ask for at most {} m",
                         readable(d),
                         readable(sp.diameter),
                         sp.law.name(),

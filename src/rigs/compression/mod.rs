@@ -24,7 +24,9 @@ pub mod result;
 pub mod run;
 pub mod series;
 pub mod series_plan;
+pub mod series_table;
 pub mod spec;
+pub mod specimen_results;
 
 pub use machine::{Breakage, Machine};
 pub use program::{Control, Pretest, Program, Step, Until};

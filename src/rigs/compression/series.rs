@@ -7,6 +7,7 @@ use super::machine::{Breakage, Machine, standard_normal};
 use super::program::ExecutedStep;
 use super::result::{CompressionResult, EndReason};
 use super::run::{Specimen, run};
+use super::specimen_results::{CycleResult, specimen_results};
 use crate::contact::AnyLaw;
 use crate::contact::geometry::sphere_mass;
 use crate::materials::Material;
@@ -66,6 +67,22 @@ pub struct GranuleResult {
     pub first_cycle_plastic_displacement_m: Option<Real>,
     /// Its work to breakage, J.
     pub work_to_breakage_j: Option<Real>,
+    /// F_F of its model's yield point, N.
+    pub yield_force_n: Option<Real>,
+    /// s_F (both contacts), m.
+    pub yield_displacement_m: Option<Real>,
+    /// s_B (both contacts), m (None: not broken).
+    pub breakage_displacement_m: Option<Real>,
+    /// k_el,g at the yield point, N/m.
+    pub elastic_stiffness_n_per_m: Option<Real>,
+    /// k_el-pl,g at 0.98 F_B, N/m.
+    pub elastic_plastic_stiffness_n_per_m: Option<Real>,
+    /// κ_A at 0.98 s_B (Eq. 23).
+    pub area_coefficient_at_breakage: Option<Real>,
+    /// Diameter of each contact at breakage, m.
+    pub breakage_contact_diameter_m: Option<Real>,
+    /// e_eq and s_pl of every cycle.
+    pub cycles: Vec<CycleResult>,
 }
 
 /// A drawn value, normal with mean and std, at least 5 % of the mean.
@@ -145,6 +162,7 @@ pub fn series(
             ..*machine
         };
         let r: CompressionResult = run(&spec, None, steps, &m, &b, deadline);
+        let sr = specimen_results(&spec, &r);
         granules.push(GranuleResult {
             index: i + 1,
             diameter_m: spec.diameter,
@@ -154,6 +172,14 @@ pub fn series(
             first_cycle_equivalent_restitution: r.cycles.first().map(|c| c.equivalent_restitution),
             first_cycle_plastic_displacement_m: r.cycles.first().map(|c| c.plastic_displacement_m),
             work_to_breakage_j: r.summary.work_to_breakage_j,
+            yield_force_n: sr.yield_force_n,
+            yield_displacement_m: sr.yield_displacement_m,
+            breakage_displacement_m: sr.breakage_displacement_m,
+            elastic_stiffness_n_per_m: sr.elastic_stiffness_n_per_m,
+            elastic_plastic_stiffness_n_per_m: sr.elastic_plastic_stiffness_n_per_m,
+            area_coefficient_at_breakage: sr.area_coefficient_at_breakage,
+            breakage_contact_diameter_m: sr.breakage_contact_diameter_m,
+            cycles: sr.cycles,
         });
     }
     let pick =
@@ -174,6 +200,19 @@ pub fn series(
             "first_cycle_plastic_displacement_m",
             pick(&|g| g.first_cycle_plastic_displacement_m),
         ),
+        ("yield_force_n", pick(&|g| g.yield_force_n)),
+        ("yield_displacement_m", pick(&|g| g.yield_displacement_m)),
+        ("breakage_displacement_m", pick(&|g| g.breakage_displacement_m)),
+        ("elastic_stiffness_n_per_m", pick(&|g| g.elastic_stiffness_n_per_m)),
+        (
+            "elastic_plastic_stiffness_n_per_m",
+            pick(&|g| g.elastic_plastic_stiffness_n_per_m),
+        ),
+        (
+            "area_coefficient_at_breakage",
+            pick(&|g| g.area_coefficient_at_breakage),
+        ),
+        ("breakage_contact_diameter_m", pick(&|g| g.breakage_contact_diameter_m)),
     ];
     SeriesResult {
         repeats: granules.len(),
