@@ -2142,6 +2142,7 @@ components:
                 trigger_force_n: { type: number, exclusiveMinimum: 0, maximum: 100 }
             steps: { type: array, minItems: 1, items: { $ref: "#/components/schemas/CompressionStep" } }
         svg: { type: boolean, default: false }
+        granule: { type: string, enum: [drawn, mean], default: drawn, description: "which granule of the preset: drawn (its breakage force drawn from Table 3's mean and std, seeded by breakage.seed) or mean (the preset's mean breakage force; refused beside breakage.force_n). model.breakage_force_z says which granule the test is: (F_B − mean)/std" }
         cyclic_hardening:
           type: object
           additionalProperties: false

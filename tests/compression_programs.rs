@@ -445,3 +445,34 @@ async fn breakage_falls_to_a_residual_force_so_the_detection_settings_matter() {
     let waited = events(&v, "break_detected").unwrap() - events(&v, "break").unwrap();
     assert!((waited - 2e-3).abs() < 1e-9, "{waited}");
 }
+
+#[tokio::test]
+async fn a_test_says_which_granule_it_is_and_offers_the_mean_one() {
+    // defect 10: the drawn breakage force with its z-score against Table 3's mean and std
+    let m = granulab::materials::library().get("gamma_alumina").unwrap();
+    let (mean, std) = (m.breakage_force.value, m.breakage_force.std.unwrap());
+    let steps = json!([{"type": "load", "until": {"break": true}}]);
+    let (s, v) = compress(json!({"material": "gamma_alumina", "program": {"steps": steps}})).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let fb = v["model"]["breakage_force_n"].as_f64().unwrap();
+    let z = v["model"]["breakage_force_z"].as_f64().unwrap();
+    assert!((z - (fb - mean) / std).abs() < 1e-12, "{z}");
+    // the mean granule: F_B is Table 3's mean, z = 0
+    let (s, v) = compress(json!({"material": "gamma_alumina", "granule": "mean", "program": {"steps": steps}})).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["model"]["breakage_force_n"].as_f64().unwrap(), mean);
+    assert_eq!(v["model"]["breakage_force_z"].as_f64().unwrap(), 0.0);
+    assert!((v["summary"]["breakage_force_n"].as_f64().unwrap() - mean).abs() < 1e-12);
+    // an unknown granule, or the mean one beside a given force, is refused at /granule
+    let m = refused(
+        json!({"material": "gamma_alumina", "granule": "median", "program": {"steps": steps}}),
+        "/granule",
+    )
+    .await;
+    assert!(m.contains("drawn") && m.contains("mean"), "{m}");
+    refused(
+        json!({"material": "gamma_alumina", "granule": "mean", "breakage": {"force_n": 30}, "program": {"steps": steps}}),
+        "/granule",
+    )
+    .await;
+}

@@ -96,6 +96,8 @@ pub struct CompressionRequest {
     pub svg: Option<bool>,
     /// Cyclic hardening (Eqs. 54–60).
     pub cyclic_hardening: Option<HardeningSpec>,
+    /// Which granule of the preset: `drawn` (default) or `mean`.
+    pub granule: Option<String>,
 }
 
 /// The request of a series.
@@ -188,6 +190,7 @@ pub fn compression_spec(req: &CompressionRequest, errors: &mut Vec<FieldError>) 
             enabled: b.enabled,
             force: b.force_n,
             seed: b.seed,
+            granule: req.granule.clone(),
             fall_time: b.fall_time_s,
             residual_fraction: b.residual_fraction,
         },

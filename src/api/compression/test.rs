@@ -54,6 +54,7 @@ fn model_json(e: &CompressionEcho) -> Value {
         "diameter_m": e.diameter,
         "density_kg_m3": e.density,
         "breakage_force_n": e.breakage.force,
+        "breakage_force_z": e.breakage_force_z,
         "breakage_fall_time_s": e.breakage.fall_time,
         "breakage_residual_fraction": e.breakage.residual_fraction,
         "sampling_hz": m.sampling_hz,

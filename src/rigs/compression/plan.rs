@@ -60,6 +60,8 @@ pub struct CompressionEcho {
     pub breakage: Breakage,
     /// Cyclic hardening.
     pub hardening: HardeningReport,
+    /// Which granule the test is: (F_B − mean)/std of the preset's breakage force (Table 3).
+    pub breakage_force_z: Option<Real>,
 }
 
 /// The words for the plates.
@@ -159,6 +161,10 @@ fn echo(
         machine,
         breakage,
         hardening,
+        breakage_force_z: g.preset.zip(breakage.force).and_then(|(m, f)| {
+            let s = m.breakage_force.std.filter(|s| *s > 0.0)?;
+            Some((f - m.breakage_force.value) / s)
+        }),
     }
 }
 
@@ -172,7 +178,7 @@ pub fn expand(program: &Program, p: &mut Problems) -> Vec<ExecutedStep> {
 
 /// Whether the granule can break: as asked, else when a force is given or a preset has one.
 fn enabled(spec: &CompressionSpec, preset: Option<&Material>) -> bool {
-    let b = spec.breakage;
+    let b = &spec.breakage;
     b.enabled.unwrap_or(b.force.is_some() || preset.is_some())
 }
 
@@ -182,11 +188,16 @@ fn breakage_force(spec: &CompressionSpec, preset: Option<&Material>) -> Result<O
     if !enabled(spec, preset) {
         return Ok(None);
     }
-    let b = spec.breakage;
+    let b = &spec.breakage;
     let seed = b.seed.unwrap_or(super::spec::DEFAULT_SEED);
+    let mean = mean_granule(b)?;
     let drawn = preset.map(|m| {
         let f = &m.breakage_force;
-        draw_breakage_force(f.value, f.std.unwrap_or(0.0), seed)
+        if mean {
+            f.value
+        } else {
+            draw_breakage_force(f.value, f.std.unwrap_or(0.0), seed)
+        }
     });
     match b.force.or(drawn) {
         Some(f) => Ok(Some(f)),
@@ -194,6 +205,23 @@ fn breakage_force(spec: &CompressionSpec, preset: Option<&Material>) -> Result<O
             "breakage/force_n",
             "is required for breakage without a material preset",
         )]),
+    }
+}
+
+/// Whether the test is of the preset's mean granule (`granule: mean`): its breakage force
+/// the preset's mean instead of a draw.
+fn mean_granule(b: &super::spec::BreakageSpec) -> Result<bool, Vec<FieldProblem>> {
+    let problem = |m: String| Err(vec![FieldProblem::at("granule", m)]);
+    match b.granule.as_deref() {
+        None | Some("drawn") => Ok(false),
+        Some("mean") if b.force.is_some() => problem(
+            "the mean granule takes the preset's mean breakage force, but breakage.force_n is given: send one of them"
+                .into(),
+        ),
+        Some("mean") => Ok(true),
+        Some(o) => problem(format!(
+            "{o:?} is not a granule: drawn (the breakage force drawn from the preset's spread, seeded by breakage.seed) or mean (the preset's mean granule)"
+        )),
     }
 }
 

@@ -52,7 +52,7 @@ pub struct MachineSpec {
 }
 
 /// Breakage as asked.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct BreakageSpec {
     /// Whether the granule can break (default: when the preset has F_B or a force is given).
     pub enabled: Option<bool>,
@@ -60,6 +60,8 @@ pub struct BreakageSpec {
     pub force: Option<Real>,
     /// Seed of the draw.
     pub seed: Option<u64>,
+    /// Which granule of the preset: `drawn` (default: F_B drawn, seeded) or `mean`.
+    pub granule: Option<String>,
     /// Fall time of the force at breakage, s.
     pub fall_time: Option<Real>,
     /// Residual force after breakage, fraction of F_B.
