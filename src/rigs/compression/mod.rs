@@ -12,6 +12,7 @@
 
 pub mod analysis;
 pub mod creep;
+pub mod dry_run;
 pub mod fit;
 pub mod hardening;
 pub mod hardening_spec;
@@ -23,7 +24,9 @@ pub mod result;
 pub mod run;
 pub mod series;
 pub mod series_plan;
+pub mod series_table;
 pub mod spec;
+pub mod specimen_results;
 
 pub use machine::{Breakage, Machine};
 pub use program::{Control, Pretest, Program, Step, Until};

@@ -3,11 +3,14 @@
 //! the breakage policy, the program expanded and sized against the budget, the model
 //! report and the echo of what will run.
 
+use super::dry_run::DryRun;
 use super::hardening_spec::HardeningReport;
 use super::machine::draw_breakage_force;
 use super::program::{ExecutedStep, Program, Step, Until};
 use super::run::{MAX_SAMPLES, estimate_pretest_steps, estimate_samples_breaking};
-use super::spec::{CompressionSpec, DENSITY_WITHOUT_PRESET_KG_M3, MAX_BREAKAGE_FORCE_N, MAX_DIAMETER_M};
+use super::spec::{
+    CompressionSpec, DENSITY_WITHOUT_PRESET_KG_M3, MAX_BREAKAGE_FORCE_N, MAX_DIAMETER_M, MAX_FALL_TIME_S,
+};
 use super::{Breakage, Machine, Specimen};
 use crate::contact::AnyLaw;
 use crate::contact::field_problem::{FieldProblem, Problems};
@@ -57,6 +60,8 @@ pub struct CompressionEcho {
     pub breakage: Breakage,
     /// Cyclic hardening.
     pub hardening: HardeningReport,
+    /// Which granule the test is: (F_B − mean)/std of the preset's breakage force (Table 3).
+    pub breakage_force_z: Option<Real>,
 }
 
 /// The words for the plates.
@@ -83,6 +88,12 @@ pub fn plan(spec: &CompressionSpec) -> Result<CompressionPlan, Vec<FieldProblem>
     if let Some(f) = spec.breakage.force {
         p.range("breakage/force_n", f, 0.0, MAX_BREAKAGE_FORCE_N, true);
     }
+    let fall_time = (spec.breakage.fall_time).map_or(detection.fall_time, |t| {
+        p.range("breakage/fall_time_s", t, 0.0, MAX_FALL_TIME_S, false)
+    });
+    let residual_fraction = (spec.breakage.residual_fraction).map_or(detection.residual_fraction, |r| {
+        p.range("breakage/residual_fraction", r, 0.0, 0.99, false)
+    });
     let steps = expand(&spec.program, &mut p);
     if !p.0.is_empty() || spec.granule.law == LawSpec::Unreadable {
         return Err(p.0);
@@ -91,6 +102,8 @@ pub fn plan(spec: &CompressionSpec) -> Result<CompressionPlan, Vec<FieldProblem>
     let d = g.granule.diameter;
     let breakage = Breakage {
         force: breakage_force(spec, g.preset)?,
+        fall_time,
+        residual_fraction,
         ..detection
     };
     let first_force = force_criteria(&spec.program.steps, "").first().map(|c| c.1);
@@ -103,6 +116,14 @@ pub fn plan(spec: &CompressionSpec) -> Result<CompressionPlan, Vec<FieldProblem>
         mass: sphere_mass(d, g.granule.density),
         hardening,
     };
+    let dry = DryRun {
+        breakage_on: breakage.force.is_some(),
+        breakage_force: breakage.force,
+        specimen: Some(&specimen),
+        trigger_force: spec.program.pretest.map(|p| p.trigger_force),
+    };
+    dry.check(&steps)
+        .map_err(|e| vec![FieldProblem::at(&e.field_path(), e.message)])?;
     within_budget(&specimen, &spec.program, &steps, &machine, &breakage).map_err(|e| vec![e])?;
     if !enabled(spec, g.preset) {
         above_breakage(&spec.program, g.preset).map_err(|e| vec![e])?;
@@ -140,6 +161,10 @@ fn echo(
         machine,
         breakage,
         hardening,
+        breakage_force_z: g.preset.zip(breakage.force).and_then(|(m, f)| {
+            let s = m.breakage_force.std.filter(|s| *s > 0.0)?;
+            Some((f - m.breakage_force.value) / s)
+        }),
     }
 }
 
@@ -153,7 +178,7 @@ pub fn expand(program: &Program, p: &mut Problems) -> Vec<ExecutedStep> {
 
 /// Whether the granule can break: as asked, else when a force is given or a preset has one.
 fn enabled(spec: &CompressionSpec, preset: Option<&Material>) -> bool {
-    let b = spec.breakage;
+    let b = &spec.breakage;
     b.enabled.unwrap_or(b.force.is_some() || preset.is_some())
 }
 
@@ -163,11 +188,16 @@ fn breakage_force(spec: &CompressionSpec, preset: Option<&Material>) -> Result<O
     if !enabled(spec, preset) {
         return Ok(None);
     }
-    let b = spec.breakage;
+    let b = &spec.breakage;
     let seed = b.seed.unwrap_or(super::spec::DEFAULT_SEED);
+    let mean = mean_granule(b)?;
     let drawn = preset.map(|m| {
         let f = &m.breakage_force;
-        draw_breakage_force(f.value, f.std.unwrap_or(0.0), seed)
+        if mean {
+            f.value
+        } else {
+            draw_breakage_force(f.value, f.std.unwrap_or(0.0), seed)
+        }
     });
     match b.force.or(drawn) {
         Some(f) => Ok(Some(f)),
@@ -175,6 +205,23 @@ fn breakage_force(spec: &CompressionSpec, preset: Option<&Material>) -> Result<O
             "breakage/force_n",
             "is required for breakage without a material preset",
         )]),
+    }
+}
+
+/// Whether the test is of the preset's mean granule (`granule: mean`): its breakage force
+/// the preset's mean instead of a draw.
+fn mean_granule(b: &super::spec::BreakageSpec) -> Result<bool, Vec<FieldProblem>> {
+    let problem = |m: String| Err(vec![FieldProblem::at("granule", m)]);
+    match b.granule.as_deref() {
+        None | Some("drawn") => Ok(false),
+        Some("mean") if b.force.is_some() => problem(
+            "the mean granule takes the preset's mean breakage force, but breakage.force_n is given: send one of them"
+                .into(),
+        ),
+        Some("mean") => Ok(true),
+        Some(o) => problem(format!(
+            "{o:?} is not a granule: drawn (the breakage force drawn from the preset's spread, seeded by breakage.seed) or mean (the preset's mean granule)"
+        )),
     }
 }
 
