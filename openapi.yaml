@@ -728,7 +728,7 @@ components:
             target_row_px: { type: number, minimum: 0 }
         exposure_s: { type: number, minimum: 0, maximum: 1, description: "at most 1/fps; motion blur v·t_exp (default: 1e-5 s, or one frame period 1/fps when that is shorter)" }
         noise: { type: number, minimum: 0, maximum: 50, default: 2, description: "sensor noise, grey levels (of 255)" }
-        seed: { type: integer, minimum: 0, default: 1 }
+        seed: { type: integer, minimum: 0, maximum: 18446744073709551615, default: 1, description: "a whole number 0 to 2^64 − 1" }
         marker: { type: boolean, default: true, description: "a darker spot on the granule to measure its rotation (Fig. 35)" }
         fit_frames: { type: integer, minimum: 4, maximum: 1000, description: "frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at 4000 fps)" }
         frames_around_impact: { type: integer, minimum: 4, maximum: 2500, description: "film only this many frames on each side of the impact (default: every frame in the field of view)" }
@@ -799,7 +799,7 @@ components:
           type: object
           additionalProperties: false
           properties:
-            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto }
+            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto, description: "energy_quadrature solves the contact from its energy balance: only normal impacts (no inclination, spin or tangential friction) of rate-independent laws with a closed-form loading work, whose loading work reaches the impact energy and whose force at the maximum overlap exceeds the weight; other scenes are refused at solver/method (\"energy_quadrature cannot solve this scene\", with the reason): use auto" }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         trajectory_points: { type: integer, minimum: 0, maximum: 10000, default: 200 }
         frames: { type: boolean, default: true, description: "include the frame table" }
@@ -871,11 +871,11 @@ components:
           type: object
           additionalProperties: false
           properties:
-            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto }
+            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto, description: "energy_quadrature solves the contact from its energy balance: only normal impacts (no inclination, spin or tangential friction) of rate-independent laws with a closed-form loading work, whose loading work reaches the impact energy and whose force at the maximum overlap exceeds the weight; other scenes are refused at solver/method (\"energy_quadrature cannot solve this scene\", with the reason): use auto" }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         valid_drops: { type: integer, minimum: 1, maximum: 5000, default: 50 }
         max_drops: { type: integer, minimum: 1, maximum: 5000, description: "default 20 × valid_drops (at most 5000); at least valid_drops" }
-        seed: { type: integer, minimum: 0, default: 1 }
+        seed: { type: integer, minimum: 0, maximum: 18446744073709551615, default: 1, description: "a whole number 0 to 2^64 − 1" }
         max_rebound_angle_deg: { type: number, exclusiveMinimum: 0, maximum: 90, default: 8 }
         include_drops: { type: boolean, default: false }
         variability:
@@ -907,16 +907,16 @@ components:
         diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10 }
         density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
         law: { $ref: "#/components/schemas/Law" }
-        target: { $ref: "#/components/schemas/Target" }
+        target: { $ref: "#/components/schemas/WallTarget" }
         code: { type: string, enum: [lammps, liggghts, yade] }
         model: { type: string, enum: [hertz_tsuji, hertz_viscoelastic, hooke, hertz, thornton_ning, hooke_hysteresis, viscoelastic, hertz_mindlin], description: "lammps: hertz_tsuji, hertz_viscoelastic, hooke; liggghts: hertz, hooke, thornton_ning, hooke_hysteresis; yade: viscoelastic, hertz_mindlin" }
         velocities_m_per_s:
           type: array
           minItems: 1
           maxItems: 50
-          items: { type: number, exclusiveMinimum: 0, maximum: 100 }
-          description: "the velocity range of the user's simulation, m/s; the inputs are fitted over all of them (fit: range) in any order; a velocity whose impact energy ½mv² is not a positive number in double precision (it underflows to 0 J) is refused at its index"
-        check_velocity_m_per_s: { type: number, exclusiveMinimum: 0, maximum: 100, description: "the check input's velocity, one of velocities_m_per_s (default: the slowest); with fit: check_velocity the inputs are fitted exactly there" }
+          items: { type: number, minimum: 0.001, maximum: 100 }
+          description: "the velocity range of the user's simulation, m/s, each 1 mm/s to 100 m/s (slower contacts are resting ones, not impacts); the inputs are fitted over all of them (fit: range) in any order"
+        check_velocity_m_per_s: { type: number, minimum: 0.001, maximum: 100, description: "the check input's velocity, one of velocities_m_per_s (default: the slowest); with fit: check_velocity the inputs are fitted exactly there" }
         fit: { type: string, enum: [range, check_velocity], default: range, description: "range: least squares of the relative errors of e and t_c at every velocity, all weighted equally; check_velocity: exact at the check velocity" }
         poisson_ratio: { type: number, minimum: 0, maximum: 0.4999, description: "ν1 for the codes' Hertz models (default: the preset's assumed ν1, else 0.25)" }
         measured_restitution: { type: number, exclusiveMinimum: 0, maximum: 1, description: "a restitution measured on the free-fall rig (the drop analysis's e_n), used at every velocity instead of the law's; the law still gives contact time and peak force" }
@@ -1120,7 +1120,7 @@ components:
           type: object
           additionalProperties: false
           properties:
-            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto }
+            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto, description: "energy_quadrature solves the contact from its energy balance: only normal impacts (no inclination, spin or tangential friction) of rate-independent laws with a closed-form loading work, whose loading work reaches the impact energy and whose force at the maximum overlap exceeds the weight; other scenes are refused at solver/method (\"energy_quadrature cannot solve this scene\", with the reason): use auto" }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         sweep:
           type: object
@@ -1200,7 +1200,7 @@ components:
           type: object
           additionalProperties: false
           properties:
-            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto }
+            method: { type: string, enum: [auto, energy_quadrature, dopri5, dop853], default: auto, description: "energy_quadrature solves the contact from its energy balance: only normal impacts (no inclination, spin or tangential friction) of rate-independent laws with a closed-form loading work, whose loading work reaches the impact energy and whose force at the maximum overlap exceeds the weight; other scenes are refused at solver/method (\"energy_quadrature cannot solve this scene\", with the reason): use auto" }
             rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8 }
         frames_png:
           type: object
@@ -1946,6 +1946,17 @@ components:
             poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
             density_kg_m3: { type: number, exclusiveMinimum: 1, maximum: 30000 }
             diameter_m: { type: number, exclusiveMinimum: 1.0e-6, maximum: 10 }
+    WallTarget:
+      description: "The wall of a granule–wall contact (the DEM export calibrates those only): steel, rigid, or an elastic wall; a second granule (diameter_m, density_kg_m3) is refused."
+      oneOf:
+        - { type: string, enum: [steel, rigid], default: steel, description: "steel (the default): the rig's plate (E = 210 GPa, ν = 0.25); rigid: E2 → ∞" }
+        - type: object
+          additionalProperties: false
+          required: [youngs_modulus_pa, poisson_ratio]
+          description: "An elastic wall (Eq. 4)."
+          properties:
+            youngs_modulus_pa: { type: number, exclusiveMinimum: 0, maximum: 1.0e+13 }
+            poisson_ratio: { type: number, minimum: 0, maximum: 0.4999 }
     Solver:
       type: object
       additionalProperties: false
@@ -1954,7 +1965,7 @@ components:
           type: string
           enum: [auto, energy_quadrature, euler, symplectic_euler, verlet, rk4, dopri5, dop853, implicit_midpoint]
           default: auto
-          description: "auto: energy_quadrature for normal impacts of rate-independent laws, dop853 otherwise (solver.method and solver.method_reason say which ran). Options a method does not use are answered with a warning in solver.warnings."
+          description: "auto: energy_quadrature for normal impacts of rate-independent laws, dop853 otherwise (solver.method and solver.method_reason say which ran). energy_quadrature solves the contact from its energy balance: only normal impacts (no inclination, spin or tangential friction) of rate-independent laws with a closed-form loading work, whose loading work reaches the impact energy and whose force at the maximum overlap exceeds the weight; other scenes are refused at solver/method (\"energy_quadrature cannot solve this scene\", with the reason): use auto. Options a method does not use are answered with a warning in solver.warnings."
         rtol: { type: number, minimum: 1.0e-14, maximum: 0.1, default: 1.0e-8, description: "target relative accuracy of e and t_c (adaptive methods and auto)" }
         dt_s: { type: number, exclusiveMinimum: 0, maximum: 1, description: "fixed step, s (fixed-step methods; default: estimated contact time / 100); refused beyond the stability bound unless on_unstable = run, and beyond 2e6 steps" }
         events: { type: boolean, default: true, description: "fixed-step methods: locate events and restart the step there" }
@@ -2115,9 +2126,9 @@ components:
           type: object
           additionalProperties: false
           properties:
-            enabled: { type: boolean, description: "default: true with a preset or a force_n" }
+            enabled: { type: boolean, description: "default: true with a preset or a force_n. With breakage off and a preset, a force criterion of the program above the preset's breakage force (its mean + 3 standard deviations, Table 3) is refused at that criterion: the granule would have broken before it" }
             force_n: { type: number, exclusiveMinimum: 0, maximum: 10000, description: "default: drawn from the preset's mean and std (Table 3), seeded" }
-            seed: { type: integer, minimum: 0, default: 1 }
+            seed: { type: integer, minimum: 0, maximum: 18446744073709551615, default: 1, description: "a whole number 0 to 2^64 − 1" }
         break_detection: { $ref: "#/components/schemas/BreakDetection" }
         program:
           type: object
@@ -2126,6 +2137,7 @@ components:
           properties:
             pretest:
               type: object
+              additionalProperties: false
               required: [speed_m_per_s, trigger_force_n]
               properties:
                 speed_m_per_s: { type: number, minimum: 1.0e-9, maximum: 0.01 }
@@ -2152,7 +2164,7 @@ components:
         frame_stiffness_n_per_m: { type: number, minimum: 1, maximum: 1.0e+12, description: "the load frame's stiffness in series with the granule, N/m (testing machines: about 1e5 to 1e9)" }
         force_noise_n: { type: number, minimum: 0, maximum: 100, default: 0 }
         force_resolution_n: { type: number, minimum: 0, maximum: 10, default: 0 }
-        seed: { type: integer, minimum: 0, default: 1 }
+        seed: { type: integer, minimum: 0, maximum: 18446744073709551615, default: 1, description: "a whole number 0 to 2^64 − 1" }
     BreakDetection:
       description: "breakage is detected when the force falls by drop_percent_of_peak % of its peak, once it has exceeded activation_force_n"
       type: object
@@ -2308,7 +2320,7 @@ components:
       properties:
         material: { type: string, enum: [gamma_alumina, zeolite_4a, zeolite_13x, sodium_benzoate_fine, sodium_benzoate_coarse, zeolite_13x_table6] }
         repeats: { type: integer, minimum: 1, maximum: 1000, default: 100 }
-        seed: { type: integer, minimum: 0, default: 1 }
+        seed: { type: integer, minimum: 0, maximum: 18446744073709551615, default: 1, description: "a whole number 0 to 2^64 − 1" }
         machine: { $ref: "#/components/schemas/Machine" }
         breakage:
           type: object

@@ -47,6 +47,10 @@ STATED_RULES = [
      r"is not a positive number in double precision"),
     ("a law's parameter the preset has no value for is required",
      r"is required for this law \(the preset has no value for it\)"),
+    ("solver.method energy_quadrature: normal impacts of rate-independent laws whose energy balance"
+     " has a maximum overlap", r"energy_quadrature cannot solve this scene"),
+    ("breakage off with a preset: a force criterion above its breakage force (mean + 3σ)",
+     r"is above the breakage force of this material"),
 ]
 # Routes whose refusals read the content of a measured curve or film (stated in the spec:
 # a curve that is not a compression test, a film that is not readable or shows no granule).
@@ -79,6 +83,10 @@ def positive_data_served_or_refused_by_a_stated_rule(ctx, response, case):
         return None
     status = response.status_code
     if 200 <= status < 300 or status == 503:
+        return None
+    # a resource named in the path that does not exist (schemathesis's own
+    # positive_data_acceptance admits 404 too)
+    if status == 404 and "{" in case.operation.path:
         return None
     if status == 422:
         try:

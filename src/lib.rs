@@ -14,6 +14,7 @@
 //! * [`charts`] — SVG charts of results;
 //! * [`api`] — the HTTP service: parse, call, serialize, map errors to JSON pointers;
 //! * [`serve`] — the server around the router: connection limits, timeouts, shutdown;
+//! * [`split_fields`] — serde plumbing of the API: one map read as two typed structs;
 //! * [`reproduction`] — the paper reproduced number by number, each row a request to the
 //!   API.
 
@@ -32,3 +33,4 @@ pub mod reproduction;
 pub mod rigs;
 pub mod serve;
 pub mod spelling;
+pub mod split_fields;

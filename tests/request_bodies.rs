@@ -334,3 +334,85 @@ async fn the_analysis_never_answers_a_negative_modulus() {
         "{v}"
     );
 }
+
+/// The routes whose body extends another route's request (a drop series, sweep and
+/// frames extend a drop; the DEM export an impact), each read straight into its two typed
+/// requests: a key twice at its pointer, an unknown key named with the fields of the
+/// part it fell to, and a seed or count written as a whole double up to 2^64 counted
+/// (the old reading through a tree took whole numbers only up to 2^53).
+#[tokio::test]
+async fn extended_bodies_keep_pointers_duplicates_and_whole_numbers() {
+    let json = |b: &str| b.as_bytes().to_vec();
+    let cases = [
+        (
+            "/api/v1/drop/series",
+            r#"{"material": "gamma_alumina", "valid_drops": 2, "valid_drops": 3}"#,
+            "/valid_drops",
+        ),
+        (
+            "/api/v1/drop/sweep",
+            r#"{"material": "gamma_alumina", "sweep": {"angles_deg": [1, 2], "angles_deg": [3]}}"#,
+            "/sweep/angles_deg",
+        ),
+        (
+            "/api/v1/drop/frames",
+            r#"{"material": "gamma_alumina", "camera": {"fps": 4000, "fps": 5000}}"#,
+            "/camera/fps",
+        ),
+        (
+            "/api/v1/dem-export",
+            r#"{"material": "gamma_alumina", "code": "lammps", "code": "yade"}"#,
+            "/code",
+        ),
+    ];
+    for (path, body, field) in cases {
+        let (s, _, v, _) = post(path, "application/json", None, json(body)).await;
+        assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{path}: {v}");
+        assert_eq!(error_fields(&v), [field], "{path}: {v}");
+        assert!(v["errors"][0]["message"].as_str().unwrap().contains("twice"), "{v}");
+    }
+    // an unknown key: refused by the drop's part, which names its own fields
+    let (s, _, v, _) = post(
+        "/api/v1/drop/series",
+        "application/json",
+        None,
+        json(r#"{"material": "gamma_alumina", "valid_drop": 3}"#),
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), ["/valid_drop"], "{v}");
+    let message = v["errors"][0]["message"].as_str().unwrap();
+    assert!(
+        message.contains("is not a field here") && message.contains("height_m"),
+        "{message}"
+    );
+    // a series' own field of the wrong type: at its pointer
+    let (s, _, v, _) = post(
+        "/api/v1/drop/series",
+        "application/json",
+        None,
+        json(r#"{"material": "gamma_alumina", "variability": {"stiffness_std": "wide"}}"#),
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), ["/variability/stiffness_std"], "{v}");
+    // 1e19 is the whole number 10^19 (a u64 seed); 2.0 valid drops are 2
+    let (s, _, v, _) = post(
+        "/api/v1/drop/series",
+        "application/json",
+        None,
+        json(r#"{"material": "gamma_alumina", "valid_drops": 2.0, "max_drops": 4, "seed": 1e19, "camera": false}"#),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    // 2^64 is one more than a seed can be
+    let (s, _, v, _) = post(
+        "/api/v1/drop/series",
+        "application/json",
+        None,
+        json(r#"{"material": "gamma_alumina", "valid_drops": 2, "seed": 18446744073709551616.0}"#),
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), ["/seed"], "{v}");
+}

@@ -234,3 +234,28 @@ fn the_sample_estimate_to_breakage_bounds_the_run_and_follows_it() {
         }
     }
 }
+
+#[tokio::test]
+async fn an_absurdly_slow_dem_velocity_is_refused_at_its_index_with_the_range() {
+    // schemathesis sent 8.6e-103 m/s; the export's range is 1 mm/s to 100 m/s
+    let t = Instant::now();
+    let (status, _, body) = post_json(
+        "/api/v1/dem-export",
+        r#"{"material":"gamma_alumina","code":"lammps","model":"hooke","velocities_m_per_s":[4, 8.6e-103]}"#,
+        "application/json",
+    )
+    .await;
+    let v: Value = serde_json::from_slice(&body).unwrap();
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(error_fields(&v), vec!["/velocities_m_per_s/1"], "{v}");
+    assert!(v["detail"].as_str().unwrap().contains("[0.001, 100]"), "{v}");
+    assert!(t.elapsed() < Duration::from_secs(1), "{:?}", t.elapsed());
+    // the slowest allowed runs
+    let (status, _, body) = post_json(
+        "/api/v1/dem-export",
+        r#"{"material":"gamma_alumina","code":"lammps","model":"hooke","velocities_m_per_s":[0.001, 4]}"#,
+        "application/json",
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{}", String::from_utf8_lossy(&body));
+}

@@ -67,6 +67,32 @@ async fn requests_the_server_refuses_the_spec_refuses_too() {
             "/impact_velocity_m_per_s",
         ),
         ("/api/v1/impact", json!({"law": {"type": "hertz"}}), "/diameter_m"),
+        // schemathesis --checks all, seed 1: a DEM export against a second granule, a key
+        // the pretest does not have, a force rate of 0 N/s, a seed beyond 2^64 − 1
+        (
+            "/api/v1/dem-export",
+            json!({"material": "gamma_alumina", "code": "lammps", "model": "hooke", "velocities_m_per_s": [2],
+                "target": {"youngs_modulus_pa": 2e11, "poisson_ratio": 0.3, "diameter_m": 1e-3, "density_kg_m3": 2000}}),
+            "/target",
+        ),
+        (
+            "/api/v1/compression",
+            json!({"material": "gamma_alumina", "program": {"pretest": {"speed_m_per_s": 1e-4, "trigger_force_n": 0.1, "x²": 1},
+                "steps": [{"type": "load", "until": {"force_n": 1}}]}}),
+            "/program/pretest/x²",
+        ),
+        (
+            "/api/v1/compression",
+            json!({"material": "gamma_alumina", "program": {"steps": [{"type": "cycle", "count": 1, "steps": [
+                {"type": "load", "control": "position", "force_rate_n_per_s": 0, "until": {"force_n": 1}}]}]}}),
+            "/program/steps/0/steps/0/force_rate_n_per_s",
+        ),
+        (
+            "/api/v1/compression/series",
+            json!({"material": "gamma_alumina", "seed": 153286534908528128331612160.0,
+                "program": {"steps": [{"type": "load", "until": {"force_n": 1}}]}}),
+            "/seed",
+        ),
         (
             "/api/v1/dem-export",
             json!({"material": "gamma_alumina", "code": "yade", "model": "hertz", "velocities_m_per_s": [2]}),

@@ -6,7 +6,7 @@
 use super::AppState;
 use super::error::ApiError;
 use super::impact_request::{ImpactRequest, engine_error, prepare, target};
-use super::json::{ApiJson, split_body};
+use super::json::ApiSplit;
 use super::validate::Checker;
 use crate::charts::{Series, line_chart_svg};
 use crate::contact::assembly::Partner;
@@ -24,6 +24,8 @@ use serde_json::Value;
 
 /// Most velocities of one export.
 pub const MAX_VELOCITIES: usize = 50;
+/// Slowest impact of an export, m/s (slower contacts are resting ones, not impacts).
+pub const MIN_VELOCITY_M_PER_S: f64 = 1e-3;
 
 /// The export's own fields (the granule, law and target are the impact route's).
 #[derive(Clone, Debug, Deserialize)]
@@ -47,17 +49,6 @@ pub struct DemRequest {
     /// Add the mismatch chart (SVG).
     pub svg: Option<bool>,
 }
-
-const OWN: [&str; 8] = [
-    "code",
-    "model",
-    "velocities_m_per_s",
-    "check_velocity_m_per_s",
-    "fit",
-    "poisson_ratio",
-    "measured_restitution",
-    "svg",
-];
 
 #[derive(Serialize)]
 struct ParameterOut {
@@ -253,10 +244,10 @@ const NOT_USED: [(&str, &str); 10] = [
 ];
 
 /// Check the export's own fields: the model, the fit's mode and the check velocity.
-fn check(req: &DemRequest, body: &Value) -> Result<(Model, FitMode, f64), ApiError> {
+fn check(req: &DemRequest, keys: &[String]) -> Result<(Model, FitMode, f64), ApiError> {
     let mut c = Checker::default();
     for (field, why) in NOT_USED {
-        if body.get(field).is_some() {
+        if keys.iter().any(|k| k == field) {
             c.push(&format!("/{field}"), format!("is not used by the DEM export: {why}"));
         }
     }
@@ -299,7 +290,13 @@ fn check(req: &DemRequest, body: &Value) -> Result<(Model, FitMode, f64), ApiErr
         );
     }
     for (i, v) in req.velocities_m_per_s.iter().enumerate().take(MAX_VELOCITIES) {
-        c.range(&format!("/velocities_m_per_s/{i}"), *v, 0.0, 100.0, true);
+        c.range(
+            &format!("/velocities_m_per_s/{i}"),
+            *v,
+            MIN_VELOCITY_M_PER_S,
+            100.0,
+            false,
+        );
     }
     let slowest = req.velocities_m_per_s.iter().copied().fold(f64::INFINITY, f64::min);
     let check_speed = req.check_velocity_m_per_s.unwrap_or(slowest);
@@ -440,12 +437,11 @@ fn why_limit(limit: Limit) -> &'static str {
 }
 
 /// The handler.
-pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) -> Result<Json<Value>, ApiError> {
-    if !body.is_object() {
-        return Err(ApiError::field("", "the request must be a JSON object"));
-    }
-    let (req, imp): (DemRequest, ImpactRequest) = split_body(&body, &OWN)?;
-    let (model, mode, check_speed) = check(&req, &body)?;
+pub async fn post(
+    State(state): State<AppState>,
+    ApiSplit(req, imp, keys): ApiSplit<DemRequest, ImpactRequest>,
+) -> Result<Json<Value>, ApiError> {
+    let (model, mode, check_speed) = check(&req, &keys)?;
     let wall = wall(&imp)?;
     let mut jobs = Vec::with_capacity(req.velocities_m_per_s.len());
     for v in &req.velocities_m_per_s {

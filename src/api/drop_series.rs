@@ -5,7 +5,7 @@ use super::AppState;
 use super::drop::{drop_error, json_response};
 use super::drop_request::{DropRequest, SPEED_REASON, at_least, prepare};
 use super::error::ApiError;
-use super::json::{ApiJson, split_body};
+use super::json::ApiSplit;
 use super::validate::Checker;
 use crate::math::{Real, readable};
 use crate::rigs::drop::camera::{GrayImage, encode_png, render};
@@ -61,18 +61,10 @@ pub struct SeriesRequest {
 }
 
 /// `POST /api/v1/drop/series`.
-pub async fn post_series(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) -> Result<Response, ApiError> {
-    let (req, drop_req): (SeriesRequest, DropRequest) = split_body(
-        &body,
-        &[
-            "valid_drops",
-            "max_drops",
-            "seed",
-            "max_rebound_angle_deg",
-            "variability",
-            "include_drops",
-        ],
-    )?;
+pub async fn post_series(
+    State(state): State<AppState>,
+    ApiSplit(req, drop_req, _): ApiSplit<SeriesRequest, DropRequest>,
+) -> Result<Response, ApiError> {
     let mut c = Checker::default();
     let valid = req.valid_drops.unwrap_or(50);
     if !(1..=MAX_SERIES_DROPS).contains(&valid) {
@@ -251,8 +243,10 @@ pub struct SweepRequest {
 }
 
 /// `POST /api/v1/drop/sweep`.
-pub async fn post_sweep(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) -> Result<Response, ApiError> {
-    let (req, drop): (SweepRequest, DropRequest) = split_body(&body, &["sweep"])?;
+pub async fn post_sweep(
+    State(state): State<AppState>,
+    ApiSplit(req, drop, _): ApiSplit<SweepRequest, DropRequest>,
+) -> Result<Response, ApiError> {
     drop.refuse_single_drop_fields("a sweep")?;
     let mut c = Checker::default();
     let over = match (&req.sweep.velocities_m_per_s, &req.sweep.angles_deg) {
@@ -367,8 +361,10 @@ pub struct FramesRequest {
 }
 
 /// `POST /api/v1/drop/frames`: PNG.
-pub async fn post_frames(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) -> Result<Response, ApiError> {
-    let (req, drop_req): (FramesRequest, DropRequest) = split_body(&body, &["frames_png"])?;
+pub async fn post_frames(
+    State(state): State<AppState>,
+    ApiSplit(req, drop_req, _): ApiSplit<FramesRequest, DropRequest>,
+) -> Result<Response, ApiError> {
     drop_req.refuse_single_drop_fields("the frames route")?;
     let spec = req.frames_png.unwrap_or_default();
     let mut c = Checker::default();

@@ -8,11 +8,12 @@
 use super::body::{essence, identity_encoding, is_json, read_limited, unsupported};
 use super::error::{ApiError, FieldError, pointer};
 use super::json_check::{Shape, check, segment};
-use super::law_parse::describe;
+use crate::split_fields::{Filtered, Keys, field_names};
 use axum::extract::{FromRequest, FromRequestParts, Request};
 use axum::http::request::Parts;
-use serde::de::DeserializeOwned;
+use serde::de::{DeserializeOwned, IgnoredAny};
 use serde_json::Value;
+use std::collections::BTreeMap;
 
 /// Largest request body, bytes.
 pub const BODY_LIMIT: usize = 64 * 1024;
@@ -22,11 +23,6 @@ pub const CURVE_BODY_LIMIT: usize = 8 * 1024 * 1024;
 
 /// `Json<T>` with the app's own rejection, bodies up to `LIMIT` bytes.
 pub struct ApiJson<T, const LIMIT: usize = BODY_LIMIT>(pub T);
-
-/// The value at a JSON pointer, for messages.
-fn at<'a>(v: &'a Value, ptr: &str) -> Option<&'a Value> {
-    if ptr.is_empty() { Some(v) } else { v.pointer(ptr) }
-}
 
 /// The value serde found instead of the expected one, in words, from its message
 /// (`invalid type: string "fast", expected f64`).
@@ -101,38 +97,108 @@ pub fn plain(message: &str, got: Option<String>) -> String {
     message.replace('`', "\"")
 }
 
+/// The bytes of a JSON body (media type, encoding and the route's limit checked).
+async fn json_bytes(req: Request, limit: usize) -> Result<axum::body::Bytes, ApiError> {
+    let (parts, body) = req.into_parts();
+    identity_encoding(&parts.headers)?;
+    if !is_json(&essence(&parts.headers)) {
+        return Err(unsupported(&parts.headers, "application/json"));
+    }
+    read_limited(&parts.headers, body, limit).await
+}
+
 impl<S: Send + Sync, T: DeserializeOwned, const LIMIT: usize> FromRequest<S> for ApiJson<T, LIMIT> {
     type Rejection = ApiError;
 
     async fn from_request(req: Request, _state: &S) -> Result<Self, ApiError> {
-        let (parts, body) = req.into_parts();
-        identity_encoding(&parts.headers)?;
-        if !is_json(&essence(&parts.headers)) {
-            return Err(unsupported(&parts.headers, "application/json"));
-        }
-        let bytes = read_limited(&parts.headers, body, LIMIT).await?;
-        parse(&bytes).map(ApiJson)
+        parse(&json_bytes(req, LIMIT).await?).map(ApiJson)
+    }
+}
+
+/// A body that extends another route's request: the fields of `A` go to `A`, the rest to
+/// `B` (which refuses the ones it does not know), each read straight from the bytes
+/// (`split_fields`, no tree); with the body's top-level keys.
+pub struct ApiSplit<A, B>(pub A, pub B, pub Vec<String>);
+
+impl<S: Send + Sync, A: DeserializeOwned, B: DeserializeOwned> FromRequest<S> for ApiSplit<A, B> {
+    type Rejection = ApiError;
+
+    async fn from_request(req: Request, _state: &S) -> Result<Self, ApiError> {
+        let bytes = json_bytes(req, BODY_LIMIT).await?;
+        check(&bytes).map_err(shape_problem)?;
+        let own = field_names::<A>();
+        let keys: BTreeMap<String, IgnoredAny> = read(&bytes, Keys::Except(&[]))?;
+        Ok(ApiSplit(
+            read(&bytes, Keys::Only(own))?,
+            read(&bytes, Keys::Except(own))?,
+            keys.into_keys().collect(),
+        ))
     }
 }
 
 /// A JSON body read strictly (see `json_check`) and deserialized straight into `T`.
 pub fn parse<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
     check(bytes).map_err(shape_problem)?;
-    let de = &mut serde_json::Deserializer::from_slice(bytes);
-    serde_path_to_error::deserialize::<_, T>(de).or_else(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner().to_string();
-        // A count sent as `5.0` is the whole number 5 in JSON (and JSON Schema's
-        // `integer`): read such a body again with its whole numbers written as integers.
-        // Only small bodies take this second pass, so no upload builds a tree.
-        if inner.starts_with("invalid type: floating point") && bytes.len() <= BODY_LIMIT {
-            let mut value: Value = serde_json::from_slice(bytes).map_err(|_| malformed(inner.clone()))?;
-            whole_numbers(&mut value);
-            return typed(&value);
-        }
-        let inner = inner.split(" at line ").next().unwrap_or("").to_string();
-        Err(field_problem(&path, &inner, |_| None))
+    read(bytes, Keys::Except(&[]))
+}
+
+/// `T` from the keys `keys` keeps of a checked body. A count sent as `5.0` is the whole
+/// number 5 in JSON (and JSON Schema's `integer`): such a body is read again with its
+/// whole numbers written as integers (a copy of the bytes, no tree).
+fn read<T: DeserializeOwned>(bytes: &[u8], keys: Keys) -> Result<T, ApiError> {
+    let pass = |bytes: &[u8]| {
+        let mut de = serde_json::Deserializer::from_slice(bytes);
+        let mut track = serde_path_to_error::Track::new();
+        let inner = serde_path_to_error::Deserializer::new(&mut de, &mut track);
+        T::deserialize(Filtered { inner, keys }).map_err(|e| (track.path().to_string(), e.to_string()))
+    };
+    let failed = match pass(bytes) {
+        Err((_, inner)) if inner.starts_with("invalid type: floating point") => pass(&whole_numbers_in(bytes)),
+        other => other,
+    };
+    failed.map_err(|(path, inner)| {
+        let inner = inner.split(" at line ").next().unwrap_or("");
+        field_problem(&path, inner)
     })
+}
+
+/// The bytes of a JSON text with every number written with a fraction or an exponent
+/// that is whole (`5.0`, `1e3`) written as that integer (from −2^63 to below 2^64: the
+/// counts and seeds of the requests; every double beyond 2^53 is whole).
+fn whole_numbers_in(bytes: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(bytes.len());
+    let (mut i, mut in_string) = (0, false);
+    while i < bytes.len() {
+        let b = bytes[i];
+        let number = !in_string && (b == b'-' || b.is_ascii_digit());
+        let end = if number {
+            let len = bytes[i..]
+                .iter()
+                .position(|c| !matches!(c, b'0'..=b'9' | b'-' | b'+' | b'.' | b'e' | b'E'));
+            len.map_or(bytes.len(), |n| i + n)
+        } else {
+            i + if in_string && b == b'\\' { 2 } else { 1 }
+        };
+        let token = &bytes[i..end.min(bytes.len())];
+        let whole = std::str::from_utf8(token)
+            .ok()
+            .and_then(|t| t.parse::<f64>().ok())
+            .filter(|x| {
+                token.iter().any(|c| matches!(c, b'.' | b'e' | b'E'))
+                    && x.fract() == 0.0
+                    && (-(2f64.powi(63))..2f64.powi(64)).contains(x)
+            });
+        match whole {
+            Some(x) if number && x < 0.0 => out.extend_from_slice((x as i64).to_string().as_bytes()),
+            Some(x) if number => out.extend_from_slice((x as u64).to_string().as_bytes()),
+            _ => out.extend_from_slice(token),
+        }
+        if b == b'"' {
+            in_string = !in_string;
+        }
+        i = end;
+    }
+    out
 }
 
 /// 400 for a body that is not JSON.
@@ -180,9 +246,8 @@ fn shape_problem(shape: Shape) -> ApiError {
     }
 }
 
-/// A deserialization error at serde path `path` as a field problem; `shown` gives the
-/// value at a pointer in words where it is known.
-fn field_problem(path: &str, inner: &str, shown: impl Fn(&str) -> Option<String>) -> ApiError {
+/// A deserialization error at serde path `path` as a field problem.
+fn field_problem(path: &str, inner: &str) -> ApiError {
     // serde reports an unknown or missing field at its parent: point at the field.
     let named = inner
         .strip_prefix("unknown field `")
@@ -197,62 +262,15 @@ fn field_problem(path: &str, inner: &str, shown: impl Fn(&str) -> Option<String>
     let message = if inner.starts_with("missing field") {
         "is required".to_string()
     } else {
-        plain(inner, shown(&field))
+        plain(inner, None)
     };
     ApiError::field(field, message)
 }
 
-/// Writes every number with a zero fraction (`5.0`, `1e3`) as the whole number it is, so
-/// that a count sent as `5.0` counts 5: JSON (and JSON Schema's `integer`) make no
-/// difference between them. Magnitudes beyond 2^53 stay as they are.
-pub fn whole_numbers(v: &mut Value) {
-    match v {
-        Value::Number(n) if !n.is_i64() && !n.is_u64() => {
-            if let Some(x) = n.as_f64()
-                && x.fract() == 0.0
-                && x.abs() <= 9_007_199_254_740_992.0
-            {
-                *v = if x < 0.0 {
-                    Value::from(x as i64)
-                } else {
-                    Value::from(x as u64)
-                };
-            }
-        }
-        Value::Array(a) => a.iter_mut().for_each(whole_numbers),
-        Value::Object(o) => o.values_mut().for_each(whole_numbers),
-        _ => {}
-    }
-}
-
-/// Deserialize a checked JSON object into `T`, the first problem as a field error.
+/// Deserialize a JSON object built in memory (a multipart body's settings) into `T`,
+/// read as a body is (`read`), the first problem as a field error.
 pub fn typed<T: DeserializeOwned>(value: &Value) -> Result<T, ApiError> {
-    serde_path_to_error::deserialize::<_, T>(value).or_else(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner().to_string();
-        // a count sent as `5.0`: the same value with its whole numbers as integers
-        if inner.starts_with("invalid type: floating point") {
-            let mut whole = value.clone();
-            whole_numbers(&mut whole);
-            if whole != *value {
-                return typed(&whole);
-            }
-        }
-        Err(field_problem(&path, &inner, |field| at(value, field).map(describe)))
-    })
-}
-
-/// A body that extends another route's request: the keys `own` go to `A`, the rest to
-/// `B` (each with unknown fields refused; serde's flatten cannot refuse them).
-pub fn split_body<A: DeserializeOwned, B: DeserializeOwned>(value: &Value, own: &[&str]) -> Result<(A, B), ApiError> {
-    let mut rest = value.as_object().cloned().unwrap_or_default();
-    let mut mine = serde_json::Map::new();
-    for k in own {
-        if let Some(v) = rest.remove(*k) {
-            mine.insert((*k).to_string(), v);
-        }
-    }
-    Ok((typed(&Value::Object(mine))?, typed(&Value::Object(rest))?))
+    read(&serde_json::to_vec(value).unwrap_or_default(), Keys::Except(&[]))
 }
 
 /// Query parameters with the app's own rejection (problem+json, the parameter named).

@@ -4,6 +4,7 @@
 
 use super::super::error::FieldError;
 use super::super::impact_request::granule_spec;
+use super::super::json_check::segment;
 use super::super::law_parse::describe;
 use crate::materials::granule::PartnerSpec;
 use crate::math::Real;
@@ -296,7 +297,7 @@ fn steps(v: &Value, at: &str, depth: usize, errors: &mut Vec<FieldError>) -> Vec
         for k in o.keys().filter(|k| !allowed.contains(&k.as_str())) {
             push(
                 errors,
-                format!("{p}/{k}"),
+                format!("{p}/{}", segment(k)),
                 format!("is not a field of a {ty} step; its fields: {}", allowed.join(", ")),
             );
         }
@@ -338,6 +339,12 @@ fn step(o: &Map<String, Value>, ty: &str, p: &str, depth: usize, errors: &mut Ve
             Control::Position
         }
     };
+    // a rate sent is checked under position control too (the core lets a step built in
+    // code leave it at 0: no rate)
+    if rate == 0.0 && o.contains_key("force_rate_n_per_s") && control == Control::Position {
+        let message = "0 N/s is out of range: allowed (0, 10000] N/s".to_string();
+        push(errors, format!("{p}/force_rate_n_per_s"), message);
+    }
     match ty {
         "load" => Step::Load {
             control,
@@ -405,12 +412,20 @@ fn read_program(v: &Value, pretest_allowed: bool, errors: &mut Vec<FieldError>) 
         for k in o.keys().filter(|k| !fields.contains(&k.as_str())) {
             push(
                 errors,
-                format!("/program/{k}"),
+                format!("/program/{}", segment(k)),
                 format!("is not a field of this program; its fields: {}", fields.join(", ")),
             );
         }
     }
     let pretest = v.get("pretest").filter(|_| pretest_allowed).and_then(|p| {
+        // a key the pretest does not have is refused at its own pointer (it was ignored)
+        let known = ["speed_m_per_s", "trigger_force_n"];
+        for k in p.as_object().into_iter().flat_map(|o| o.keys()) {
+            if !known.contains(&k.as_str()) {
+                let message = format!("is not a field of the pretest; its fields: {}", known.join(", "));
+                push(errors, format!("/program/pretest/{}", segment(k)), message);
+            }
+        }
         let get = |k: &str| p.get(k).and_then(Value::as_f64);
         let read = get("speed_m_per_s").zip(get("trigger_force_n"));
         if read.is_none() {
