@@ -660,7 +660,11 @@ components:
         diameter; unloading_stiffness_n_per_m applies to linear unloading only; a program
         executes at most 20000 steps with its cycles expanded. A preset's law whose
         Young's modulus is derived from its yield point (route B) needs a target stiff
-        enough for that modulus to come out positive.
+        enough for that modulus to come out positive. A Walton–Braun law takes
+        unloading_stiffness_n_per_m or unloading_slope_per_m, not both. A camera's
+        frames_around_impact is at least its fit_frames. A DEM export whose calibration
+        the code's model cannot be fitted to (e.g. hooke against a restitution of 1 at the
+        slowest velocity) is refused at the law or measured_restitution, with the reason.
         Without a material preset a granule needs its diameter, density and law, and what
         the preset would give: a breakage force for breakage, the variability of a series,
         and every parameter of its law the preset has no value for.
@@ -731,7 +735,7 @@ components:
         seed: { type: integer, minimum: 0, maximum: 18446744073709551615, default: 1, description: "a whole number 0 to 2^64 − 1" }
         marker: { type: boolean, default: true, description: "a darker spot on the granule to measure its rotation (Fig. 35)" }
         fit_frames: { type: integer, minimum: 4, maximum: 1000, description: "frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at 4000 fps)" }
-        frames_around_impact: { type: integer, minimum: 4, maximum: 2500, description: "film only this many frames on each side of the impact (default: every frame in the field of view)" }
+        frames_around_impact: { type: integer, minimum: 4, maximum: 2500, description: "film only this many frames on each side of the impact, at least fit_frames (default: every frame in the field of view)" }
     DropRequest:
       examples:
         - { material: "gamma_alumina", height_m: 0.3 }

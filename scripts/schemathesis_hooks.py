@@ -51,6 +51,10 @@ STATED_RULES = [
      " has a maximum overlap", r"energy_quadrature cannot solve this scene"),
     ("breakage off with a preset: a force criterion above its breakage force (mean + 3σ)",
      r"is above the breakage force of this material"),
+    ("a Walton–Braun law: unloading_stiffness_n_per_m or unloading_slope_per_m, not both",
+     r"give either unloading_stiffness_n_per_m .* or unloading_slope_per_m .* not both"),
+    ("a DEM export whose calibration the code's model cannot be fitted to",
+     r"cannot be fitted to this calibration"),
 ]
 # Routes whose refusals read the content of a measured curve or film (stated in the spec:
 # a curve that is not a compression test, a film that is not readable or shows no granule).
@@ -60,6 +64,7 @@ STATED_RULES = [
 FIELD_BOUNDS = {
     "/prior_max_overlap_m": r"is out of range: allowed \[0, ",
     "/variability/diameter_range_m/1": r"is out of range: allowed \[",
+    "/camera/frames_around_impact": r"is out of range: allowed \[fit_frames = ",
 }
 CONTENT_ROUTES = {"/api/v1/compression/analysis", "/api/v1/drop/analysis", "/api/v1/compression/fit"}
 _PATTERNS = [re.compile(p) for _, p in STATED_RULES]

@@ -73,16 +73,19 @@ for SEED in 1 2; do
     --checks not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance \
     --max-examples 100 --seed "$SEED" --request-timeout 15 --no-color --workers 1
 done
-# Every check schemathesis has (positive_data_acceptance replaced by the hooks' check that
-# admits only the refusals the spec states in words, scripts/schemathesis_hooks.py;
-# settings in schemathesis.toml), reported but NOT yet a gate: seed 1 still finds 7
-# failures (compression series and drop frames over 10 s, refusals the spec does not
-# state on the compression, DEM export and energy-quadrature routes). About 5 minutes.
-echo "== schemathesis --checks all (report only: known open failures), seed 1"
-SCHEMATHESIS_HOOKS=scripts.schemathesis_hooks PYTHONPATH=. timeout 900 "$VENV/bin/schemathesis" \
-  run "http://127.0.0.1:$PORT/openapi.yaml" --checks all --exclude-checks positive_data_acceptance \
-  --max-examples 100 --seed 1 --request-timeout 15 --no-color --workers 1 \
-  | tail -n 3 || echo "== schemathesis --checks all: failures remain (reported, not gating)"
+# Every check schemathesis has, on two seeds (positive_data_acceptance replaced by the
+# hooks' check that admits only the refusals the spec states in words,
+# scripts/schemathesis_hooks.py; settings in schemathesis.toml), reported but NOT yet a
+# gate: what still fails is work without an estimate (a drop series that runs into its
+# 10 s budget and answers its partial population; a compression series of 100 granules
+# to breakage that passes 10 s on a loaded machine). About 5 minutes a seed.
+for SEED in 1 2; do
+  echo "== schemathesis --checks all (report only: known open failures), seed $SEED"
+  SCHEMATHESIS_HOOKS=scripts.schemathesis_hooks PYTHONPATH=. timeout 900 "$VENV/bin/schemathesis" \
+    run "http://127.0.0.1:$PORT/openapi.yaml" --checks all --exclude-checks positive_data_acceptance \
+    --max-examples 100 --seed "$SEED" --request-timeout 15 --no-color --workers 1 \
+    | tail -n 3 || echo "== schemathesis --checks all: failures remain (reported, not gating)"
+done
 # ---- end schemathesis block ----
 echo "== examples/compression_cycles.sh against the same server"
 bash examples/compression_cycles.sh "http://127.0.0.1:$PORT"
