@@ -47,6 +47,14 @@ STATED_RULES = [
      r"is not a positive number in double precision"),
     ("a law's parameter the preset has no value for is required",
      r"is required for this law \(the preset has no value for it\)"),
+    ("solver.method energy_quadrature: normal impacts of rate-independent laws whose energy balance"
+     " has a maximum overlap", r"energy_quadrature cannot solve this scene"),
+    ("breakage off with a preset: a force criterion above its breakage force (mean + 3σ)",
+     r"is above the breakage force of this material"),
+    ("a Walton–Braun law: unloading_stiffness_n_per_m or unloading_slope_per_m, not both",
+     r"give either unloading_stiffness_n_per_m .* or unloading_slope_per_m .* not both"),
+    ("a DEM export whose calibration the code's model cannot be fitted to",
+     r"cannot be fitted to this calibration"),
 ]
 # Routes whose refusals read the content of a measured curve or film (stated in the spec:
 # a curve that is not a compression test, a film that is not readable or shows no granule).
@@ -56,6 +64,7 @@ STATED_RULES = [
 FIELD_BOUNDS = {
     "/prior_max_overlap_m": r"is out of range: allowed \[0, ",
     "/variability/diameter_range_m/1": r"is out of range: allowed \[",
+    "/camera/frames_around_impact": r"is out of range: allowed \[fit_frames = ",
 }
 CONTENT_ROUTES = {"/api/v1/compression/analysis", "/api/v1/drop/analysis", "/api/v1/compression/fit"}
 _PATTERNS = [re.compile(p) for _, p in STATED_RULES]
@@ -79,6 +88,10 @@ def positive_data_served_or_refused_by_a_stated_rule(ctx, response, case):
         return None
     status = response.status_code
     if 200 <= status < 300 or status == 503:
+        return None
+    # a resource named in the path that does not exist (schemathesis's own
+    # positive_data_acceptance admits 404 too)
+    if status == 404 and "{" in case.operation.path:
         return None
     if status == 422:
         try:

@@ -6,7 +6,7 @@
 use super::AppState;
 use super::error::ApiError;
 use super::impact_request::{ImpactRequest, engine_error, prepare, target};
-use super::json::{ApiJson, split_body};
+use super::json::ApiSplit;
 use super::validate::Checker;
 use crate::contact::AnyLaw;
 use crate::contact::assembly::Partner;
@@ -24,6 +24,8 @@ use serde_json::Value;
 
 /// Most velocities of one export.
 pub const MAX_VELOCITIES: usize = 50;
+/// Slowest impact of an export, m/s (slower contacts are resting ones, not impacts).
+pub const MIN_VELOCITY_M_PER_S: f64 = 1e-3;
 
 /// The export's own fields (the granule, law and target are the impact route's).
 #[derive(Clone, Debug, Deserialize)]
@@ -49,18 +51,6 @@ pub struct DemRequest {
     /// The contacts exported: `wall`, `particle` (default both).
     pub contacts: Option<Vec<String>>,
 }
-
-const OWN: [&str; 9] = [
-    "contacts",
-    "code",
-    "model",
-    "velocities_m_per_s",
-    "check_velocity_m_per_s",
-    "fit",
-    "poisson_ratio",
-    "measured_restitution",
-    "svg",
-];
 
 #[derive(Serialize)]
 struct ParameterOut {
@@ -269,11 +259,11 @@ const NOT_USED: [(&str, &str); 10] = [
 
 /// Check the export's own fields: the model, the fit's mode, the check velocity and the
 /// contacts.
-fn check(req: &DemRequest, body: &Value) -> Result<(Model, FitMode, f64, Vec<Contact>), ApiError> {
+fn check(req: &DemRequest, keys: &[String]) -> Result<(Model, FitMode, f64, Vec<Contact>), ApiError> {
     let mut c = Checker::default();
     let contacts = contacts(req.contacts.as_deref(), &mut c);
     for (field, why) in NOT_USED {
-        if body.get(field).is_some() {
+        if keys.iter().any(|k| k == field) {
             c.push(&format!("/{field}"), format!("is not used by the DEM export: {why}"));
         }
     }
@@ -316,7 +306,13 @@ fn check(req: &DemRequest, body: &Value) -> Result<(Model, FitMode, f64, Vec<Con
         );
     }
     for (i, v) in req.velocities_m_per_s.iter().enumerate().take(MAX_VELOCITIES) {
-        c.range(&format!("/velocities_m_per_s/{i}"), *v, 0.0, 100.0, true);
+        c.range(
+            &format!("/velocities_m_per_s/{i}"),
+            *v,
+            MIN_VELOCITY_M_PER_S,
+            100.0,
+            false,
+        );
     }
     let slowest = req.velocities_m_per_s.iter().copied().fold(f64::INFINITY, f64::min);
     let check_speed = req.check_velocity_m_per_s.unwrap_or(slowest);
@@ -482,12 +478,11 @@ fn why_limit(limit: Limit) -> &'static str {
 }
 
 /// The handler.
-pub async fn post(State(state): State<AppState>, ApiJson(body): ApiJson<Value>) -> Result<Json<Value>, ApiError> {
-    if !body.is_object() {
-        return Err(ApiError::field("", "the request must be a JSON object"));
-    }
-    let (req, imp): (DemRequest, ImpactRequest) = split_body(&body, &OWN)?;
-    let (model, mode, check_speed, contacts) = check(&req, &body)?;
+pub async fn post(
+    State(state): State<AppState>,
+    ApiSplit(req, imp, keys): ApiSplit<DemRequest, ImpactRequest>,
+) -> Result<Json<Value>, ApiError> {
+    let (model, mode, check_speed, contacts) = check(&req, &keys)?;
     let wall = wall(&imp)?;
     let jobs = jobs_of(&req, &imp, None)?;
     let echo = jobs[0].model.clone();
