@@ -187,10 +187,9 @@ fn coulomb_case(
     mu: f64,
     kappa: f64,
     spin_ratio: f64,
-    dop853: bool,
+    method: Method,
 ) -> Result<Option<f64>, String> {
     let law = law_of(index, damping);
-    let method = if dop853 { Method::Dop853 } else { Method::Dopri5 };
     let vn = v * deg.to_radians().cos();
     let vt = v * deg.to_radians().sin();
     let spin = spin_ratio * vt / R;
@@ -243,7 +242,8 @@ fn coulomb_case(
     // steps, agrees with 1e6 to 1e-10).
     let err = vc.signum() * (t.tangential_restitution.unwrap() - et);
     let allowed = NEGLIGIBLE_STICK * mu * jn / vt;
-    if !(-100.0 * RTOL..=allowed + 100.0 * RTOL).contains(&err) {
+    let slack = if method.is_adaptive() { 100.0 * RTOL } else { RK4_ET_SLACK };
+    if !(-slack..=allowed + slack).contains(&err) {
         return Err(format!(
             "{}: e_t {} vs {et} (sliding takes μ[(1 + e_n)v_n + tension] = {slid}, tension {tension})",
             law.name(),
@@ -263,6 +263,8 @@ fn property_config() -> ProptestConfig {
     if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
         config.rng_seed = proptest::test_runner::RngSeed::Fixed(0x6772_616e_756c_6162);
     }
+    // about one scene in twelve does not separate (rejected): room for as many
+    config.max_global_rejects = config.max_global_rejects.max(config.cases);
     config
 }
 
@@ -286,13 +288,50 @@ proptest! {
         spin_ratio in prop_oneof![Just(0.0), -1.0f64..1.0],
         dop853 in any::<bool>(),
     ) {
-        let case = coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, dop853);
+        let method = if dop853 { Method::Dop853 } else { Method::Dopri5 };
+        let case = coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, method);
         prop_assert!(case.is_ok(), "{}", case.as_ref().unwrap_err());
         let err = case.unwrap();
         prop_assume!(err.is_some());
         if std::env::var_os("COULOMB_REPORT").is_some() && err.is_some_and(|e| !e.is_nan()) {
             println!("e_t error {:e} (index {index})", err.unwrap());
         }
+    }
+}
+
+/// RK4's fixed step (t_c/100 by default) in the property: e_t of gross sliding within this
+/// of the impulse balance (the stick/slip events are located on its third-order Hermite
+/// output, the tension impulse of the test's own RK4 is compared with the engine's step).
+const RK4_ET_SLACK: f64 = 1e-6;
+
+/// The property's configuration for RK4: as `property_config`, 40 cases by default (each
+/// scene is the same as the adaptive property's; RK4 adds the fixed-step event path).
+fn rk4_config() -> ProptestConfig {
+    let mut config = property_config();
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        config.cases = 40;
+    }
+    config
+}
+
+proptest! {
+    #![proptest_config(rk4_config())]
+
+    /// The same property by classical RK4 at its default fixed step with events: Coulomb's
+    /// limit holds to 1e-9 (in slip Δu = μΔv_n holds stage by stage; stick phases end at
+    /// located events), and gross sliding's e_t within RK4_ET_SLACK.
+    #[test]
+    fn friction_never_exceeds_coulombs_limit_by_rk4(
+        index in 0usize..64,
+        damping in 0.0f64..1.0,
+        v in 0.5f64..5.0,
+        deg in 2.0f64..88.0,
+        mu in 0.02f64..1.0,
+        kappa in 0.2f64..1.5,
+        spin_ratio in prop_oneof![Just(0.0), -1.0f64..1.0],
+    ) {
+        let case = coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, Method::Rk4);
+        prop_assert!(case.is_ok(), "{}", case.as_ref().unwrap_err());
     }
 }
 
@@ -320,7 +359,7 @@ fn hertz_damped_tension_carries_no_friction_in_gross_sliding() {
         ),
     ];
     for (index, damping, v, deg, mu, kappa) in cases {
-        let err = coulomb_case(index, damping, v, deg, mu, kappa, 0.0, false)
+        let err = coulomb_case(index, damping, v, deg, mu, kappa, 0.0, Method::Dopri5)
             .unwrap()
             .unwrap();
         assert!(!err.is_nan(), "case {index} is not gross sliding");
@@ -358,12 +397,40 @@ fn a_stick_ends_where_the_force_falls_below_the_spring() {
         ),
     ];
     for (index, damping, v, deg, mu, kappa, spin_ratio) in cases {
-        coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, true)
+        coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, Method::Dop853)
             .unwrap()
             .unwrap();
         let spin = spin_ratio * v * f64::to_radians(deg).sin() / R;
         let e_t = |method| {
             let r = oblique(law_of(index, damping), v, deg, mu, kappa, spin, method, 0);
+            r.tangential.unwrap().tangential_restitution.unwrap()
+        };
+        let (a, b) = (e_t(Method::Dop853), e_t(Method::Dopri5));
+        assert!((a - b).abs() < 1e-8, "case {index}: e_t {a} by DOP853, {b} by Dopri5");
+    }
+}
+
+/// Four scenes random seeds found (PROPTEST_CASES=20000, seeds 987654321, 1234567, 55555,
+/// 31337; Kelvin–Voigt ending at zero overlap, heavily damped, by DOP853): a brief slip
+/// began and ended inside one step, the stick-to-slip function μF_n − |τ| positive at both
+/// ends, so the contact stuck on through it with |F_t| beyond μF_n on the curve: 0.10322
+/// over 0.10314 N (0.08 %), 0.29861 over 0.29790 N (0.24 %), 0.54203 over 0.54152 N
+/// (0.10 %), 0.103755 over 0.103442 N (0.30 %). The stepper now samples the function
+/// inside each stick step on the dense output; each case holds Coulomb's limit point by
+/// point, and DOP853's e_t agrees with Dopri5's.
+#[test]
+fn a_brief_slip_inside_one_step_is_found() {
+    let cases = [
+        (28, 0.788174227886004, 0.5, 17.97011348558986, 0.5419522822950612, 0.7071692405586848, 0.0),
+        (12, 0.6176238808450731, 0.5, 41.66938273024174, 0.8958392075344422, 0.7462282664124918, 0.0),
+        (60, 0.6084529348808013, 0.5, 46.33307767042927, 0.9193813882337594, 1.444421081615226, 0.0),
+        (28, 0.8489500369854863, 0.5, 12.514539425865827, 0.3120003258533096, 0.9129788605940474, 0.0),
+    ];
+    for (index, damping, v, deg, mu, kappa, spin_ratio) in cases {
+        coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, Method::Dop853)
+            .unwrap_or_else(|e| panic!("case {index}: {e}"));
+        let e_t = |method| {
+            let r = oblique(law_of(index, damping), v, deg, mu, kappa, 0.0, method, 0);
             r.tangential.unwrap().tangential_restitution.unwrap()
         };
         let (a, b) = (e_t(Method::Dop853), e_t(Method::Dopri5));

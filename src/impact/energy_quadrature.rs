@@ -27,6 +27,7 @@ use crate::math::{PI, Real};
 use crate::numerics::cumulative::cumulative_table;
 use crate::numerics::gauss_legendre::{quarter_circle, rule};
 use crate::numerics::roots::bracket_increasing;
+use super::power_branch::branch_shape;
 use std::cell::Cell;
 use std::time::Instant;
 
@@ -133,9 +134,10 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         });
     }
     let clock = Instant::now();
-    // A curve's times come from the polynomial through the nodes' values: enough nodes
-    // that it is as accurate as the contact time.
-    let nodes = if opts.curve_points > 0 {
+    // A curve's times on a branch that is not a power law come from the polynomial through
+    // the nodes' values: enough nodes that it is as accurate as the contact time. A power-law
+    // branch without gravity scales its shape (`power_branch`) and keeps the rule's nodes.
+    let curve_nodes = if opts.curve_points > 0 {
         opts.quadrature_points.max(CURVE_NODES)
     } else {
         opts.quadrature_points
@@ -219,12 +221,6 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
             phi_max - (work(s) - m * g * (s - s0))
         }
     };
-    let loading = Branch {
-        s0,
-        extent: x_max,
-        kinetic: &loading_kinetic,
-        points: nodes,
-    };
     let mut kinks: Vec<Real> = [Some(s_prev), law.kink_overlap()]
         .into_iter()
         .flatten()
@@ -232,6 +228,25 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         .collect();
     kinks.sort_by(|a, b| a.total_cmp(b));
     kinks.dedup();
+    // The loading branch is a power law F = c s^n from the virgin contact without gravity
+    // (checked at s_max/2 to 1e-12): its curve is its shape scaled (`power_branch`).
+    let loading_power = (opts.curve_points > 0 && g == 0.0 && s0 == 0.0 && s_prev <= 0.0 && kinks.is_empty())
+        .then(|| {
+            let k = law.stiffness(&Kinematics::at(s_max), &h0);
+            super::analytic_ends::power_law(f_max, k, force(0.5 * s_max), s_max, 1e-12)
+        })
+        .flatten()
+        .map(|(n, _)| n);
+    let loading = Branch {
+        s0,
+        extent: x_max,
+        kinetic: &loading_kinetic,
+        points: if loading_power.is_some() {
+            opts.quadrature_points
+        } else {
+            curve_nodes
+        },
+    };
     let mut phis: Vec<Real> = vec![0.0];
     phis.extend(kinks.iter().map(|k| ((k - s0) / x_max).sqrt().asin()));
     phis.push(0.5 * PI);
@@ -273,7 +288,7 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
                     s0: s_p,
                     extent: x_m,
                     kinetic: &kinetic,
-                    points: nodes,
+                    points: if g == 0.0 { opts.quadrature_points } else { curve_nodes },
                 };
                 let piece = branch.piece(0.0, 0.5 * PI, m);
                 let time = piece.time;
@@ -297,6 +312,8 @@ pub fn solve(scene: &ImpactScene, opts: &SolverOptions) -> Result<ImpactResult, 
         let branches = Branches {
             loading: (s0, x_max, &load_pieces),
             unloading: unload_piece.as_ref().map(|p| (s_p, x_m, p)),
+            loading_power,
+            unloading_power: unloading.filter(|_| g == 0.0).map(|(n, _)| n),
             unload_history: history,
             t_load,
             contact_time: t_load + t_unload,
@@ -391,6 +408,9 @@ fn released_kinetic(w_el: Real, n: Real, x_m: Real, weight: Real) -> impl Fn(Rea
 struct Branches<'a> {
     loading: (Real, Real, &'a [Piece]),
     unloading: Option<(Real, Real, &'a Piece)>,
+    /// The exponents of branches that are power laws without gravity (scaled shapes).
+    loading_power: Option<Real>,
+    unloading_power: Option<Real>,
     unload_history: History,
     t_load: Real,
     contact_time: Real,
@@ -414,9 +434,29 @@ fn sample_curves(scene: &ImpactScene, b: &Branches<'_>, n: usize) -> Curves {
     let mut time_s = vec![0.0; n];
     let mut overlap_m = vec![s0; n];
     if n_load > 1 {
-        sample_loading(pieces, (s0, x_max), &mut time_s[..n_load], &mut overlap_m[..n_load]);
+        if let Some(power) = b.loading_power {
+            let shape = branch_shape(power, n_load - 1);
+            let rows = time_s[..n_load].iter_mut().zip(&mut overlap_m[..n_load]);
+            for ((t, o), (f, s2)) in rows.zip(shape.time_fraction.iter().zip(&shape.sin2)) {
+                *t = b.t_load * f;
+                *o = s0 + x_max * s2;
+            }
+        } else {
+            sample_loading(pieces, (s0, x_max), &mut time_s[..n_load], &mut overlap_m[..n_load]);
+        }
     }
-    if let Some((s_p, x_m, p)) = b.unloading {
+    if let Some((s_p, x_m, p)) = b.unloading
+        && let Some(power) = b.unloading_power
+    {
+        // from the maximum (j = m) down to separation (j = 0): t = t_c − t_unload·τ_j/τ_m
+        let m = n - n_load;
+        let shape = branch_shape(power, m);
+        let rows = time_s[n_load..].iter_mut().zip(&mut overlap_m[n_load..]);
+        for ((t, o), j) in rows.zip((0..m).rev()) {
+            *t = (b.contact_time - p.time * shape.time_fraction[j]).max(b.t_load);
+            *o = s_p + x_m * shape.sin2[j];
+        }
+    } else if let Some((s_p, x_m, p)) = b.unloading {
         let m = n - n_load;
         let table = cumulative_table(p.rates.len(), m + 1);
         // from the maximum (j = m, the loading's last point) down to separation (j = 0):

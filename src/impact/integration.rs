@@ -162,6 +162,7 @@ impl<'a, const D: usize> Run<'a, D> {
             Phase::Loading
         };
         let mut sys = ImpactSystem::<D>::new(scene, start_phase, 1e-7 * t_est);
+        sys.clip_stick = !adaptive;
         sys.history = scene.initial_history;
         sys.contact_overlap = s0;
         let mut track = Track {
@@ -512,7 +513,7 @@ impl<'a, const D: usize> Run<'a, D> {
             sliding_throughout: tr.sliding_throughout,
         });
         let curve = (opts.curve_points > 0)
-            .then(|| sample_curves(scene, &self.segments, t_contact, contact_time, opts.curve_points));
+            .then(|| sample_curves(scene, &self.segments, (t_contact, contact_time), opts.curve_points, !adaptive));
         ImpactResult {
             restitution,
             restitution_from_impulse,
@@ -780,8 +781,17 @@ fn energy_restitution(scene: &ImpactScene, s_max: Real, s_sep: Real, unloading: 
     (w_el / w_l).max(0.0).sqrt()
 }
 
-fn sample_curves<const D: usize>(scene: &ImpactScene, segments: &[Segment<D>], t0: Real, tc: Real, n: usize) -> Curves {
+/// The curves at `n` equally spaced times from the recorded steps' dense outputs, with the
+/// forces the equations of motion used (`clip_stick` as in the integration).
+fn sample_curves<const D: usize>(
+    scene: &ImpactScene,
+    segments: &[Segment<D>],
+    (t0, tc): (Real, Real),
+    n: usize,
+    clip_stick: bool,
+) -> Curves {
     let mut sys = ImpactSystem::<D>::new(scene, Phase::Loading, 0.0);
+    sys.clip_stick = clip_stick;
     let mut c = Curves {
         tangential_force_n: (D == 6).then(Vec::new),
         ..Default::default()

@@ -16,6 +16,7 @@ mod integration;
 mod model_report;
 mod options;
 pub mod plan;
+mod power_branch;
 mod result;
 mod scene;
 pub mod spec;

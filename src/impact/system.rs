@@ -66,6 +66,10 @@ pub(crate) struct ImpactSystem<'a, const D: usize> {
     pub end_gap: Real,
     /// Overlap at which the contact starts (the permanent overlap of an earlier load), m.
     pub contact_overlap: Real,
+    /// Hold the stuck spring's force to Coulomb's limit at every evaluation (fixed-step
+    /// methods: the stages of a step that passes the end of a stick stay within the limit,
+    /// and as their weights are positive, so does the step's tangential impulse).
+    pub clip_stick: bool,
     inertia: Real,
     inverse_mass: Real,
     normal_gravity: Real,
@@ -81,6 +85,7 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
             fd_time,
             end_gap: 0.0,
             contact_overlap: 0.0,
+            clip_stick: false,
             inertia: scene.inertia(),
             inverse_mass: 1.0 / scene.mass,
             normal_gravity: scene.normal_gravity,
@@ -155,6 +160,10 @@ impl<'a, const D: usize> ImpactSystem<'a, D> {
     #[inline]
     pub fn tangential_force(&self, y: &Vector<D>, fn_: Real) -> Real {
         match self.slip {
+            SlipState::Stick if self.clip_stick => {
+                let cap = self.friction_limit(fn_);
+                (-y[TAU]).clamp(-cap, cap)
+            }
             SlipState::Stick => -y[TAU],
             SlipState::Slip(sigma) => -sigma * self.friction_limit(fn_),
         }
@@ -256,6 +265,13 @@ impl<const D: usize> EventSystem<D> for ImpactSystem<'_, D> {
     }
     fn event_value(&self, event: Event, y: &Vector<D>) -> Real {
         ImpactSystem::event_value(self, event, y)
+    }
+    /// A stick or slip phase may begin and end within one step (a brief slip while the
+    /// spring passes near Coulomb's limit): their functions are sampled inside each step.
+    /// (A brief stick missed inside a slip step carries friction at the limit instead of
+    /// below it, never beyond: slip-to-stick is located at step ends only.)
+    fn may_dip(&self, event: Event) -> bool {
+        event == Event::StickToSlip
     }
     /// Past the analytic-end threshold a retry aims between the threshold and separation
     /// (where the force is still smooth); elsewhere just past the event.

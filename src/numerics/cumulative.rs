@@ -78,12 +78,7 @@ impl CumulativeTable {
         const N: usize = 24;
         match <&[Real; N]>::try_from(values) {
             // the curve's rule: the rows' length known at compile time, the loop unrolled
-            Ok(f) if self.n == N => {
-                let rows_n = self.weights.as_chunks::<N>().0;
-                for (o, j) in out.iter_mut().zip(rows) {
-                    *o = t0 + h * dot_fixed(&rows_n[j], f);
-                }
-            }
+            Ok(f) if self.n == N => rows_into(self.weights.as_chunks::<N>().0, rows, f, t0, h, out),
             _ => {
                 for (o, j) in out.iter_mut().zip(rows) {
                     *o = t0 + h * self.integral(j, values);
@@ -112,19 +107,65 @@ fn dot(row: &[Real], values: &[Real]) -> Real {
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
-/// Σ w_k f_k for a length known at compile time (a multiple of 4): two pairs of sums, the
-/// lanes of two-wide vector registers (summed pairwise so that no lane is shuffled).
+/// Σ w_k f_k for a length known at compile time (a multiple of 4): four sums, the lanes of
+/// one four-wide (AVX) or two two-wide (SSE2) vector registers, added as
+/// (s_0 + s_2) + (s_1 + s_3) so that either width gives the same bits.
 #[inline(always)]
 fn dot_fixed<const N: usize>(w: &[Real; N], f: &[Real; N]) -> Real {
-    let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+    let mut acc = [0.0; 4];
     for i in (0..N).step_by(4) {
-        for l in 0..2 {
-            a[l] += w[i + l] * f[i + l];
-            b[l] += w[i + 2 + l] * f[i + 2 + l];
+        for l in 0..4 {
+            acc[l] += w[i + l] * f[i + l];
         }
     }
-    let s = [a[0] + b[0], a[1] + b[1]];
-    s[0] + s[1]
+    (acc[0] + acc[2]) + (acc[1] + acc[3])
+}
+
+/// t0 + h Σ_k W_jk f_k for j in `rows`, into `out`: with AVX where the processor has it
+/// (four products an instruction, no fused multiply–add: the same bits as without).
+#[inline]
+fn rows_into<const N: usize>(
+    weights: &[[Real; N]],
+    rows: impl Iterator<Item = usize>,
+    f: &[Real; N],
+    t0: Real,
+    h: Real,
+    out: &mut [Real],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the processor has AVX (detected just above).
+        return unsafe { rows_into_avx(weights, rows, f, t0, h, out) };
+    }
+    rows_into_plain(weights, rows, f, t0, h, out);
+}
+
+/// `rows_into_plain` compiled for AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn rows_into_avx<const N: usize>(
+    weights: &[[Real; N]],
+    rows: impl Iterator<Item = usize>,
+    f: &[Real; N],
+    t0: Real,
+    h: Real,
+    out: &mut [Real],
+) {
+    rows_into_plain(weights, rows, f, t0, h, out);
+}
+
+#[inline(always)]
+fn rows_into_plain<const N: usize>(
+    weights: &[[Real; N]],
+    rows: impl Iterator<Item = usize>,
+    f: &[Real; N],
+    t0: Real,
+    h: Real,
+    out: &mut [Real],
+) {
+    for (o, j) in out.iter_mut().zip(rows) {
+        *o = t0 + h * dot_fixed(&weights[j], f);
+    }
 }
 
 /// P_0(x) … P_n(x).
@@ -187,6 +228,19 @@ mod tests {
         let values: Vec<Real> = rule(12).nodes.iter().map(|x| x.powi(11)).collect();
         assert!((t.integral(6, &values) - (0.5f64.powi(12) - 1.0) / 12.0).abs() < 1e-15);
         assert!((t.sin2[8] - 1.0).abs() < 1e-15 && t.sin2[0] == 0.0);
+    }
+
+    #[test]
+    fn the_avx_rows_give_the_bits_of_the_plain_rows() {
+        // determinism across processors: the four-wide path sums in the same order
+        let t = CumulativeTable::new(24, 101);
+        let values: Vec<Real> = rule(24).nodes.iter().map(|x| (3.0 * x).sin() + x.exp()).collect();
+        let f: &[Real; 24] = values.as_slice().try_into().unwrap();
+        let w = t.weights.as_chunks::<24>().0;
+        let (mut a, mut b) = (vec![0.0; 101], vec![0.0; 101]);
+        rows_into(w, 0..101, f, 1.0, 0.3, &mut a);
+        rows_into_plain(w, 0..101, f, 1.0, 0.3, &mut b);
+        assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
     }
 
     #[test]

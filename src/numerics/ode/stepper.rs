@@ -7,7 +7,7 @@
 
 use super::{Dense, Method, OdeSystem, Stats, Step, Vector, step, step_factor};
 use crate::math::Real;
-use crate::numerics::roots::brent;
+use crate::numerics::roots::{brent, golden_max};
 use std::time::Instant;
 
 /// A system with event functions: each is positive before its event and crosses zero
@@ -24,6 +24,12 @@ pub trait EventSystem<const D: usize>: OdeSystem<D> {
     /// event by default.
     fn retry_target(&self, _event: Self::Event, g0: Real) -> Real {
         -1e-3 * g0
+    }
+    /// Whether the event function may dip below zero and back within one step, positive
+    /// at both ends (a brief stick or slip): the stepper then samples it on the dense
+    /// output inside the step (see [`interior_crossing`]). False by default.
+    fn may_dip(&self, _event: Self::Event) -> bool {
+        false
     }
 }
 
@@ -209,14 +215,25 @@ impl<const D: usize> Stepper<D> {
                 let mut best: Option<(Real, S::Event)> = None;
                 for &ev in &active[..n] {
                     let g0 = sys.event_value(ev, &st.y0);
+                    if !(g0 > 0.0) {
+                        continue;
+                    }
                     let g1 = sys.event_value(ev, &st.y1);
-                    if g0 > 0.0 && g1 <= 0.0 {
-                        let d = self.dense.get_or_insert_with(|| st.dense(sys, &mut self.stats));
-                        if let Some(root) = brent(|th| sys.event_value(ev, &d.eval(th)), 0.0, 1.0, 1e-13)
-                            && best.is_none_or(|b| root.x < b.0)
-                        {
-                            best = Some((root.x, ev));
-                        }
+                    if !(g1 <= 0.0 || sys.may_dip(ev)) {
+                        continue;
+                    }
+                    let d = self.dense.get_or_insert_with(|| st.dense(sys, &mut self.stats));
+                    let g = |th: Real| sys.event_value(ev, &d.eval(th));
+                    let bracket = if g1 <= 0.0 {
+                        Some((0.0, 1.0))
+                    } else {
+                        interior_crossing(g, g0, g1)
+                    };
+                    if let Some((a, b)) = bracket
+                        && let Some(root) = brent(g, a, b, 1e-13)
+                        && best.is_none_or(|b| root.x < b.0)
+                    {
+                        best = Some((root.x, ev));
                     }
                 }
                 if let Some((theta, ev)) = best {
@@ -286,4 +303,36 @@ fn crossing_fraction<const D: usize, S: EventSystem<D>>(sys: &S, y0: &Vector<D>,
         }
     }
     best
+}
+
+/// Interior samples of an event function that may dip within a step (see
+/// [`EventSystem::may_dip`]).
+const DIP_SAMPLES: usize = 8;
+
+/// A sampled interior minimum below this fraction of the smaller end value is refined by a
+/// golden-section search between its neighbours (a dip below zero between two samples).
+const DIP_REFINE_FRACTION: Real = 0.5;
+
+/// A bracket [θ_a, θ_b] of the first sign change of `g` inside a step whose ends are both
+/// positive (`g0`, `g1`), or None: `g` is sampled at DIP_SAMPLES interior points of the
+/// dense output, and where the lowest sample is a local minimum well below the ends, the
+/// minimum between its neighbours is located (a brief stick or slip that lies between two
+/// samples). g(θ_a) > 0 ≥ g(θ_b).
+pub(crate) fn interior_crossing(mut g: impl FnMut(Real) -> Real, g0: Real, g1: Real) -> Option<(Real, Real)> {
+    let at = |i: usize| i as Real / (DIP_SAMPLES + 1) as Real;
+    let mut values = [g0; DIP_SAMPLES + 2];
+    values[DIP_SAMPLES + 1] = g1;
+    for i in 1..=DIP_SAMPLES {
+        values[i] = g(at(i));
+        if !(values[i] > 0.0) {
+            return Some((at(i - 1), at(i)));
+        }
+    }
+    let k = (1..=DIP_SAMPLES).min_by(|&a, &b| values[a].total_cmp(&values[b]))?;
+    let dips = values[k] < values[k - 1] && values[k] < values[k + 1];
+    if !dips || values[k] >= DIP_REFINE_FRACTION * g0.min(g1) {
+        return None;
+    }
+    let (th, neg_min) = golden_max(|th| -g(th), at(k - 1), at(k + 1), 1e-12);
+    (-neg_min <= 0.0).then(|| (at(k - 1), th.max(at(k - 1))))
 }
