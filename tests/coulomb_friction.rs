@@ -214,7 +214,9 @@ fn coulomb_case(
     // contact-point speed u + Rω at impact (ω in the engine's sign: rolling is −v_t/R)
     let vc = vt - R * spin;
     let cannot_stop = vc.abs() > 3.5 * mu * jn * 1.001 && kappa * vc.abs() > 1.001 * mu * vn;
-    if cannot_stop && !law.is_rate_dependent() && !t.sliding_throughout {
+    // (a fixed step of t_c/100 locates the end of the start's stick on its Hermite output,
+    // far coarser than the NEGLIGIBLE_STICK the flag admits: the claim is the adaptive ones')
+    if cannot_stop && !law.is_rate_dependent() && !t.sliding_throughout && method.is_adaptive() {
         return Err(format!("{}: not sliding throughout", law.name()));
     }
     if !(cannot_stop && t.sliding_throughout) {
@@ -318,8 +320,9 @@ proptest! {
     #![proptest_config(rk4_config())]
 
     /// The same property by classical RK4 at its default fixed step with events: Coulomb's
-    /// limit holds to 1e-9 (in slip Δu = μΔv_n holds stage by stage; stick phases end at
-    /// located events), and gross sliding's e_t within RK4_ET_SLACK.
+    /// limit holds to 1e-9 (in slip Δu = μΔv_n holds stage by stage; in stick every stage's
+    /// force is held to the limit), and gross sliding's e_t within RK4_ET_SLACK where the
+    /// engine reports sliding throughout.
     #[test]
     fn friction_never_exceeds_coulombs_limit_by_rk4(
         index in 0usize..64,
