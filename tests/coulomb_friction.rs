@@ -244,7 +244,11 @@ fn coulomb_case(
     // steps, agrees with 1e6 to 1e-10).
     let err = vc.signum() * (t.tangential_restitution.unwrap() - et);
     let allowed = NEGLIGIBLE_STICK * mu * jn / vt;
-    let slack = if method.is_adaptive() { 100.0 * RTOL } else { RK4_ET_SLACK };
+    let slack = if method.is_adaptive() {
+        100.0 * RTOL
+    } else {
+        RK4_ET_SLACK
+    };
     if !(-slack..=allowed + slack).contains(&err) {
         return Err(format!(
             "{}: e_t {} vs {et} (sliding takes μ[(1 + e_n)v_n + tension] = {slid}, tension {tension})",
@@ -424,10 +428,42 @@ fn a_stick_ends_where_the_force_falls_below_the_spring() {
 #[test]
 fn a_brief_slip_inside_one_step_is_found() {
     let cases = [
-        (28, 0.788174227886004, 0.5, 17.97011348558986, 0.5419522822950612, 0.7071692405586848, 0.0),
-        (12, 0.6176238808450731, 0.5, 41.66938273024174, 0.8958392075344422, 0.7462282664124918, 0.0),
-        (60, 0.6084529348808013, 0.5, 46.33307767042927, 0.9193813882337594, 1.444421081615226, 0.0),
-        (28, 0.8489500369854863, 0.5, 12.514539425865827, 0.3120003258533096, 0.9129788605940474, 0.0),
+        (
+            28,
+            0.788174227886004,
+            0.5,
+            17.97011348558986,
+            0.5419522822950612,
+            0.7071692405586848,
+            0.0,
+        ),
+        (
+            12,
+            0.6176238808450731,
+            0.5,
+            41.66938273024174,
+            0.8958392075344422,
+            0.7462282664124918,
+            0.0,
+        ),
+        (
+            60,
+            0.6084529348808013,
+            0.5,
+            46.33307767042927,
+            0.9193813882337594,
+            1.444421081615226,
+            0.0,
+        ),
+        (
+            28,
+            0.8489500369854863,
+            0.5,
+            12.514539425865827,
+            0.3120003258533096,
+            0.9129788605940474,
+            0.0,
+        ),
     ];
     for (index, damping, v, deg, mu, kappa, spin_ratio) in cases {
         coulomb_case(index, damping, v, deg, mu, kappa, spin_ratio, Method::Dop853)

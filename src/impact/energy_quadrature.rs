@@ -20,6 +20,7 @@
 
 use super::error::ImpactError;
 use super::options::SolverOptions;
+use super::power_branch::branch_shape;
 use super::result::{ContactHistory, Curves, EndReason, ImpactResult, Outcome, SolverReport};
 use super::scene::ImpactScene;
 use crate::contact::{History, Kinematics, NormalLaw};
@@ -27,7 +28,6 @@ use crate::math::{PI, Real};
 use crate::numerics::cumulative::cumulative_table;
 use crate::numerics::gauss_legendre::{quarter_circle, rule};
 use crate::numerics::roots::bracket_increasing;
-use super::power_branch::branch_shape;
 use std::cell::Cell;
 use std::time::Instant;
 

@@ -512,8 +512,15 @@ impl<'a, const D: usize> Run<'a, D> {
             tangential_rebound_velocity_m_per_s: ut,
             sliding_throughout: tr.sliding_throughout,
         });
-        let curve = (opts.curve_points > 0)
-            .then(|| sample_curves(scene, &self.segments, (t_contact, contact_time), opts.curve_points, !adaptive));
+        let curve = (opts.curve_points > 0).then(|| {
+            sample_curves(
+                scene,
+                &self.segments,
+                (t_contact, contact_time),
+                opts.curve_points,
+                !adaptive,
+            )
+        });
         ImpactResult {
             restitution,
             restitution_from_impulse,

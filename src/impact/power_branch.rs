@@ -33,7 +33,11 @@ impl BranchShape {
         let sigma = |p: Real| {
             let (s, c) = p.sin_cos();
             let rest = -((n + 1.0) * (-c * c).ln_1p()).exp_m1();
-            if rest > 0.0 { s * c / rest.sqrt() } else { 1.0 / (n + 1.0).sqrt() }
+            if rest > 0.0 {
+                s * c / rest.sqrt()
+            } else {
+                1.0 / (n + 1.0).sqrt()
+            }
         };
         let mut tau = Vec::with_capacity(m + 1);
         let (mut sum, mut carry) = (0.0, 0.0);
@@ -118,7 +122,11 @@ mod tests {
         for j in 1..10 {
             let w = s.sin2[j].sqrt();
             let expected = simpson(w) / total;
-            assert!((s.time_fraction[j] - expected).abs() < 1e-11, "{j}: {} vs {expected}", s.time_fraction[j]);
+            assert!(
+                (s.time_fraction[j] - expected).abs() < 1e-11,
+                "{j}: {} vs {expected}",
+                s.time_fraction[j]
+            );
         }
         assert_eq!(s.time_fraction[10], 1.0);
     }
