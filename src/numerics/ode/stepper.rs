@@ -215,7 +215,7 @@ impl<const D: usize> Stepper<D> {
                 let mut best: Option<(Real, S::Event)> = None;
                 for &ev in &active[..n] {
                     let g0 = sys.event_value(ev, &st.y0);
-                    if !(g0 > 0.0) {
+                    if g0.is_nan() || g0 <= 0.0 {
                         continue;
                     }
                     let g1 = sys.event_value(ev, &st.y1);
@@ -322,9 +322,9 @@ pub(crate) fn interior_crossing(mut g: impl FnMut(Real) -> Real, g0: Real, g1: R
     let at = |i: usize| i as Real / (DIP_SAMPLES + 1) as Real;
     let mut values = [g0; DIP_SAMPLES + 2];
     values[DIP_SAMPLES + 1] = g1;
-    for i in 1..=DIP_SAMPLES {
-        values[i] = g(at(i));
-        if !(values[i] > 0.0) {
+    for (i, value) in values.iter_mut().enumerate().take(DIP_SAMPLES + 1).skip(1) {
+        *value = g(at(i));
+        if value.is_nan() || *value <= 0.0 {
             return Some((at(i - 1), at(i)));
         }
     }
