@@ -730,7 +730,7 @@ components:
         noise: { type: number, minimum: 0, maximum: 50, default: 2, description: "sensor noise, grey levels (of 255)" }
         seed: { type: integer, minimum: 0, default: 1 }
         marker: { type: boolean, default: true, description: "a darker spot on the granule to measure its rotation (Fig. 35)" }
-        fit_frames: { type: integer, minimum: 4, maximum: 1000, description: "frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at 4000 fps)" }
+        fit_frames: { type: integer, minimum: 4, maximum: 1000, description: "frames per fit on each side of the impact (default: 2.5 ms of flight, 10 frames at 4000 fps, at least 8)" }
         frames_around_impact: { type: integer, minimum: 4, maximum: 2500, description: "film only this many frames on each side of the impact (default: every frame in the field of view)" }
     DropRequest:
       examples:
@@ -1230,8 +1230,9 @@ components:
       required: [restitution, restitution_uncertainty, impact_velocity, rebound_velocity, rebound_angle_deg, rebound_angle_uncertainty_deg, evaluated_at_s, frames_fitted, rms_residual_m]
       properties:
         restitution: { type: number }
-        restitution_uncertainty: { type: number, description: "standard error from the fits' covariances" }
+        restitution_uncertainty: { type: number, description: "standard error from the joint fit of the track on both sides with the pixel phase's error modelled (docs/PHYSICS.md, the camera's uncertainty)" }
         tangential_restitution: { type: [number, "null"] }
+        tangential_restitution_uncertainty: { type: [number, "null"], description: "standard error of tangential_restitution, like restitution_uncertainty" }
         impact_velocity: { $ref: "#/components/schemas/Velocity" }
         rebound_velocity: { $ref: "#/components/schemas/Velocity" }
         rebound_angle_deg: { type: number }
@@ -1343,6 +1344,14 @@ components:
         restitution_normal: { $ref: "#/components/schemas/Stats" }
         restitution_normal_measured_by: { type: string }
         rebound_angle_deg: { $ref: "#/components/schemas/Stats" }
+        tilt_bias:
+          description: "the contact normal's tilt's bias on e_n over the valid drops: the true e_n against the plate less the granules' own e_n along their tilted contact normals (null without valid drops)"
+          type: [object, "null"]
+          required: [restitution_normal, relative, note]
+          properties:
+            restitution_normal: { type: number, description: "mean bias of e_n" }
+            relative: { type: number, description: "the bias over the mean e_n along the contact normals" }
+            note: { type: string }
         histogram:
           type: object
           required: [bin_lower_edges, bin_width, counts]

@@ -825,3 +825,49 @@ async fn whole_numbers_written_with_a_fraction_count_on_the_drop_routes() {
         "must be an object, true or false, got the number 5"
     );
 }
+
+/// The contact normal's tilt biases a series' e_n (issue 22, item 4): the series states the
+/// bias, the mean of the true e_n against the plate less the e_n along each drop's tilted
+/// normal. Checked against the kinematics of a rebound off a tilted normal, independent of
+/// the engine: e_plate = e cos²ψ − e_t' sin²ψ with e_t' the restitution along the tilted
+/// tangent (between −1 and 1), so the bias lies between −(e + 1)·⟨sin²ψ⟩ and 0 on a
+/// horizontal plate; e_n along the contact normal is the law's, Table 7's 0.735.
+#[tokio::test]
+async fn a_series_states_the_tilts_bias_on_e_n() {
+    let (s, v) = post(
+        "/api/v1/drop/series",
+        &json!({"material": "gamma_alumina", "camera": false, "include_drops": true}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_schema("DropSeriesResponse", &v);
+    let b = v["tilt_bias"]["restitution_normal"].as_f64().unwrap();
+    let sin2: Vec<f64> = v["single_drops"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|d| d["valid"] == true)
+        .map(|d| d["tilt_deg"].as_f64().unwrap().to_radians().sin().powi(2))
+        .collect();
+    let m = sin2.iter().sum::<f64>() / sin2.len() as f64;
+    assert!(
+        b <= 0.0 && b >= -(0.735 + 1.0) * m - 1e-9,
+        "bias {b} against ⟨sin²ψ⟩ {m}"
+    );
+    assert!(b < -1e-5, "a tilt of some degrees biases e_n visibly: {b}");
+    let rel = v["tilt_bias"]["relative"].as_f64().unwrap();
+    assert!((rel - b / 0.735).abs() < 0.01 * rel.abs(), "{rel} against {b}");
+    let note = v["tilt_bias"]["note"].as_str().unwrap();
+    assert!(note.contains("lower") && note.contains('%'), "{note}");
+    eprintln!("normal incidence: {note}");
+    // oblique incidence (a 30° plate): the bias is stated there too, and larger
+    let (s, w) = post(
+        "/api/v1/drop/series",
+        &json!({"material": "gamma_alumina", "camera": false, "target": {"inclination_deg": 30.0}, "max_drops": 2000}),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{w}");
+    let bo = w["tilt_bias"]["restitution_normal"].as_f64().unwrap();
+    eprintln!("at 30°: {}", w["tilt_bias"]["note"]);
+    assert!(bo.abs() > b.abs(), "oblique {bo} against normal {b}");
+}

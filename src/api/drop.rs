@@ -91,6 +91,8 @@ pub struct Measurement {
     pub restitution_uncertainty: Real,
     /// e_t.
     pub tangential_restitution: Option<Real>,
+    /// Its standard error.
+    pub tangential_restitution_uncertainty: Option<Real>,
     /// Velocity before the impact, where the fit meets the plate.
     pub impact_velocity: Velocity,
     /// Velocity after it.
@@ -117,6 +119,7 @@ impl From<&FilmMeasurement> for Measurement {
             restitution: m.restitution,
             restitution_uncertainty: m.restitution_uncertainty,
             tangential_restitution: m.tangential_restitution,
+            tangential_restitution_uncertainty: m.tangential_restitution_uncertainty,
             impact_velocity: m.impact_velocity.into(),
             rebound_velocity: m.rebound_velocity.into(),
             rebound_angle_deg: m.rebound_angle_deg,

@@ -37,6 +37,9 @@ pub const MAX_CAMERA_PIXELS: u64 = 4_194_304;
 pub const MAX_FRAMES: usize = 5000;
 /// The flight time each fit spans by default, s.
 pub const FIT_WINDOW_S: f64 = 2.5e-3;
+/// Fewest frames per fit by default: the noise of the fits is estimated from their residuals
+/// pooled over both sides and both axes, and a film at 1000 fps gives 2.5 frames in 2.5 ms.
+pub const MIN_DEFAULT_FIT_FRAMES: usize = 8;
 /// Most trajectory points.
 pub const MAX_TRAJECTORY_POINTS: usize = 10_000;
 
@@ -337,7 +340,7 @@ fn camera(v: Option<&CameraChoice>, c: &mut Checker) -> Option<(Filming, Value)>
     // by default the fits span 2.5 ms of flight on each side (10 frames at 4000 fps)
     let fit = spec
         .fit_frames
-        .unwrap_or(((FIT_WINDOW_S * fps).round() as usize).clamp(4, 1000));
+        .unwrap_or(((FIT_WINDOW_S * fps).round() as usize).clamp(MIN_DEFAULT_FIT_FRAMES, 1000));
     if !(4..=1000).contains(&fit) {
         c.push(
             "/camera/fit_frames",

@@ -209,6 +209,11 @@ pub async fn post_series(State(state): State<AppState>, ApiJson(body): ApiJson<V
         "restitution_normal": e,
         "restitution_normal_measured_by": if job.drop.filming.is_some() { "camera" } else { "the true velocities (camera: false)" },
         "rebound_angle_deg": result.rebound_angle(),
+        "tilt_bias": result.tilt_bias().map(|(b, c)| json!({
+            "restitution_normal": b,
+            "relative": b / c,
+            "note": crate::rigs::drop::series::tilt_bias_note(b, c, variability.tilt_std),
+        })),
         "histogram": {"bin_lower_edges": edges, "bin_width": 0.01, "counts": counts},
         "paper": preset.and_then(|m| m.restitution_normal.as_ref().map(|p| json!({"restitution_normal": {"mean": p.value, "std": p.std}, "valid_fraction": cal.as_ref().map(|c| c.valid_fraction), "source": "Table 7, §3.2"}))),
         "variability": {

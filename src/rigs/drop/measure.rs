@@ -5,8 +5,9 @@
 //! fits' covariances, the rebound angle, and the angular velocity from the marker.
 
 use super::plate::Plate;
+use super::track_fit::{Sample, TrackFit, fit_track};
 use crate::math::Real;
-use crate::numerics::least_squares::{PolynomialFit, fit_polynomial};
+use crate::numerics::least_squares::fit_polynomial;
 
 /// The granule in one frame (a row of the frame table).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -65,6 +66,8 @@ pub struct FilmMeasurement {
     pub restitution_uncertainty: Real,
     /// Tangential restitution v_t,after/v_t,before (oblique impacts).
     pub tangential_restitution: Option<Real>,
+    /// Its standard error from the fits.
+    pub tangential_restitution_uncertainty: Option<Real>,
     /// Velocity before the impact (lab), m/s.
     pub impact_velocity: [Real; 2],
     /// Velocity after it (lab), m/s.
@@ -144,35 +147,6 @@ pub const REACH_TOLERANCE: Real = 0.02;
 /// Fewest frames per fit (a quadratic and a residual to estimate its uncertainty).
 pub const MIN_FIT_FRAMES: usize = 4;
 
-struct Side {
-    x: PolynomialFit,
-    z: PolynomialFit,
-}
-
-impl Side {
-    fn fit(frames: &[&TrackedFrame], t0: Real) -> Option<Side> {
-        let t: Vec<Real> = frames.iter().map(|f| f.time_s).collect();
-        let x: Vec<Real> = frames.iter().map(|f| f.x_m).collect();
-        let z: Vec<Real> = frames.iter().map(|f| f.z_m).collect();
-        Some(Side {
-            x: fit_polynomial(&t, &x, 2, t0)?,
-            z: fit_polynomial(&t, &z, 2, t0)?,
-        })
-    }
-    /// Coefficients of n·p(t) about t0.
-    fn normal_coefficients(&self, n: [Real; 2]) -> [Real; 3] {
-        let (cx, cz) = (&self.x.coefficients, &self.z.coefficients);
-        [0, 1, 2].map(|k| n[0] * cx[k] + n[1] * cz[k])
-    }
-    fn velocity(&self, t: Real) -> [Real; 2] {
-        [self.x.slope(t), self.z.slope(t)]
-    }
-    /// Standard error of a component u·v of the velocity at t.
-    fn velocity_std(&self, t: Real, u: [Real; 2]) -> Real {
-        (u[0].powi(2) * self.x.slope_std(t).powi(2) + u[1].powi(2) * self.z.slope_std(t).powi(2)).sqrt()
-    }
-}
-
 /// Root of c0 + c1 x + c2 x² (x = t − t0) in [lo, hi] nearest `near`.
 fn root_in(c: [Real; 3], t0: Real, lo: Real, hi: Real, near: Real) -> Option<Real> {
     let roots: Vec<Real> = if c[2].abs() < 1e-300 {
@@ -232,9 +206,12 @@ pub fn measure(
     let t0 = usable[k_min].time_s;
     let (lo, hi) = (before[before.len() - 1].time_s, after[0].time_s);
     let fail = || MeasureError::NoImpact(before[before.len() - 1].frame, after[0].frame);
-    let pre = Side::fit(&before, t0).ok_or_else(fail)?;
-    let post = Side::fit(&after, t0).ok_or_else(fail)?;
-    let (cp, cq) = (pre.normal_coefficients(n), post.normal_coefficients(n));
+    let fit = fit_sides(&before, &after, t0).ok_or_else(fail)?;
+    let normal = |side: usize| {
+        let (cx, cz) = (fit.coefficients[0][side], fit.coefficients[1][side]);
+        [0, 1, 2].map(|k| n[0] * cx[k] + n[1] * cz[k])
+    };
+    let (cp, cq) = (normal(0), normal(1));
     let meet = || {
         let d = [cp[0] - cq[0], cp[1] - cq[1], cp[2] - cq[2]];
         root_in(d, t0, lo, hi, t0)
@@ -260,7 +237,8 @@ pub fn measure(
         }
         TargetLine::Unknown(_) => meet().map(|t| (t, t, Evaluated::FitsMeet)).ok_or_else(fail)?,
     };
-    let (v_in, v_out) = (pre.velocity(t_in), post.velocity(t_out));
+    let velocity = |side: usize, t: Real| [fit.velocity(0, side, t, t0), fit.velocity(1, side, t, t0)];
+    let (v_in, v_out) = (velocity(0, t_in), velocity(1, t_out));
     let comp = |v: [Real; 2], u: [Real; 2]| u[0] * v[0] + u[1] * v[1];
     let (vn_in, vn_out) = (comp(v_in, n), comp(v_out, n));
     let (vt_in, vt_out) = (comp(v_in, t_dir), comp(v_out, t_dir));
@@ -269,34 +247,64 @@ pub fn measure(
     if !(e.is_finite() && finite(v_in) && finite(v_out) && vn_in != 0.0) {
         return Err(fail());
     }
-    let (s_in, s_out) = (pre.velocity_std(t_in, n), post.velocity_std(t_out, n));
-    let e_std = e.abs() * ((s_in / vn_in).powi(2) + (s_out / vn_out).powi(2)).sqrt();
+    let cov = |a: (usize, Real, [Real; 2]), b: (usize, Real, [Real; 2])| fit.velocity_cov(a, b, t0);
+    let (inn, outn, int, outt) = ((0, t_in, n), (1, t_out, n), (0, t_in, t_dir), (1, t_out, t_dir));
+    // a ratio's relative variance: both relative variances less twice their covariance
+    let ratio_std = |r: Real, a: Real, b: Real, (va, vb, vab): (Real, Real, Real)| {
+        r.abs() * (va / (a * a) + vb / (b * b) - 2.0 * vab / (a * b)).max(0.0).sqrt()
+    };
+    let e_std = ratio_std(e, vn_out, vn_in, (cov(outn, outn), cov(inn, inn), cov(outn, inn)));
+    let tangential = (vt_in.abs() > 1e-3 * vn_in.abs()).then(|| {
+        let et = vt_out / vt_in;
+        (
+            et,
+            ratio_std(et, vt_out, vt_in, (cov(outt, outt), cov(int, int), cov(outt, int))),
+        )
+    });
     let angle = vt_out.atan2(vn_out);
     let speed2 = vn_out * vn_out + vt_out * vt_out;
-    let s_t = post.velocity_std(t_out, t_dir);
-    let angle_std = ((vn_out * s_t).powi(2) + (vt_out * s_out).powi(2)).sqrt() / speed2;
-    let rms = [&pre.x, &pre.z, &post.x, &post.z]
-        .iter()
-        .map(|f| f.rms_residual.powi(2))
-        .sum::<Real>()
-        .sqrt()
-        / 2.0;
+    let angle_var =
+        vn_out * vn_out * cov(outt, outt) - 2.0 * vn_out * vt_out * cov(outt, outn) + vt_out * vt_out * cov(outn, outn);
     Ok(FilmMeasurement {
         restitution: e,
         restitution_uncertainty: e_std,
-        tangential_restitution: (vt_in.abs() > 1e-3 * vn_in.abs()).then(|| vt_out / vt_in),
+        tangential_restitution: tangential.map(|t| t.0),
+        tangential_restitution_uncertainty: tangential.map(|t| t.1),
         impact_velocity: v_in,
         rebound_velocity: v_out,
         evaluated_at_s: (t_in, t_out),
         rebound_angle_deg: angle.to_degrees(),
-        rebound_angle_uncertainty_deg: angle_std.to_degrees(),
+        rebound_angle_uncertainty_deg: (angle_var.max(0.0).sqrt() / speed2).to_degrees(),
         angular_velocity_rad_per_s: spin(&after),
         frames_fitted: (before.len(), after.len()),
-        rms_residual_m: rms,
+        rms_residual_m: fit.rms_residual_m,
         evaluated,
-        downward_acceleration: [&pre, &post]
-            .map(|s| (-2.0 * s.z.coefficients[2], 2.0 * s.z.covariance[2][2].max(0.0).sqrt())),
+        downward_acceleration: [0, 1].map(|s| {
+            (
+                -2.0 * fit.coefficients[1][s][2],
+                2.0 * fit.z_curvature_var(s).max(0.0).sqrt(),
+            )
+        }),
     })
+}
+
+/// The track's fit: x and z of the frames before (side 0) and after (side 1) the impact.
+fn fit_sides(before: &[&TrackedFrame], after: &[&TrackedFrame], t0: Real) -> Option<TrackFit> {
+    let samples = |axis: usize| -> Vec<Sample> {
+        [before, after]
+            .iter()
+            .enumerate()
+            .flat_map(|(side, frames)| {
+                frames.iter().map(move |f| Sample {
+                    side,
+                    t: f.time_s,
+                    value_m: if axis == 0 { f.x_m } else { f.z_m },
+                })
+            })
+            .collect()
+    };
+    let (x, z) = (samples(0), samples(1));
+    fit_track([&x, &z], t0)
 }
 
 /// Angular velocity from the marker angles of the frames after the impact (unwrapped,

@@ -20,6 +20,7 @@ pub mod presets;
 pub mod run;
 pub mod series;
 pub mod sweep;
+pub mod track_fit;
 pub mod tracking;
 
 pub use run::{Drop, DropError, DropResult, Filming, Release, run};

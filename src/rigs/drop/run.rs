@@ -86,6 +86,9 @@ pub struct DropResult {
     pub restitution_normal: Real,
     /// True tangential restitution v_t,R/v_t (oblique impacts).
     pub restitution_tangential: Option<Real>,
+    /// Normal restitution along the (tilted) contact normal, −v_n',R/v_n': what the
+    /// granule's law gives; it differs from `restitution_normal` by the tilt.
+    pub restitution_contact_normal: Real,
     /// Rebound angle from the plate normal, degrees (positive down-slope).
     pub rebound_angle_deg: Real,
     /// Angular velocity after the impact, rad/s (positive rolling down-slope).
@@ -224,6 +227,7 @@ pub fn run(d: &Drop, deadline: Option<std::time::Instant>) -> Result<DropResult,
         rebound_velocity: v_out,
         restitution_normal: -vn_out_p / vn_in_p,
         restitution_tangential: (vt_in_p.abs() > 1e-9 * vn_in_p.abs()).then(|| vt_out_p / vt_in_p),
+        restitution_contact_normal: -dot(v_out, n) / vn,
         rebound_angle_deg: vt_out_p.atan2(vn_out_p).to_degrees(),
         angular_velocity: omega * sign,
         rebound_height,

@@ -123,6 +123,21 @@ impl SeriesResult {
     pub fn restitution(&self) -> Stats {
         Stats::of(&self.valid().map(|d| d.restitution).collect::<Vec<_>>())
     }
+    /// The tilt's bias on e_n: the mean over the valid drops of the true e_n against the
+    /// plate less the e_n along each drop's tilted contact normal (the granule's own),
+    /// and that mean of the latter (the bias is relative to it).
+    pub fn tilt_bias(&self) -> Option<(Real, Real)> {
+        let d: Vec<(Real, Real)> = self
+            .valid()
+            .map(|d| (d.result.restitution_normal, d.result.restitution_contact_normal))
+            .collect();
+        if d.is_empty() {
+            return None;
+        }
+        let n = d.len() as Real;
+        let bias = d.iter().map(|(p, c)| p - c).sum::<Real>() / n;
+        Some((bias, d.iter().map(|(_, c)| c).sum::<Real>() / n))
+    }
     /// Rebound angles of the valid drops.
     pub fn rebound_angle(&self) -> Stats {
         Stats::of(&self.valid().map(|d| d.rebound_angle_deg).collect::<Vec<_>>())
@@ -221,4 +236,18 @@ pub fn run_series(s: &Series, deadline: Option<std::time::Instant>) -> Result<Se
         });
     };
     Ok(SeriesResult { drops, end })
+}
+
+/// The tilt's bias on e_n in words: `bias` (true e_n against the plate less e_n along the
+/// contact normal, mean over the valid drops), `contact` the latter's mean.
+pub fn tilt_bias_note(bias: Real, contact: Real, tilt_std: Real) -> String {
+    use crate::math::readable;
+    format!(
+        "the contact normal's tilt (σ = {}°) makes the series' e_n against the plate {} {} ({} %) than the granules' own e_n along their contact normals ({}): a rebound off a tilted normal sends part of the normal velocity sideways; Fig. 36a's e_n independent of the angle holds along the contact normal",
+        readable(tilt_std.to_degrees()),
+        readable(bias.abs()),
+        if bias <= 0.0 { "lower" } else { "higher" },
+        readable(100.0 * bias / contact),
+        readable(contact)
+    )
 }
