@@ -6,6 +6,8 @@
 use crate::charts::{Series, line_chart_svg};
 use serde_json::{Value, json};
 
+mod cyclic;
+
 /// One figure: its file name in docs/figures/ and its SVG.
 pub struct Figure {
     /// File name, e.g. `fig14-fall-velocity.svg`.
@@ -140,183 +142,6 @@ async fn fig19(app: &axum::Router) -> Figure {
     }
 }
 
-/// Figs. 21 and 22: 20 cycles of zeolite 13X at 7 N (d = 1.68 mm) with cyclic hardening.
-async fn fig21(app: &axum::Router) -> Figure {
-    let a = super::call(
-        app,
-        "POST",
-        "/api/v1/compression",
-        &cycles_body("zeolite_13x", 1.68e-3, &[(7.0, 20)], true),
-    )
-    .await;
-    let svg = chart(
-        "Figs. 21, 22: zeolite 13X, 20 cycles at F_cyc = 7 N, d = 1.68 mm",
-        "displacement s in µm",
-        "force F in N",
-        &[
-            Series::new(
-                "granulab, cyclic hardening (α = 2, s_pl,1 = 22 µm)",
-                curve(&a, "/curve/displacement_m", "/curve/force_n", 1e6, 1.0),
-            ),
-            paper("F_cyc = 7 N; Table 3's yield point (10 µm, 1.0 N)", vec![(10.0, 1.0)]),
-        ],
-    );
-    Figure {
-        file: "fig21-cycles-13x.svg",
-        svg,
-    }
-}
-
-/// Figs. 23, 24, 26: the plastic displacement of each cycle, 13X (α = 2) and sodium
-/// benzoate (α = 1.66), with Eq. 57 at the paper's parameters.
-async fn fig23(app: &axum::Router) -> (Figure, Figure) {
-    let z13 = super::call(
-        app,
-        "POST",
-        "/api/v1/compression",
-        &cycles_body("zeolite_13x", 1.68e-3, &[(7.0, 20)], true),
-    )
-    .await;
-    let sb = super::call(
-        app,
-        "POST",
-        "/api/v1/compression",
-        &cycles_body("sodium_benzoate_coarse", 1.76e-3, &[(16.0, 30)], true),
-    )
-    .await;
-    let s13 = per_cycle(&z13, "plastic_displacement_m", 1e6);
-    let ssb = per_cycle(&sb, "plastic_displacement_m", 1e6);
-    let eq57 = |s1: f64, alpha: f64, n: usize| -> Vec<(f64, f64)> {
-        (1..=n)
-            .map(|z| (z as f64, super::sig6(s1 / (z as f64).powf(alpha))))
-            .collect()
-    };
-    let s1_sb = ssb.first().map_or(f64::NAN, |p| p.1);
-    let a = Figure {
-        file: "fig23-plastic-per-cycle.svg",
-        svg: chart(
-            "Figs. 23, 24, 26: plastic displacement of cycle z",
-            "cycle z",
-            "s_pl,z in µm",
-            &[
-                Series::new("granulab, zeolite 13X, 7 N, d = 1.68 mm", s13.clone()),
-                Series::new("granulab, sodium benzoate, 16 N, d = 1.76 mm", ssb.clone()),
-                paper(
-                    "Eq. 57 with Fig. 27's α = 2.0, s_pl,1 = 22 µm (13X)",
-                    eq57(22.0, 2.0, 20),
-                ),
-                paper(
-                    "Eq. 57 with §4.4's α = 1.66 (sodium benzoate, from granulab's s_pl,1)",
-                    eq57(s1_sb, 1.66, 30),
-                ),
-            ],
-        ),
-    };
-    let rel = |s: &[(f64, f64)]| -> Vec<(f64, f64)> {
-        let s1 = s.first().map_or(f64::NAN, |p| p.1);
-        s.iter().map(|(z, v)| (*z, super::sig6(100.0 * v / s1))).collect()
-    };
-    let b = Figure {
-        file: "fig28-saturation.svg",
-        svg: chart(
-            "Figs. 26–28: plastic increment over the first cycle's, towards saturation",
-            "cycle z",
-            "s_pl,z / s_pl,1 in %",
-            &[
-                Series::new("granulab, zeolite 13X (α = 2)", rel(&s13)),
-                Series::new("granulab, sodium benzoate (α = 1.66)", rel(&ssb)),
-                paper("\"saturation after ~15 cycles\" (13X)", vec![(15.0, 0.0)]),
-                paper("\"about 25 cycles\" (sodium benzoate)", vec![(25.0, 0.0)]),
-            ],
-        ),
-    };
-    (a, b)
-}
-
-/// Fig. 27: the first two cycles of zeolite 13X at 7 N, with and without the cyclic
-/// hardening that takes Fig. 27's s_pl,1.
-async fn fig27(app: &axum::Router) -> Figure {
-    let hard = super::call(
-        app,
-        "POST",
-        "/api/v1/compression",
-        &cycles_body("zeolite_13x", 1.68e-3, &[(7.0, 2)], true),
-    )
-    .await;
-    let plain = super::call(
-        app,
-        "POST",
-        "/api/v1/compression",
-        &cycles_body("zeolite_13x", 1.68e-3, &[(7.0, 1)], false),
-    )
-    .await;
-    let svg = chart(
-        "Fig. 27: zeolite 13X, first cycles at 7 N, d = 1.68 mm",
-        "displacement s in µm",
-        "force F in N",
-        &[
-            Series::new(
-                "granulab, the paper's law from Table 3's means (one cycle)",
-                curve(&plain, "/curve/displacement_m", "/curve/force_n", 1e6, 1.0),
-            ),
-            Series::new(
-                "granulab, with Fig. 27's s_pl,1 and α (two cycles)",
-                curve(&hard, "/curve/displacement_m", "/curve/force_n", 1e6, 1.0),
-            ),
-            paper("s_pl,1 = 22 µm at F = 0", vec![(22.0, 0.0)]),
-        ],
-    );
-    Figure {
-        file: "fig27-first-cycles-13x.svg",
-        svg,
-    }
-}
-
-/// Figs. 29, 30: e_eq of every cycle of Table 6's program, with Table 6's first cycles.
-async fn fig29(app: &axum::Router) -> Figure {
-    let prog = [(2.2, 5), (5.2, 5), (8.2, 5), (11.2, 5)];
-    let own = super::call(
-        app,
-        "POST",
-        "/api/v1/compression",
-        &cycles_body("zeolite_13x", 1.62e-3, &prog, false),
-    )
-    .await;
-    let fit = super::call(
-        app,
-        "POST",
-        "/api/v1/compression",
-        &cycles_body("zeolite_13x_table6", 1.62e-3, &prog, false),
-    )
-    .await;
-    let mut series = vec![
-        Series::new(
-            "granulab, the paper's laws (zeolite-13x)",
-            per_cycle(&own, "equivalent_restitution", 1.0),
-        ),
-        Series::new(
-            "granulab, the granule fitted to Table 6",
-            per_cycle(&fit, "equivalent_restitution", 1.0),
-        ),
-    ];
-    series.extend(paper_points(&[
-        ("Table 6, first cycle at 2.2 N: 0.57", 1.0, 0.57),
-        ("Table 6, first cycle at 5.2 N: 0.60", 6.0, 0.60),
-        ("Table 6, first cycle at 8.2 N: 0.60", 11.0, 0.60),
-        ("Table 6, first cycle at 11.2 N: 0.61", 16.0, 0.61),
-    ]));
-    let svg = chart(
-        "Figs. 29, 30: zeolite 13X, 5 cycles at each of 2.2, 5.2, 8.2, 11.2 N, d = 1.62 mm",
-        "cycle",
-        "e_eq",
-        &series,
-    );
-    Figure {
-        file: "fig29-table6-program.svg",
-        svg,
-    }
-}
-
 /// Fig. 31: e_n against the impact velocity, with Table 7's e_n.
 async fn fig31(app: &axum::Router) -> Figure {
     let v: Vec<f64> = (1..=9).map(|i| 0.5 * i as f64).collect();
@@ -367,52 +192,80 @@ async fn fig31(app: &axum::Router) -> Figure {
     }
 }
 
-/// Figs. 36, 37: e_t, e_n, the rebound angle and the spin of γ-Al₂O₃ against the impact angle.
+/// The granules of Figs. 36 and 37 with Fig. 36b's e_t minimum and Table 7's e_n.
+const OBLIQUE: [(&str, &str, f64, f64); 3] = [
+    ("gamma_alumina", "γ-Al₂O₃", 30.0, 0.735),
+    ("zeolite_4a", "zeolite 4A", 30.0, 0.653),
+    ("sodium_benzoate_coarse", "sodium benzoate", 20.0, 0.532),
+];
+
+/// Figs. 36, 37: e_n, e_t, the rebound angle and the spin of the three granules against the
+/// impact angle at 2.3 m/s (a sweep of one mean granule, no tilt of its contact normal).
 async fn fig36(app: &axum::Router) -> (Figure, Figure) {
     let angles: Vec<f64> = (0..=16).map(|i| 5.0 * i as f64).collect();
-    let a = super::call(app, "POST", "/api/v1/drop/sweep", &json!({"material": "gamma_alumina", "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": angles}})).await;
-    let pts = a["points"].as_array().cloned().unwrap_or_default();
-    let along = |k: &str, s: f64| -> Vec<(f64, f64)> {
-        pts.iter()
-            .filter_map(|p| Some((p["angle_deg"].as_f64()?, super::sig6(p[k].as_f64()? * s))))
-            .collect()
-    };
-    let et = along("restitution_tangential", 1.0);
-    let lo = et.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-    let hi = et.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let (mut s36, mut s37) = (Vec::new(), Vec::new());
+    let mut spin_all = Vec::new();
+    for (id, name, minimum, e_n) in OBLIQUE {
+        let a = super::call(
+            app,
+            "POST",
+            "/api/v1/drop/sweep",
+            &json!({"material": id, "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": angles}}),
+        )
+        .await;
+        let pts = a["points"].as_array().cloned().unwrap_or_default();
+        let along = |k: &str, s: f64| -> Vec<(f64, f64)> {
+            pts.iter()
+                .filter_map(|p| Some((p["angle_deg"].as_f64()?, super::sig6(p[k].as_f64()? * s))))
+                .collect()
+        };
+        let et = along("restitution_tangential", 1.0);
+        s36.push(Series::new(
+            format!("granulab, e_n of {name} (Fig. 36a)"),
+            along("restitution_normal", 1.0),
+        ));
+        s36.push(Series::new(format!("granulab, e_t of {name} (Fig. 36b)"), et));
+        s36.push(paper(
+            &format!("Table 7's e_n = {e_n} of {name} (independent of the angle)"),
+            vec![(0.0, e_n), (80.0, e_n)],
+        ));
+        s36.push(paper(
+            &format!("the e_t minimum of {name} at about {minimum}° (μ is fitted to it)"),
+            vec![(minimum, 0.0), (minimum, 1.0)],
+        ));
+        let spin = along("angular_velocity_rad_per_s", 1e-3);
+        spin_all.extend(spin.iter().copied());
+        s37.push(Series::new(
+            format!("granulab, rebound angle of {name} (Fig. 37a)"),
+            along("rebound_angle_deg", 1.0),
+        ));
+        s37.push(Series::new(
+            format!("granulab, angular velocity / 1000 of {name} (Fig. 37b)"),
+            spin,
+        ));
+    }
+    let top = spin_all.iter().map(|p| p.1).fold(80.0, f64::max);
+    s37.push(paper(
+        "the ideal rebound angle = impact angle (μ → 0, Fig. 37a's dotted line)",
+        vec![(0.0, 0.0), (80.0, 80.0)],
+    ));
+    s37.push(paper("the spin's maximum at about 50°", vec![(50.0, 0.0), (50.0, top)]));
     let f36 = Figure {
         file: "fig36-restitution-angle.svg",
         svg: chart(
-            "Fig. 36: γ-Al₂O₃ at 2.3 m/s against the impact angle",
+            "Fig. 36: restitution at 2.3 m/s against the impact angle",
             "impact angle in °",
             "restitution",
-            &[
-                Series::new("granulab, e_n (Fig. 36a)", along("restitution_normal", 1.0)),
-                Series::new("granulab, e_t (Fig. 36b)", et),
-                paper(
-                    "Table 7's e_n = 0.735 (independent of the angle)",
-                    vec![(0.0, 0.735), (80.0, 0.735)],
-                ),
-                paper(
-                    "the e_t minimum at about 30° (μ is fitted to it)",
-                    vec![(30.0, lo), (30.0, hi)],
-                ),
-            ],
+            &s36,
         ),
     };
-    let spin = along("angular_velocity_rad_per_s", 1e-3);
-    let top = spin.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
     let f37 = Figure {
         file: "fig37-rebound-spin-angle.svg",
         svg: chart(
-            "Fig. 37: γ-Al₂O₃ at 2.3 m/s against the impact angle",
+            "Fig. 37: rebound angle and spin at 2.3 m/s against the impact angle",
             "impact angle in °",
             "rebound angle in ° · angular velocity in 10³ rad/s",
-            &[
-                Series::new("granulab, rebound angle (Fig. 37a)", along("rebound_angle_deg", 1.0)),
-                Series::new("granulab, angular velocity / 1000 (Fig. 37b)", spin),
-                paper("the spin's maximum at about 50°", vec![(50.0, 0.0), (50.0, top)]),
-            ],
+            &s37,
         ),
     };
     (f36, f37)
@@ -420,9 +273,9 @@ async fn fig36(app: &axum::Router) -> (Figure, Figure) {
 
 /// Every figure, in order.
 pub async fn figures(app: &axum::Router) -> Vec<Figure> {
-    let mut out = vec![fig14(app).await, fig19(app).await, fig21(app).await];
-    let (a, b) = fig23(app).await;
-    out.extend([a, b, fig27(app).await, fig29(app).await, fig31(app).await]);
+    let mut out = vec![fig14(app).await, fig19(app).await];
+    out.extend(cyclic::figures(app).await);
+    out.push(fig31(app).await);
     let (a, b) = fig36(app).await;
     out.extend([a, b]);
     out

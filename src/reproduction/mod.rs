@@ -178,10 +178,17 @@ pub async fn build() -> Vec<Row> {
     out
 }
 
+/// The router the page's "run" sends its rows' requests to, built once (building one
+/// warms the presets and the OpenAPI document).
+fn row_app() -> &'static axum::Router {
+    static APP: std::sync::OnceLock<axum::Router> = std::sync::OnceLock::new();
+    APP.get_or_init(crate::api::app)
+}
+
 /// Compute the row `id` through the API now (the page's "run"), if there is one.
 pub async fn build_one(id: &str) -> Option<Row> {
     let spec = rows().into_iter().find(|r| r.id == id)?;
-    Some(compute(&crate::api::app(), spec).await)
+    Some(compute(row_app(), spec).await)
 }
 
 /// The JSON document of the report.

@@ -53,7 +53,7 @@ pub(super) fn cyclic_rows() -> Vec<RowSpec> {
             ),
             micro,
         )
-        .with_figure("fig27-first-cycles-13x.svg"),
+        .with_figure("fig21-cycles-13x.svg"),
         row(
             "fig27-s-pl-5",
             "Figures",
@@ -67,7 +67,7 @@ pub(super) fn cyclic_rows() -> Vec<RowSpec> {
             ("POST", "/api/v1/compression", z13, "/cycles/4/plastic_displacement_m"),
             micro,
         )
-        .with_figure("fig21-cycles-13x.svg"),
+        .with_figure("fig24-strains-per-cycle.svg"),
         row(
             "fig26-sodium-benzoate-alpha",
             "Figures",
@@ -81,6 +81,55 @@ pub(super) fn cyclic_rows() -> Vec<RowSpec> {
             ("POST", "/api/v1/compression", sb, "/cycles/24/plastic_displacement_m"),
             alpha_25,
         )
-        .with_figure("fig23-plastic-per-cycle.svg"),
+        .with_figure("fig26-total-plastic.svg"),
+    ]
+    .into_iter()
+    .chain(sodium_benzoate_hardening())
+    .collect()
+}
+
+/// Sodium benzoate's cyclic hardening as the rig's own laws give it (no α told), and the
+/// saturation Eq. 57 gives with the paper's α = 1.66.
+fn sodium_benzoate_hardening() -> Vec<RowSpec> {
+    fn cycles(n: u32, hardening: bool) -> Value {
+        json!({"material": "sodium_benzoate_coarse", "diameter_m": 1.76e-3, "breakage": {"enabled": false}, "cyclic_hardening": {"enabled": hardening},
+            "program": {"steps": [{"type": "cycle", "count": n, "steps": [{"type": "load", "until": {"force_n": 16.0}}, {"type": "unload", "until": {"force_n": 0}}]}]}})
+    }
+    /// s_pl,2/s_pl,1 from the answer.
+    fn second_over_first(s2: f64, a: &Value) -> f64 {
+        s2 / a
+            .pointer("/cycles/0/plastic_displacement_m")
+            .and_then(Value::as_f64)
+            .unwrap_or(f64::NAN)
+    }
+    vec![
+        row(
+            "fig26-sodium-benzoate-second-cycle",
+            "Figures",
+            "Figs. 23, 24b, 26, Eq. 57",
+            "plastic displacement of sodium benzoate's second cycle over its first (16 N, d = 1.76 mm), the rig's plastic law without a hardening input, against Eq. 57's 2^−α with the paper's α = 1.66",
+            "1",
+            super::super::sig6(2f64.powf(-1.66)),
+            super::super::sig6(0.005 * std::f64::consts::LN_2),
+            PREDICTION,
+            "the rig's perfectly plastic granule reloads elastically along its unloading line up to the previous maximum, so a second cycle to the same 16 N adds no plastic displacement: the paper's laws predict no cyclic hardening at all, where the measured granule still yields 2^−1.66 = 32 % of its first cycle's plastic displacement in the second (the tolerance is α's printed precision, ±0.005 in the exponent); the rig reproduces Eq. 57 only when given α (row fig26-sodium-benzoate-alpha)",
+            ("POST", "/api/v1/compression", cycles(2, false), "/cycles/1/plastic_displacement_m"),
+            second_over_first,
+        )
+        .with_figure("fig23-cycles-sodium-benzoate.svg"),
+        row(
+            "fig28-sodium-benzoate-saturation",
+            "Figures",
+            "§4.3, Figs. 23, 26, Eq. 57",
+            "cycles of sodium benzoate at 16 N until the plastic increment falls below 0.5 % of the first (\"after 25 cycles ... without permanent deformation\")",
+            "cycles",
+            25.0,
+            0.0,
+            UNPUBLISHED,
+            "the paper does not say when a cycle counts as without permanent deformation: Eq. 57 with the paper's α = 1.66 on the rig's 30 cycles gives 25 for \"below 0.5 % of the first cycle's increment\" (shown; 1 % gives 17), the same threshold that gives zeolite 13X's 15 cycles (row fig28-saturation), so the two statements agree with each other under one unpublished threshold",
+            ("POST", "/api/v1/compression", cycles(30, true), "/cycles/0/plastic_displacement_m"),
+            super::figures::cycles_to_saturation,
+        )
+        .with_figure("fig28-saturation.svg"),
     ]
 }

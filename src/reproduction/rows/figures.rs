@@ -16,7 +16,7 @@ fn angle_of_max_spin(_: f64, a: &Value) -> f64 {
 }
 
 /// The first cycle whose plastic increment is below 0.5 % of the first cycle's.
-fn cycles_to_saturation(first: f64, a: &Value) -> f64 {
+pub(super) fn cycles_to_saturation(first: f64, a: &Value) -> f64 {
     a["cycles"]
         .as_array()
         .and_then(|c| {
@@ -61,7 +61,7 @@ pub(super) fn figures() -> Vec<RowSpec> {
             ),
             cycles_to_saturation,
         )
-        .with_figure("fig28-saturation.svg"),
+        .with_figure("fig22-reload-stiffness-13x.svg"),
         row(
             "fig14-gamma-1.5m",
             "Figures",

@@ -6,24 +6,32 @@ use serde_json::Value;
 mod analysis;
 mod closed_forms;
 mod cyclic;
+mod drop_text;
 mod figures;
+mod table1;
 mod table2;
 mod table3;
+mod table3_more;
 mod table4;
 mod table5;
 mod table6;
 mod table7;
+mod text;
 
 use analysis::{table3_analysis, yield_pressure_routes};
 use closed_forms::closed_forms;
 use cyclic::cyclic_rows;
+use drop_text::{heights, oblique};
 use figures::figures;
+use table1::table1;
 use table2::table2;
 use table3::{table3, table3_at_breakage};
+use table3_more::table3_more;
 use table4::{breakage_strength, table4, table4_pressure};
 use table5::table5;
 use table6::{table6, table6_fitted};
 use table7::table7;
+use text::text_checks;
 
 /// What kind of claim a row makes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -189,6 +197,7 @@ pub fn rows() -> Vec<RowSpec> {
     let mut out = table2();
     out.extend(table3());
     out.extend(table3_at_breakage());
+    out.extend(table3_more());
     out.extend(table3_analysis());
     out.extend(yield_pressure_routes());
     out.extend(table4());
@@ -200,6 +209,10 @@ pub fn rows() -> Vec<RowSpec> {
     out.extend(cyclic_rows());
     out.extend(table7());
     out.extend(closed_forms());
+    out.extend(table1());
+    out.extend(text_checks());
     out.extend(figures());
+    out.extend(heights());
+    out.extend(oblique());
     out
 }

@@ -3,8 +3,10 @@
 use super::*;
 use serde_json::{Value, json};
 
-/// The figure of Table 6's program.
-const FIG: &str = "fig29-table6-program.svg";
+/// The figures of Table 6's program: the force–displacement curves (Fig. 29, the works'
+/// areas) and e_eq per cycle (Fig. 30).
+const FIG_CURVES: &str = "fig29-table6-curves.svg";
+const FIG_E: &str = "fig30-table6-restitution.svg";
 
 /// W_L/m1 of Table 6's granule (d = 1.62 mm, ρ1 = 1150 kg/m³) in J/kg.
 fn per_mass(v: f64, _: &Value) -> f64 {
@@ -51,7 +53,7 @@ pub(super) fn table6() -> Vec<RowSpec> {
                 (m, r, b, &p),
                 per_mass,
             )
-            .with_figure(FIG),
+            .with_figure(FIG_CURVES),
         );
         let (m, r, b, p) = at("elastic_work_j");
         out.push(
@@ -68,7 +70,7 @@ pub(super) fn table6() -> Vec<RowSpec> {
                 (m, r, b, &p),
                 micro,
             )
-            .with_figure(FIG),
+            .with_figure(FIG_E),
         );
         let (m, r, b, p) = at("equivalent_restitution");
         out.push(
@@ -85,7 +87,7 @@ pub(super) fn table6() -> Vec<RowSpec> {
                 (m, r, b, &p),
                 same,
             )
-            .with_figure(FIG),
+            .with_figure(FIG_E),
         );
     }
     out.extend(table6_checks());
