@@ -160,7 +160,7 @@ pub(super) fn oblique() -> Vec<RowSpec> {
         ("POST", "/api/v1/drop/series", json!({"material": "gamma_alumina", "camera": false, "impact_velocity_m_per_s": 2.3, "target": {"inclination_deg": 60.0}, "max_rebound_angle_deg": 90.0}), "/restitution_normal/mean"), same)
         .with_figure("fig36-restitution-angle.svg"));
     out.push(row("fig37a-zeolite-4a-rebound-angle-30", "Figures", "Fig. 37a, §4.6", "rebound angle over impact angle of zeolite 4A at 30° and 2.3 m/s (one mean granule, no tilt), against the ratio 1 the paper's 4A stays above at every angle", "1", 1.0, printed(30.0, 0), PREDICTION,
-        "Fig. 37a and §4.6: zeolite 4A's rebound angle is always higher than the impact angle (its shape and roughness); the rig's spherical granule with μ fitted to Fig. 36b's e_t minimum rebounds below the impact angle at 30° (between about 19° and 36°), as the paper's γ-Al₂O₃ does: the rig has no mechanism for a rebound steeper than the sphere's (the tolerance is 0.5° of 30°)",
+        "Fig. 37a and §4.6: zeolite 4A's rebound angle is always higher than the impact angle (its shape and roughness); the rig's mean granule, a sphere with μ fitted to Fig. 36b's e_t minimum and no tilt, rebounds below the impact angle between about 19° and 36° (above it outside that range, as friction and spin make a sphere do), like the paper's γ-Al₂O₃: the shape and roughness that raise 4A's rebound angle in the paper are not in the rig's sphere (the tolerance is the angle's 0.5° in 30°)",
         ("POST", "/api/v1/drop/sweep", json!({"material": "zeolite_4a", "camera": false, "impact_velocity_m_per_s": 2.3, "sweep": {"angles_deg": [30.0]}}), "/points/0/rebound_angle_deg"), rebound_over_impact)
         .with_figure("fig37-rebound-spin-angle.svg"));
     out
