@@ -89,7 +89,7 @@ async fn call(app: &axum::Router, method: &str, route: &str, body: &Value) -> Va
 
 /// A row's status and note: by its tolerance, or as stated for it before computing.
 fn judge(spec: &RowSpec, granulab: f64, rel: f64) -> (&'static str, String) {
-    match spec.expect {
+    let (status, note) = match spec.expect {
         Expect::Tolerance if rel.abs() <= spec.tolerance => ("reproduced", spec.note.to_string()),
         Expect::Tolerance => (
             "not_reproduced",
@@ -105,6 +105,18 @@ fn judge(spec: &RowSpec, granulab: f64, rel: f64) -> (&'static str, String) {
         ),
         Expect::PaperInconsistent => ("paper_inconsistent", spec.note.to_string()),
         Expect::NotReproducible => ("not_reproducible", spec.note.to_string()),
+    };
+    match spec.printed_precision {
+        Some(p) => (
+            status,
+            format!(
+                "{note}. At the paper's printed precision (±{} %) it is {} % off, {} it",
+                crate::math::readable(sig6(100.0 * p)),
+                crate::math::readable(sig6(100.0 * rel)),
+                if rel.abs() <= p { "within" } else { "outside" }
+            ),
+        ),
+        None => (status, note),
     }
 }
 

@@ -19,6 +19,16 @@ const INTRO: &str = "# The paper, reproduced number by number\n\n\
      paper does not publish an input the number needs, the note names it; `paper_inconsistent`: \
      the paper contradicts itself or arithmetic, the note shows both sides.\n\n";
 
+/// A section's text above its table, where the section needs one.
+fn section_text(section: &str) -> &'static str {
+    match section {
+        "Table 6" => {
+            "The rows `table6-w-l-*`, `table6-w-el-*` and `table6-e-eq-*` are predictions by the paper's laws, judged at the printed precision: the model's miss. The rows `table6-fitted-*` go through the granule fitted to this very table (preset `zeolite_13x_table6`, a power-law plastic law that is not the paper's), so they are class `calibration`, a round trip that can only miss by the fit's residual. Their status is judged, by choice, at the fit tolerance issue 21 states before computing (e_eq within ±0.03, W_L/m1 and W_el within 15 %), not at the printed precision; each note also gives the deviation at the printed precision.\n\n"
+        }
+        _ => "",
+    }
+}
+
 /// The counts: the headline (predictions) and the table of class × status.
 fn counts(rows: &[Row]) -> String {
     let n = |c: &str, s: &str| rows.iter().filter(|r| r.class == c && r.status == s).count();
@@ -49,7 +59,8 @@ pub fn markdown(rows: &[Row]) -> String {
         if r.section != section {
             section = r.section;
             out.push_str(&format!(
-                "\n## {section}\n\n| id | source | quantity | unit | paper | granulab | difference | tolerance | class | status | note |\n|---|---|---|---|---|---|---|---|---|---|---|\n"
+                "\n## {section}\n\n{}| id | source | quantity | unit | paper | granulab | difference | tolerance | class | status | note |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+                section_text(section)
             ));
         }
         let figure = r.figure.map(|f| format!(" [Figure](figures/{f}).")).unwrap_or_default();

@@ -130,9 +130,19 @@ pub struct RowSpec {
     pub transform: fn(f64, &Value) -> f64,
     /// The figure of docs/figures/ drawn for this row, if any.
     pub figure: Option<&'static str>,
+    /// The paper's printed precision (relative), for a row judged at another tolerance
+    /// stated before computing: the note then gives the deviation at the printed precision too.
+    pub printed_precision: Option<f64>,
 }
 
 impl RowSpec {
+    /// The same row, judged at its own tolerance, its note also stating the deviation at the
+    /// paper's printed precision `p` (relative).
+    pub fn with_printed_precision(mut self, p: f64) -> Self {
+        self.printed_precision = Some(p);
+        self
+    }
+
     /// The same row, linked to a figure of docs/figures/.
     pub fn with_figure(mut self, file: &'static str) -> Self {
         self.figure = Some(file);
@@ -182,6 +192,7 @@ pub fn row(
         pointer: pointer.into(),
         transform,
         figure: None,
+        printed_precision: None,
     }
 }
 

@@ -148,7 +148,9 @@ fn table6_checks() -> Vec<RowSpec> {
 /// Table 6 through the granule fitted to it (preset `zeolite_13x_table6`, power-law
 /// plastic; not the paper's law): the first cycle at each amplitude of §4.4's program.
 pub(super) fn table6_fitted() -> Vec<RowSpec> {
-    const NOTE: &str = "a calibration round trip: the granule (preset zeolite-13x-table6, power-law plastic with Hertzian unloading, not the paper's law) was fitted to these four cycles by POST /api/v1/compression/fit, so it returns them within the fit's residual; the paper's laws miss Table 6 (rows table6-w-l-*, table6-w-el-*, table6-e-eq-*)";
+    const NOTE: &str = "a calibration round trip: the granule (preset zeolite-13x-table6, power-law plastic with Hertzian unloading, not the paper's law) was fitted to these four cycles by POST /api/v1/compression/fit, so it returns them within the fit's residual; its status is judged, by choice, at the fit tolerance issue 21 states before computing (e_eq within ±0.03, W_L/m1 and W_el within 15 %), not at the printed precision; the paper's laws miss Table 6 (rows table6-w-l-*, table6-w-el-*, table6-e-eq-*)";
+    // issue 21's fit tolerance, stated before computing: e_eq ±0.03 absolute, the works 15 %
+    const WORK_FIT: f64 = 0.15;
     let steps: Vec<Value> = [2.2, 5.2, 8.2, 11.2]
         .iter()
         .map(|f| json!({"type": "cycle", "count": 5, "steps": [{"type": "load", "until": {"force_n": f}}, {"type": "unload", "until": {"force_n": 0}}]}))
@@ -173,47 +175,56 @@ pub(super) fn table6_fitted() -> Vec<RowSpec> {
             format!("{what} of the first cycle at {f} N (zeolite 13X, d = 1.62 mm, the granule fitted to Table 6)")
         };
         let (m, r, b, ptr) = at("equivalent_restitution");
-        out.push(row(
-            &format!("table6-fitted-e-eq-{f}N"),
-            "Table 6",
-            "Table 6, Eq. 61",
-            &q("e_eq"),
-            "1",
-            e,
-            printed(e, 2),
-            CALIBRATION,
-            NOTE,
-            (m, r, b, &ptr),
-            same,
-        ));
+        out.push(
+            row(
+                &format!("table6-fitted-e-eq-{f}N"),
+                "Table 6",
+                "Table 6, Eq. 61",
+                &q("e_eq"),
+                "1",
+                e,
+                super::super::sig6(0.03 / e),
+                CALIBRATION,
+                NOTE,
+                (m, r, b, &ptr),
+                same,
+            )
+            .with_printed_precision(printed(e, 2)),
+        );
         let (m, r, b, ptr) = at("loading_work_j");
-        out.push(row(
-            &format!("table6-fitted-w-l-{f}N"),
-            "Table 6",
-            "Table 6",
-            &q("W_L/m1"),
-            "J/kg",
-            w,
-            printed(w, 1),
-            CALIBRATION,
-            NOTE,
-            (m, r, b, &ptr),
-            per_mass,
-        ));
+        out.push(
+            row(
+                &format!("table6-fitted-w-l-{f}N"),
+                "Table 6",
+                "Table 6",
+                &q("W_L/m1"),
+                "J/kg",
+                w,
+                WORK_FIT,
+                CALIBRATION,
+                NOTE,
+                (m, r, b, &ptr),
+                per_mass,
+            )
+            .with_printed_precision(printed(w, 1)),
+        );
         let (m, r, b, ptr) = at("elastic_work_j");
-        out.push(row(
-            &format!("table6-fitted-w-el-{f}N"),
-            "Table 6",
-            "Table 6",
-            &q("W_el"),
-            "µJ",
-            w_el,
-            printed(w_el, 1),
-            CALIBRATION,
-            NOTE,
-            (m, r, b, &ptr),
-            micro,
-        ));
+        out.push(
+            row(
+                &format!("table6-fitted-w-el-{f}N"),
+                "Table 6",
+                "Table 6",
+                &q("W_el"),
+                "µJ",
+                w_el,
+                WORK_FIT,
+                CALIBRATION,
+                NOTE,
+                (m, r, b, &ptr),
+                micro,
+            )
+            .with_printed_precision(printed(w_el, 1)),
+        );
     }
     out
 }
