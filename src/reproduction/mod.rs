@@ -89,7 +89,7 @@ async fn call(app: &axum::Router, method: &str, route: &str, body: &Value) -> Va
 
 /// A row's status and note: by its tolerance, or as stated for it before computing.
 fn judge(spec: &RowSpec, granulab: f64, rel: f64) -> (&'static str, String) {
-    match spec.expect {
+    let (status, note) = match spec.expect {
         Expect::Tolerance if rel.abs() <= spec.tolerance => ("reproduced", spec.note.to_string()),
         Expect::Tolerance => (
             "not_reproduced",
@@ -105,6 +105,18 @@ fn judge(spec: &RowSpec, granulab: f64, rel: f64) -> (&'static str, String) {
         ),
         Expect::PaperInconsistent => ("paper_inconsistent", spec.note.to_string()),
         Expect::NotReproducible => ("not_reproducible", spec.note.to_string()),
+    };
+    match spec.printed_precision {
+        Some(p) => (
+            status,
+            format!(
+                "{note}. At the paper's printed precision (±{} %) it is {} % off, {} it",
+                crate::math::readable(sig6(100.0 * p)),
+                crate::math::readable(sig6(100.0 * rel)),
+                if rel.abs() <= p { "within" } else { "outside" }
+            ),
+        ),
+        None => (status, note),
     }
 }
 
@@ -178,10 +190,17 @@ pub async fn build() -> Vec<Row> {
     out
 }
 
+/// The router the page's "run" sends its rows' requests to, built once (building one
+/// warms the presets and the OpenAPI document).
+fn row_app() -> &'static axum::Router {
+    static APP: std::sync::OnceLock<axum::Router> = std::sync::OnceLock::new();
+    APP.get_or_init(crate::api::app)
+}
+
 /// Compute the row `id` through the API now (the page's "run"), if there is one.
 pub async fn build_one(id: &str) -> Option<Row> {
     let spec = rows().into_iter().find(|r| r.id == id)?;
-    Some(compute(&crate::api::app(), spec).await)
+    Some(compute(row_app(), spec).await)
 }
 
 /// The JSON document of the report.

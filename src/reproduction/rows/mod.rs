@@ -6,24 +6,32 @@ use serde_json::Value;
 mod analysis;
 mod closed_forms;
 mod cyclic;
+mod drop_text;
 mod figures;
+mod table1;
 mod table2;
 mod table3;
+mod table3_more;
 mod table4;
 mod table5;
 mod table6;
 mod table7;
+mod text;
 
 use analysis::{table3_analysis, yield_pressure_routes};
 use closed_forms::closed_forms;
 use cyclic::cyclic_rows;
+use drop_text::{heights, oblique};
 use figures::figures;
+use table1::table1;
 use table2::table2;
 use table3::{table3, table3_at_breakage};
+use table3_more::table3_more;
 use table4::{breakage_strength, table4, table4_pressure};
 use table5::table5;
 use table6::{table6, table6_fitted};
 use table7::table7;
+use text::text_checks;
 
 /// What kind of claim a row makes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -122,9 +130,19 @@ pub struct RowSpec {
     pub transform: fn(f64, &Value) -> f64,
     /// The figure of docs/figures/ drawn for this row, if any.
     pub figure: Option<&'static str>,
+    /// The paper's printed precision (relative), for a row judged at another tolerance
+    /// stated before computing: the note then gives the deviation at the printed precision too.
+    pub printed_precision: Option<f64>,
 }
 
 impl RowSpec {
+    /// The same row, judged at its own tolerance, its note also stating the deviation at the
+    /// paper's printed precision `p` (relative).
+    pub fn with_printed_precision(mut self, p: f64) -> Self {
+        self.printed_precision = Some(p);
+        self
+    }
+
     /// The same row, linked to a figure of docs/figures/.
     pub fn with_figure(mut self, file: &'static str) -> Self {
         self.figure = Some(file);
@@ -174,6 +192,7 @@ pub fn row(
         pointer: pointer.into(),
         transform,
         figure: None,
+        printed_precision: None,
     }
 }
 
@@ -189,6 +208,7 @@ pub fn rows() -> Vec<RowSpec> {
     let mut out = table2();
     out.extend(table3());
     out.extend(table3_at_breakage());
+    out.extend(table3_more());
     out.extend(table3_analysis());
     out.extend(yield_pressure_routes());
     out.extend(table4());
@@ -200,6 +220,10 @@ pub fn rows() -> Vec<RowSpec> {
     out.extend(cyclic_rows());
     out.extend(table7());
     out.extend(closed_forms());
+    out.extend(table1());
+    out.extend(text_checks());
     out.extend(figures());
+    out.extend(heights());
+    out.extend(oblique());
     out
 }
