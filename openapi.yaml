@@ -110,9 +110,9 @@ paths:
   /static/{file}:
     get:
       operationId: static_file
-      summary: "Files of the web page (app.js, style.css, index.html)"
+      summary: "Files of the web page: index.html, style.css and its ES modules (app.js, the entry; api.js, fields.js, charts.js; one per tab: impact.js, compression.js, drop.js, wp.js, dem.js, repro.js)"
       parameters:
-        - { name: file, in: path, required: true, schema: { type: string, enum: [app.js, style.css, index.html] } }
+        - { name: file, in: path, required: true, description: "a file name of the page (another name is a 404)", schema: { type: string, pattern: "^[a-z]+\\.(js|css|html)$", examples: [app.js] } }
       responses:
         "200":
           description: "The file."

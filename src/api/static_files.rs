@@ -20,22 +20,27 @@ pub fn warm_openapi_json() {
     LazyLock::force(&OPENAPI_JSON);
 }
 
-const FILES: [(&str, &str, &str); 3] = [
-    (
-        "index.html",
-        "text/html; charset=utf-8",
-        include_str!("../../static/index.html"),
-    ),
-    (
-        "app.js",
-        "text/javascript; charset=utf-8",
-        include_str!("../../static/app.js"),
-    ),
-    (
-        "style.css",
-        "text/css; charset=utf-8",
-        include_str!("../../static/style.css"),
-    ),
+/// A file of `static/`, built in: its name, its media type and its text.
+macro_rules! page_file {
+    ($name:literal, $mime:expr) => {
+        ($name, $mime, include_str!(concat!("../../static/", $name)))
+    };
+}
+
+const JS: &str = "text/javascript; charset=utf-8";
+const FILES: [(&str, &str, &str); 12] = [
+    page_file!("index.html", "text/html; charset=utf-8"),
+    page_file!("style.css", "text/css; charset=utf-8"),
+    page_file!("app.js", JS),
+    page_file!("api.js", JS),
+    page_file!("fields.js", JS),
+    page_file!("charts.js", JS),
+    page_file!("impact.js", JS),
+    page_file!("compression.js", JS),
+    page_file!("drop.js", JS),
+    page_file!("wp.js", JS),
+    page_file!("dem.js", JS),
+    page_file!("repro.js", JS),
 ];
 
 fn serve(name: &str) -> Option<Response> {

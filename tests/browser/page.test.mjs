@@ -176,11 +176,13 @@ await check("the compression tab runs a cyclic program and shows the cycle table
   await page.waitForFunction(() => document.querySelectorAll("#c-cycles tbody tr").length === 2, null, { timeout: 15000 });
   const last = sent[sent.length - 1].program.steps;
   assert(last.length === 2 && last[0].count === 2 && last[1].type === "hold" && last[1].duration_s === 2, JSON.stringify(last));
-  // a bad program: the server's message next to the program (the browser logs the 422)
+  // a bad program: the server's message at the step it names, the field in words, and a
+  // line next to the program pointing at it (the browser logs the 422)
   await page.click("details summary");
   await page.fill("#c-program", JSON.stringify({ steps: [{ type: "load", speed_m_per_s: -1, until: { force_n: 1 } }] }));
   await page.click("#c-run");
-  await page.waitForFunction(() => document.querySelector('#panel-compression .err[data-for="/program"]').textContent.includes("speed_m_per_s"), null, { timeout: 15000 });
+  await page.waitForFunction(() => document.querySelector('#c-steps tr[data-path="0"] .step-err').textContent.startsWith("speed: -1 m/s is out of range"), null, { timeout: 15000 });
+  assert((await page.textContent('#panel-compression .err[data-for="/program"]')).includes("1 step has a problem"), "the program says where");
 });
 
 await check("the free-fall tab drops, films, runs a series and a sweep", async (page, errors) => {
