@@ -92,8 +92,16 @@ function startViewer(body, data) {
   $("d-viewer").hidden = frames.length === 0;
   if (!frames.length) return;
   const lowest = frames.reduce((a, b) => (b.z_m < a.z_m ? b : a), frames[0]);
-  viewer = { body, frames, index: frames.indexOf(lowest), cache: new Map(), plateRow: data.camera && data.camera.plate_row_px };
+  viewer = { body, frames, index: frames.indexOf(lowest), cache: new Map(), plateRow: plateRow(frames) };
   drawFrame();
+}
+
+// The plate surface (z = 0) in image rows, from the frame table's own pixel and metre columns.
+function plateRow(frames) {
+  const a = frames[0], b = frames[frames.length - 1];
+  if (!a || !b || a.z_m === b.z_m) return null;
+  const pxPerM = (b.y_px - a.y_px) / (a.z_m - b.z_m);
+  return a.y_px + a.z_m * pxPerM;
 }
 
 async function drawFrame() {
@@ -111,17 +119,23 @@ async function drawFrame() {
   await img.decode();
   const z = Number($("d-zoom").value);
   const w = img.naturalWidth, h = img.naturalHeight;
+  // the window shown: the whole frame at 1×, a 1/z part of it centred on the granule at z×
+  const vw = w / z, vh = h / z;
+  const x0 = Math.max(0, Math.min(w - vw, fr.x_px - vw / 2)), y0 = Math.max(0, Math.min(h - vh, fr.y_px - vh / 2));
   const svg = $("d-frame");
-  svg.setAttribute("width", w * z);
-  svg.setAttribute("height", h * z);
-  svg.setAttribute("viewBox", `0 0 ${w} ${h}`);
+  const shown = Math.min(w, Math.max(300, ($("d-viewer").clientWidth || 480) - 4));
+  svg.setAttribute("width", String(Math.round(shown * z / z)));
+  svg.setAttribute("height", String(Math.round((shown * vh) / vw)));
+  svg.dataset.zoom = String(z);
+  svg.setAttribute("viewBox", `${x0} ${y0} ${vw} ${vh}`);
   svg.setAttribute("aria-label", `frame ${fr.frame} at ${(fr.time_s * 1e3).toFixed(3)} ms, tracked centre at (${fr.x_px.toFixed(1)}, ${fr.y_px.toFixed(1)}) px`);
-  const plate = viewer.plateRow ?? null;
+  const plate = viewer.plateRow;
+  const sw = (1.5 * vw) / shown;
   svg.innerHTML = `<title>frame ${fr.frame}</title><image href="${url}" x="0" y="0" width="${w}" height="${h}" style="image-rendering: pixelated"/>` +
-    `<circle class="centroid" cx="${fr.x_px}" cy="${fr.y_px}" r="${Math.max(2, 3 / z)}" fill="none" stroke="#e00" stroke-width="${1 / z}"/>` +
-    `<line x1="${fr.x_px - 6}" x2="${fr.x_px + 6}" y1="${fr.y_px}" y2="${fr.y_px}" stroke="#e00" stroke-width="${1 / z}"/>` +
-    (plate !== null ? `<line class="plate-row" x1="0" x2="${w}" y1="${plate}" y2="${plate}" stroke="#0a0" stroke-width="${1 / z}" stroke-dasharray="4 2"/>` : "");
-  $("d-frame-label").textContent = `frame ${fr.frame} of ${viewer.frames.length} tracked, t = ${(fr.time_s * 1e3).toFixed(3)} ms, centre (${fr.x_px.toFixed(1)}, ${fr.y_px.toFixed(1)}) px${plate !== null ? `, plate row ${plate} px` : ""}`;
+    `<circle class="centroid" cx="${fr.x_px}" cy="${fr.y_px}" r="${4 * sw}" fill="none" stroke="#e00" stroke-width="${sw}"/>` +
+    `<line x1="${fr.x_px - 8 * sw}" x2="${fr.x_px + 8 * sw}" y1="${fr.y_px}" y2="${fr.y_px}" stroke="#e00" stroke-width="${sw}"/>` +
+    (plate !== null ? `<line class="plate-row" x1="0" x2="${w}" y1="${plate}" y2="${plate}" stroke="#0c0" stroke-width="${sw}" stroke-dasharray="${6 * sw} ${3 * sw}"/>` : "");
+  $("d-frame-label").textContent = `frame ${fr.frame} (${viewer.index + 1} of ${viewer.frames.length} tracked), t = ${(fr.time_s * 1e3).toFixed(3)} ms, centre (${fr.x_px.toFixed(1)}, ${fr.y_px.toFixed(1)}) px${plate !== null ? `, plate row ${plate.toFixed(1)} px (dashed green)` : ""}; red: the tracked centre`;
 }
 
 function step(d) {
@@ -158,8 +172,7 @@ async function runSweep() {
   const x = data.points.map((p) => p.angle_deg);
   lineChart($("d-sweep-chart"), { title: `${body.material}: restitution against the impact angle`, desc: "normal and tangential restitution",
     xLabel: "impact angle Θ from the normal, °", yLabel: "restitution", yMinSpan: 0.05, series: [
-      { name: "normal e_n", x, y: pick("restitution_normal") }, { name: "tangential e_t", x, y: pick("restitution_tangential"), dash: true },
-      { name: "normal e_n (points)", x, y: pick("restitution_normal"), points: true }] });
+      { name: "normal e_n", x, y: pick("restitution_normal") }, { name: "tangential e_t", x, y: pick("restitution_tangential"), dash: true }] });
   announce("Sweep done.");
 }
 

@@ -1,7 +1,8 @@
 // The impact tab: a form built from the server's law table (GET /api/v1/models), one
-// request per click, the results table and the server's two charts.
+// request per click, the results table and the two charts of the curve (charts.js).
 
 import { request } from "./api.js";
+import { lineChart } from "./charts.js";
 import { $, announce, clearPanel, csvHref, defaultsNote, linkErrors, placeProblem, reader } from "./fields.js";
 
 let materials = [];
@@ -107,7 +108,6 @@ function requestBody(f) {
   if (["auto", "dop853", "dopri5"].includes(method)) { const v = f.num("solver-rtol"); if (v !== undefined) body.solver.rtol = v; }
   if (fixed) { const v = f.num("solver-dt_s"); if (v !== undefined) body.solver.dt_s = v; }
   body.curve_points = 200;
-  body.svg = true;
   return body;
 }
 
@@ -116,12 +116,6 @@ const fmt = (x, unit, scale = 1) => `${(x * scale).toPrecision(6)} ${unit}`;
 function csvRows(curve) {
   const cols = ["time_s", "overlap_m", "force_n"].concat(curve.tangential_force_n ? ["tangential_force_n"] : []);
   return [cols, ...curve.time_s.map((_, i) => cols.map((c) => curve[c][i]))];
-}
-
-function chartSvg(el, svg, label) {
-  el.innerHTML = svg;
-  const s = el.querySelector("svg");
-  if (s) { s.setAttribute("role", "img"); if (!s.getAttribute("aria-label")) s.setAttribute("aria-label", label); }
 }
 
 async function run(ev) {
@@ -161,8 +155,12 @@ async function run(ev) {
     $("method").textContent = `${data.solver.method} — ${data.solver.method_reason}`;
     $("defaults").textContent = defaultsNote(f.defaults);
     $("results").hidden = false;
-    chartSvg($("chart-fs"), data.svg.force_overlap, "force against overlap");
-    chartSvg($("chart-ft"), data.svg.force_time, "force against time");
+    const scene = `${body.material || "own granule"}, ${body.law ? body.law.type : "the preset's law"}, ${body.velocity_m_per_s ?? data.impact_velocity_m_per_s ?? "default"} m/s`;
+    const c = data.curve;
+    lineChart($("chart-fs"), { title: `${scene}: force against overlap`, desc: `${c.time_s.length} samples of the contact`, xLabel: "overlap δ, µm", yLabel: "normal force F, N",
+      series: [{ name: "loading and unloading", x: c.overlap_m.map((d) => d * 1e6), y: c.force_n }] });
+    lineChart($("chart-ft"), { title: `${scene}: force against time`, desc: `contact time ${fmt(data.contact_time_s, "µs", 1e6)}`, xLabel: "time t, µs", yLabel: "normal force F, N",
+      series: [{ name: "normal force", x: c.time_s.map((t) => t * 1e6), y: c.force_n }].concat(c.tangential_force_n ? [{ name: "tangential force", x: c.time_s.map((t) => t * 1e6), y: c.tangential_force_n, dash: true }] : []) });
     $("csv-link").href = csvHref(csvRows(data.curve));
     announce(`Impact computed: restitution ${data.restitution.toFixed(4)}, contact time ${fmt(data.contact_time_s, "µs", 1e6)}.`);
   } finally {

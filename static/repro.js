@@ -22,7 +22,7 @@ async function load() {
     const why = x.status === "reproduced" ? "" : `<tr class="r-why status-${x.status}" data-row="${i}" data-status="${x.status}" data-class="${x.class}"><td colspan="10" class="why">Why: ${escapeHtml(x.note)}</td></tr>`;
     return `<tr class="r-row status-${x.status}" data-row="${i}" data-id="${x.id}" data-status="${x.status}" data-class="${x.class}"><td>${escapeHtml(x.source)}</td><td>${escapeHtml(x.quantity)}</td><td>${x.unit}</td><td class="r-paper">${x.paper}</td><td class="r-granulab">${x.granulab}</td><td>${(100 * x.relative_difference).toFixed(2)} %</td><td>±${(100 * x.tolerance).toPrecision(3)} %</td><td class="class">${x.class}</td><td class="status">${x.status}</td><td><button type="button" class="r-run" data-row="${i}" aria-label="run ${escapeHtml(x.id)}">run</button> <span class="r-value" id="r-value-${i}" aria-live="polite"></span></td></tr>${why}`;
   };
-  $("r-tables").innerHTML = sections.map((s) => `<h3>${escapeHtml(s)}</h3><div class="scroll"><table class="repro">${head}<tbody>${
+  $("r-tables").innerHTML = sections.map((s) => `<h3>${escapeHtml(s)}</h3><div class="scroll" tabindex="0"><table class="repro">${head}<tbody>${
     doc.rows.map((x, i) => [x, i]).filter(([x]) => x.section === s).map(([x, i]) => line(x, i)).join("")
   }</tbody></table></div>`).join("");
   $("r-tables").dataset.loaded = "true";

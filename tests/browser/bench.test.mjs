@@ -83,6 +83,16 @@ await check("the DEM export of the README's worked example: its modulus, a reada
   assert(targets.includes("steel") && targets.includes("rigid"), `walls ${targets}`);
 });
 
+await check("the impact charts: drawn from the curve, readable, titled with the scene", async (page) => {
+  await page.click("#run");
+  await page.waitForSelector("#chart-ft svg", { timeout: 15000 });
+  for (const sel of ["#chart-fs svg", "#chart-ft svg"]) {
+    const info = await readableChart(page, sel);
+    assert(info.elements <= 80, `${sel}: ${info.elements} elements`);
+  }
+  await noSidewaysOverflow(page);
+});
+
 await check("the compression results: F_B, s_B, W_B shown, breakage marked, the curve a polyline within a budget", async (page) => {
   await page.click("#tab-compression");
   await page.click("details summary");
@@ -171,13 +181,21 @@ await check("the frame viewer steps through whole frames with time stamps, zoom 
   await page.click("#d-run");
   await page.waitForSelector("#d-frame image", { timeout: 30000 });
   const first = await page.textContent("#d-frame-label");
-  assert(/frame \d+ of \d+ tracked, t = [\d.]+ ms/.test(first), first);
+  assert(/frame \d+ \(\d+ of \d+ tracked\), t = [\d.]+ ms/.test(first), first);
   assert((await page.locator("#d-frame circle.centroid").count()) === 1, "the tracked centre drawn");
   await page.click("#d-next");
   await page.waitForFunction((f) => document.querySelector("#d-frame-label").textContent !== f, first, { timeout: 15000 });
-  const w2 = Number(await page.getAttribute("#d-frame", "width"));
+  const vb = async () => (await page.getAttribute("#d-frame", "viewBox")).split(" ").map(Number);
+  const at2 = await vb();
   await page.selectOption("#d-zoom", "4");
-  await page.waitForFunction((w) => Number(document.querySelector("#d-frame").getAttribute("width")) === 2 * w, w2, { timeout: 15000 });
+  await page.waitForFunction(() => document.querySelector("#d-frame").dataset.zoom === "4", null, { timeout: 15000 });
+  const at4 = await vb();
+  assert(Math.abs(at2[2] / at4[2] - 2) < 1e-9, `4× shows half the width of 2×: ${at2} → ${at4}`);
+  // the window holds the tracked centre, and the plate row is drawn below it
+  const c = await page.evaluate(() => { const e = document.querySelector("#d-frame circle.centroid"); return [Number(e.getAttribute("cx")), Number(e.getAttribute("cy"))]; });
+  assert(c[0] >= at4[0] && c[0] <= at4[0] + at4[2] && c[1] >= at4[1] && c[1] <= at4[1] + at4[3], `the centre in view: ${c} in ${at4}`);
+  const plate = Number(await page.getAttribute("#d-frame line.plate-row", "y1"));
+  assert(plate > c[1], `the plate row (${plate}) below the centre (${c[1]})`);
 }, { viewports: [VIEWPORTS[0]] });
 
 await check("a user's film uploaded as PNG frames gives e ± σ", async (page) => {
@@ -296,6 +314,9 @@ await check("axe-core: no serious or critical violation on any tab", async (page
   for (const t of ["impact", "compression", "drop", "wp", "dem", "repro"]) {
     await page.click(`#tab-${t}`);
     if (t === "repro") await page.waitForSelector("table.repro tbody tr", { timeout: 15000 });
+    // with the results shown (tables, charts, links), not only the forms
+    const run = { impact: ["#run", "#chart-fs svg"], compression: ["#c-run", "#c-chart-fs svg"], dem: ["#x-run", "#x-chart svg"] }[t];
+    if (run) { await page.click(run[0]); await page.waitForSelector(run[1], { timeout: 30000 }); }
     const res = await page.evaluate(() => window.axe.run(document, { resultTypes: ["violations"] }));
     for (const v of res.violations.filter((x) => x.impact === "serious" || x.impact === "critical")) problems.push(`${t}: ${v.id} (${v.nodes.length}: ${v.nodes.slice(0, 3).map((n) => n.target.join(" ")).join(", ")})`);
   }
