@@ -38,6 +38,18 @@ function onTabKey(ev) {
   showTab(list[(next + list.length) % list.length].dataset.tab, true);
 }
 
+// An empty field's default as the document states it (data-spec="Schema.property").
+function specDefaults(spec) {
+  for (const el of document.querySelectorAll("[data-spec]")) {
+    const [schema, prop] = el.dataset.spec.split(".");
+    const p = spec.components.schemas[schema] && spec.components.schemas[schema].properties[prop];
+    if (p && p.default !== undefined) {
+      el.dataset.default = `${p.default} (the API's default)`;
+      if (!el.placeholder) el.placeholder = `default ${p.default}`;
+    }
+  }
+}
+
 async function init() {
   initLostServer();
   for (const t of tabs()) t.addEventListener("click", () => showTab(t.dataset.tab));
@@ -48,6 +60,7 @@ async function init() {
     return;
   }
   const ctx = { materials: lib.data.materials, models: models.data, spec: spec.data };
+  specDefaults(spec.data);
   impact.init(ctx);
   compression.init(ctx);
   drop.init(ctx);

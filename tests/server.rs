@@ -58,16 +58,16 @@ fn binary_serves_on_port_zero_and_stops_on_sigterm() {
     assert!(server.wait_for_log("shutting down", Duration::from_secs(2)).is_some());
 }
 
-#[test]
-fn web_page_in_headless_chromium() {
+/// Runs one browser test script of tests/browser against the binary; its summary line.
+fn browser_test(script: &str, summary: &str) {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/browser");
     assert!(
-        dir.join("node_modules/playwright-core").exists(),
+        dir.join("node_modules/playwright-core").exists() && dir.join("node_modules/axe-core").exists(),
         "run `npm ci --prefix tests/browser` first (.ci/run does), and install Debian's chromium"
     );
     let mut server = Server::start(&[]);
     let out = Command::new("node")
-        .arg(dir.join("page.test.mjs"))
+        .arg(dir.join(script))
         .arg(format!("http://{}", server.addr))
         .output()
         .expect("node runs");
@@ -75,7 +75,20 @@ fn web_page_in_headless_chromium() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     server.stop_within(Duration::from_secs(20));
     assert!(out.status.success(), "browser tests failed:\n{stdout}{stderr}");
-    assert!(stdout.contains("11 passed, 0 failed"), "{stdout}{stderr}");
+    assert!(stdout.contains(summary), "{stdout}{stderr}");
+}
+
+#[test]
+fn web_page_in_headless_chromium() {
+    browser_test("page.test.mjs", "11 passed, 0 failed");
+}
+
+/// The page as a lab bench (issue 25): readable charts, the compression method editor and
+/// results, the series, the analyses of a CSV and of a film, the DEM export of another law,
+/// honest input, a lost server, ARIA tabs and axe-core, each at 1280 × 900 and 390 × 844.
+#[test]
+fn lab_bench_page_in_headless_chromium() {
+    browser_test("bench.test.mjs", "22 passed, 0 failed");
 }
 
 #[test]

@@ -20,36 +20,40 @@ pub fn warm_openapi_json() {
     LazyLock::force(&OPENAPI_JSON);
 }
 
-/// A file of `static/`, built in: its name, its media type and its text.
 macro_rules! page_file {
     ($name:literal, $mime:expr) => {
         ($name, $mime, include_str!(concat!("../../static/", $name)))
     };
 }
 
-const JS: &str = "text/javascript; charset=utf-8";
 const FILES: [(&str, &str, &str); 12] = [
     page_file!("index.html", "text/html; charset=utf-8"),
     page_file!("style.css", "text/css; charset=utf-8"),
-    page_file!("app.js", JS),
-    page_file!("api.js", JS),
-    page_file!("fields.js", JS),
-    page_file!("charts.js", JS),
-    page_file!("impact.js", JS),
-    page_file!("compression.js", JS),
-    page_file!("drop.js", JS),
-    page_file!("wp.js", JS),
-    page_file!("dem.js", JS),
-    page_file!("repro.js", JS),
+    page_file!("app.js", "text/javascript; charset=utf-8"),
+    page_file!("api.js", "text/javascript; charset=utf-8"),
+    page_file!("fields.js", "text/javascript; charset=utf-8"),
+    page_file!("charts.js", "text/javascript; charset=utf-8"),
+    page_file!("impact.js", "text/javascript; charset=utf-8"),
+    page_file!("compression.js", "text/javascript; charset=utf-8"),
+    page_file!("drop.js", "text/javascript; charset=utf-8"),
+    page_file!("wp.js", "text/javascript; charset=utf-8"),
+    page_file!("dem.js", "text/javascript; charset=utf-8"),
+    page_file!("repro.js", "text/javascript; charset=utf-8"),
 ];
 
+/// A built-in text with its media type.
+fn typed(body: &'static str, mime: &'static str) -> Response {
+    let mut r = body.into_response();
+    r.headers_mut()
+        .insert(header::CONTENT_TYPE, HeaderValue::from_static(mime));
+    r
+}
+
 fn serve(name: &str) -> Option<Response> {
-    FILES.iter().find(|f| f.0 == name).map(|(_, mime, body)| {
-        let mut r = (*body).into_response();
-        r.headers_mut()
-            .insert(header::CONTENT_TYPE, HeaderValue::from_static(mime));
-        r
-    })
+    FILES
+        .iter()
+        .find(|f| f.0 == name)
+        .map(|(_, mime, body)| typed(body, mime))
 }
 
 /// `GET /`.
@@ -64,18 +68,12 @@ pub async fn file(Path(name): Path<String>) -> Result<Response, ApiError> {
 
 /// `GET /openapi.yaml`.
 pub async fn openapi() -> Response {
-    let mut r = OPENAPI_YAML.into_response();
-    r.headers_mut()
-        .insert(header::CONTENT_TYPE, HeaderValue::from_static("application/yaml"));
-    r
+    typed(OPENAPI_YAML, "application/yaml")
 }
 
 /// `GET /openapi.json`: the document as JSON.
 pub async fn openapi_json() -> Response {
-    let mut r = OPENAPI_JSON.as_str().into_response();
-    r.headers_mut()
-        .insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
-    r
+    typed(OPENAPI_JSON.as_str(), "application/json")
 }
 
 /// `GET /healthz`.
@@ -89,8 +87,5 @@ pub const REPRODUCTION_JSON: &str = include_str!("../../docs/reproduction.json")
 
 /// `GET /api/v1/reproduction`.
 pub async fn reproduction() -> Response {
-    let mut r = REPRODUCTION_JSON.into_response();
-    r.headers_mut()
-        .insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
-    r
+    typed(REPRODUCTION_JSON, "application/json")
 }

@@ -120,7 +120,7 @@ await check("the compression results: F_B, s_B, W_B shown, breakage marked, the 
   assert((await page.textContent("#c-chart-fs svg")).includes("breakage"), "the marker is named");
   const csv = await page.evaluate(async () => (await fetch(document.querySelector("#c-cycles-csv").href)).text());
   assert(csv.split("\n").filter((l) => /^\d+,/.test(l)).length === 21 && csv.includes("Breakage force F_B"), `the results as CSV: ${csv.slice(0, 200)}`);
-}, { viewports: [VIEWPORTS[0]] });
+});
 
 await check("the compression method in lab units, saved and loaded as JSON; a series; the analysis of a CSV", async (page) => {
   await page.click("#tab-compression");
@@ -153,7 +153,7 @@ await check("the compression method in lab units, saved and loaded as JSON; a se
   assert(sent.some((u) => u.includes("/api/v1/compression/analysis?")), sent.join());
   const table = await page.textContent("#ca-table");
   assert(/Young's modulus E1[\d.]+ ± [\d.e-]+ GPa/.test(table), table);
-}, { viewports: [VIEWPORTS[0]] });
+});
 
 await check("the free-fall charts: the histogram with axes and counts, the sweep with words in its legend, restitution on a categorical axis", async (page) => {
   await page.click("#tab-drop");
@@ -196,7 +196,7 @@ await check("the frame viewer steps through whole frames with time stamps, zoom 
   assert(c[0] >= at4[0] && c[0] <= at4[0] + at4[2] && c[1] >= at4[1] && c[1] <= at4[1] + at4[3], `the centre in view: ${c} in ${at4}`);
   const plate = Number(await page.getAttribute("#d-frame line.plate-row", "y1"));
   assert(plate > c[1], `the plate row (${plate}) below the centre (${c[1]})`);
-}, { viewports: [VIEWPORTS[0]] });
+});
 
 await check("a user's film uploaded as PNG frames gives e ± σ", async (page) => {
   // a bright disc of radius 6 px falling and rebounding from row 200 with e = 0.7 at 4000 fps
@@ -223,7 +223,7 @@ await check("a user's film uploaded as PNG frames gives e ± σ", async (page) =
   const m = /e_n = ([\d.]+) ± ([\d.]+)/.exec(e);
   assert(m, `e ± σ shown: ${e} ${await page.textContent("#f-error")}`);
   assert(Math.abs(Number(m[1]) - 0.7) < 0.05, `e of the drawn film near 0.7: ${e}`);
-}, { viewports: [VIEWPORTS[0]] });
+});
 
 await check("input is never silently changed: defaults named, letters refused before sending, all errors at their fields in words", async (page) => {
   const posts = [];
@@ -243,7 +243,9 @@ await check("input is never silently changed: defaults named, letters refused be
   await page.click("#run");
   await page.waitForSelector("#results:not([hidden])", { timeout: 15000 });
   assert(posts.length === 1 && !("velocity_m_per_s" in posts[0]), JSON.stringify(posts));
-  assert((await page.textContent("#defaults")).includes("Velocity"), await page.textContent("#defaults"));
+  const spec = await (await page.request.get(base + "/openapi.json")).json();
+  const v0 = spec.components.schemas.ImpactRequest.properties.velocity_m_per_s.default;
+  assert((await page.textContent("#defaults")).includes(`Velocity, m/s: ${v0} (the API's default)`), await page.textContent("#defaults"));
   // two errors at once, each at its field, no pointer; the old results cleared
   await page.selectOption("#law-type", "hertz");
   await page.fill("#law-poisson_ratio", "0.7");
@@ -272,7 +274,7 @@ await check("input is never silently changed: defaults named, letters refused be
   await page.click("#d-run");
   await page.waitForSelector("#d-results:not([hidden])", { timeout: 30000 });
   assert((await page.textContent("#d-defaults")).includes("Height"), await page.textContent("#d-defaults"));
-}, { viewports: [VIEWPORTS[0]], allowErrors: true });
+}, { allowErrors: true });
 
 await check("a lost server is shown as such, and retry sends the request again", async (page) => {
   let fail = true;
@@ -285,7 +287,7 @@ await check("a lost server is shown as such, and retry sends the request again",
   await page.click("#lost-retry");
   await page.waitForSelector("#results:not([hidden])", { timeout: 15000 });
   assert(await page.locator("#lost-server").isHidden(), "the banner goes once the server answers");
-}, { viewports: [VIEWPORTS[0]], allowErrors: true });
+}, { allowErrors: true });
 
 await check("tabs: roles, aria-selected, arrow keys, a heading per panel, a live region, 44 px targets, no sideways overflow", async (page) => {
   assert((await page.locator('[role="tablist"] [role="tab"]').count()) === 6, "six tabs");
