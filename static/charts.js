@@ -33,6 +33,24 @@ export function niceTicks(lo, hi, count = 5) {
   return { lo: start, hi: end, ticks, labels };
 }
 
+/** Ticks at whole decades of log10 values [lo, hi], labelled 1e-6 … (distinct by construction). */
+export function logTicks(lo, hi, count = 6) {
+  let a = Math.floor(lo + 1e-9), b = Math.ceil(hi - 1e-9);
+  if (b === a) b = a + 1;
+  const step = Math.max(1, Math.ceil((b - a) / count));
+  a = Math.floor(a / step) * step;
+  b = Math.ceil(b / step) * step;
+  const ticks = [];
+  for (let k = a; k <= b; k += step) ticks.push(k);
+  return { lo: a, hi: b, ticks, labels: ticks.map((k) => (k >= 0 && k <= 3 ? String(10 ** k) : `1e${k}`)) };
+}
+
+/** Whether positive data span at least `decades` powers of ten (draw them on a log axis). */
+export function spansDecades(values, decades = 2) {
+  const v = values.filter((x) => Number.isFinite(x) && x > 0);
+  return v.length > 1 && Math.log10(Math.max(...v) / Math.min(...v)) >= decades;
+}
+
 /** At most `budget` points of a sampled curve: the min and max of each bucket, in order. */
 export function decimate(xs, ys, budget = 800) {
   const n = xs.length;
@@ -71,7 +89,7 @@ function legend(items, width, y) {
     const w = 30 + 7 * it.name.length;
     if (x + w > width - 8 && x > 50) { x = 50; row += 1; }
     const yy = y + row * 18;
-    const mark = it.bar ? `<rect x="${x}" y="${yy - 9}" width="14" height="10" fill="${it.colour}"/>`
+    const mark = it.hollow ? `<circle cx="${x + 7}" cy="${yy - 4}" r="4" fill="none" stroke="${it.colour}"/>` : it.bar ? `<rect x="${x}" y="${yy - 9}" width="14" height="10" fill="${it.colour}"/>`
       : it.point ? `<circle cx="${x + 7}" cy="${yy - 4}" r="4" fill="${it.colour}"/>`
         : `<line x1="${x}" y1="${yy - 4}" x2="${x + 18}" y2="${yy - 4}" stroke="${it.colour}" stroke-width="2"${it.dash ? ' stroke-dasharray="5 3"' : ""}/>`;
     parts.push(`<g class="legend">${mark}<text x="${x + 22}" y="${yy}">${escapeHtml(it.name)}</text></g>`);
@@ -111,16 +129,22 @@ function leftMargin(labels) {
  * series: [{name, x, y, points?: true, dash?}]; markers: [{x, y, name}]; yMinSpan: the
  * smallest y range drawn (so that a difference of 1e-5 in a restitution does not fill it).
  */
-export function lineChart(el, { title, desc, xLabel, yLabel, series, markers = [], height = 320, budget = 800, yFrom, yMinSpan = 0 }) {
+export function lineChart(el, { title, desc, xLabel, yLabel, series, markers = [], notes = [], height = 320, budget = 800, yFrom, yMinSpan = 0, logX = false, logY = false }) {
+  if (logX || logY) {
+    // log axes: the data drawn as log10 values (positive ones only), ticks at decades
+    const lg = (on) => (v) => (on ? (v > 0 ? Math.log10(v) : NaN) : v);
+    series = series.map((s) => ({ ...s, x: s.x.map(lg(logX)), y: s.y.map(lg(logY)) }));
+  }
   const width = widthOf(el);
   const all = series.flatMap((s) => s.x.map((x, i) => [x, s.y[i]])).filter(([x, y]) => Number.isFinite(x) && Number.isFinite(y));
   const xs = all.map((p) => p[0]), ys = all.map((p) => p[1]).concat(yFrom !== undefined ? [yFrom] : []);
-  const ticksX = niceTicks(Math.min(...xs), Math.max(...xs), width < 420 ? 4 : 6);
+  const ticksX = (logX ? logTicks : niceTicks)(Math.min(...xs), Math.max(...xs), width < 420 ? 4 : 6);
   let [yLo, yHi] = [Math.min(...ys), Math.max(...ys)];
   if (yHi - yLo < yMinSpan) { const mid = (yLo + yHi) / 2; [yLo, yHi] = [mid - yMinSpan / 2, mid + yMinSpan / 2]; }
-  const ticksY = niceTicks(yLo, yHi, 5);
+  const ticksY = (logY ? logTicks : niceTicks)(yLo, yHi, logY ? 7 : 5);
   const items = series.map((s, i) => ({ name: s.name, colour: s.colour || COLOURS[i % COLOURS.length], point: s.points, dash: s.dash }))
-    .concat(markers.length ? [...new Set(markers.map((m) => m.name))].map((n) => ({ name: n, colour: "#000", point: true })) : []);
+    .concat(markers.length ? [...new Set(markers.map((m) => m.name))].map((n) => ({ name: n, colour: "#000", point: true })) : [])
+    .concat(notes.map((n) => ({ name: n, colour: "#666", hollow: true })));
   const legendRows = legend(items, width, 0)[1];
   const box = { l: leftMargin(ticksY.labels), t: 28, r: width - 12, b: height - 40 - legendRows };
   const ax = axes(box, ticksX, ticksY, xLabel, yLabel);
@@ -129,7 +153,10 @@ export function lineChart(el, { title, desc, xLabel, yLabel, series, markers = [
     const pts = s.points ? s.x.map((x, k) => [x, s.y[k]]) : decimate(s.x, s.y, budget);
     const ok = pts.filter(([x, y]) => Number.isFinite(x) && Number.isFinite(y));
     if (s.points) return ok.map(([x, y]) => `<circle cx="${ax.X(x).toFixed(1)}" cy="${ax.Y(y).toFixed(1)}" r="3.5" fill="${colour}"><title>${escapeHtml(s.name)}: ${x}, ${y}</title></circle>`).join("");
-    return `<polyline fill="none" stroke="${colour}" stroke-width="1.5"${s.dash ? ' stroke-dasharray="5 3"' : ""} points="${ok.map(([x, y]) => `${ax.X(x).toFixed(1)},${ax.Y(y).toFixed(1)}`).join(" ")}"><title>${escapeHtml(s.name)}</title></polyline>`;
+    // s.hollow: a flag per sample, drawn as a marker (hollow when set); few samples only
+    const dots = s.hollow ? s.x.map((x, k) => [x, s.y[k], s.hollow[k]]).filter(([x, y]) => Number.isFinite(x) && Number.isFinite(y))
+      .map(([x, y, h]) => `<circle cx="${ax.X(x).toFixed(1)}" cy="${ax.Y(y).toFixed(1)}" r="3" fill="${h ? "none" : colour}" stroke="${colour}"/>`).join("") : "";
+    return `<polyline fill="none" stroke="${colour}" stroke-width="1.5"${s.dash ? ' stroke-dasharray="5 3"' : ""} points="${ok.map(([x, y]) => `${ax.X(x).toFixed(1)},${ax.Y(y).toFixed(1)}`).join(" ")}"><title>${escapeHtml(s.name)}</title></polyline>${dots}`;
   }).join("");
   const marks = markers.map((m) => `<g class="marker"><circle cx="${ax.X(m.x).toFixed(1)}" cy="${ax.Y(m.y).toFixed(1)}" r="5" fill="none" stroke="#000" stroke-width="2"/><text x="${(ax.X(m.x) + 7).toFixed(1)}" y="${(ax.Y(m.y) - 7).toFixed(1)}">${escapeHtml(m.label || m.name)}</text><title>${escapeHtml(m.name)}</title></g>`).join("");
   const [leg] = legend(items, width, box.b + 50);

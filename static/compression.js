@@ -6,6 +6,7 @@
 // /api/v1/compression/analysis).
 
 import { request } from "./api.js";
+import { useLaw } from "./dem.js";
 import { lineChart } from "./charts.js";
 import { $, announce, clearPanel, csvHref, defaultsNote, escapeHtml, fieldWords, linkErrors, markError, placeProblem, reader } from "./fields.js";
 
@@ -323,6 +324,17 @@ function useSimulated() {
 const fitted = (x, unit, scale = 1, digits = 4) => (!x || x.value === null ? "—" : `${(x.value * scale).toPrecision(digits)}${x.uncertainty !== null ? ` ± ${(x.uncertainty * scale).toPrecision(2)}` : ""} ${unit}`);
 const withSe = (v, se, unit, scale = 1) => (v === null || v === undefined ? "—" : `${(v * scale).toPrecision(4)}${se !== null && se !== undefined ? ` ± ${(se * scale).toPrecision(2)}` : ""} ${unit}`);
 
+let fittedLaw = null;
+
+/** The elastic-plastic law (Eqs. 22–32) with the analysis's E1 and p_F (Eq. 26), or null. */
+function analysisLaw(a, poisson) {
+  const e = a.youngs_modulus_pa && a.youngs_modulus_pa.value, p = a.yield_pressure_eq26_pa;
+  if (!e || !p) return null;
+  const law = { type: "elastic_plastic", youngs_modulus_pa: e, yield_pressure_pa: p };
+  if (poisson !== undefined) law.poisson_ratio = poisson;
+  return law;
+}
+
 async function runAnalysis(ev) {
   ev.preventDefault();
   const panel = $("c-analysis-form");
@@ -357,6 +369,9 @@ async function runAnalysis(ev) {
     $("ca-table").tBodies[0].innerHTML = rows.map(([k, v]) => `<tr><th scope="row">${k}</th><td class="value">${escapeHtml(v)}</td></tr>`).join("");
     $("ca-cycles").tBodies[0].innerHTML = a.cycles.map((x) => `<tr><td>${x.index}</td><td>${num(x.max_force_n, 4)}</td><td>${num(x.loading_work_j, 4, 1e6)}</td><td>${num(x.elastic_work_j, 4, 1e6)}</td><td>${x.equivalent_restitution.toFixed(4)}</td><td>${num(x.plastic_displacement_m, 4, 1e6)}</td></tr>`).join("");
     $("ca-warnings").innerHTML = a.warnings.map((w) => `<li>${escapeHtml(w)}</li>`).join("");
+    fittedLaw = analysisLaw(a, nu);
+    $("ca-to-dem").disabled = !fittedLaw;
+    $("ca-law").textContent = fittedLaw ? `the analysis's law: ${JSON.stringify(fittedLaw)}` : "no law: the analysis found no modulus and yield pressure";
     $("ca-results").hidden = false;
     announce(`Curve analysed: E1 ${fitted(a.youngs_modulus_pa, "GPa", 1e-9)}.`);
   } finally {
@@ -379,5 +394,6 @@ export function init(ctx) {
   $("ca-file").addEventListener("change", pickCsv);
   $("ca-sample").addEventListener("click", useSimulated);
   $("c-analysis-form").addEventListener("submit", runAnalysis);
+  $("ca-to-dem").addEventListener("click", () => { if (fittedLaw) useLaw(fittedLaw, $("c-material").value); });
   linkErrors($("panel-compression"));
 }

@@ -91,6 +91,17 @@ async function run(ev) {
   }
 }
 
+/** Takes a law (e.g. the compression analysis's) into the law choice, and opens the tab. */
+export function useLaw(law, material) {
+  $("x-law-type").value = "json";
+  $("x-law-json").value = JSON.stringify(law, null, 1);
+  if ([...$("x-material").options].some((o) => o.value === material)) $("x-material").value = material;
+  lawChanged();
+  $("tab-dem").click();
+  $("x-law-json").focus();
+  announce(`The law ${law.type} is in the DEM export's law choice.`);
+}
+
 export function init(ctx) {
   modelsByCode = demModels(ctx.spec);
   const req = ctx.spec.components.schemas.DemExportRequest;

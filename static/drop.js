@@ -92,8 +92,47 @@ function startViewer(body, data) {
   $("d-viewer").hidden = frames.length === 0;
   if (!frames.length) return;
   const lowest = frames.reduce((a, b) => (b.z_m < a.z_m ? b : a), frames[0]);
-  viewer = { body, frames, index: frames.indexOf(lowest), cache: new Map(), plateRow: plateRow(frames) };
+  viewer = { body, frames, index: frames.indexOf(lowest), cache: new Map(), plateRow: plateRow(frames), fits: flightFits(frames, frames.indexOf(lowest)) };
   drawFrame();
+}
+
+/** Least-squares parabola q = c0 + c1 τ + c2 τ², τ = t − t0 (normal equations, 3 × 3). */
+export function parabola(t, q, t0) {
+  const S = [0, 0, 0, 0, 0], R = [0, 0, 0];
+  t.forEach((ti, i) => {
+    const u = ti - t0;
+    for (let k = 0; k < 5; k++) S[k] += u ** k;
+    for (let k = 0; k < 3; k++) R[k] += q[i] * u ** k;
+  });
+  const A = [[S[0], S[1], S[2]], [S[1], S[2], S[3]], [S[2], S[3], S[4]]];
+  const det = (M) => M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  const d = det(A);
+  return [0, 1, 2].map((j) => det(A.map((row, i) => row.map((v, k) => (k === j ? R[i] : v)))) / d);
+}
+
+// The track's own fitted curves: a parabola per flight phase (the fall before the lowest
+// tracked frame, the rebound after it), fitted in the page to the tracked centres in pixels
+// (x and y) and in metres (z, whose τ² coefficient is −g/2 in vacuum). Each phase uses its
+// FIT_FRAMES frames nearest the contact: farther ones are those where the granule enters or
+// leaves the image, and their clipped centres bend the curve.
+const FIT_FRAMES = 20;
+function flightFits(frames, lowest) {
+  const phases = [["fall", frames.slice(Math.max(0, lowest - FIT_FRAMES), lowest)], ["rebound", frames.slice(lowest + 1, lowest + 1 + FIT_FRAMES)]];
+  return phases.filter(([, fs]) => fs.length >= 4).map(([name, fs]) => {
+    const t = fs.map((f) => f.time_s), t0 = t[0];
+    return { name, t0, t1: t[t.length - 1], n: fs.length, x: parabola(t, fs.map((f) => f.x_px), t0), y: parabola(t, fs.map((f) => f.y_px), t0), z: parabola(t, fs.map((f) => f.z_m), t0) };
+  });
+}
+
+function fitPaths(fits, sw) {
+  return fits.map((p) => {
+    const pts = [];
+    for (let k = 0; k <= 60; k++) {
+      const u = ((p.t1 - p.t0) * k) / 60;
+      pts.push(`${(p.x[0] + p.x[1] * u + p.x[2] * u * u).toFixed(2)},${(p.y[0] + p.y[1] * u + p.y[2] * u * u).toFixed(2)}`);
+    }
+    return `<polyline class="fit" data-phase="${p.name}" data-frames="${p.n}" data-gravity-m-per-s2="${(-2 * p.z[2]).toPrecision(6)}" fill="none" stroke="#06f" stroke-width="${sw}" points="${pts.join(" ")}"><title>${p.name}: least-squares parabola fitted in the page to ${p.n} tracked centres</title></polyline>`;
+  }).join("");
 }
 
 // The plate surface (z = 0) in image rows, from the frame table's own pixel and metre columns.
@@ -131,11 +170,13 @@ async function drawFrame() {
   svg.setAttribute("aria-label", `frame ${fr.frame} at ${(fr.time_s * 1e3).toFixed(3)} ms, tracked centre at (${fr.x_px.toFixed(1)}, ${fr.y_px.toFixed(1)}) px`);
   const plate = viewer.plateRow;
   const sw = (1.5 * vw) / shown;
-  svg.innerHTML = `<title>frame ${fr.frame}</title><image href="${url}" x="0" y="0" width="${w}" height="${h}" style="image-rendering: pixelated"/>` +
+  svg.innerHTML = `<title>frame ${fr.frame}</title><image href="${url}" x="0" y="0" width="${w}" height="${h}" style="image-rendering: pixelated"/>` + fitPaths(viewer.fits, sw) +
     `<circle class="centroid" cx="${fr.x_px}" cy="${fr.y_px}" r="${4 * sw}" fill="none" stroke="#e00" stroke-width="${sw}"/>` +
     `<line x1="${fr.x_px - 8 * sw}" x2="${fr.x_px + 8 * sw}" y1="${fr.y_px}" y2="${fr.y_px}" stroke="#e00" stroke-width="${sw}"/>` +
     (plate !== null ? `<line class="plate-row" x1="0" x2="${w}" y1="${plate}" y2="${plate}" stroke="#0c0" stroke-width="${sw}" stroke-dasharray="${6 * sw} ${3 * sw}"/>` : "");
   $("d-frame-label").textContent = `frame ${fr.frame} (${viewer.index + 1} of ${viewer.frames.length} tracked), t = ${(fr.time_s * 1e3).toFixed(3)} ms, centre (${fr.x_px.toFixed(1)}, ${fr.y_px.toFixed(1)}) px${plate !== null ? `, plate row ${plate.toFixed(1)} px (dashed green)` : ""}; red: the tracked centre`;
+  const g = viewer.fits.map((p) => `${p.name} ${p.n} frames, implied g ${(-2 * p.z[2]).toFixed(2)} m/s²`).join("; ");
+  $("d-frame-legend").textContent = viewer.fits.length ? `Blue: a least-squares parabola per flight phase, fitted in the page to the ${FIT_FRAMES} tracked centres nearest the contact on each side (the API returns no fit coefficients): ${g}.` : "";
 }
 
 function step(d) {

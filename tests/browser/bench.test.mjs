@@ -198,6 +198,81 @@ await check("the frame viewer steps through whole frames with time stamps, zoom 
   assert(plate > c[1], `the plate row (${plate}) below the centre (${c[1]})`);
 });
 
+await check("the frame viewer overlays the track's parabolas, fitted in the page, one per flight phase", async (page) => {
+  await page.click("#tab-drop");
+  await page.click("#d-run");
+  await page.waitForSelector("#d-frame polyline.fit", { state: "attached", timeout: 30000 });
+  const fits = await page.evaluate(() => [...document.querySelectorAll("#d-frame polyline.fit")].map((p) => ({ phase: p.dataset.phase, n: Number(p.dataset.frames), g: Number(p.dataset.gravityMPerS2), pts: p.getAttribute("points").split(" ").length })));
+  assert(fits.length === 2 && fits[0].phase === "fall" && fits[1].phase === "rebound", JSON.stringify(fits));
+  // the τ² coefficient of z(t) is −g/2 in free flight: g = 9.81 m/s² within the air's drag
+  // (a few %) and the camera's noise over 20 frames (about 5 %)
+  for (const f of fits) assert(f.n >= 10 && Math.abs(f.g / 9.81 - 1) < 0.15 && f.pts <= 61, `${f.phase}: implied g ${f.g} m/s² from ${f.n} frames (${f.pts} points)`);
+  const legend = await page.textContent("#d-frame-legend");
+  assert(legend.includes("fitted in the page") && legend.includes("no fit coefficients"), legend);
+  // the curve runs through the tracked centre of a fitted frame (the one before the lowest), within 2 px
+  const lowest = await page.textContent("#d-frame-label");
+  await page.click("#d-prev");
+  await page.waitForFunction((f) => document.querySelector("#d-frame-label").textContent !== f, lowest, { timeout: 15000 });
+  const miss = await page.evaluate(() => {
+    const c = document.querySelector("#d-frame circle.centroid"), cx = Number(c.getAttribute("cx")), cy = Number(c.getAttribute("cy"));
+    const pts = [...document.querySelectorAll("#d-frame polyline.fit")].flatMap((p) => p.getAttribute("points").split(" ").map((q) => q.split(",").map(Number)));
+    let best = Infinity;
+    for (let i = 1; i < pts.length; i++) {
+      const [ax, ay] = pts[i - 1], [bx, by] = pts[i], dx = bx - ax, dy = by - ay, L = dx * dx + dy * dy;
+      const u = L ? Math.max(0, Math.min(1, ((cx - ax) * dx + (cy - ay) * dy) / L)) : 0;
+      best = Math.min(best, Math.hypot(ax + u * dx - cx, ay + u * dy - cy));
+    }
+    return best;
+  });
+  assert(miss < 2, `the fitted curve passes ${miss.toFixed(2)} px from the tracked centre`);
+});
+
+await check("the compression analysis's law taken into the DEM export: the exported modulus follows it", async (page) => {
+  await page.click("#tab-compression");
+  await page.click("#c-run");
+  await page.waitForSelector("#c-chart-fs svg", { timeout: 30000 });
+  await page.click("#ca-sample");
+  const [resp] = await Promise.all([page.waitForResponse((r) => r.url().includes("/api/v1/compression/analysis"), { timeout: 30000 }), page.click("#ca-run")]);
+  const a = await resp.json();
+  await page.waitForSelector("#ca-results:not([hidden])");
+  await page.click("#ca-to-dem");
+  assert(await page.isVisible("#panel-dem") && (await page.inputValue("#x-law-type")) === "json", "the DEM tab open with the law as JSON");
+  await page.selectOption("#x-code", "yade");
+  await page.selectOption("#x-model", "hertz_mindlin");
+  const sent = [];
+  page.on("request", (r) => { if (r.method() === "POST" && r.url().includes("/dem-export")) sent.push(r.postDataJSON()); });
+  await page.click("#x-run");
+  await page.waitForSelector("#x-chart svg", { timeout: 30000 });
+  const law = sent[0].law;
+  assert(law.type === "elastic_plastic" && law.youngs_modulus_pa === a.youngs_modulus_pa.value && law.yield_pressure_pa === a.yield_pressure_eq26_pa, `the analysis's E1 and p_F sent: ${JSON.stringify(law)}`);
+  const young = Number(await page.evaluate(() => [...document.querySelectorAll("#x-params tbody tr")].find((tr) => tr.cells[0].textContent === "FrictMat.young (granule)").cells[1].textContent));
+  const direct = async (body) => (await (await page.request.post(base + "/api/v1/dem-export", { data: body })).json()).parameters.find((p) => p.name === "FrictMat.young (granule)").value;
+  const withLaw = await direct(sent[0]);
+  const { law: _, ...preset } = sent[0];
+  const withPreset = await direct(preset);
+  assert(Math.abs(young / withLaw - 1) < 1e-7, `the page's FrictMat.young ${young} is the route's for the fitted law ${withLaw}`);
+  assert(Math.abs(young / withPreset - 1) > 0.01, `and not the preset law's ${withPreset}`);
+});
+
+await check("the work-precision chart drawn by the page from the JSON: log axes, distinct ticks, one style", async (page) => {
+  await page.click("#tab-wp");
+  await page.selectOption("#wp-scene", "hertz");
+  const [resp] = await Promise.all([page.waitForResponse((r) => r.url().includes("/api/v1/work-precision"), { timeout: 60000 }), page.click("#wp-run")]);
+  assert((resp.headers()["content-type"] || "").includes("json"), `JSON asked for: ${resp.headers()["content-type"]}`);
+  const data = await resp.json();
+  await page.waitForSelector("#wp-chart-evals svg", { timeout: 30000 });
+  for (const sel of ["#wp-chart-time svg", "#wp-chart-evals svg"]) {
+    const info = await readableChart(page, sel);
+    // errors span 1e-15 … 1: a log y axis with whole decades; costs too
+    assert((await page.getAttribute(sel, "data-log")) === "xy", `${sel}: log axes`);
+    assert(info.y.every((t) => /^(1e-?\d+|1|10|100|1000)$/.test(t)), `${sel}: decade ticks ${info.y}`);
+    assert(info.axisLabels.some((t) => t.includes("log")), info.axisLabels.join());
+  }
+  const methods = new Set(data.points.map((p) => p.method));
+  assert((await page.locator("#wp-chart-evals svg polyline").count()) === methods.size, `one line per method (${methods.size})`);
+  await noSidewaysOverflow(page);
+});
+
 await check("a user's film uploaded as PNG frames gives e ± σ", async (page) => {
   // a bright disc of radius 6 px falling and rebounding from row 200 with e = 0.7 at 4000 fps
   const pngs = await page.evaluate(async () => {

@@ -125,7 +125,7 @@ await check("the work-precision tab draws the chart with its legend outside the 
   assert(text.includes("hollow points: inaccurate or unstable"), "the legend explains the markers");
   assert(text.includes("Walton–Braun k_L = 1819"), "the chart states its scene");
   // the legend lies below both plots: every legend label is lower than every data point
-  const box = await page.locator("#wp-chart svg").boundingBox();
+  const box = await page.locator("#wp-chart svg").first().boundingBox();
   const legendY = await page.locator("#wp-chart svg text", { hasText: "energy_quadrature" }).first().boundingBox();
   assert(legendY.y - box.y > 0.8 * box.height, `legend below the plots (${legendY.y - box.y} of ${box.height})`);
   // inaccurate points (explicit Euler) are drawn hollow
