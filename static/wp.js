@@ -16,11 +16,11 @@ function bySeries(points, cost) {
   }).filter((s) => s.x.length);
 }
 
-function chart(el, data, cost, xLabel) {
+function chart(el, data, cost, xLabel, short) {
   const series = bySeries(data.points, cost);
   const xs = series.flatMap((s) => s.x), ys = series.flatMap((s) => s.y);
   const logX = spansDecades(xs), logY = spansDecades(ys);
-  lineChart(el, { title: `Scene ${data.scene}: error against ${xLabel.split(",")[0]}`, desc: data.description, series,
+  lineChart(el, { title: `${data.scene}: error against ${short}`, desc: data.description, series,
     xLabel: logX ? `${xLabel} (log scale)` : xLabel, yLabel: `error max(|Δe|, |Δt_c|/t_c)${logY ? ", log" : ""}`, logX, logY, height: 400,
     notes: ["hollow points: inaccurate or unstable"] });
   el.querySelector("svg").dataset.log = `${logX ? "x" : ""}${logY ? "y" : ""}`;
@@ -41,8 +41,8 @@ async function run(ev) {
     }
     const data = r.data;
     $("wp-chart").innerHTML = `<div id="wp-chart-time" class="chart"></div><div id="wp-chart-evals" class="chart"></div><p class="note">${escapeHtml(data.description)}</p>`;
-    chart($("wp-chart-time"), data, "wall_time_s", "wall time, s");
-    chart($("wp-chart-evals"), data, "rhs_evaluations", "right-hand-side evaluations");
+    chart($("wp-chart-time"), data, "wall_time_s", "wall time, s", "wall time");
+    chart($("wp-chart-evals"), data, "rhs_evaluations", "right-hand-side evaluations", "cost");
     $("wp-status").textContent = `scene ${data.scene}: error against wall time and against evaluations, ${data.points.length} runs`;
     announce($("wp-status").textContent);
   } finally {
