@@ -165,6 +165,7 @@ const num = (x, digits = 4, scale = 1) => (x === null || x === undefined ? "—"
 
 function showTest(data, f) {
   const s = data.summary;
+  const r = data.results || {};
   const broke = s.breakage_force_n !== null && s.breakage_force_n !== undefined;
   const rows = [
     ["Largest force F_max", `${num(s.max_force_n, 5)} N`],
@@ -175,6 +176,9 @@ function showTest(data, f) {
     ["F_F / s_F", s.yield_force_n && s.yield_displacement_m ? `${num(s.yield_force_n / (s.yield_displacement_m * MM), 4)} N/mm` : "—"],
     ["Work to breakage W_B", broke && s.work_to_breakage_j !== null ? `${num(s.work_to_breakage_j, 4, 1e6)} µJ` : "—"],
     ["Contact diameter at breakage", s.breakage_contact_diameter_m ? `${num(s.breakage_contact_diameter_m, 4, MM)} mm` : "—"],
+    ["Elastic stiffness k_el", r.elastic_stiffness_n_per_m ? `${num(r.elastic_stiffness_n_per_m, 4, 1 / MM)} N/mm` : "—"],
+    ["Elastic-plastic stiffness k_el-pl", r.elastic_plastic_stiffness_n_per_m ? `${num(r.elastic_plastic_stiffness_n_per_m, 4, 1 / MM)} N/mm` : "—"],
+    ["Area coefficient κ_A at breakage", r.area_coefficient_at_breakage ? num(r.area_coefficient_at_breakage, 3) : "—"],
   ];
   $("c-summary").tBodies[0].innerHTML = rows.map(([k, v]) => `<tr><th scope="row">${k}</th><td class="value">${v}</td></tr>`).join("");
   const last = data.cycles.length - 1;

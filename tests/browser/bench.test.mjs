@@ -108,6 +108,7 @@ await check("the compression results: F_B, s_B, W_B shown, breakage marked, the 
   const fb = /Breakage force F_B([\d.]+) N/.exec(summary);
   assert(fb && Number(fb[1]) > 7, `F_B shown: ${summary}`);
   assert(/Breakage displacement s_B[\d.]+ mm/.test(summary) && /Work to breakage W_B[\d.]+ µJ/.test(summary), summary);
+  assert(/Elastic stiffness k_el[\d.]+ N\/mm/.test(summary) && /Elastic-plastic stiffness k_el-pl[\d.]+ N\/mm/.test(summary), `stiffnesses shown: ${summary}`);
   const rows = await page.locator("#c-cycles tbody tr").count();
   assert(rows === 21, `21 cycles, got ${rows}`);
   const lastRow = await page.textContent("#c-cycles tbody tr:last-child");

@@ -190,17 +190,7 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                         ),
                     ));
                 }
-                let rate_used = matches!(control, Control::Force) || *force_rate != 0.0;
-                if rate_used && !(*force_rate > 0.0 && *force_rate <= 1e4) {
-                    errors.push(err(
-                        i,
-                        "force_rate_n_per_s",
-                        format!(
-                            "{} N/s is out of range: allowed (0, 10000] N/s",
-                            crate::math::readable(*force_rate)
-                        ),
-                    ));
-                }
+                check_force_rate(*control, *force_rate, i, &err, errors);
                 check_until(until, i, &err, errors);
             }
             Step::Unload {
@@ -209,17 +199,7 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
                 force_rate,
                 until,
             } => {
-                let rate_used = matches!(control, Control::Force) || *force_rate != 0.0;
-                if rate_used && !(*force_rate > 0.0 && *force_rate <= 1e4) {
-                    errors.push(err(
-                        i,
-                        "force_rate_n_per_s",
-                        format!(
-                            "{} N/s is out of range: allowed (0, 10000] N/s",
-                            crate::math::readable(*force_rate)
-                        ),
-                    ));
-                }
+                check_force_rate(*control, *force_rate, i, &err, errors);
                 if !((1e-9..=1e-2).contains(speed)) {
                     errors.push(err(
                         i,
@@ -271,6 +251,27 @@ fn check(steps: &[Step], path: &[usize], depth: usize, errors: &mut Vec<ProgramE
             }
             Step::Rotate => {}
         }
+    }
+}
+
+/// A force rate is checked where it is used: under force control, or given at all.
+fn check_force_rate(
+    control: Control,
+    force_rate: Real,
+    i: usize,
+    err: &dyn Fn(usize, &'static str, String) -> ProgramError,
+    errors: &mut Vec<ProgramError>,
+) {
+    let rate_used = matches!(control, Control::Force) || force_rate != 0.0;
+    if rate_used && !(force_rate > 0.0 && force_rate <= 1e4) {
+        errors.push(err(
+            i,
+            "force_rate_n_per_s",
+            format!(
+                "{} N/s is out of range: allowed (0, 10000] N/s",
+                crate::math::readable(force_rate)
+            ),
+        ));
     }
 }
 

@@ -482,6 +482,13 @@ impl Rig<'_> {
         }
     }
 
+    /// The force is back at zero: the event, the cycle closed, the hardening's count.
+    fn unloaded_to_zero(&mut self) {
+        self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
+        self.close_cycle();
+        self.fully_unloaded();
+    }
+
     /// After a full unload: the cycle count at the amplitude, and a hardening reload next.
     fn fully_unloaded(&mut self) {
         if self.hardening.is_none() {
@@ -795,9 +802,7 @@ impl Rig<'_> {
             }
             if f <= f_end {
                 if f_end == 0.0 {
-                    self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
-                    self.close_cycle();
-                    self.fully_unloaded();
+                    self.unloaded_to_zero();
                 }
                 return StepEnd::Done;
             }
@@ -837,18 +842,14 @@ impl Rig<'_> {
                 let xf = sf + f_end * self.compliance();
                 self.move_to(t_of(xf), xf, sf, -1.0);
                 if f_end == 0.0 {
-                    self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
-                    self.close_cycle();
-                    self.fully_unloaded();
+                    self.unloaded_to_zero();
                 }
                 return StepEnd::Done;
             }
             self.move_to(t_of(x), x, s, -1.0);
             if x <= x_end || x <= 0.0 {
                 if self.st.f == 0.0 {
-                    self.event(EventKind::Unloaded, self.st.t, self.st.s, 0.0);
-                    self.close_cycle();
-                    self.fully_unloaded();
+                    self.unloaded_to_zero();
                 }
                 return StepEnd::Done;
             }
