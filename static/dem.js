@@ -30,7 +30,7 @@ function lawChanged() {
 }
 
 function body(f) {
-  const b = { material: $("x-material").value, code: $("x-code").value, model: $("x-model").value, svg: false, target: $("x-target").value, fit: $("x-fit").value };
+  const b = { material: $("x-material").value, code: $("x-code").value, model: $("x-model").value, svg: false, target: $("x-target").value, fit: $("x-fit").value, contacts: $("x-contacts").value.split(",") };
   const law = $("x-law-type").value;
   if (law === "json") {
     try {
@@ -69,7 +69,25 @@ async function run(ev) {
     $("x-results").hidden = false;
     $("x-title").textContent = `${data.code_version}: ${data.model}`;
     $("x-defaults").textContent = `Law: ${data.calibration.law && data.calibration.law.type ? data.calibration.law.type : "the preset's"} on the ${data.calibration.target} wall. ${defaultsNote(f.defaults)}`;
-    $("x-params").tBodies[0].innerHTML = data.parameters.map((p) => `<tr><td>${escapeHtml(p.name)}</td><td class="value">${Number(p.value).toPrecision(8)}</td><td>${escapeHtml(p.unit)}</td><td>${escapeHtml(p.meaning)}</td></tr>`).join("");
+    const rowsOf = (ps) => ps.map((p) => `<tr><td>${escapeHtml(p.name)}</td><td class="value">${Number(p.value).toPrecision(8)}</td><td>${escapeHtml(p.unit)}</td><td>${escapeHtml(p.meaning)}</td></tr>`).join("");
+    const pair = data.particle;
+    $("x-particle").hidden = !pair;
+    if (pair) {
+      $("x-params-particle").tBodies[0].innerHTML = rowsOf(pair.parameters);
+      const pt = pair.timestep;
+      $("x-particle-step").textContent = `Step to use: ${pt.timestep_s.toExponential(3)} s (stable up to ${pt.critical_timestep_s.toExponential(3)} s); ${pair.predicted.map((q) => `at ${q.velocity_m_per_s} m/s e = ${q.restitution.toFixed(4)}, t_c = ${(1e6 * q.contact_time_s).toFixed(3)} µs`).join("; ")}.`;
+      $("x-particle-warnings").innerHTML = pair.warnings.map((w) => `<li>${escapeHtml(w)}</li>`).join("");
+    }
+    if (!data.parameters) {
+      // only the granule–granule contact was asked for
+      $("x-params").closest(".scroll").hidden = true;
+      for (const id of ["x-step", "x-mismatch", "x-chart", "x-warnings"]) $(id).hidden = true;
+      announce(`Export done: the granule–granule contact for ${data.code_version} ${data.model}.`);
+      return;
+    }
+    $("x-params").closest(".scroll").hidden = false;
+    for (const id of ["x-step", "x-mismatch", "x-chart", "x-warnings"]) $(id).hidden = false;
+    $("x-params").tBodies[0].innerHTML = rowsOf(data.parameters);
     const t = data.timestep;
     $("x-step").textContent = `Step to use: ${t.timestep_s.toExponential(3)} s (velocity Verlet is stable up to ${t.critical_timestep_s.toExponential(3)} s, margin ${t.stability_margin.toFixed(1)}; at this step e changes by ${(100 * t.restitution_error_at_timestep).toFixed(3)} %).`;
     $("x-warnings").innerHTML = data.warnings.map((w) => `<li>${escapeHtml(w)}</li>`).join("");
@@ -106,6 +124,11 @@ export function init(ctx) {
   modelsByCode = demModels(ctx.spec);
   const req = ctx.spec.components.schemas.DemExportRequest;
   for (const c of req.properties.code.enum) $("x-code").append(new Option({ lammps: "LAMMPS", liggghts: "LIGGGHTS", yade: "Yade" }[c] || c, c));
+  const contacts = req.properties.contacts;
+  const both = contacts.default.join(",");
+  const words = { wall: "the granule on the wall", particle: "granule on granule" };
+  $("x-contacts").append(new Option(`both: ${contacts.default.map((c) => words[c] || c).join(" and ")}`, both));
+  for (const c of contacts.items.enum) $("x-contacts").append(new Option(`only ${words[c] || c}`, c));
   const target = ctx.spec.components.schemas.Target.oneOf.find((o) => o.enum);
   for (const t of target.enum) $("x-target").append(new Option(t === "steel" ? "steel plate (the rig's)" : t === "rigid" ? "rigid wall" : t, t));
   const json = $("x-law-type").querySelector('option[value="json"]');

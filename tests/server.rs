@@ -88,7 +88,7 @@ fn web_page_in_headless_chromium() {
 /// honest input, a lost server, ARIA tabs and axe-core, each at 1280 × 900 and 390 × 844.
 #[test]
 fn lab_bench_page_in_headless_chromium() {
-    browser_test("bench.test.mjs", "28 passed, 0 failed");
+    browser_test("bench.test.mjs", "30 passed, 0 failed");
 }
 
 #[test]

@@ -83,6 +83,30 @@ await check("the DEM export of the README's worked example: its modulus, a reada
   assert(targets.includes("steel") && targets.includes("rigid"), `walls ${targets}`);
 });
 
+await check("the DEM tab offers the contact kinds of the document and shows the granule–granule export", async (page) => {
+  await page.click("#tab-dem");
+  const spec = await (await page.request.get(base + "/openapi.json")).json();
+  const kinds = spec.components.schemas.DemExportRequest.properties.contacts.items.enum;
+  const options = await page.locator("#x-contacts option").evaluateAll((os) => os.map((o) => o.value));
+  assert(JSON.stringify(options.slice(1)) === JSON.stringify(kinds) && options[0] === "wall,particle", `contact choices ${options}`);
+  await page.selectOption("#x-code", "lammps");
+  await page.selectOption("#x-model", "hertz_tsuji");
+  await page.fill("#x-velocities", "1, 2");
+  await page.selectOption("#x-contacts", "particle");
+  const sent = [];
+  page.on("request", (r) => { if (r.method() === "POST") sent.push(r.postDataJSON()); });
+  await page.click("#x-run");
+  await page.waitForSelector("#x-particle:not([hidden])", { timeout: 30000 });
+  assert(JSON.stringify(sent[0].contacts) === '["particle"]', JSON.stringify(sent[0]));
+  // the page's table against the API's own answer to the same body
+  const direct = await (await page.request.post(base + "/api/v1/dem-export", { data: sent[0] })).json();
+  const shown = await page.evaluate(() => [...document.querySelectorAll("#x-params-particle tbody tr")].map((tr) => [tr.cells[0].textContent, Number(tr.cells[1].textContent)]));
+  assert(shown.length === direct.particle.parameters.length && shown.every(([n, v], i) => n === direct.particle.parameters[i].name && Math.abs(v / direct.particle.parameters[i].value - 1) < 1e-7), JSON.stringify(shown));
+  assert(await page.locator("#x-params").isHidden(), "the wall table hidden when only the granule–granule contact is exported");
+  const step = await page.textContent("#x-particle-step");
+  assert(/at 1 m\/s e = 0\.\d{4}/.test(step), step);
+});
+
 await check("the impact charts: drawn from the curve, readable, titled with the scene", async (page) => {
   await page.click("#run");
   await page.waitForSelector("#chart-ft svg", { timeout: 15000 });
