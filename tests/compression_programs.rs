@@ -475,4 +475,10 @@ async fn a_test_says_which_granule_it_is_and_offers_the_mean_one() {
         "/granule",
     )
     .await;
+    // with breakage off the name is still read, not ignored (schemathesis found "AAA" accepted)
+    refused(
+        json!({"material": "gamma_alumina", "granule": "AAA", "breakage": {"enabled": false}, "program": {"steps": steps}}),
+        "/granule",
+    )
+    .await;
 }

@@ -185,12 +185,13 @@ fn enabled(spec: &CompressionSpec, preset: Option<&Material>) -> bool {
 /// The breakage force: as given, else drawn from the preset's mean and standard
 /// deviation (seeded); `None` with breakage off.
 fn breakage_force(spec: &CompressionSpec, preset: Option<&Material>) -> Result<Option<Real>, Vec<FieldProblem>> {
+    let b = &spec.breakage;
+    // the granule's name is checked whether or not the granule can break
+    let mean = mean_granule(b)?;
     if !enabled(spec, preset) {
         return Ok(None);
     }
-    let b = &spec.breakage;
     let seed = b.seed.unwrap_or(super::spec::DEFAULT_SEED);
-    let mean = mean_granule(b)?;
     let drawn = preset.map(|m| {
         let f = &m.breakage_force;
         if mean {
