@@ -290,22 +290,8 @@ async fn a_reversal_pause_holds_the_punch_while_the_force_relaxes_by_creep() {
     let (s, v) = compress(body).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     assert_eq!(v["model"]["reversal_pause_s"], pause);
-    let tr = v["events"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|e| e["type"] == "reversal")
-        .unwrap()["time_s"]
-        .as_f64()
-        .unwrap();
-    let col = |k: &str| -> Vec<f64> {
-        v["curve"][k]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect()
-    };
+    let tr = reversal_time(&v);
+    let col = |k: &str| column(&v, k);
     let (t, x, force) = (col("time_s"), col("displacement_m"), col("force_n"));
     let at = t.iter().position(|t| (t - tr).abs() < 1e-9).unwrap();
     let end = t.iter().position(|t| (t - tr - pause).abs() < 1e-9).unwrap();
@@ -340,22 +326,8 @@ async fn a_force_controlled_unload_lowers_the_force_at_its_rate_on_the_hertz_cur
         json!([load(f), {"type": "unload", "control": "force", "force_rate_n_per_s": rate, "until": {"force_n": 0}}]);
     let (s, v) = compress(hertz(steps)).await;
     assert_eq!(s, StatusCode::OK, "{v}");
-    let tr = v["events"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|e| e["type"] == "reversal")
-        .unwrap()["time_s"]
-        .as_f64()
-        .unwrap();
-    let col = |k: &str| -> Vec<f64> {
-        v["curve"][k]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect()
-    };
+    let tr = reversal_time(&v);
+    let col = |k: &str| column(&v, k);
     let (t, x, force) = (col("time_s"), col("displacement_m"), col("force_n"));
     let k = 4.0 / 3.0 * 14.5e9 / (1.0 - 0.0625) * 0.9e-3f64.sqrt();
     let mut n = 0;
@@ -481,4 +453,26 @@ async fn a_test_says_which_granule_it_is_and_offers_the_mean_one() {
         "/granule",
     )
     .await;
+}
+
+/// The time of the test's first reversal event, s.
+fn reversal_time(v: &Value) -> f64 {
+    v["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| e["type"] == "reversal")
+        .unwrap()["time_s"]
+        .as_f64()
+        .unwrap()
+}
+
+/// One column of the response's curve.
+fn column(v: &Value, k: &str) -> Vec<f64> {
+    v["curve"][k]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
 }
